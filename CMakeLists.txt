@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(shrt VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact node-transform tool for glTF and OBJ scenes")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(SHRT_WERROR "Treat compiler warnings as errors" OFF)
+option(SHRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHRT_BUILD_TESTS "Build the test suite" ON)
+option(SHRT_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+
+# Flags every target of the project shares.
+add_library(shrt_flags INTERFACE)
+target_compile_options(shrt_flags INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${SHRT_WERROR}>:-Werror>)
+target_compile_definitions(shrt_flags INTERFACE GLM_ENABLE_EXPERIMENTAL
+                           SHRT_VERSION="${PROJECT_VERSION}")
+if(SHRT_SANITIZE)
+  target_compile_options(shrt_flags INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(shrt_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+
+if(SHRT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SHRT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS shrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES man/shrt.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

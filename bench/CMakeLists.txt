@@ -1,0 +1,9 @@
+find_package(benchmark REQUIRED)
+
+# Time per call of the math core next to GLM: bench_math --benchmark_repetitions=5
+add_executable(bench_math math_bench.cpp)
+target_link_libraries(bench_math PRIVATE shrt_math benchmark::benchmark glm::glm)
+
+# Decomposition accuracy against condition number, shrt and GLM: bench_accuracy
+add_executable(bench_accuracy accuracy_table.cpp)
+target_link_libraries(bench_accuracy PRIVATE shrt_math glm::glm)

@@ -1,0 +1,26 @@
+#include "cli/diagnostics.hpp"
+
+#include <cstdio>
+#include <string>
+
+namespace shrt {
+namespace {
+void print(std::string_view level, std::string_view where, std::string_view message) {
+    std::string line = "shrt: ";
+    line += level;
+    line += ": ";
+    if (!where.empty()) {
+        line += where;
+        line += ": ";
+    }
+    line += message;
+    line += '\n';
+    std::fwrite(line.data(), 1, line.size(), stderr);
+}
+}  // namespace
+
+void print_error(std::string_view where, std::string_view message) { print("error", where, message); }
+
+void print_warning(std::string_view where, std::string_view message) { print("warning", where, message); }
+
+}  // namespace shrt

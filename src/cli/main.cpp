@@ -1,0 +1,78 @@
+// shrt: exact node transforms for glTF and OBJ scenes.
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <string_view>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "cli/diagnostics.hpp"
+#include "cli/exit_code.hpp"
+
+namespace {
+
+// CLI11 reports its own codes; the contract is 0 for help/version and 2 for usage.
+int report_parse_error(CLI::App& app, const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
+        app.exit(e);  // --help or --version
+        return shrt::exit_ok;
+    }
+    std::string help = "shrt --help";
+    for (CLI::App* sub : app.get_subcommands()) help = "shrt " + sub->get_name() + " --help";
+    shrt::print_error("", std::string(e.what()) + " (see '" + help + "')");
+    return shrt::exit_usage;
+}
+
+// CLI11 says only "A subcommand is required" for a misspelt command.
+bool is_unknown_command(const CLI::App& app, std::string_view word) {
+    if (word.empty() || word.front() == '-') return false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+        if (sub->get_name() == word) return false;
+    }
+    return true;
+}
+
+std::string command_list(const CLI::App& app) {
+    std::string list;
+    for (const CLI::App* sub : app.get_subcommands({})) list += (list.empty() ? "" : ", ") + sub->get_name();
+    return list;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::ios::sync_with_stdio(false);
+    CLI::App app{"shrt: exact node transforms for glTF and OBJ scenes", "shrt"};
+    app.set_version_flag("--version", "shrt " SHRT_VERSION);
+    app.require_subcommand(1, 1);
+    app.footer("Run 'shrt COMMAND --help' for a command's options. Manual: man shrt.\n");
+
+    std::vector<shrt::Command> commands = {
+        shrt::add_decompose_command(app),
+        shrt::add_compose_command(app),
+    };
+
+    if (argc > 1 && is_unknown_command(app, argv[1])) {
+        shrt::print_error("", "unknown command '" + std::string(argv[1]) + "' (commands: " + command_list(app) +
+                                  "; see 'shrt --help')");
+        return shrt::exit_usage;
+    }
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return report_parse_error(app, e);
+    }
+    int status = shrt::exit_usage;
+    for (const shrt::Command& command : commands)
+        if (command.app->parsed()) status = command.run();
+
+    // A full disk or a closed pipe must not pass for success.
+    errno = 0;
+    std::cout.flush();
+    if (!std::cout) {
+        shrt::print_error("standard output", std::string("write failed") + (errno ? ": " : "") +
+                                                 (errno ? std::strerror(errno) : ""));
+        return std::max(status, static_cast<int>(shrt::exit_write_failed));
+    }
+    return status;
+}

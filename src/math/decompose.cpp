@@ -1,0 +1,212 @@
+#include "math/decompose.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "math/compose.hpp"
+#include "math/quaternion.hpp"
+
+namespace shrt {
+namespace {
+
+// A scale is zero when |s_k| <= this × max|s| (CONVENTIONS §3.5).
+constexpr double kSingularRatio = 1e-12;
+
+// |v| without overflow or underflow in the squares.
+double norm(const vec3& v) {
+    double n2 = glm::dot(v, v);
+    if (n2 > 1e-300 && n2 < 1e300) return std::sqrt(n2);
+    double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+    if (m == 0.0 || !std::isfinite(m)) return m;
+    vec3 u = v / m;
+    return m * std::sqrt(glm::dot(u, u));
+}
+
+// Coordinate axis least parallel to the unit vector q. Ties go to `preferred`, then to
+// the axis after it, so a known column along a coordinate axis completes to the
+// coordinate basis itself.
+vec3 least_parallel_axis(const vec3& q, int preferred) {
+    int best = preferred;
+    for (int step = 1; step < 3; ++step) {
+        int axis = (preferred + step) % 3;
+        if (std::fabs(q[axis]) < std::fabs(q[best])) best = axis;
+    }
+    vec3 e(0.0);
+    e[best] = 1.0;
+    return e;
+}
+
+struct GramSchmidt {
+    std::array<vec3, 3> q{};
+    double u[3][3]{};  // u[i][k]: row i, column k of U
+    std::array<bool, 3> zero{};
+};
+
+// Modified Gram-Schmidt over the columns not marked zero, each projected twice.
+// A column whose residual vanishes exactly is marked zero on the way.
+GramSchmidt orthogonalise(const mat3& a, std::array<bool, 3> zero) {
+    GramSchmidt g;
+    g.zero = zero;
+    for (int k = 0; k < 3; ++k) {
+        if (g.zero[k]) continue;
+        vec3 v = a[k];
+        for (int pass = 0; pass < 2; ++pass) {
+            for (int i = 0; i < k; ++i) {
+                if (g.zero[i]) continue;
+                double c = glm::dot(g.q[i], v);
+                v -= c * g.q[i];
+                g.u[i][k] += c;
+            }
+        }
+        double n = norm(v);
+        if (n == 0.0) {
+            g.zero[k] = true;
+            continue;
+        }
+        g.u[k][k] = n;
+        g.q[k] = v / n;
+    }
+    return g;
+}
+
+// Fills the undetermined columns of Q so that it is a right-handed orthonormal basis.
+void complete_basis(GramSchmidt& g) {
+    int known = 0;
+    for (bool z : g.zero) known += z ? 0 : 1;
+    if (known == 3) return;
+    if (known == 0) {
+        g.q = {vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1)};
+        return;
+    }
+    if (known == 1) {
+        int i = g.zero[0] ? (g.zero[1] ? 2 : 1) : 0;
+        int j = (i + 1) % 3;
+        vec3 e = least_parallel_axis(g.q[i], j);
+        vec3 v = e - glm::dot(g.q[i], e) * g.q[i];
+        v -= glm::dot(g.q[i], v) * g.q[i];
+        g.q[j] = v / norm(v);
+        g.zero[j] = false;
+    }
+    // Exactly one column is missing now: the cross product of the other two, in cyclic
+    // order, makes the basis right-handed.
+    int m = g.zero[0] ? 0 : g.zero[1] ? 1 : 2;
+    g.q[m] = glm::cross(g.q[(m + 1) % 3], g.q[(m + 2) % 3]);
+}
+
+void negate_axis(Decomposition& d, int k) {
+    d.rotation[k] = -d.rotation[k];
+    d.scale[k] = -d.scale[k];
+    if (k != 2) d.shear.xy = -d.shear.xy;  // xy has exactly one index equal to k for k = 0, 1
+    if (k != 1) d.shear.xz = -d.shear.xz;
+    if (k != 0) d.shear.yz = -d.shear.yz;
+}
+
+void apply_reflection(Decomposition& d, ReflectionPolicy policy) {
+    switch (policy) {
+        case ReflectionPolicy::automatic: {
+            // The axis with the smallest Q_kk leaves the smallest rotation angle.
+            int k = 0;
+            for (int i = 1; i < 3; ++i)
+                if (d.rotation[i][i] < d.rotation[k][k]) k = i;
+            negate_axis(d, k);
+            break;
+        }
+        case ReflectionPolicy::x: negate_axis(d, 0); break;
+        case ReflectionPolicy::y: negate_axis(d, 1); break;
+        case ReflectionPolicy::z: negate_axis(d, 2); break;
+        case ReflectionPolicy::all:
+            d.rotation = -d.rotation;
+            d.scale = -d.scale;
+            break;
+    }
+}
+
+double reconstruction_error(const mat4& m, const Decomposition& d) {
+    mat4 r = compose(d.translation, matrix_from_quaternion(d.quaternion), d.shear, d.scale);
+    double err = 0.0, mag = 1.0;
+    for (int c = 0; c < 4; ++c)
+        for (int row = 0; row < 4; ++row) {
+            err = std::max(err, std::fabs(m[c][row] - r[c][row]));
+            mag = std::max(mag, std::fabs(m[c][row]));
+        }
+    return err / mag;
+}
+
+}  // namespace
+
+std::optional<ReflectionPolicy> parse_reflection_policy(std::string_view name) {
+    if (name == "auto") return ReflectionPolicy::automatic;
+    if (name == "x") return ReflectionPolicy::x;
+    if (name == "y") return ReflectionPolicy::y;
+    if (name == "z") return ReflectionPolicy::z;
+    if (name == "all") return ReflectionPolicy::all;
+    return std::nullopt;
+}
+
+std::string_view reflection_policy_name(ReflectionPolicy policy) {
+    switch (policy) {
+        case ReflectionPolicy::automatic: return "auto";
+        case ReflectionPolicy::x: return "x";
+        case ReflectionPolicy::y: return "y";
+        case ReflectionPolicy::z: return "z";
+        case ReflectionPolicy::all: return "all";
+    }
+    return "auto";
+}
+
+double determinant3(const mat3& a) { return glm::dot(a[0], glm::cross(a[1], a[2])); }
+
+QrDecomposition qr_decompose(const mat3& a) {
+    GramSchmidt g = orthogonalise(a, {});
+    // Which scales count as zero depends on the largest one, known only now; dropping a
+    // column can only enlarge the others, so this settles within three rounds.
+    for (int round = 0; round < 3; ++round) {
+        double smax = std::max({g.u[0][0], g.u[1][1], g.u[2][2]});
+        std::array<bool, 3> zero = g.zero;
+        for (int k = 0; k < 3; ++k) zero[k] = zero[k] || g.u[k][k] <= kSingularRatio * smax;
+        if (zero == g.zero) break;
+        g = orthogonalise(a, zero);
+    }
+    QrDecomposition out;
+    const std::array<bool, 3> zero = g.zero;  // complete_basis fills these columns in
+    out.singular = zero[0] || zero[1] || zero[2];
+    complete_basis(g);
+    out.q = mat3(g.q[0], g.q[1], g.q[2]);
+    out.scale = vec3(g.u[0][0], g.u[1][1], g.u[2][2]);
+    if (!zero[1]) out.shear.xy = g.u[0][1] / g.u[1][1];
+    if (!zero[2]) {
+        out.shear.xz = g.u[0][2] / g.u[2][2];
+        out.shear.yz = g.u[1][2] / g.u[2][2];
+    }
+    return out;
+}
+
+Decomposition decompose(const mat4& m, ReflectionPolicy policy) {
+    Decomposition d;
+    d.bottom_row = vec4(m[0][3], m[1][3], m[2][3], m[3][3]);
+    d.affine = d.bottom_row == vec4(0, 0, 0, 1);
+    if (!d.affine) {
+        // glTF forbids projective node matrices; there is nothing to decompose.
+        d.determinant = glm::determinant(m);
+        d.reconstruction_error = std::nan("");
+        return d;
+    }
+    mat3 a = linear_part(m);
+    d.translation = translation_part(m);
+    d.determinant = determinant3(a);
+
+    QrDecomposition qr = qr_decompose(a);
+    d.rotation = qr.q;
+    d.scale = qr.scale;
+    d.shear = qr.shear;
+    d.singular = qr.singular;
+    d.reflection = determinant3(qr.q) < 0.0;  // never for singular A: Q was completed right-handed
+    if (d.reflection) apply_reflection(d, policy);
+
+    d.quaternion = quaternion_from_matrix(d.rotation);
+    d.reconstruction_error = reconstruction_error(m, d);
+    return d;
+}
+
+}  // namespace shrt

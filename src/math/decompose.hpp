@@ -1,0 +1,48 @@
+// Decomposition of an affine matrix into M = T·R·H·S (CONVENTIONS §3).
+#pragma once
+
+#include <string_view>
+#include <optional>
+
+#include "math/types.hpp"
+
+namespace shrt {
+
+// Which scale axis carries a mirror (CONVENTIONS §3.4).
+enum class ReflectionPolicy { automatic, x, y, z, all };
+
+std::optional<ReflectionPolicy> parse_reflection_policy(std::string_view name);
+std::string_view reflection_policy_name(ReflectionPolicy policy);
+
+struct Decomposition {
+    bool affine = true;         // bottom row is exactly (0, 0, 0, 1)
+    vec4 bottom_row{0, 0, 0, 1};
+    vec3 translation{0.0};
+    mat3 rotation{1.0};         // proper rotation, det +1
+    quat quaternion{1, 0, 0, 0};  // canonical sign, w >= 0
+    vec3 scale{1.0};            // signed: a mirror shows as a negative component
+    Shear shear;
+    bool singular = false;      // a zero scale; its column direction was completed
+    bool reflection = false;    // det A < 0: one scale (or all, by policy) is negative
+    double determinant = 1.0;   // det M (det A when affine)
+    // max_ij |M − compose(t, quaternion, shear, scale)|_ij / max(1, max_ij |M_ij|);
+    // NaN when the matrix is not affine and so has no decomposition.
+    double reconstruction_error = 0.0;
+};
+
+// QR of A by modified Gram-Schmidt with one re-orthogonalisation pass ("twice is
+// enough", Giraud et al., Numer. Math. 101, 2005), so Q is orthonormal to a few ulps for
+// any condition number. Exposed for tests and benchmarks; decompose() builds on it.
+struct QrDecomposition {
+    mat3 q{1.0};    // orthonormal, possibly det −1
+    vec3 scale{0.0};  // U's diagonal, >= 0
+    Shear shear;    // U's off-diagonal divided by the later axis's scale
+    bool singular = false;
+};
+QrDecomposition qr_decompose(const mat3& a);
+
+Decomposition decompose(const mat4& m, ReflectionPolicy policy = ReflectionPolicy::automatic);
+
+double determinant3(const mat3& a);
+
+}  // namespace shrt

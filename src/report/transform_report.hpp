@@ -1,0 +1,48 @@
+// One matrix's decomposition as the reports show it: angles for each requested order,
+// flags, and the JSON and text renderings shared by `decompose` and `inspect`.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "math/decompose.hpp"
+#include "math/euler.hpp"
+#include "math/transform_flags.hpp"
+
+namespace shrt {
+
+struct Convention {
+    std::vector<Sequence> orders{Sequence{{0, 1, 2}}};
+    Frame frame = Frame::extrinsic;
+    AngleUnit unit = AngleUnit::degrees;
+    ReflectionPolicy reflection = ReflectionPolicy::automatic;
+    double gimbal_tolerance = 1e-7;
+    Tolerances tolerances;
+};
+
+struct TransformReport {
+    Decomposition decomposition;
+    std::vector<EulerAngles> euler;  // one per Convention::orders
+    std::vector<std::string> flags;
+};
+
+TransformReport report_transform(const mat4& m, const Convention& convention);
+
+// {"order": [...], "frame": ..., "unit": "deg"|"rad", "reflection": ...}
+nlohmann::ordered_json convention_json(const Convention& convention);
+
+// translation, rotation {quaternion, euler}, scale, shear, determinant,
+// reconstruction_error, flags (CLI.md); a non-affine matrix has "bottom_row" and nulls.
+nlohmann::ordered_json transform_json(const TransformReport& report, const Convention& convention);
+
+// Aligned "label  values" lines, numbers to `digits` significant digits.
+void write_transform_text(std::ostream& out, const TransformReport& report, const Convention& convention,
+                          int digits);
+
+// Angle in the convention's unit.
+double angle_out(double radians, AngleUnit unit);
+
+}  // namespace shrt

@@ -1,0 +1,81 @@
+#include "text/json_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "text/number_text.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+bool is_container(const json& v) { return v.is_object() || v.is_array(); }
+
+void write(std::string& out, const json& v, int indent, int depth);
+
+void newline(std::string& out, int indent, int depth) {
+    out += '\n';
+    out.append(static_cast<size_t>(indent * depth), ' ');
+}
+
+void write_scalar(std::string& out, const json& v) {
+    switch (v.type()) {
+        case json::value_t::number_float: {
+            double d = v.get<double>();
+            out += std::isfinite(d) ? format_shortest(d) : "null";
+            break;
+        }
+        case json::value_t::number_integer: out += std::to_string(v.get<int64_t>()); break;
+        case json::value_t::number_unsigned: out += std::to_string(v.get<uint64_t>()); break;
+        default: out += v.dump(); break;  // strings (escaped), booleans, null
+    }
+}
+
+void write_array(std::string& out, const json& v, int indent, int depth) {
+    bool flat = indent < 0 || std::none_of(v.begin(), v.end(), is_container);
+    out += '[';
+    bool first = true;
+    for (const json& item : v) {
+        if (!first) out += flat && indent >= 0 ? ", " : ",";
+        if (!flat) newline(out, indent, depth + 1);
+        write(out, item, indent, depth + 1);
+        first = false;
+    }
+    if (!flat && !v.empty()) newline(out, indent, depth);
+    out += ']';
+}
+
+void write_object(std::string& out, const json& v, int indent, int depth) {
+    out += '{';
+    bool first = true;
+    for (auto it = v.begin(); it != v.end(); ++it) {
+        if (!first) out += ',';
+        if (indent >= 0) newline(out, indent, depth + 1);
+        out += json(it.key()).dump();
+        out += indent >= 0 ? ": " : ":";
+        write(out, it.value(), indent, depth + 1);
+        first = false;
+    }
+    if (indent >= 0 && !v.empty()) newline(out, indent, depth);
+    out += '}';
+}
+
+void write(std::string& out, const json& v, int indent, int depth) {
+    if (v.is_object())
+        write_object(out, v, indent, depth);
+    else if (v.is_array())
+        write_array(out, v, indent, depth);
+    else
+        write_scalar(out, v);
+}
+
+}  // namespace
+
+std::string dump_json(const json& value, int indent) {
+    std::string out;
+    write(out, value, indent, 0);
+    return out;
+}
+
+}  // namespace shrt

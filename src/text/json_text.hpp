@@ -1,0 +1,19 @@
+// JSON output with numbers in their shortest round-trip form.
+//
+// nlohmann::json builds the documents, but its serializer (Grisu2) is not always
+// shortest: it writes 4.1752050594835004e+78 for 4.1752050594835e+78, and 1.0 for 1.
+// std::to_chars is (tests/unit/json_text_test.cpp shows both).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace shrt {
+
+// indent < 0: one line. Otherwise objects and arrays of containers break across lines,
+// and arrays of plain values stay on one line: "translation": [1, 2, 3].
+// Non-finite numbers are written as null.
+std::string dump_json(const nlohmann::ordered_json& value, int indent = -1);
+
+}  // namespace shrt

@@ -1,0 +1,76 @@
+#include "text/number_text.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace shrt {
+
+namespace {
+// from_chars reports overflow and underflow alike, as result_out_of_range.
+bool underflows(std::string_view unsigned_token) {
+    size_t e = unsigned_token.find_first_of("eE");
+    if (e != std::string_view::npos) return e + 1 < unsigned_token.size() && unsigned_token[e + 1] == '-';
+    std::string_view integer_part = unsigned_token.substr(0, unsigned_token.find('.'));
+    return integer_part.find_first_not_of('0') == std::string_view::npos;
+}
+}  // namespace
+
+std::optional<double> parse_double(std::string_view token) {
+    if (!token.empty() && token.front() == '+') {
+        token.remove_prefix(1);
+        if (!token.empty() && token.front() == '-') return std::nullopt;  // "+-1"
+    }
+    if (token.empty()) return std::nullopt;
+    double value = 0.0;
+    auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (end != token.data() + token.size()) return std::nullopt;
+    if (ec == std::errc::result_out_of_range) {
+        bool negative = token.front() == '-';
+        double magnitude = underflows(negative ? token.substr(1) : token) ? 0.0 : HUGE_VAL;
+        return negative ? -magnitude : magnitude;
+    }
+    if (ec != std::errc()) return std::nullopt;
+    return value;
+}
+
+namespace {
+std::string to_text(double value, std::optional<int> digits) {
+    if (value == 0.0) return "0";  // also -0
+    char buf[64];
+    auto res = digits ? std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, *digits)
+                      : std::to_chars(buf, buf + sizeof buf, value);
+    return std::string(buf, res.ptr);
+}
+}  // namespace
+
+std::string format_shortest(double value) { return to_text(value, std::nullopt); }
+
+std::string format_significant(double value, int digits) { return to_text(value, digits); }
+
+std::vector<std::string_view> split_number_list(std::string_view text) {
+    // Commas separate fields; whitespace separates tokens within a field. A field with no
+    // token (",," or a trailing comma) yields an empty token for the caller to reject.
+    auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+    std::vector<std::string_view> tokens;
+    bool has_comma = text.find(',') != std::string_view::npos;
+    size_t start = 0;
+    for (;;) {
+        size_t end = std::min(text.find(',', start), text.size());
+        std::string_view field = text.substr(start, end - start);
+        size_t before = tokens.size();
+        for (size_t i = 0; i < field.size();) {
+            while (i < field.size() && is_space(field[i])) ++i;
+            size_t j = i;
+            while (j < field.size() && !is_space(field[j])) ++j;
+            if (j > i) tokens.push_back(field.substr(i, j - i));
+            i = j;
+        }
+        if (has_comma && tokens.size() == before) tokens.push_back(field.substr(0, 0));
+        if (end == text.size()) break;
+        start = end + 1;
+    }
+    return tokens;
+}
+
+}  // namespace shrt

@@ -1,0 +1,25 @@
+// Locale-independent reading and writing of numbers (std::from_chars / std::to_chars).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shrt {
+
+// Parses a whole token as a double: decimal or scientific, optional leading '+'.
+// "inf" and "nan" parse (as non-finite values); anything else not fully consumed fails.
+std::optional<double> parse_double(std::string_view token);
+
+// Shortest text that reads back as the same double; -0 is written as 0.
+std::string format_shortest(double value);
+
+// At most `digits` significant digits (like %g); -0 is written as 0.
+std::string format_significant(double value, int digits);
+
+// Tokens separated by spaces, tabs or commas (empty tokens between commas are kept, so
+// "1,,2" is an error for the caller rather than silently two numbers).
+std::vector<std::string_view> split_number_list(std::string_view text);
+
+}  // namespace shrt

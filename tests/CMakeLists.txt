@@ -1,0 +1,47 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit and property tests of the libraries, one executable per area.
+function(shrt_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE shrt_cli GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+shrt_unit_test(test_math
+  unit/angle_test.cpp
+  unit/compose_test.cpp
+  unit/decompose_exact_test.cpp
+  unit/decompose_property_test.cpp
+  unit/euler_exact_test.cpp
+  unit/euler_property_test.cpp
+  unit/normal_matrix_test.cpp
+  unit/quaternion_test.cpp)
+
+shrt_unit_test(test_text
+  unit/json_text_test.cpp
+  unit/matrix_text_test.cpp
+  unit/number_text_test.cpp)
+
+# Golden tests of the command line: tests/golden/CASE/ holds `args` (one argument a
+# line), optional `stdin`, and the expected `stdout`, `stderr` and `status`.
+set(SHRT_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+file(GLOB golden_cases LIST_DIRECTORIES true CONFIGURE_DEPENDS ${SHRT_GOLDEN_DIR}/*)
+foreach(case_dir IN LISTS golden_cases)
+  if(IS_DIRECTORY ${case_dir})
+    get_filename_component(case ${case_dir} NAME)
+    add_test(NAME golden.${case}
+             COMMAND ${CMAKE_COMMAND} -DSHRT=$<TARGET_FILE:shrt> -DCASE=${case_dir}
+                     -P ${SHRT_GOLDEN_DIR}/run_case.cmake)
+    set_tests_properties(golden.${case} PROPERTIES LABELS golden)
+  endif()
+endforeach()
+
+# Regenerating is explicit: `cmake --build --preset release --target update-golden`,
+# then read every changed file (git diff) before committing it.
+add_custom_target(update-golden
+  COMMAND ${CMAKE_COMMAND} -DSHRT=$<TARGET_FILE:shrt> -DGOLDEN_DIR=${SHRT_GOLDEN_DIR} -DUPDATE=ON
+          -P ${SHRT_GOLDEN_DIR}/run_case.cmake
+  DEPENDS shrt
+  COMMENT "Rewriting expected outputs in tests/golden from the current shrt")

@@ -1,0 +1,105 @@
+// Properties of decompose() over many random matrices (fixed seeds, CONVENTIONS §3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "math/compose.hpp"
+#include "math/decompose.hpp"
+#include "math/quaternion.hpp"
+#include "test_support.hpp"
+
+namespace shrt {
+namespace {
+
+using test::ld;
+
+struct Worst {
+    ld reconstruction = 0, orthogonality = 0, determinant = 0, quaternion_norm = 0, quaternion_matrix = 0;
+};
+
+// A = R·H·S with log-uniform scales 1e-6..1e6 (condition numbers to 1e12), shears in
+// [−2, 2] and random mirrors; checks the factors shrt returns, measured in long double.
+Worst check_random_matrices(uint64_t seed, int count) {
+    test::Random rnd(seed);
+    Worst w;
+    for (int i = 0; i < count; ++i) {
+        vec3 s(rnd.log_uniform(1e-6, 1e6), rnd.log_uniform(1e-6, 1e6), rnd.log_uniform(1e-6, 1e6));
+        if (i % 10 == 0) {  // every tenth at condition 1e12 exactly, the extremes in random axes
+            int big = rnd.integer(0, 2), small = (big + rnd.integer(1, 2)) % 3;
+            s = vec3(1.0);
+            s[big] = 1e6;
+            s[small] = 1e-6;
+        }
+        for (int k = 0; k < 3; ++k)
+            if (rnd.coin()) s[k] = -s[k];
+        Shear h{rnd.uniform(-2, 2), rnd.uniform(-2, 2), rnd.uniform(-2, 2)};
+        mat3 a = compose_linear(matrix_from_quaternion(rnd.rotation()), h, s);
+        vec3 t(rnd.uniform(-100, 100), rnd.uniform(-100, 100), rnd.uniform(-100, 100));
+
+        Decomposition d = decompose(affine(a, t));
+        if (d.singular) continue;  // scale ratios stay below 1e12 · 4: never expected
+        test::LMat3 r = test::to_long(d.rotation);
+        test::LMat3 hs;
+        hs[0][0] = d.scale.x;
+        hs[1][0] = static_cast<ld>(d.shear.xy) * d.scale.y;
+        hs[1][1] = d.scale.y;
+        hs[2][0] = static_cast<ld>(d.shear.xz) * d.scale.z;
+        hs[2][1] = static_cast<ld>(d.shear.yz) * d.scale.z;
+        hs[2][2] = d.scale.z;
+        test::LMat3 rhs = test::mul(r, hs);
+        w.reconstruction = std::max(w.reconstruction, test::max_abs_diff<3>(a, rhs) / test::max_abs<3>(a));
+        w.orthogonality = std::max(w.orthogonality, test::max_abs_diff<3>(test::mul(test::transpose(r), r),
+                                                                         test::identity_long()));
+        ld det = r[0][0] * (r[1][1] * r[2][2] - r[2][1] * r[1][2]) - r[1][0] * (r[0][1] * r[2][2] - r[2][1] * r[0][2]) +
+                 r[2][0] * (r[0][1] * r[1][2] - r[1][1] * r[0][2]);
+        w.determinant = std::max(w.determinant, std::fabs(det - 1));
+        const quat& q = d.quaternion;
+        ld qn = std::sqrt(static_cast<ld>(q.x) * q.x + static_cast<ld>(q.y) * q.y + static_cast<ld>(q.z) * q.z +
+                          static_cast<ld>(q.w) * q.w);
+        w.quaternion_norm = std::max(w.quaternion_norm, std::fabs(qn - 1));
+        w.quaternion_matrix = std::max(w.quaternion_matrix, test::max_abs_diff<3>(matrix_from_quaternion(q), d.rotation));
+        if (q.w < 0 || d.translation != t || (determinant3(a) < 0) != d.reflection) {
+            ADD_FAILURE() << "matrix " << i << ": sign or translation wrong";
+            break;
+        }
+    }
+    return w;
+}
+
+TEST(DecomposeProperty, ExactFactorsWhateverTheCondition) {
+    const uint64_t seed = 0x5eed0001;
+    SCOPED_TRACE(test::seed_note(seed));
+    Worst w = check_random_matrices(seed, 100000);
+    EXPECT_LE(w.reconstruction, 2e-15L);
+    EXPECT_LE(w.orthogonality, 2e-15L);
+    EXPECT_LE(w.determinant, 2e-15L);
+    EXPECT_LE(w.quaternion_norm, 4e-16L);
+    EXPECT_LE(w.quaternion_matrix, 2e-15L);
+    std::printf("worst over 100000: reconstruction %.3Lg, orthogonality %.3Lg, |det R - 1| %.3Lg, "
+                "| |q| - 1 | %.3Lg, |R(q) - R| %.3Lg\n",
+                w.reconstruction, w.orthogonality, w.determinant, w.quaternion_norm, w.quaternion_matrix);
+}
+
+TEST(DecomposeProperty, ComposeOfPartsReproducesTheMatrix) {
+    const uint64_t seed = 0x5eed0002;
+    SCOPED_TRACE(test::seed_note(seed));
+    test::Random rnd(seed);
+    for (int i = 0; i < 20000; ++i) {
+        vec3 s(rnd.log_uniform(1e-3, 1e3), rnd.log_uniform(1e-3, 1e3), rnd.log_uniform(1e-3, 1e3));
+        if (rnd.coin()) s.y = -s.y;
+        Shear h{rnd.uniform(-2, 2), rnd.uniform(-2, 2), rnd.uniform(-2, 2)};
+        mat4 m = compose(vec3(rnd.uniform(-10, 10), 0, 1), matrix_from_quaternion(rnd.rotation()), h, s);
+        for (ReflectionPolicy p : {ReflectionPolicy::automatic, ReflectionPolicy::x, ReflectionPolicy::y,
+                                   ReflectionPolicy::z, ReflectionPolicy::all}) {
+            Decomposition d = decompose(m, p);
+            ASSERT_LE(d.reconstruction_error, 4e-15) << "matrix " << i << " policy " << reflection_policy_name(p);
+            ASSERT_LE(test::max_abs_diff<4>(compose(d.translation, d.rotation, d.shear, d.scale), m) /
+                          std::max<ld>(1, test::max_abs<4>(m)),
+                      4e-15L)
+                << "matrix " << i;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace shrt

@@ -1,0 +1,55 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "text/json_text.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+TEST(JsonText, NumbersAreShortestWhereNlohmannIsNot) {
+    // Why shrt writes its own numbers: nlohmann's Grisu2 output is longer than needed.
+    json v = 4.1752050594835e+78;
+    EXPECT_EQ(v.dump(), "4.1752050594835004e+78");
+    EXPECT_EQ(dump_json(v), "4.1752050594835e+78");
+    EXPECT_EQ(json(1.0).dump(), "1.0");
+    EXPECT_EQ(dump_json(json(1.0)), "1");
+    EXPECT_EQ(dump_json(json(-0.0)), "0");
+    EXPECT_EQ(dump_json(json(0.1)), "0.1");
+    EXPECT_EQ(dump_json(json(std::nan(""))), "null");
+    EXPECT_EQ(dump_json(json(INFINITY)), "null");
+}
+
+TEST(JsonText, IntegersStringsAndLiterals) {
+    json v = {{"i", -3}, {"u", uint64_t{18446744073709551615u}}, {"s", "a\"b\n\u00e9"}, {"t", true}, {"n", nullptr}};
+    EXPECT_EQ(dump_json(v), R"({"i":-3,"u":18446744073709551615,"s":"a\"b\n)" "\u00e9" R"(","t":true,"n":null})");
+}
+
+TEST(JsonText, IndentedKeepsFlatArraysOnOneLine) {
+    json v;
+    v["translation"] = {1.0, 2.5, -3.0};
+    v["nodes"] = json::array({json{{"index", 0}}});
+    v["empty"] = json::object();
+    v["none"] = json::array();
+    EXPECT_EQ(dump_json(v, 2),
+              "{\n"
+              "  \"translation\": [1, 2.5, -3],\n"
+              "  \"nodes\": [\n"
+              "    {\n"
+              "      \"index\": 0\n"
+              "    }\n"
+              "  ],\n"
+              "  \"empty\": {},\n"
+              "  \"none\": []\n"
+              "}");
+}
+
+TEST(JsonText, RoundTripsThroughAParser) {
+    json v = {{"a", {0.1, 1e-300, 123456789.125, -2.5e17}}, {"b", {{"c", "d"}}}};
+    for (int indent : {-1, 2}) EXPECT_EQ(json::parse(dump_json(v, indent)), v) << indent;
+}
+
+}  // namespace
+}  // namespace shrt
