@@ -23,14 +23,4 @@ mat4 compose(const vec3& translation, const mat3& rotation, const Shear& shear, 
     return affine(compose_linear(rotation, shear, scale), translation);
 }
 
-mat3 linear_part(const mat4& m) { return mat3(m); }
-
-vec3 translation_part(const mat4& m) { return vec3(m[3]); }
-
-mat4 affine(const mat3& linear, const vec3& translation) {
-    mat4 m(linear);
-    m[3] = vec4(translation, 1.0);
-    return m;
-}
-
 }  // namespace shrt

@@ -12,8 +12,12 @@ mat3 compose_linear(const mat3& rotation, const Shear& shear, const vec3& scale)
 
 mat4 compose(const vec3& translation, const mat3& rotation, const Shear& shear, const vec3& scale);
 
-mat3 linear_part(const mat4& m);
-vec3 translation_part(const mat4& m);
-mat4 affine(const mat3& linear, const vec3& translation);
+inline mat3 linear_part(const mat4& m) { return mat3(m); }
+inline vec3 translation_part(const mat4& m) { return vec3(m[3]); }
+inline mat4 affine(const mat3& linear, const vec3& translation) {
+    mat4 m(linear);
+    m[3] = vec4(translation, 1.0);
+    return m;
+}
 
 }  // namespace shrt

@@ -13,14 +13,18 @@ namespace {
 // A scale is zero when |s_k| <= this × max|s| (CONVENTIONS §3.5).
 constexpr double kSingularRatio = 1e-12;
 
-// |v| without overflow or underflow in the squares.
-double norm(const vec3& v) {
-    double n2 = glm::dot(v, v);
-    if (n2 > 1e-300 && n2 < 1e300) return std::sqrt(n2);
+// |v| for a v whose squares over- or underflow.
+double scaled_norm(const vec3& v) {
     double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
     if (m == 0.0 || !std::isfinite(m)) return m;
     vec3 u = v / m;
     return m * std::sqrt(glm::dot(u, u));
+}
+
+// |v| without overflow or underflow in the squares.
+inline double norm(const vec3& v) {
+    double n2 = glm::dot(v, v);
+    return n2 > 1e-300 && n2 < 1e300 ? std::sqrt(n2) : scaled_norm(v);
 }
 
 // Coordinate axis least parallel to the unit vector q. Ties go to `preferred`, then to
@@ -51,15 +55,22 @@ GramSchmidt orthogonalise(const mat3& a, std::array<bool, 3> zero) {
     for (int k = 0; k < 3; ++k) {
         if (g.zero[k]) continue;
         vec3 v = a[k];
-        for (int pass = 0; pass < 2; ++pass) {
+        double before = glm::dot(v, v);
+        double n2 = before;
+        for (int pass = 0; pass < 2 && k > 0; ++pass) {
             for (int i = 0; i < k; ++i) {
                 if (g.zero[i]) continue;
                 double c = glm::dot(g.q[i], v);
                 v -= c * g.q[i];
                 g.u[i][k] += c;
             }
+            // Cancellation is what costs orthogonality: with more than half the squared
+            // norm left (Kahan's criterion), one pass was exact to a few ulps.
+            n2 = glm::dot(v, v);
+            if (n2 >= 0.5 * before) break;
+            before = n2;
         }
-        double n = norm(v);
+        double n = n2 > 1e-300 && n2 < 1e300 ? std::sqrt(n2) : scaled_norm(v);
         if (n == 0.0) {
             g.zero[k] = true;
             continue;
@@ -122,17 +133,6 @@ void apply_reflection(Decomposition& d, ReflectionPolicy policy) {
     }
 }
 
-double reconstruction_error(const mat4& m, const Decomposition& d) {
-    mat4 r = compose(d.translation, matrix_from_quaternion(d.quaternion), d.shear, d.scale);
-    double err = 0.0, mag = 1.0;
-    for (int c = 0; c < 4; ++c)
-        for (int row = 0; row < 4; ++row) {
-            err = std::max(err, std::fabs(m[c][row] - r[c][row]));
-            mag = std::max(mag, std::fabs(m[c][row]));
-        }
-    return err / mag;
-}
-
 }  // namespace
 
 std::optional<ReflectionPolicy> parse_reflection_policy(std::string_view name) {
@@ -189,7 +189,6 @@ Decomposition decompose(const mat4& m, ReflectionPolicy policy) {
     if (!d.affine) {
         // glTF forbids projective node matrices; there is nothing to decompose.
         d.determinant = glm::determinant(m);
-        d.reconstruction_error = std::nan("");
         return d;
     }
     mat3 a = linear_part(m);
@@ -205,8 +204,21 @@ Decomposition decompose(const mat4& m, ReflectionPolicy policy) {
     if (d.reflection) apply_reflection(d, policy);
 
     d.quaternion = quaternion_from_matrix(d.rotation);
-    d.reconstruction_error = reconstruction_error(m, d);
     return d;
+}
+
+double reconstruction_error(const mat4& m, const Decomposition& d) {
+    if (!d.affine) return std::nan("");
+    mat4 r = compose(d.translation, matrix_from_quaternion(d.quaternion), d.shear, d.scale);
+    double err = 0.0, mag = 1.0;
+    for (int c = 0; c < 4; ++c)
+        for (int row = 0; row < 4; ++row) {
+            double e = std::fabs(m[c][row] - r[c][row]);
+            if (std::isnan(e)) return e;
+            err = std::max(err, e);
+            mag = std::max(mag, std::fabs(m[c][row]));
+        }
+    return err / mag;
 }
 
 }  // namespace shrt

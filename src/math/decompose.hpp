@@ -25,14 +25,12 @@ struct Decomposition {
     bool singular = false;      // a zero scale; its column direction was completed
     bool reflection = false;    // det A < 0: one scale (or all, by policy) is negative
     double determinant = 1.0;   // det M (det A when affine)
-    // max_ij |M − compose(t, quaternion, shear, scale)|_ij / max(1, max_ij |M_ij|);
-    // NaN when the matrix is not affine and so has no decomposition.
-    double reconstruction_error = 0.0;
 };
 
-// QR of A by modified Gram-Schmidt with one re-orthogonalisation pass ("twice is
-// enough", Giraud et al., Numer. Math. 101, 2005), so Q is orthonormal to a few ulps for
-// any condition number. Exposed for tests and benchmarks; decompose() builds on it.
+// QR of A by modified Gram-Schmidt, re-orthogonalising a column once when projecting
+// cost it more than half its squared norm (Kahan's criterion; "twice is enough", Giraud
+// et al., Numer. Math. 101, 2005), so Q is orthonormal to a few ulps for any condition
+// number. Exposed for tests and benchmarks; decompose() builds on it.
 struct QrDecomposition {
     mat3 q{1.0};    // orthonormal, possibly det −1
     vec3 scale{0.0};  // U's diagonal, >= 0
@@ -42,6 +40,11 @@ struct QrDecomposition {
 QrDecomposition qr_decompose(const mat3& a);
 
 Decomposition decompose(const mat4& m, ReflectionPolicy policy = ReflectionPolicy::automatic);
+
+// max_ij |M − compose(t, quaternion, shear, scale)|_ij / max(1, max_ij |M_ij|), from the
+// parts as reported (the quaternion, not the matrix R). NaN when M is not affine or
+// anything is not finite.
+double reconstruction_error(const mat4& m, const Decomposition& d);
 
 double determinant3(const mat3& a);
 

@@ -14,35 +14,27 @@ quat canonical_sign(quat q) {
 quat quaternion_from_matrix(const mat3& m) {
     // r(i, j) is row i, column j; glm stores m[column][row].
     auto r = [&](int i, int j) { return m[j][i]; };
-    double trace = r(0, 0) + r(1, 1) + r(2, 2);
-    double x, y, z, w;
-    if (trace >= r(0, 0) && trace >= r(1, 1) && trace >= r(2, 2)) {
-        double s = 2.0 * std::sqrt(1.0 + trace);  // 4w
-        w = 0.25 * s;
-        x = (r(2, 1) - r(1, 2)) / s;
-        y = (r(0, 2) - r(2, 0)) / s;
-        z = (r(1, 0) - r(0, 1)) / s;
-    } else if (r(0, 0) >= r(1, 1) && r(0, 0) >= r(2, 2)) {
-        double s = 2.0 * std::sqrt(1.0 + r(0, 0) - r(1, 1) - r(2, 2));  // 4x
-        x = 0.25 * s;
-        w = (r(2, 1) - r(1, 2)) / s;
-        y = (r(0, 1) + r(1, 0)) / s;
-        z = (r(0, 2) + r(2, 0)) / s;
-    } else if (r(1, 1) >= r(2, 2)) {
-        double s = 2.0 * std::sqrt(1.0 + r(1, 1) - r(0, 0) - r(2, 2));  // 4y
-        y = 0.25 * s;
-        w = (r(0, 2) - r(2, 0)) / s;
-        x = (r(0, 1) + r(1, 0)) / s;
-        z = (r(1, 2) + r(2, 1)) / s;
-    } else {
-        double s = 2.0 * std::sqrt(1.0 + r(2, 2) - r(0, 0) - r(1, 1));  // 4z
-        z = 0.25 * s;
-        w = (r(1, 0) - r(0, 1)) / s;
-        x = (r(0, 2) + r(2, 0)) / s;
-        y = (r(1, 2) + r(2, 1)) / s;
-    }
-    double n = std::sqrt(x * x + y * y + z * z + w * w);
-    return canonical_sign(quat(w / n, x / n, y / n, z / n));
+    // Every product of two components, times 4, is a sum of entries of R:
+    // k[i][j] = 4·q_i·q_j with q = (w, x, y, z). Shepperd's method takes the row of the
+    // largest diagonal entry, q = k[i] / (2·sqrt(k[i][i])), so the square root is never of a
+    // small difference. Selecting the row by index instead of by branches keeps random
+    // rotations from costing a branch misprediction each.
+    const double t = r(0, 0) + r(1, 1) + r(2, 2);
+    const double k[4][4] = {
+        {1.0 + t, r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)},
+        {r(2, 1) - r(1, 2), 1.0 + r(0, 0) - r(1, 1) - r(2, 2), r(0, 1) + r(1, 0), r(0, 2) + r(2, 0)},
+        {r(0, 2) - r(2, 0), r(0, 1) + r(1, 0), 1.0 - r(0, 0) + r(1, 1) - r(2, 2), r(1, 2) + r(2, 1)},
+        {r(1, 0) - r(0, 1), r(0, 2) + r(2, 0), r(1, 2) + r(2, 1), 1.0 - r(0, 0) - r(1, 1) + r(2, 2)},
+    };
+    int i = 0;
+    for (int j = 1; j < 4; ++j) i = k[j][j] > k[i][i] ? j : i;
+    const double f = 2.0 * std::sqrt(k[i][i]);  // 4·|q_i|
+    double w = k[i][0] / f, x = k[i][1] / f, y = k[i][2] / f, z = k[i][3] / f;
+    // R is orthonormal to a few ulps, so |q|² is 1 to a few ulps and one Newton step
+    // (3 − n²)/2 gives 1/|q| to full precision without a square root.
+    double n2 = x * x + y * y + z * z + w * w;
+    double inv = std::fabs(n2 - 1.0) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
+    return canonical_sign(quat(w * inv, x * inv, y * inv, z * inv));
 }
 
 mat3 matrix_from_quaternion(quat q) {

@@ -38,6 +38,7 @@ double angle_out(double radians, AngleUnit unit) {
 TransformReport report_transform(const mat4& m, const Convention& c) {
     TransformReport r;
     r.decomposition = decompose(m, c.reflection);
+    r.reconstruction_error = reconstruction_error(m, r.decomposition);
     bool locked = false;
     if (r.decomposition.affine) {
         for (Sequence seq : c.orders) {
@@ -83,7 +84,7 @@ json transform_json(const TransformReport& r, const Convention& c) {
         out["shear"] = json{{"xy", d.shear.xy}, {"xz", d.shear.xz}, {"yz", d.shear.yz}};
     }
     out["determinant"] = d.determinant;
-    out["reconstruction_error"] = d.reconstruction_error;  // NaN is written as null
+    out["reconstruction_error"] = r.reconstruction_error;  // NaN is written as null
     out["flags"] = r.flags;
     return out;
 }
@@ -109,7 +110,7 @@ void write_transform_text(std::ostream& out, const TransformReport& r, const Con
         write_row(out, "shear xy xz yz", join({d.shear.xy, d.shear.xz, d.shear.yz}, digits));
     }
     write_row(out, "determinant", format_significant(d.determinant, digits));
-    if (d.affine) write_row(out, "reconstruction error", format_significant(d.reconstruction_error, digits));
+    if (d.affine) write_row(out, "reconstruction error", format_significant(r.reconstruction_error, digits));
     std::string flags;
     for (const std::string& f : r.flags) flags += (flags.empty() ? "" : " ") + f;
     write_row(out, "flags", flags.empty() ? "-" : flags);

@@ -25,6 +25,7 @@ struct Convention {
 
 struct TransformReport {
     Decomposition decomposition;
+    double reconstruction_error = 0.0;  // NaN when not affine
     std::vector<EulerAngles> euler;  // one per Convention::orders
     std::vector<std::string> flags;
 };

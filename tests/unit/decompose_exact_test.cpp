@@ -17,7 +17,8 @@ mat4 diag4(double x, double y, double z) { return mat4(mat3(x, 0, 0, 0, y, 0, 0,
 mat3 rz(double deg) { return euler_to_matrix(Sequence{{0, 1, 2}}, Frame::extrinsic, vec3(0, 0, deg), AngleUnit::degrees); }
 
 TEST(DecomposeExact, Identity) {
-    Decomposition d = decompose(mat4(1));
+    mat4 m(1);
+    Decomposition d = decompose(m);
     EXPECT_TRUE(d.affine);
     EXPECT_EQ(d.translation, vec3(0));
     EXPECT_EQ(d.rotation, mat3(1));
@@ -25,7 +26,7 @@ TEST(DecomposeExact, Identity) {
     EXPECT_EQ(d.scale, vec3(1));
     EXPECT_EQ(d.shear, Shear{});
     EXPECT_EQ(d.determinant, 1);
-    EXPECT_EQ(d.reconstruction_error, 0);
+    EXPECT_EQ(reconstruction_error(m, d), 0);
     EXPECT_FALSE(d.singular);
     EXPECT_FALSE(d.reflection);
 }
@@ -77,10 +78,11 @@ TEST(DecomposeExact, MirrorEachAxisUnderEachPolicy) {
         {ReflectionPolicy::all, vec3(-1, -1, -1), mat3(1, 0, 0, 0, -1, 0, 0, 0, -1)},  // Rx(180°)
     };
     for (const Case& c : cases) {
-        Decomposition d = decompose(diag4(-1, 1, 1), c.policy);
+        mat4 m = diag4(-1, 1, 1);
+        Decomposition d = decompose(m, c.policy);
         EXPECT_EQ(d.scale, c.scale) << reflection_policy_name(c.policy);
         EXPECT_EQ(d.rotation, c.rotation) << reflection_policy_name(c.policy);
-        EXPECT_EQ(d.reconstruction_error, 0) << reflection_policy_name(c.policy);
+        EXPECT_EQ(reconstruction_error(m, d), 0) << reflection_policy_name(c.policy);
     }
     // Under auto, the mirrored axis is the one with the smallest diagonal entry of Q.
     EXPECT_EQ(decompose(diag4(1, -1, 1)).scale, vec3(1, -1, 1));
@@ -114,13 +116,14 @@ TEST(DecomposeExact, ZeroScales) {
         {vec3(0, 0, 0), vec3(0, 0, 0)},
     };
     for (const Case& c : cases) {
-        Decomposition d = decompose(diag4(c.diag.x, c.diag.y, c.diag.z));
+        mat4 m = diag4(c.diag.x, c.diag.y, c.diag.z);
+        Decomposition d = decompose(m);
         EXPECT_TRUE(d.singular);
         EXPECT_FALSE(d.reflection);
         EXPECT_EQ(d.scale, c.scale);
         EXPECT_EQ(d.rotation, mat3(1)) << "completed basis must be the coordinate one here";
         EXPECT_EQ(d.shear, Shear{});
-        EXPECT_EQ(d.reconstruction_error, 0);
+        EXPECT_EQ(reconstruction_error(m, d), 0);
         EXPECT_EQ(d.determinant, 0);
     }
 }
@@ -155,7 +158,15 @@ TEST(DecomposeExact, DependentColumnIsSingularAndReportsItsError) {
     EXPECT_TRUE(d.singular);
     EXPECT_EQ(d.scale.y, 0);
     EXPECT_EQ(d.shear.xy, 0);
-    EXPECT_EQ(d.reconstruction_error, 1.0);  // |2 − 0| / max(1, 2)
+    EXPECT_EQ(reconstruction_error(m, d), 1.0);  // |2 − 0| / max(1, 2)
+}
+
+TEST(DecomposeExact, NonFiniteInputGivesNonFiniteError) {
+    for (int element : {0, 5, 12}) {  // A's diagonal, A's middle, the translation
+        mat4 m(1);
+        m[element / 4][element % 4] = std::nan("");
+        EXPECT_TRUE(std::isnan(reconstruction_error(m, decompose(m)))) << element;
+    }
 }
 
 TEST(DecomposeExact, NonAffineClaimsNothing) {
@@ -164,7 +175,7 @@ TEST(DecomposeExact, NonAffineClaimsNothing) {
     Decomposition d = decompose(m);
     EXPECT_FALSE(d.affine);
     EXPECT_EQ(d.bottom_row, vec4(0, 0, 1, 1));
-    EXPECT_TRUE(std::isnan(d.reconstruction_error));
+    EXPECT_TRUE(std::isnan(reconstruction_error(m, d)));
     EXPECT_EQ(transform_flags(d, Tolerances{}, false), std::vector<std::string>{"non_affine"});
 }
 

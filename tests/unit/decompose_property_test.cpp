@@ -80,6 +80,37 @@ TEST(DecomposeProperty, ExactFactorsWhateverTheCondition) {
                 w.reconstruction, w.orthogonality, w.determinant, w.quaternion_norm, w.quaternion_matrix);
 }
 
+// A = R1·diag(1, σ, 1/κ)·R2 has nearly parallel columns, which R·H·S with bounded shear
+// does not: this is where Gram-Schmidt without re-orthogonalisation loses about κ·eps.
+TEST(DecomposeProperty, OrthonormalForNearlyParallelColumns) {
+    const uint64_t seed = 0x5eed0006;
+    SCOPED_TRACE(test::seed_note(seed));
+    test::Random rnd(seed);
+    ld worst_orth = 0, worst_rec = 0;
+    for (int i = 0; i < 20000; ++i) {
+        double kappa = std::pow(10.0, 4 + 8 * (i % 9) / 8.0);  // 1e4 … 1e12
+        vec3 sv(1.0, rnd.log_uniform(1 / kappa, 1.0), 1 / kappa);
+        mat3 a = rnd.rotation_matrix() * mat3(sv.x, 0, 0, 0, sv.y, 0, 0, 0, sv.z) * rnd.rotation_matrix();
+        if (rnd.coin()) a[0] = -a[0];
+        Decomposition d = decompose(mat4(a));
+        ASSERT_FALSE(d.singular) << i;
+        test::LMat3 r = test::to_long(d.rotation);
+        worst_orth = std::max(worst_orth, test::max_abs_diff<3>(test::mul(test::transpose(r), r), test::identity_long()));
+        test::LMat3 hs;
+        hs[0][0] = d.scale.x;
+        hs[1][0] = static_cast<ld>(d.shear.xy) * d.scale.y;
+        hs[1][1] = d.scale.y;
+        hs[2][0] = static_cast<ld>(d.shear.xz) * d.scale.z;
+        hs[2][1] = static_cast<ld>(d.shear.yz) * d.scale.z;
+        hs[2][2] = d.scale.z;
+        worst_rec = std::max(worst_rec, test::max_abs_diff<3>(a, test::mul(r, hs)) / test::max_abs<3>(a));
+    }
+    std::printf("nearly parallel columns, condition 1e4..1e12: orthogonality %.3Lg, reconstruction %.3Lg\n",
+                worst_orth, worst_rec);
+    EXPECT_LE(worst_orth, 2e-15L);
+    EXPECT_LE(worst_rec, 2e-15L);
+}
+
 TEST(DecomposeProperty, ComposeOfPartsReproducesTheMatrix) {
     const uint64_t seed = 0x5eed0002;
     SCOPED_TRACE(test::seed_note(seed));
@@ -92,7 +123,7 @@ TEST(DecomposeProperty, ComposeOfPartsReproducesTheMatrix) {
         for (ReflectionPolicy p : {ReflectionPolicy::automatic, ReflectionPolicy::x, ReflectionPolicy::y,
                                    ReflectionPolicy::z, ReflectionPolicy::all}) {
             Decomposition d = decompose(m, p);
-            ASSERT_LE(d.reconstruction_error, 4e-15) << "matrix " << i << " policy " << reflection_policy_name(p);
+            ASSERT_LE(reconstruction_error(m, d), 4e-15) << "matrix " << i << " policy " << reflection_policy_name(p);
             ASSERT_LE(test::max_abs_diff<4>(compose(d.translation, d.rotation, d.shear, d.scale), m) /
                           std::max<ld>(1, test::max_abs<4>(m)),
                       4e-15L)
