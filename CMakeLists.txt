@@ -22,6 +22,11 @@ find_package(TinyGLTF REQUIRED)
 add_library(shrt_flags INTERFACE)
 target_compile_options(shrt_flags INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${SHRT_WERROR}>:-Werror>)
+# GCC 12 reports -Wrestrict falsely for `"literal" + std::string` at -O2 and above
+# (GCC bug 105329, fixed in 13); every such warning seen here was that one.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(shrt_flags INTERFACE -Wno-restrict)
+endif()
 target_compile_definitions(shrt_flags INTERFACE GLM_ENABLE_EXPERIMENTAL
                            SHRT_VERSION="${PROJECT_VERSION}")
 if(SHRT_SANITIZE)

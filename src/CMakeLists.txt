@@ -1,7 +1,10 @@
 # Layers, each knowing only the ones above it in this list:
 #   math/    pure mathematics on GLM types
-#   text/    numbers and matrices as text
-#   report/  decompositions rendered as JSON and text
+#   io/      bytes in (files, standard input) and out (atomic writes)
+#   text/    numbers, matrices, tables and JSON as text
+#   gltf/    the glTF document model: GLB container, JSON, URIs, node graph
+#   ops/     operations on documents (inspect, rewrite, ...)
+#   report/  results rendered as JSON, text and CSV
 #   cli/ commands/  argument parsing and the thin commands
 add_library(shrt_math STATIC
   math/angle.cpp
@@ -10,6 +13,7 @@ add_library(shrt_math STATIC
   math/euler.cpp
   math/normal_matrix.cpp
   math/quaternion.cpp
+  math/svd3.cpp
   math/transform_flags.cpp)
 target_include_directories(shrt_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_math PUBLIC shrt_flags glm::glm)
@@ -17,19 +21,42 @@ target_link_libraries(shrt_math PUBLIC shrt_flags glm::glm)
 add_library(shrt_text STATIC
   text/json_text.cpp
   text/matrix_text.cpp
-  text/number_text.cpp)
+  text/number_text.cpp
+  text/table.cpp)
 target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
 
+add_library(shrt_io STATIC
+  io/atomic_file.cpp
+  io/byte_source.cpp)
+target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shrt_io PUBLIC shrt_flags)
+
+add_library(shrt_gltf STATIC
+  gltf/document.cpp
+  gltf/glb.cpp
+  gltf/node_graph.cpp
+  gltf/node_transform.cpp
+  gltf/resources.cpp
+  gltf/save_document.cpp
+  gltf/uri.cpp)
+target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text)
+
 add_library(shrt_report STATIC
-  report/transform_report.cpp)
-target_link_libraries(shrt_report PUBLIC shrt_text)
+  report/inspect_output.cpp
+  report/transform_report.cpp
+  ops/inspect_nodes.cpp
+  ops/rewrite_nodes.cpp)
+target_link_libraries(shrt_report PUBLIC shrt_text shrt_gltf)
 
 add_library(shrt_cli STATIC
   cli/convention_options.cpp
   cli/diagnostics.cpp
+  cli/input_options.cpp
   cli/transform_options.cpp
   commands/compose.cpp
-  commands/decompose.cpp)
+  commands/decompose.cpp
+  commands/inspect.cpp
+  commands/rewrite.cpp)
 target_link_libraries(shrt_cli PUBLIC shrt_report CLI11::CLI11)
 
 add_executable(shrt cli/main.cpp)

@@ -45,3 +45,7 @@ add_custom_target(update-golden
           -P ${SHRT_GOLDEN_DIR}/run_case.cmake
   DEPENDS shrt
   COMMENT "Rewriting expected outputs in tests/golden from the current shrt")
+
+# The generator of tests/data/ and data/ (see its header comment).
+add_executable(make_test_scenes tools/make_test_scenes.cpp)
+target_link_libraries(make_test_scenes PRIVATE shrt_gltf shrt_text)

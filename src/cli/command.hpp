@@ -14,5 +14,7 @@ struct Command {
 
 Command add_decompose_command(CLI::App& parent);
 Command add_compose_command(CLI::App& parent);
+Command add_inspect_command(CLI::App& parent);
+Command add_rewrite_command(CLI::App& parent);
 
 }  // namespace shrt

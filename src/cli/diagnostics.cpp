@@ -1,6 +1,7 @@
 #include "cli/diagnostics.hpp"
 
 #include <cstdio>
+#include <iostream>
 #include <string>
 
 namespace shrt {
@@ -15,6 +16,7 @@ void print(std::string_view level, std::string_view where, std::string_view mess
     }
     line += message;
     line += '\n';
+    std::cout.flush();  // keep reports and diagnostics in order on a terminal
     std::fwrite(line.data(), 1, line.size(), stderr);
 }
 }  // namespace

@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
     app.footer("Run 'shrt COMMAND --help' for a command's options. Manual: man shrt.\n");
 
     std::vector<shrt::Command> commands = {
+        shrt::add_inspect_command(app),
+        shrt::add_rewrite_command(app),
         shrt::add_decompose_command(app),
         shrt::add_compose_command(app),
     };

@@ -36,9 +36,14 @@ double angle_out(double radians, AngleUnit unit) {
 }
 
 TransformReport report_transform(const mat4& m, const Convention& c) {
+    Decomposition d = decompose(m, c.reflection);
+    return report_parts(d, reconstruction_error(m, d), c);
+}
+
+TransformReport report_parts(const Decomposition& parts, double reconstruction_error, const Convention& c) {
     TransformReport r;
-    r.decomposition = decompose(m, c.reflection);
-    r.reconstruction_error = reconstruction_error(m, r.decomposition);
+    r.decomposition = parts;
+    r.reconstruction_error = reconstruction_error;
     bool locked = false;
     if (r.decomposition.affine) {
         for (Sequence seq : c.orders) {

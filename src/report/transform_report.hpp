@@ -32,6 +32,10 @@ struct TransformReport {
 
 TransformReport report_transform(const mat4& m, const Convention& convention);
 
+// Angles and flags for parts already known (a node's authored TRS); the reconstruction
+// error is the one given.
+TransformReport report_parts(const Decomposition& parts, double reconstruction_error, const Convention& convention);
+
 // {"order": [...], "frame": ..., "unit": "deg"|"rad", "reflection": ...}
 nlohmann::ordered_json convention_json(const Convention& convention);
 

@@ -1,0 +1,21 @@
+#include "cli/input_options.hpp"
+
+namespace shrt {
+
+void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris) {
+    app.add_option("--input-format", args.input_format, "gltf or glb, when the bytes should not decide")
+        ->check(CLI::IsMember({"gltf", "glb"}));
+    if (reads_uris)
+        app.add_flag("--allow-external-uris", args.allow_external_uris,
+                     "follow buffer and image URIs outside the asset's folder");
+}
+
+LoadOptions resolve_input(const InputArgs& args) {
+    LoadOptions o;
+    o.allow_external_uris = args.allow_external_uris;
+    if (args.input_format == "gltf") o.format = ContainerFormat::gltf;
+    if (args.input_format == "glb") o.format = ContainerFormat::glb;
+    return o;
+}
+
+}  // namespace shrt

@@ -1,0 +1,20 @@
+// --input-format and --allow-external-uris, for commands that read glTF files.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "gltf/document.hpp"
+
+namespace shrt {
+
+struct InputArgs {
+    std::string input_format;  // empty: by the bytes
+    bool allow_external_uris = false;
+};
+
+void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris);
+LoadOptions resolve_input(const InputArgs& args);
+
+}  // namespace shrt

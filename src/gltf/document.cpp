@@ -1,0 +1,83 @@
+#include "gltf/document.hpp"
+
+namespace shrt {
+namespace {
+
+// nlohmann's messages start with "[json.exception.parse_error.101] "; the rest is useful.
+std::string json_error_text(const std::exception& e) {
+    std::string what = e.what();
+    size_t end = what.find("] ");
+    return end != std::string::npos && what.front() == '[' ? what.substr(end + 2) : what;
+}
+
+bool parse_json(const std::string& text, nlohmann::ordered_json& out, std::string& error) {
+    std::string_view view(text);
+    if (view.substr(0, 3) == "\xEF\xBB\xBF") view.remove_prefix(3);  // a BOM is tolerated
+    try {
+        out = nlohmann::ordered_json::parse(view.begin(), view.end());
+    } catch (const nlohmann::ordered_json::exception& e) {
+        error = "JSON: " + json_error_text(e);
+        return false;
+    }
+    if (!out.is_object()) {
+        error = "JSON: the document is not an object";
+        return false;
+    }
+    return true;
+}
+
+bool check_asset_version(const nlohmann::ordered_json& doc, std::string& error) {
+    auto asset = doc.find("asset");
+    if (asset == doc.end() || !asset->is_object()) {
+        error = "asset: missing (not a glTF 2.0 document)";
+        return false;
+    }
+    auto version = asset->find("version");
+    if (version == asset->end() || !version->is_string()) {
+        error = "asset.version: missing";
+        return false;
+    }
+    const std::string& v = version->get_ref<const std::string&>();
+    if (v.rfind("2.", 0) != 0) {
+        error = "asset.version: '" + v + "', only glTF 2.x is supported";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string_view container_name(ContainerFormat format) { return format == ContainerFormat::glb ? "glb" : "gltf"; }
+
+std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, std::string name,
+                                           std::filesystem::path base_dir, const LoadOptions& options,
+                                           std::string& error) {
+    Document doc;
+    doc.name = std::move(name);
+    doc.base_dir = std::move(base_dir);
+    doc.allow_external_uris = options.allow_external_uris;
+    doc.format = options.format.value_or(looks_like_glb(*source) ? ContainerFormat::glb : ContainerFormat::gltf);
+
+    std::string text;
+    if (doc.format == ContainerFormat::glb) {
+        std::optional<GlbLayout> layout = read_glb_layout(*source, error);
+        if (!layout) return std::nullopt;
+        if (!source->read(layout->json.offset, layout->json.length, text, error)) return std::nullopt;
+        doc.bin = layout->bin;
+    } else if (!source->read(0, source->size(), text, error)) {
+        return std::nullopt;
+    }
+    if (!parse_json(text, doc.json, error) || !check_asset_version(doc.json, error)) return std::nullopt;
+    doc.source = std::move(source);
+    return doc;
+}
+
+std::optional<Document> load_document(const std::string& path, const LoadOptions& options, std::string& error) {
+    std::shared_ptr<ByteSource> source = path == "-" ? read_stdin_source(error) : open_file_source(path, error);
+    if (!source) return std::nullopt;
+    std::filesystem::path dir = path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
+    if (dir.empty()) dir = ".";
+    return load_document_from(std::move(source), path, dir, options, error);
+}
+
+}  // namespace shrt

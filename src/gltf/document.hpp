@@ -1,0 +1,47 @@
+// A glTF asset as shrt holds it: the JSON document exactly as read (key order, unknown
+// members, extensions, extras, 64-bit integers), and where its binary data can be found.
+// Writers emit this document, changed only where an operation changes it.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "gltf/glb.hpp"
+#include "io/byte_source.hpp"
+
+namespace shrt {
+
+enum class ContainerFormat { gltf, glb };
+
+struct LoadOptions {
+    bool allow_external_uris = false;
+    std::optional<ContainerFormat> format;  // else by the bytes
+};
+
+struct Document {
+    std::string name;                 // as given, for messages ("-" is standard input)
+    std::filesystem::path base_dir;   // relative URIs resolve against it
+    ContainerFormat format = ContainerFormat::gltf;
+    nlohmann::ordered_json json;
+    std::shared_ptr<ByteSource> source;  // the input, for a GLB's BIN chunk
+    std::optional<ByteRange> bin;        // the BIN chunk in `source`, not read until needed
+    bool allow_external_uris = false;
+};
+
+// Reads and parses the JSON (for a GLB, only its JSON chunk). Errors name what is wrong,
+// e.g. "GLB: header declares 1024 bytes, file has 1000" or "JSON: parse error at line 3,
+// column 7: ...".
+std::optional<Document> load_document(const std::string& path, const LoadOptions& options, std::string& error);
+
+// Same, from bytes already read (standard input, tests, fuzzing).
+std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, std::string name,
+                                           std::filesystem::path base_dir, const LoadOptions& options,
+                                           std::string& error);
+
+std::string_view container_name(ContainerFormat format);
+
+}  // namespace shrt

@@ -1,0 +1,25 @@
+// The node hierarchy, checked before anything walks it: glTF requires a forest (§5.25), so
+// a cycle or a node with two parents is reported, never followed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace shrt {
+
+struct NodeGraph {
+    std::vector<int> parent;      // -1 for roots; may loop among nodes with in_cycle set
+    std::vector<int> order;       // parents before children, nodes in cycles left out: walk this
+    std::vector<bool> in_cycle;
+    std::vector<std::string> problems;  // "nodes[4]: child 2 already has parent 1", ...
+};
+
+// Reads nodes[].children (index checks included); never loops, whatever the input.
+NodeGraph build_node_graph(const nlohmann::ordered_json& doc);
+
+// Number of nodes: the size of `nodes`, 0 if absent.
+size_t node_count(const nlohmann::ordered_json& doc);
+
+}  // namespace shrt

@@ -1,0 +1,73 @@
+#include "gltf/node_transform.hpp"
+
+#include <cmath>
+
+#include "math/compose.hpp"
+#include "math/quaternion.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+bool read_numbers(const json& node, const char* key, size_t count, double* out, bool& present, std::string& error) {
+    auto it = node.find(key);
+    present = it != node.end();
+    if (!present) return true;
+    if (!it->is_array() || it->size() != count) {
+        error = std::string(key) + ": expected an array of " + std::to_string(count) + " numbers";
+        return false;
+    }
+    for (size_t i = 0; i < count; ++i) {
+        const json& v = (*it)[i];
+        if (!v.is_number()) {
+            error = std::string(key) + "[" + std::to_string(i) + "]: not a number";
+            return false;
+        }
+        out[i] = v.get<double>();
+        if (!std::isfinite(out[i])) {
+            error = std::string(key) + "[" + std::to_string(i) + "]: not finite";
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string_view transform_source_name(TransformSource source) {
+    switch (source) {
+        case TransformSource::matrix: return "matrix";
+        case TransformSource::trs: return "trs";
+        case TransformSource::none: return "none";
+    }
+    return "none";
+}
+
+std::optional<NodeTransform> read_node_transform(const json& node, std::string& error) {
+    NodeTransform t;
+    double m[16], tr[3], r[4], s[3];
+    bool has_t = false, has_r = false, has_s = false;
+    if (!read_numbers(node, "matrix", 16, m, t.has_matrix, error) ||
+        !read_numbers(node, "translation", 3, tr, has_t, error) || !read_numbers(node, "rotation", 4, r, has_r, error) ||
+        !read_numbers(node, "scale", 3, s, has_s, error))
+        return std::nullopt;
+    t.has_trs = has_t || has_r || has_s;
+    if (has_t) t.translation = vec3(tr[0], tr[1], tr[2]);
+    if (has_r) t.rotation = quat(r[3], r[0], r[1], r[2]);
+    if (has_s) t.scale = vec3(s[0], s[1], s[2]);
+    if (t.has_matrix) {
+        t.source = TransformSource::matrix;
+        for (int i = 0; i < 16; ++i) t.matrix[i / 4][i % 4] = m[i];  // column-major, as glTF
+    } else if (t.has_trs) {
+        t.source = TransformSource::trs;
+        if (has_r && t.rotation == quat(0, 0, 0, 0)) {
+            error = "rotation: zero quaternion";
+            return std::nullopt;
+        }
+        t.matrix = compose(t.translation, matrix_from_quaternion(t.rotation), Shear{}, t.scale);
+    }
+    return t;
+}
+
+}  // namespace shrt

@@ -1,0 +1,83 @@
+#include "gltf/resources.hpp"
+
+#include "gltf/uri.hpp"
+#include "io/byte_source.hpp"
+
+namespace shrt {
+
+std::optional<std::filesystem::path> resource_path(const Document& doc, const std::string& uri, std::string& error) {
+    return resolve_file_uri(uri, doc.base_dir, doc.allow_external_uris, error);
+}
+
+std::optional<std::string> load_buffer(const Document& doc, size_t index, std::string& error) {
+    const std::string where = "buffers[" + std::to_string(index) + "]";
+    const auto& buffers = doc.json.find("buffers");
+    if (buffers == doc.json.end() || !buffers->is_array() || index >= buffers->size() || !(*buffers)[index].is_object()) {
+        error = where + ": no such buffer";
+        return std::nullopt;
+    }
+    const auto& buffer = (*buffers)[index];
+    auto length_it = buffer.find("byteLength");
+    if (length_it == buffer.end() || !length_it->is_number_unsigned()) {
+        error = where + ".byteLength: missing or not a non-negative integer";
+        return std::nullopt;
+    }
+    const uint64_t length = length_it->get<uint64_t>();
+
+    std::string bytes, source;
+    auto uri = buffer.find("uri");
+    if (uri == buffer.end()) {
+        if (index != 0 || !doc.bin) {
+            error = where + ": no uri, and not a GLB's BIN chunk";
+            return std::nullopt;
+        }
+        if (length > doc.bin->length) {
+            error = where + ": byteLength " + std::to_string(length) + " exceeds the BIN chunk (" +
+                    std::to_string(doc.bin->length) + " bytes)";
+            return std::nullopt;
+        }
+        if (!doc.source->read(doc.bin->offset, length, bytes, error)) return std::nullopt;
+        return bytes;
+    }
+    if (!uri->is_string()) {
+        error = where + ".uri: not a string";
+        return std::nullopt;
+    }
+    const std::string& text = uri->get_ref<const std::string&>();
+    if (is_data_uri(text)) {
+        std::optional<DataUri> data = decode_data_uri(text, error);
+        if (!data) {
+            error = where + ".uri: " + error;
+            return std::nullopt;
+        }
+        bytes = std::move(data->bytes);
+        source = "its data URI";
+    } else {
+        std::optional<std::filesystem::path> path = resource_path(doc, text, error);
+        if (!path) {
+            error = where + ": " + error;
+            return std::nullopt;
+        }
+        std::shared_ptr<ByteSource> file = open_file_source(path->string(), error);
+        if (!file) {
+            error = where + ": '" + text + "': " + error;
+            return std::nullopt;
+        }
+        if (length > file->size()) {
+            error = where + ": byteLength " + std::to_string(length) + " exceeds the " + std::to_string(file->size()) +
+                    " bytes of '" + text + "'";
+            return std::nullopt;
+        }
+        if (!file->read(0, length, bytes, error)) return std::nullopt;
+        return bytes;
+    }
+    if (length > bytes.size()) {
+        error = where + ": byteLength " + std::to_string(length) + " exceeds the " + std::to_string(bytes.size()) +
+                " bytes of " + source;
+        return std::nullopt;
+    }
+    bytes.resize(length);
+    return bytes;
+}
+
+}  // namespace shrt

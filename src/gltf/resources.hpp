@@ -1,0 +1,20 @@
+// The bytes behind a document's buffers and images: a GLB's BIN chunk, data URIs, or
+// files inside the asset's folder (CLI.md: never outside it unless allowed).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "gltf/document.hpp"
+
+namespace shrt {
+
+// Exactly buffers[index].byteLength bytes. Errors name the buffer and the source, e.g.
+// "buffers[1]: byteLength 1000 exceeds the 800 bytes of 'a.bin'".
+std::optional<std::string> load_buffer(const Document& doc, size_t index, std::string& error);
+
+// The file a relative, non-data URI of the document names (checked against the sandbox).
+std::optional<std::filesystem::path> resource_path(const Document& doc, const std::string& uri, std::string& error);
+
+}  // namespace shrt

@@ -1,0 +1,178 @@
+#include "gltf/save_document.hpp"
+
+#include <cctype>
+#include <limits>
+
+#include "gltf/resources.hpp"
+#include "gltf/uri.hpp"
+#include "io/atomic_file.hpp"
+#include "text/json_text.hpp"
+
+namespace shrt {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+bool same_folder(const fs::path& a, const fs::path& b) {
+    std::error_code ec;
+    return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
+}
+
+// Every buffer in one, each starting 4-byte aligned; bufferViews follow.
+bool merge_buffers(const Document& doc, json& out, std::string& bin, std::string& error) {
+    auto buffers = out.find("buffers");
+    if (buffers == out.end() || !buffers->is_array() || buffers->empty()) {
+        out.erase("buffers");
+        return true;
+    }
+    std::vector<uint64_t> base;
+    for (size_t i = 0; i < buffers->size(); ++i) {
+        std::optional<std::string> bytes = load_buffer(doc, i, error);
+        if (!bytes) return false;
+        while (bin.size() % 4) bin.push_back('\0');
+        base.push_back(bin.size());
+        bin += *bytes;
+    }
+    if (out.contains("bufferViews") && out["bufferViews"].is_array()) {
+        size_t k = 0;
+        for (json& view : out["bufferViews"]) {
+            const std::string where = "bufferViews[" + std::to_string(k++) + "]";
+            if (!view.is_object() || !view.contains("buffer") || !view["buffer"].is_number_unsigned() ||
+                view["buffer"].get<uint64_t>() >= base.size()) {
+                error = where + ".buffer: not a buffer index";
+                return false;
+            }
+            uint64_t offset = view.value("byteOffset", uint64_t{0});
+            offset += base[view["buffer"].get<uint64_t>()];
+            view["buffer"] = 0;
+            if (offset != 0 || view.contains("byteOffset")) view["byteOffset"] = offset;
+        }
+    }
+    json merged = (*buffers)[0];
+    merged.erase("uri");
+    merged["byteLength"] = bin.size();
+    *buffers = json::array({merged});
+    return true;
+}
+
+struct PendingFile {
+    fs::path path;
+    std::string bytes;
+};
+
+// External files of the input's buffers (unless merged into a GLB) and images, copied so
+// the output's relative URIs still hold.
+bool copy_external_files(const Document& doc, bool buffers_too, const fs::path& out_dir,
+                         std::vector<PendingFile>& files, std::string& error) {
+    for (const char* array : {"buffers", "images"}) {
+        if (!buffers_too && std::string_view(array) == "buffers") continue;
+        auto list = doc.json.find(array);
+        if (list == doc.json.end() || !list->is_array()) continue;
+        for (size_t i = 0; i < list->size(); ++i) {
+            const json& item = (*list)[i];
+            if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+            const std::string& uri = item["uri"].get_ref<const std::string&>();
+            if (is_data_uri(uri)) continue;
+            const std::string where = std::string(array) + "[" + std::to_string(i) + "]";
+            std::optional<fs::path> from = resource_path(doc, uri, error);
+            if (!from) {
+                error = where + ": " + error;
+                return false;
+            }
+            std::optional<std::string> name = percent_decode(uri);
+            fs::path relative(name.value_or(uri));
+            if (relative.is_absolute()) continue;  // allowed by --allow-external-uris: stays where it is
+            std::shared_ptr<ByteSource> source = open_file_source(from->string(), error);
+            std::string bytes;
+            if (!source || !source->read(0, source->size(), bytes, error)) {
+                error = where + ": '" + uri + "': " + error;
+                return false;
+            }
+            files.push_back({out_dir / relative, std::move(bytes)});
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+std::optional<ContainerFormat> format_from_extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".glb") return ContainerFormat::glb;
+    if (ext == ".gltf") return ContainerFormat::gltf;
+    return std::nullopt;
+}
+
+SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format) {
+    SaveResult r;
+    const bool to_stdout = output == "-";
+    fs::path out_path(output);
+    fs::path out_dir = to_stdout || out_path.parent_path().empty() ? fs::path(".") : out_path.parent_path();
+    const bool moved = !same_folder(out_dir, doc.base_dir);
+
+    json out = doc.json;
+    std::vector<PendingFile> files;
+    std::string bin;
+    std::string document;
+
+    if (format == ContainerFormat::glb) {
+        if (!merge_buffers(doc, out, bin, r.error)) {
+            r.ok = false;
+            return r;
+        }
+    } else if (doc.format == ContainerFormat::glb && out.contains("buffers") && out["buffers"].is_array() &&
+               !out["buffers"].empty() && out["buffers"][0].is_object() && !out["buffers"][0].contains("uri")) {
+        std::optional<std::string> bytes = load_buffer(doc, 0, r.error);
+        if (!bytes) {
+            r.ok = false;
+            return r;
+        }
+        if (to_stdout) {
+            out["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(*bytes);
+        } else {
+            std::string name = out_path.stem().string() + ".bin";
+            out["buffers"][0]["uri"] = name;
+            files.push_back({out_dir / name, std::move(*bytes)});
+        }
+    }
+    if (moved && !copy_external_files(doc, format == ContainerFormat::gltf, out_dir, files, r.error)) {
+        r.ok = false;
+        return r;
+    }
+
+    if (format == ContainerFormat::glb) {
+        std::string text = dump_json(out);
+        if (20 + text.size() + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
+            r.ok = false;
+            r.error = "GLB output would exceed 4 GiB";
+            return r;
+        }
+        document = write_glb(text, bin.empty() && !out.contains("buffers") ? nullptr : &bin);
+    } else {
+        document = dump_json(out, 2) + "\n";
+    }
+
+    for (const PendingFile& f : files) {
+        std::error_code ec;
+        fs::create_directories(f.path.parent_path(), ec);
+        if (!write_file_atomically(f.path.string(), f.bytes, r.error)) {
+            r.ok = false;
+            r.write_failed = true;
+            r.error = f.path.string() + ": " + r.error;
+            return r;
+        }
+        r.written.push_back(f.path.string());
+    }
+    if (!write_file_atomically(output, document, r.error)) {
+        r.ok = false;
+        r.write_failed = true;
+        r.error = (to_stdout ? std::string("standard output") : output) + ": " + r.error;
+        return r;
+    }
+    r.written.push_back(output);
+    return r;
+}
+
+}  // namespace shrt

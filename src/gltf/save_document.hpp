@@ -1,0 +1,31 @@
+// Writes a document as .gltf or .glb. The JSON is the document as held (only what an
+// operation changed differs); binary data is carried over byte for byte:
+// - GLB output has one BIN buffer: every buffer merged, bufferView offsets moved, 4-byte
+//   aligned; images keep their URIs.
+// - .gltf output from a GLB puts the BIN chunk in OUTPUT_STEM.bin beside it (a data URI when
+//   writing to standard output).
+// - External files are referenced where they are when the output goes to the input's
+//   folder, and copied beside the output (same relative path) otherwise.
+// Every file is written atomically; the document itself last.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gltf/document.hpp"
+
+namespace shrt {
+
+struct SaveResult {
+    bool ok = true;
+    bool write_failed = false;  // true: an output could not be written (exit 4), else bad input (3)
+    std::string error;
+    std::vector<std::string> written;  // every file written, the document last
+};
+
+SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format);
+
+// The format a file name asks for: .glb → glb, .gltf → gltf, anything else nothing.
+std::optional<ContainerFormat> format_from_extension(const std::string& path);
+
+}  // namespace shrt

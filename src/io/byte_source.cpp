@@ -1,0 +1,105 @@
+#include "io/byte_source.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace shrt {
+namespace {
+
+std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
+
+class FileSource final : public ByteSource {
+public:
+    FileSource(int fd, uint64_t size) : fd_(fd), size_(size) {}
+    ~FileSource() override { ::close(fd_); }
+    FileSource(const FileSource&) = delete;
+    FileSource& operator=(const FileSource&) = delete;
+
+    uint64_t size() const override { return size_; }
+
+    bool read(uint64_t offset, uint64_t length, std::string& out, std::string& error) const override {
+        if (offset > size_ || length > size_ - offset) {
+            error = "read past the end of the file";
+            return false;
+        }
+        out.resize(length);
+        uint64_t done = 0;
+        while (done < length) {
+            ssize_t n = ::pread(fd_, out.data() + done, length - done, static_cast<off_t>(offset + done));
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                error = n < 0 ? errno_text("read failed") : "file shrank while being read";
+                return false;
+            }
+            done += static_cast<uint64_t>(n);
+        }
+        return true;
+    }
+
+private:
+    int fd_;
+    uint64_t size_;
+};
+
+class MemorySource final : public ByteSource {
+public:
+    explicit MemorySource(std::string bytes) : bytes_(std::move(bytes)) {}
+    uint64_t size() const override { return bytes_.size(); }
+    bool read(uint64_t offset, uint64_t length, std::string& out, std::string& error) const override {
+        if (offset > bytes_.size() || length > bytes_.size() - offset) {
+            error = "read past the end of the input";
+            return false;
+        }
+        out.assign(bytes_, offset, length);
+        return true;
+    }
+
+private:
+    std::string bytes_;
+};
+
+}  // namespace
+
+std::shared_ptr<ByteSource> open_file_source(const std::string& path, std::string& error) {
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        error = errno_text("cannot open");
+        return nullptr;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) {
+        error = errno_text("cannot stat");
+        ::close(fd);
+        return nullptr;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        error = S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file";
+        ::close(fd);
+        return nullptr;
+    }
+    return std::make_shared<FileSource>(fd, static_cast<uint64_t>(st.st_size));
+}
+
+std::shared_ptr<ByteSource> read_stdin_source(std::string& error) {
+    std::string bytes;
+    char buf[1 << 16];
+    for (;;) {
+        ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            error = errno_text("read failed");
+            return nullptr;
+        }
+        if (n == 0) break;
+        bytes.append(buf, static_cast<size_t>(n));
+    }
+    return std::make_shared<MemorySource>(std::move(bytes));
+}
+
+std::shared_ptr<ByteSource> memory_source(std::string bytes) { return std::make_shared<MemorySource>(std::move(bytes)); }
+
+}  // namespace shrt

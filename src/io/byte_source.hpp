@@ -1,0 +1,28 @@
+// Bytes read on demand from a file or held in memory (standard input), so that a GLB's
+// JSON chunk can be read without its BIN chunk.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace shrt {
+
+class ByteSource {
+public:
+    virtual ~ByteSource() = default;
+    virtual uint64_t size() const = 0;
+    // Reads exactly `length` bytes at `offset` into `out` (replacing its contents).
+    // False, with `error` set, when the range is past the end or the read fails.
+    virtual bool read(uint64_t offset, uint64_t length, std::string& out, std::string& error) const = 0;
+};
+
+// Opens a regular file; null with `error` set (e.g. "cannot open: No such file or directory").
+std::shared_ptr<ByteSource> open_file_source(const std::string& path, std::string& error);
+
+// Everything from standard input.
+std::shared_ptr<ByteSource> read_stdin_source(std::string& error);
+
+std::shared_ptr<ByteSource> memory_source(std::string bytes);
+
+}  // namespace shrt

@@ -1,0 +1,228 @@
+#include "ops/rewrite_nodes.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "gltf/node_graph.hpp"
+#include "gltf/node_transform.hpp"
+#include "math/compose.hpp"
+#include "math/quaternion.hpp"
+#include "math/svd3.hpp"
+#include "text/number_text.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// Nodes animated in translation, rotation or scale: glTF requires them to use TRS.
+std::set<int> animated_nodes(const json& doc) {
+    std::set<int> out;
+    auto anims = doc.find("animations");
+    if (anims == doc.end() || !anims->is_array()) return out;
+    for (const json& a : *anims) {
+        if (!a.is_object() || !a.contains("channels") || !a["channels"].is_array()) continue;
+        for (const json& c : a["channels"]) {
+            if (!c.is_object() || !c.contains("target") || !c["target"].is_object()) continue;
+            const json& t = c["target"];
+            std::string path = t.value("path", "");
+            if (t.contains("node") && t["node"].is_number_integer() && path != "weights")
+                out.insert(static_cast<int>(t["node"].get<int64_t>()));
+        }
+    }
+    return out;
+}
+
+// Nodes a skin uses: splitting them would move the joint itself.
+std::set<int> joint_nodes(const json& doc) {
+    std::set<int> out;
+    auto skins = doc.find("skins");
+    if (skins == doc.end() || !skins->is_array()) return out;
+    for (const json& s : *skins) {
+        if (!s.is_object()) continue;
+        if (s.contains("joints") && s["joints"].is_array())
+            for (const json& j : s["joints"])
+                if (j.is_number_integer()) out.insert(static_cast<int>(j.get<int64_t>()));
+        if (s.contains("skeleton") && s["skeleton"].is_number_integer())
+            out.insert(static_cast<int>(s["skeleton"].get<int64_t>()));
+    }
+    return out;
+}
+
+json vec_json(const vec3& v) { return json::array({v.x + 0.0, v.y + 0.0, v.z + 0.0}); }
+
+json quat_json(const quat& q) { return json::array({q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0}); }
+
+// TRS members with defaults left out, exactly: a translation of 5e-6 is kept.
+json trs_members(const vec3& t, const quat& q, const vec3& s) {
+    json m = json::object();
+    if (t != vec3(0.0)) m["translation"] = vec_json(t);
+    if (q != quat(1, 0, 0, 0)) m["rotation"] = quat_json(q);
+    if (s != vec3(1.0)) m["scale"] = vec_json(s);
+    return m;
+}
+
+// The node with its transform members replaced by `transform`, placed where the first
+// old transform member was, every other member in its place.
+json with_transform(const json& node, const json& transform) {
+    static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
+    json out = json::object();
+    bool placed = false;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+        if (members.count(it.key())) {
+            if (!placed)
+                for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
+            placed = true;
+            continue;
+        }
+        out[it.key()] = it.value();
+    }
+    if (!placed)
+        for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
+    return out;
+}
+
+json matrix_json(const mat4& m) {
+    json a = json::array();
+    for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4] + 0.0);
+    return a;
+}
+
+std::string node_label(int i, const json& node) {
+    std::string label = "nodes[" + std::to_string(i) + "]";
+    if (node.contains("name") && node["name"].is_string()) label += " \"" + node["name"].get<std::string>() + "\"";
+    return label;
+}
+
+std::string shear_text(const Shear& h) {
+    return "shear xy=" + format_significant(h.xy, 6) + " xz=" + format_significant(h.xz, 6) +
+           " yz=" + format_significant(h.yz, 6);
+}
+
+// What --shear split moves to the new child: everything the node draws or carries.
+void move_payload(json& from, json& to) {
+    for (const char* key : {"mesh", "camera", "skin", "weights", "children"}) {
+        if (!from.contains(key)) continue;
+        to[key] = from[key];
+        from.erase(key);
+    }
+    if (from.contains("extensions") && from["extensions"].is_object()) {
+        json& ext = from["extensions"];
+        for (const char* key : {"KHR_lights_punctual", "EXT_mesh_gpu_instancing"}) {
+            if (!ext.contains(key)) continue;
+            to["extensions"][key] = ext[key];
+            ext.erase(key);
+        }
+        if (ext.empty()) from.erase("extensions");
+    }
+}
+
+void record_extras(json& node, const TransformReport& r, const Convention& c, std::vector<std::string>& warnings,
+                   const std::string& label) {
+    if (node.contains("extras") && !node["extras"].is_object()) {
+        warnings.push_back(label + ": extras is not an object; decomposition not recorded");
+        return;
+    }
+    json record = convention_json(c);
+    json full = transform_json(r, c);
+    if (full["rotation"].is_object()) record["euler"] = full["rotation"]["euler"];
+    record["shear"] = full["shear"];
+    node["extras"]["shrt"] = std::move(record);
+}
+
+}  // namespace
+
+RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
+    RewriteResult result;
+    const size_t n = node_count(doc);
+    if (n == 0) return result;
+    NodeGraph graph = build_node_graph(doc);
+    for (const std::string& p : graph.problems) result.errors.push_back("node-graph: " + p);
+    if (!graph.problems.empty()) {
+        result.ok = false;
+        return result;
+    }
+    const std::set<int> animated = animated_nodes(doc);
+    const std::set<int> joints = joint_nodes(doc);
+    const Convention& c = opt.convention;
+    json& nodes = doc["nodes"];
+
+    for (size_t i = 0; i < n; ++i) {
+        json& node = nodes[i];
+        const int index = static_cast<int>(i);
+        const std::string label = node_label(index, node);
+        std::string why;
+        std::optional<NodeTransform> t = read_node_transform(node, why);
+        if (!t) {
+            result.errors.push_back("nodes[" + std::to_string(i) + "]." + why);
+            result.ok = false;
+            continue;
+        }
+        TransformReport report = report_transform(t->matrix, c);
+        const Decomposition& d = report.decomposition;
+
+        if (opt.to == RewriteTarget::matrix) {
+            if (t->source == TransformSource::trs && !t->has_matrix) {
+                if (animated.count(index)) {
+                    result.warnings.push_back(label + ": animated, keeps TRS");
+                } else if (d.singular) {
+                    result.warnings.push_back(label + ": zero scale, keeps TRS (a singular matrix is not valid glTF)");
+                } else {
+                    node = with_transform(node, json{{"matrix", matrix_json(t->matrix)}});
+                    ++result.changed;
+                }
+            }
+        } else if (t->has_matrix) {
+            if (!d.affine) {
+                result.errors.push_back(label + ".matrix: bottom row is not 0 0 0 1");
+                result.ok = false;
+                continue;
+            }
+            // Representable as TRS: no shear, and a zero scale that loses nothing.
+            Decomposition without_shear = d;
+            without_shear.shear = Shear{};
+            double trs_error = reconstruction_error(t->matrix, without_shear);
+            bool sheared = has_shear(d.shear, c.tolerances.shear) || trs_error > c.tolerances.shear;
+            if (!sheared) {
+                node = with_transform(node, trs_members(d.translation, d.quaternion, d.scale));
+                ++result.changed;
+            } else if (opt.shear == ShearPolicy::error) {
+                result.errors.push_back(label + ": " + shear_text(d.shear) + " cannot be TRS (--shear error)");
+                result.ok = false;
+            } else if (opt.shear == ShearPolicy::drop) {
+                node = with_transform(node, trs_members(d.translation, d.quaternion, d.scale));
+                result.warnings.push_back(label + ": " + shear_text(d.shear) + " dropped, error " +
+                                          format_significant(trs_error, 3));
+                ++result.changed;
+            } else if (opt.shear == ShearPolicy::split && (joints.count(index) || animated.count(index))) {
+                result.warnings.push_back(label + ": " + shear_text(d.shear) + " kept as matrix: " +
+                                          (joints.count(index) ? "a skin joint" : "animated") +
+                                          " cannot be split without moving it");
+            } else if (opt.shear == ShearPolicy::split) {
+                // T·A = T·R(U)·S(Σ) · R(Vᵀ): the node keeps T·R(U)·S(Σ), a new child gets R(Vᵀ)
+                // and everything the node carried, so every world matrix is unchanged.
+                Svd3 svd = svd3(linear_part(t->matrix));
+                json child = json::object();
+                if (node.contains("name") && node["name"].is_string())
+                    child["name"] = node["name"].get<std::string>() + ".shear";
+                quat vt = quaternion_from_matrix(glm::transpose(svd.v));
+                if (vt != quat(1, 0, 0, 0)) child["rotation"] = quat_json(vt);
+                move_payload(node, child);
+                node = with_transform(node, trs_members(d.translation, quaternion_from_matrix(svd.u), svd.sigma));
+                node["children"] = json::array({static_cast<int64_t>(nodes.size())});
+                if (opt.extras) record_extras(node, report, c, result.warnings, label);
+                nodes.push_back(std::move(child));  // invalidates `node`
+                ++result.changed;
+                ++result.added;
+                continue;
+            } else {
+                result.warnings.push_back(label + ": " + shear_text(d.shear) +
+                                          " kept as matrix (--shear split makes it exact TRS)");
+            }
+        }
+        if (opt.extras) record_extras(node, report, c, result.warnings, label);
+    }
+    return result;
+}
+
+}  // namespace shrt

@@ -1,0 +1,294 @@
+// Writes the glTF scenes the tests and the README demo use, byte for byte the same on
+// every run: make_test_scenes OUTPUT_DIR. The files are committed (tests/data/, data/);
+// a test regenerates them and compares, so a change here shows up as a reviewed diff.
+//
+// What the scenes hold: a four-deep hierarchy, a mesh shared by a mirrored and a plain
+// node, sheared, singular and identity matrices, an animated TRS node, a skin, a camera,
+// extensions and extras on many objects (null, [], {} and a 64-bit integer among them),
+// an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB.
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gltf/glb.hpp"
+#include "gltf/uri.hpp"
+#include "text/json_text.hpp"
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// Little-endian binary builder with 4-byte aligned views.
+struct Bin {
+    std::string bytes;
+    void align() {
+        while (bytes.size() % 4) bytes.push_back('\0');
+    }
+    void f32(float v) {
+        char b[4];
+        std::memcpy(b, &v, 4);
+        bytes.append(b, 4);
+    }
+    void u16(uint16_t v) {
+        bytes.push_back(static_cast<char>(v & 0xFF));
+        bytes.push_back(static_cast<char>(v >> 8));
+    }
+    void u8(uint8_t v) { bytes.push_back(static_cast<char>(v)); }
+};
+
+uint32_t crc32(const std::string& data) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (unsigned char byte : data) {
+        c ^= byte;
+        for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xFFFFFFFFu;
+}
+
+void be32(std::string& out, uint32_t v) {
+    for (int i = 3; i >= 0; --i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+
+// A 2×2 RGBA PNG with an uncompressed (stored) deflate stream: no zlib needed.
+std::string tiny_png() {
+    std::string raw;
+    const unsigned char pixels[2][8] = {{255, 0, 0, 255, 0, 255, 0, 255}, {0, 0, 255, 255, 255, 255, 255, 255}};
+    for (const auto& row : pixels) {
+        raw.push_back('\0');  // filter: none
+        raw.append(reinterpret_cast<const char*>(row), 8);
+    }
+    std::string z = "\x78\x01";
+    z.push_back('\x01');  // final stored block
+    uint16_t len = static_cast<uint16_t>(raw.size());
+    z.push_back(static_cast<char>(len & 0xFF));
+    z.push_back(static_cast<char>(len >> 8));
+    z.push_back(static_cast<char>(~len & 0xFF));
+    z.push_back(static_cast<char>((~len >> 8) & 0xFF));
+    z += raw;
+    uint32_t a = 1, b = 0;
+    for (unsigned char ch : raw) a = (a + ch) % 65521, b = (b + a) % 65521;
+    be32(z, b << 16 | a);
+
+    auto chunk = [](const char* type, const std::string& data) {
+        std::string c;
+        be32(c, static_cast<uint32_t>(data.size()));
+        std::string body = std::string(type, 4) + data;
+        c += body;
+        be32(c, crc32(body));
+        return c;
+    };
+    std::string ihdr;
+    be32(ihdr, 2);
+    be32(ihdr, 2);
+    ihdr += std::string("\x08\x06\x00\x00\x00", 5);  // 8-bit RGBA
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+}
+
+struct Geometry {
+    Bin bin;
+    json buffer_views = json::array();
+    json accessors = json::array();
+
+    int view(size_t offset, size_t length, std::optional<int> target) {
+        json v = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}};
+        if (target) v["target"] = *target;
+        buffer_views.push_back(v);
+        return static_cast<int>(buffer_views.size() - 1);
+    }
+    int accessor(json a) {
+        accessors.push_back(std::move(a));
+        return static_cast<int>(accessors.size() - 1);
+    }
+};
+
+// One triangle with normals, tangents and texture coordinates; a skinned copy of it;
+// animation keyframes; inverse bind matrices.
+Geometry build_geometry() {
+    Geometry g;
+    Bin& b = g.bin;
+    // positions
+    size_t at = b.bytes.size();
+    const float pos[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    for (const auto& p : pos)
+        for (float v : p) b.f32(v);
+    int pv = g.view(at, 36, 34962);
+    g.accessor({{"bufferView", pv}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
+                {"min", {0.0, 0.0, 0.0}}, {"max", {1.0, 1.0, 0.0}},
+                {"extensions", {{"EXT_example_accessor", {{"kept", true}}}}}});
+    // normals
+    at = b.bytes.size();
+    for (int i = 0; i < 3; ++i) b.f32(0), b.f32(0), b.f32(1);
+    int nv = g.view(at, 36, 34962);
+    g.accessor({{"bufferView", nv}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
+    // tangents
+    at = b.bytes.size();
+    for (int i = 0; i < 3; ++i) b.f32(1), b.f32(0), b.f32(0), b.f32(1);
+    int tv = g.view(at, 48, 34962);
+    g.accessor({{"bufferView", tv}, {"componentType", 5126}, {"count", 3}, {"type", "VEC4"}});
+    // texture coordinates
+    at = b.bytes.size();
+    const float uv[3][2] = {{0, 1}, {1, 1}, {0, 0}};
+    for (const auto& t : uv) b.f32(t[0]), b.f32(t[1]);
+    int uvv = g.view(at, 24, 34962);
+    g.accessor({{"bufferView", uvv}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+    // indices
+    at = b.bytes.size();
+    b.u16(0), b.u16(1), b.u16(2);
+    b.align();
+    int iv = g.view(at, 6, 34963);
+    g.accessor({{"bufferView", iv}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
+    // joints (u8 vec4) and weights (float vec4)
+    at = b.bytes.size();
+    for (int i = 0; i < 3; ++i) b.u8(0), b.u8(1), b.u8(0), b.u8(0);
+    int jv = g.view(at, 12, 34962);
+    g.accessor({{"bufferView", jv}, {"componentType", 5121}, {"count", 3}, {"type", "VEC4"}});
+    at = b.bytes.size();
+    for (int i = 0; i < 3; ++i) b.f32(0.5f), b.f32(0.5f), b.f32(0), b.f32(0);
+    int wv = g.view(at, 48, 34962);
+    g.accessor({{"bufferView", wv}, {"componentType", 5126}, {"count", 3}, {"type", "VEC4"}});
+    // inverse bind matrices: identity and a translation by -1 in y
+    at = b.bytes.size();
+    for (int m = 0; m < 2; ++m)
+        for (int i = 0; i < 16; ++i) b.f32(i % 5 == 0 ? 1.0f : (m == 1 && i == 13 ? -1.0f : 0.0f));
+    int ibm = g.view(at, 128, std::nullopt);
+    g.accessor({{"bufferView", ibm}, {"componentType", 5126}, {"count", 2}, {"type", "MAT4"}});
+    // animation: times and rotations
+    at = b.bytes.size();
+    b.f32(0), b.f32(1);
+    int times = g.view(at, 8, std::nullopt);
+    g.accessor({{"bufferView", times}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"},
+                {"min", {0.0}}, {"max", {1.0}}});
+    at = b.bytes.size();
+    b.f32(0), b.f32(0), b.f32(0), b.f32(1);
+    b.f32(0), b.f32(0), b.f32(0.70710677f), b.f32(0.70710677f);
+    int rots = g.view(at, 32, std::nullopt);
+    g.accessor({{"bufferView", rots}, {"componentType", 5126}, {"count", 2}, {"type", "VEC4"}});
+    return g;
+}
+
+json column_major(std::initializer_list<double> values) { return json(std::vector<double>(values)); }
+
+// The node tree, meshes, skin, camera and animation; buffer and image entries are added by
+// the caller, which decides where the bytes live.
+json build_scene(const Geometry& g) {
+    json doc;
+    doc["asset"] = {{"version", "2.0"}, {"generator", "shrt make_test_scenes"},
+                    {"extras", {{"nothing", nullptr}, {"empty_list", json::array()}, {"empty_object", json::object()}}}};
+    doc["extensionsUsed"] = {"EXT_example_accessor", "EXT_example_node", "EXT_example_sampler"};
+    doc["scene"] = 0;
+    doc["scenes"] = {{{"name", "Main"}, {"nodes", {0, 9}}, {"extras", {{"id", 9007199254740993LL}}}}};
+    json nodes = json::array();
+    // 0 Root (TRS) → 1 Body (matrix, rotated+translated) → 2 Arm (sheared matrix) → 3 Hand (TRS, mesh)
+    nodes.push_back({{"name", "Root"}, {"children", {1, 7, 8}}, {"translation", {0.0, 1.0, 0.0}},
+                     {"extras", {{"weight_class", 18446744073709551615ULL}}}});
+    nodes.push_back({{"name", "Body"}, {"children", {2, 4, 5, 6}},
+                     {"matrix", column_major({0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 2, 0, 0, 1})}});
+    nodes.push_back({{"name", "Arm.sheared"}, {"children", {3}},
+                     {"matrix", column_major({1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 3, 0, 1})}});
+    nodes.push_back({{"name", "Hand"}, {"mesh", 0}, {"rotation", {0.0, 0.0, 0.38268343236508978, 0.92387953251128674}},
+                     {"scale", {2.0, 2.0, 2.0}}});
+    // 4 mirrored matrix sharing mesh 0; 5 identity matrix; 6 a zero scale (as TRS: glTF-Validator
+    // rejects a singular node matrix, which singular.gltf holds)
+    nodes.push_back({{"name", "Mirror"}, {"mesh", 0},
+                     {"matrix", column_major({0.8660254037844387, 0.49999999999999994, 0, 0, -0.49999999999999994,
+                                              0.8660254037844387, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1})},
+                     {"extensions", {{"EXT_example_node", {{"mirror", true}}}}}});
+    nodes.push_back({{"name", "Identity"}, {"matrix", column_major({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})}});
+    nodes.push_back({{"name", "Flat"}, {"scale", {1.0, 0.0, 1.0}}});
+    // 7 animated joint, 8 camera; 9 skinned mesh (a second root)
+    nodes.push_back({{"name", "Joint"}, {"translation", {0.0, 1.0, 0.0}}});
+    nodes.push_back({{"name", "Camera"}, {"camera", 0}, {"translation", {0.0, 0.0, 5.0}}});
+    nodes.push_back({{"name", "Skinned"}, {"mesh", 1}, {"skin", 0}});
+    nodes.push_back(json::object());  // 10: an orphan, empty node (must stay {}, not null)
+    doc["nodes"] = nodes;
+
+    json attributes = {{"POSITION", 0}, {"NORMAL", 1}, {"TANGENT", 2}, {"TEXCOORD_0", 3}};
+    doc["meshes"] = {
+        {{"name", "Triangle"},
+         {"primitives", {{{"attributes", attributes}, {"indices", 4}, {"material", 0}}}},
+         {"extras", {{"note", "shared by Hand and Mirror"}}}},
+        {{"name", "SkinnedTriangle"},
+         {"primitives", {{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 5}, {"WEIGHTS_0", 6}}}, {"indices", 4}}}}}};
+    doc["materials"] = {{{"name", "Checker"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    doc["samplers"] = {{{"magFilter", 9729}, {"extensions", {{"EXT_example_sampler", json::object()}}}}};
+    doc["skins"] = {{{"joints", {0, 7}}, {"inverseBindMatrices", 7}}};
+    doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
+    doc["animations"] = {{{"name", "Turn"},
+                          {"samplers", {{{"input", 8}, {"output", 9}, {"interpolation", "LINEAR"}}}},
+                          {"channels", {{{"sampler", 0}, {"target", {{"node", 7}, {"path", "rotation"}}}}}}}};
+    doc["bufferViews"] = g.buffer_views;
+    doc["accessors"] = g.accessors;
+    doc["x_unknown_top_level"] = {{"kept", "verbatim"}};
+    return doc;
+}
+
+bool write(const std::filesystem::path& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    return static_cast<bool>(out);
+}
+
+json with_uris(json doc, json buffer, json image) {
+    doc["buffers"] = json::array({buffer});
+    doc["images"] = json::array({image});
+    return doc;
+}
+
+// Small invalid graphs for the node-graph checks.
+json graph_doc(json nodes, json roots) {
+    return {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", roots}}}}, {"nodes", nodes}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::cerr << "usage: make_test_scenes OUTPUT_DIR\n";
+        return 2;
+    }
+    std::filesystem::path dir = argv[1];
+    std::filesystem::create_directories(dir);
+    Geometry g = build_geometry();
+    json scene = build_scene(g);
+    std::string png = tiny_png();
+    const size_t length = g.bin.bytes.size();
+
+    json external = with_uris(scene, {{"uri", "scene.bin"}, {"byteLength", length}},
+                              {{"uri", "checker%20tex.png"}, {"name", "checker"}});
+    json embedded = with_uris(
+        scene,
+        {{"uri", "data:application/octet-stream;base64," + shrt::encode_base64(g.bin.bytes)}, {"byteLength", length}},
+        {{"uri", "data:image/png;base64," + shrt::encode_base64(png)}});
+    json glb = scene;
+    glb["buffers"] = {{{"byteLength", length}}};
+    glb["images"] = {{{"uri", "checker%20tex.png"}}};
+
+    bool ok = write(dir / "scene.gltf", shrt::dump_json(external, 2) + "\n") && write(dir / "scene.bin", g.bin.bytes) &&
+              write(dir / "checker tex.png", png) &&
+              write(dir / "embedded.gltf", shrt::dump_json(embedded, 2) + "\n") &&
+              write(dir / "scene.glb", shrt::write_glb(shrt::dump_json(glb), &g.bin.bytes));
+
+    // Node-graph faults: a cycle 1 → 2 → 1 beside a root 0, and node 2 with two parents.
+    ok = ok && write(dir / "cycle.gltf", shrt::dump_json(graph_doc({{{"name", "Root"}}, {{"children", {2}}},
+                                                                      {{"children", {1}}, {"translation", {1.0, 0.0, 0.0}}}},
+                                                                     {0}),
+                                                         2) + "\n");
+    ok = ok && write(dir / "two-parents.gltf",
+                     shrt::dump_json(graph_doc({{{"children", {2}}}, {{"children", {2}}}, json::object()}, {0, 1}), 2) +
+                         "\n");
+    json singular = graph_doc({{{"name", "Flat"}, {"matrix", column_major({1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 5, 0, 1})}}},
+                              {0});
+    ok = ok && write(dir / "singular.gltf", shrt::dump_json(singular, 2) + "\n");
+    if (!ok) {
+        std::cerr << "make_test_scenes: cannot write to " << dir << "\n";
+        return 1;
+    }
+    return 0;
+}
