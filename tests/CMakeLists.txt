@@ -17,12 +17,21 @@ shrt_unit_test(test_math
   unit/euler_exact_test.cpp
   unit/euler_property_test.cpp
   unit/normal_matrix_test.cpp
-  unit/quaternion_test.cpp)
+  unit/quaternion_test.cpp
+  unit/svd3_test.cpp)
 
 shrt_unit_test(test_text
   unit/json_text_test.cpp
   unit/matrix_text_test.cpp
   unit/number_text_test.cpp)
+
+shrt_unit_test(test_gltf
+  unit/document_test.cpp
+  unit/glb_test.cpp
+  unit/node_graph_test.cpp
+  unit/rewrite_nodes_test.cpp
+  unit/uri_test.cpp)
+target_compile_definitions(test_gltf PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Golden tests of the command line: tests/golden/CASE/ holds `args` (one argument a
 # line), optional `stdin`, and the expected `stdout`, `stderr` and `status`.

@@ -66,6 +66,13 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
         doc.bin = layout->bin;
     } else if (!source->read(0, source->size(), text, error)) {
         return std::nullopt;
+    } else if (!options.format) {
+        size_t first = text.find_first_not_of(" \t\r\n");
+        bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+        if (!bom && (first == std::string::npos || text[first] != '{')) {
+            error = "not glTF: neither JSON ('{') nor GLB ('glTF' magic)";
+            return std::nullopt;
+        }
     }
     if (!parse_json(text, doc.json, error) || !check_asset_version(doc.json, error)) return std::nullopt;
     doc.source = std::move(source);

@@ -180,7 +180,8 @@ json build_scene(const Geometry& g) {
     json doc;
     doc["asset"] = {{"version", "2.0"}, {"generator", "shrt make_test_scenes"},
                     {"extras", {{"nothing", nullptr}, {"empty_list", json::array()}, {"empty_object", json::object()}}}};
-    doc["extensionsUsed"] = {"EXT_example_accessor", "EXT_example_node", "EXT_example_sampler"};
+    doc["extensionsUsed"] = {"EXT_example_accessor", "EXT_example_buffer", "EXT_example_node", "EXT_example_sampler",
+                             "EXT_example_view"};
     doc["scene"] = 0;
     doc["scenes"] = {{{"name", "Main"}, {"nodes", {0, 9}}, {"extras", {{"id", 9007199254740993LL}}}}};
     json nodes = json::array();
@@ -224,6 +225,7 @@ json build_scene(const Geometry& g) {
                           {"samplers", {{{"input", 8}, {"output", 9}, {"interpolation", "LINEAR"}}}},
                           {"channels", {{{"sampler", 0}, {"target", {{"node", 7}, {"path", "rotation"}}}}}}}};
     doc["bufferViews"] = g.buffer_views;
+    doc["bufferViews"][0]["extensions"] = {{"EXT_example_view", {{"kept", 1}}}};
     doc["accessors"] = g.accessors;
     doc["x_unknown_top_level"] = {{"kept", "verbatim"}};
     return doc;
@@ -236,6 +238,7 @@ bool write(const std::filesystem::path& path, const std::string& bytes) {
 }
 
 json with_uris(json doc, json buffer, json image) {
+    buffer["extensions"] = {{"EXT_example_buffer", {{"kept", true}}}};
     doc["buffers"] = json::array({buffer});
     doc["images"] = json::array({image});
     return doc;
@@ -267,7 +270,7 @@ int main(int argc, char** argv) {
         {{"uri", "data:application/octet-stream;base64," + shrt::encode_base64(g.bin.bytes)}, {"byteLength", length}},
         {{"uri", "data:image/png;base64," + shrt::encode_base64(png)}});
     json glb = scene;
-    glb["buffers"] = {{{"byteLength", length}}};
+    glb["buffers"] = {{{"byteLength", length}, {"extensions", {{"EXT_example_buffer", {{"kept", true}}}}}}};
     glb["images"] = {{{"uri", "checker%20tex.png"}}};
 
     bool ok = write(dir / "scene.gltf", shrt::dump_json(external, 2) + "\n") && write(dir / "scene.bin", g.bin.bytes) &&

@@ -1,0 +1,165 @@
+// Reading and writing documents without loss: what tinygltf 2.7.0's writer loses (it drops
+// extensions of accessors, bufferViews, buffers and samplers, sorts keys, drops unknown
+// properties, loses null, [] and {} in extras, truncates 64-bit integers, writes an empty
+// node as null, loses undecoded data-URI images) each has a check here.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "gltf/document.hpp"
+#include "gltf/resources.hpp"
+#include "gltf/save_document.hpp"
+#include "io/byte_source.hpp"
+
+namespace shrt {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+const fs::path kData = SHRT_TEST_DATA_DIR;
+
+std::string read_bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+Document load(const fs::path& p) {
+    std::string error;
+    std::optional<Document> doc = load_document(p.string(), LoadOptions{}, error);
+    EXPECT_TRUE(doc) << error;
+    return std::move(*doc);
+}
+
+class Output : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("shrt-document-test-" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    fs::path dir;
+};
+
+TEST_F(Output, UnchangedDocumentComesBackIdentical) {
+    Document doc = load(kData / "embedded.gltf");
+    SaveResult r = save_document(doc, (dir / "out.gltf").string(), ContainerFormat::gltf);
+    ASSERT_TRUE(r.ok) << r.error;
+    json out = json::parse(read_bytes(dir / "out.gltf"));
+    // Same keys, same order, same values: compare the serialisations, not just equality.
+    EXPECT_EQ(out.dump(), doc.json.dump());
+}
+
+TEST_F(Output, WhatTinygltfLosesIsKept) {
+    Document doc = load(kData / "embedded.gltf");
+    ASSERT_TRUE(save_document(doc, (dir / "out.gltf").string(), ContainerFormat::gltf).ok);
+    json out = json::parse(read_bytes(dir / "out.gltf"));
+    EXPECT_EQ(out["accessors"][0]["extensions"]["EXT_example_accessor"]["kept"], true);
+    EXPECT_EQ(out["bufferViews"][0]["extensions"]["EXT_example_view"]["kept"], 1);
+    EXPECT_EQ(out["buffers"][0]["extensions"]["EXT_example_buffer"]["kept"], true);
+    EXPECT_TRUE(out["samplers"][0]["extensions"]["EXT_example_sampler"].is_object());
+    EXPECT_EQ(out["x_unknown_top_level"]["kept"], "verbatim");
+    EXPECT_TRUE(out["asset"]["extras"]["nothing"].is_null());
+    EXPECT_EQ(out["asset"]["extras"]["empty_list"], json::array());
+    EXPECT_EQ(out["asset"]["extras"]["empty_object"], json::object());
+    EXPECT_EQ(out["scenes"][0]["extras"]["id"].get<int64_t>(), 9007199254740993LL);  // not representable as a double
+    EXPECT_EQ(out["nodes"][0]["extras"]["weight_class"].get<uint64_t>(), 18446744073709551615ULL);
+    EXPECT_EQ(out["nodes"][10], json::object());
+    EXPECT_EQ(out["images"][0]["uri"], doc.json["images"][0]["uri"]);
+    std::vector<std::string> keys;
+    for (auto it = out["asset"].begin(); it != out["asset"].end(); ++it) keys.push_back(it.key());
+    EXPECT_EQ(keys, (std::vector<std::string>{"version", "generator", "extras"}));  // not sorted
+    // Raw text checks: the 64-bit integers are written as integers.
+    std::string text = read_bytes(dir / "out.gltf");
+    EXPECT_NE(text.find("9007199254740993"), std::string::npos);
+    EXPECT_NE(text.find("18446744073709551615"), std::string::npos);
+}
+
+TEST_F(Output, GlbOutputMergesBuffersIntoOneBinChunk) {
+    Document doc = load(kData / "scene.gltf");
+    ASSERT_TRUE(save_document(doc, (dir / "out.glb").string(), ContainerFormat::glb).ok);
+    Document glb = load(dir / "out.glb");
+    EXPECT_EQ(glb.format, ContainerFormat::glb);
+    ASSERT_EQ(glb.json["buffers"].size(), 1u);
+    EXPECT_FALSE(glb.json["buffers"][0].contains("uri"));
+    EXPECT_EQ(glb.json["buffers"][0]["extensions"], doc.json["buffers"][0]["extensions"]);
+    std::string error;
+    std::optional<std::string> bin = load_buffer(glb, 0, error);
+    ASSERT_TRUE(bin) << error;
+    EXPECT_EQ(*bin, read_bytes(kData / "scene.bin"));
+    EXPECT_EQ(read_bytes(dir / "checker tex.png"), read_bytes(kData / "checker tex.png"));  // image copied
+}
+
+TEST_F(Output, MergingSeveralBuffersMovesViewOffsets) {
+    json j = json::parse(R"({"asset": {"version": "2.0"},
+        "buffers": [{"uri": "data:application/octet-stream;base64,AAEC", "byteLength": 3},
+                    {"uri": "data:application/octet-stream;base64,BAUGBw==", "byteLength": 4}],
+        "bufferViews": [{"buffer": 1, "byteLength": 4}, {"buffer": 0, "byteOffset": 1, "byteLength": 2}]})");
+    std::string error;
+    std::optional<Document> doc = load_document_from(memory_source(j.dump()), "mem", dir, LoadOptions{}, error);
+    ASSERT_TRUE(doc) << error;
+    ASSERT_TRUE(save_document(*doc, (dir / "m.glb").string(), ContainerFormat::glb).ok);
+    Document glb = load(dir / "m.glb");
+    EXPECT_EQ(glb.json["bufferViews"][0]["byteOffset"], 4);  // 3 bytes padded to 4
+    EXPECT_EQ(glb.json["bufferViews"][0]["buffer"], 0);
+    EXPECT_EQ(glb.json["bufferViews"][1]["byteOffset"], 1);
+    EXPECT_EQ(*load_buffer(glb, 0, error), std::string("\0\1\2\0\4\5\6\7", 8));
+}
+
+TEST_F(Output, GltfFromGlbPutsBinBesideIt) {
+    Document doc = load(kData / "scene.glb");
+    ASSERT_TRUE(save_document(doc, (dir / "x.gltf").string(), ContainerFormat::gltf).ok);
+    json out = json::parse(read_bytes(dir / "x.gltf"));
+    EXPECT_EQ(out["buffers"][0]["uri"], "x.bin");
+    EXPECT_EQ(read_bytes(dir / "x.bin"), read_bytes(kData / "scene.bin"));
+}
+
+TEST_F(Output, MovedGltfCopiesExternalFiles) {
+    Document doc = load(kData / "scene.gltf");
+    ASSERT_TRUE(save_document(doc, (dir / "moved.gltf").string(), ContainerFormat::gltf).ok);
+    EXPECT_EQ(read_bytes(dir / "scene.bin"), read_bytes(kData / "scene.bin"));
+    EXPECT_EQ(read_bytes(dir / "checker tex.png"), read_bytes(kData / "checker tex.png"));
+}
+
+TEST(Document, ReadsOnlyTheJsonChunkOfAGlb) {
+    std::string error;
+    std::optional<Document> doc = load_document((kData / "scene.glb").string(), LoadOptions{}, error);
+    ASSERT_TRUE(doc) << error;
+    ASSERT_TRUE(doc->bin);
+    EXPECT_EQ(doc->bin->length, 380u);
+}
+
+TEST(Document, ErrorsNameTheProblem) {
+    std::string error;
+    auto load_text = [&](const std::string& text) {
+        return load_document_from(memory_source(text), "mem", ".", LoadOptions{}, error);
+    };
+    EXPECT_FALSE(load_text("{"));
+    EXPECT_EQ(error.substr(0, 18), "JSON: parse error ");
+    EXPECT_FALSE(load_text("[]"));
+    EXPECT_EQ(error, "not glTF: neither JSON ('{') nor GLB ('glTF' magic)");
+    LoadOptions as_gltf;
+    as_gltf.format = ContainerFormat::gltf;
+    EXPECT_FALSE(load_document_from(memory_source("[]"), "mem", ".", as_gltf, error));
+    EXPECT_EQ(error, "JSON: the document is not an object");
+    EXPECT_FALSE(load_text(R"({"asset": {"version": "1.0"}})"));
+    EXPECT_EQ(error, "asset.version: '1.0', only glTF 2.x is supported");
+    EXPECT_FALSE(load_text("{}"));
+    EXPECT_EQ(error, "asset: missing (not a glTF 2.0 document)");
+    EXPECT_FALSE(load_document("/nonexistent/x.gltf", LoadOptions{}, error));
+    EXPECT_EQ(error, "cannot open: No such file or directory");
+}
+
+TEST(Document, DeepNestingIsAnErrorNotACrash) {
+    std::string deep = R"({"asset": {"version": "2.0"}, "extras": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
+    std::string error;
+    std::optional<Document> doc = load_document_from(memory_source(deep), "mem", ".", LoadOptions{}, error);
+    SUCCEED() << (doc ? "parsed" : error);  // either way, no stack overflow
+}
+
+}  // namespace
+}  // namespace shrt
