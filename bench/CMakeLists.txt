@@ -7,3 +7,8 @@ target_link_libraries(bench_math PRIVATE shrt_math benchmark::benchmark glm::glm
 # Decomposition accuracy against condition number, shrt and GLM: bench_accuracy
 add_executable(bench_accuracy accuracy_table.cpp)
 target_link_libraries(bench_accuracy PRIVATE shrt_math glm::glm)
+
+# A large valid glTF scene for whole-run benchmarks (bench/inspect_scale):
+# make_big_scene --nodes N --bin-mb M [--depth D] [--format glb|gltf] OUT
+add_executable(make_big_scene make_big_scene.cpp)
+target_link_libraries(make_big_scene PRIVATE shrt_gltf shrt_text)

@@ -58,3 +58,12 @@ add_custom_target(update-golden
 # The generator of tests/data/ and data/ (see its header comment).
 add_executable(make_test_scenes tools/make_test_scenes.cpp)
 target_link_libraries(make_test_scenes PRIVATE shrt_gltf shrt_text)
+
+# Whole-command checks that need several steps or other tools.
+add_test(NAME data.generated-scenes-current
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_generated.sh $<TARGET_FILE:make_test_scenes>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_SOURCE_DIR}/data)
+add_test(NAME cli.rewrite-outputs-validate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rewrite_outputs.sh $<TARGET_FILE:shrt>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate PROPERTIES LABELS cli)

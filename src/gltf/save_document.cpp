@@ -111,6 +111,13 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     fs::path out_path(output);
     fs::path out_dir = to_stdout || out_path.parent_path().empty() ? fs::path(".") : out_path.parent_path();
     const bool moved = !same_folder(out_dir, doc.base_dir);
+    std::error_code ec;
+    if (!to_stdout && !std::filesystem::is_directory(out_dir, ec)) {
+        r.ok = false;
+        r.write_failed = true;
+        r.error = output + ": folder " + out_dir.string() + " does not exist";
+        return r;
+    }
 
     json out = doc.json;
     std::vector<PendingFile> files;
@@ -155,7 +162,6 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     }
 
     for (const PendingFile& f : files) {
-        std::error_code ec;
         fs::create_directories(f.path.parent_path(), ec);
         if (!write_file_atomically(f.path.string(), f.bytes, r.error)) {
             r.ok = false;

@@ -1,9 +1,7 @@
 #include "math/svd3.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "math/decompose.hpp"
 
@@ -32,34 +30,31 @@ Svd3 svd3(const mat3& a) {
         if (!rotated) break;
     }
 
-    // Columns of W are U's columns scaled by σ; sort by σ descending.
-    int order[3] = {0, 1, 2};
-    vec3 norms(glm::length(w[0]), glm::length(w[1]), glm::length(w[2]));
-    std::sort(order, order + 3, [&](int i, int j) { return norms[i] > norms[j]; });
+    // Columns of W are U's columns scaled by σ. They stay in the order of A's axes (no
+    // sorting), so a shear in the xy plane splits into rotations about z alone.
     Svd3 out;
+    out.v = v;
     mat3 u(0.0);
-    for (int k = 0; k < 3; ++k) {
-        out.sigma[k] = norms[order[k]];
-        out.v[k] = v[order[k]];
-        u[k] = w[order[k]];
-    }
-    // Normalise U's columns; columns of a zero σ are completed from the others, which the
-    // QR of U does with the rules of decompose (CONVENTIONS §3.5).
     const double tiny = 1e-300;
-    for (int k = 0; k < 3; ++k) u[k] = out.sigma[k] > tiny ? u[k] / out.sigma[k] : vec3(0.0);
-    QrDecomposition qr = qr_decompose(u);
-    out.u = qr.q;
-    for (int k = 0; k < 3; ++k)
-        if (out.sigma[k] > tiny && glm::dot(out.u[k], u[k]) < 0.0) out.u[k] = -out.u[k];
+    for (int k = 0; k < 3; ++k) {
+        out.sigma[k] = glm::length(w[k]);
+        u[k] = out.sigma[k] > tiny ? w[k] / out.sigma[k] : vec3(0.0);
+    }
+    // Columns of a zero σ are completed from the others by the QR of U, with the rules of
+    // decompose (CONVENTIONS §3.5); U's known columns are orthonormal, so QR keeps them.
+    out.u = qr_decompose(u).q;
 
-    // Make U and V rotations; the sign goes to the smallest singular value.
+    // Make U and V rotations; a sign goes to the smallest singular value.
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+        if (out.sigma[i] < out.sigma[k]) k = i;
     if (determinant3(out.u) < 0.0) {
-        out.u[2] = -out.u[2];
-        out.sigma[2] = -out.sigma[2];
+        out.u[k] = -out.u[k];
+        out.sigma[k] = -out.sigma[k];
     }
     if (determinant3(out.v) < 0.0) {
-        out.v[2] = -out.v[2];
-        out.sigma[2] = -out.sigma[2];
+        out.v[k] = -out.v[k];
+        out.sigma[k] = -out.sigma[k];
     }
     return out;
 }

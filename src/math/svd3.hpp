@@ -9,7 +9,7 @@ namespace shrt {
 
 struct Svd3 {
     mat3 u{1.0};      // det +1
-    vec3 sigma{0.0};  // |σ| descending; σ[2] < 0 exactly when det A < 0
+    vec3 sigma{0.0};  // in the order of A's axes; the smallest is < 0 exactly when det A < 0
     mat3 v{1.0};      // det +1
 };
 

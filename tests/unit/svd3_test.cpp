@@ -19,7 +19,9 @@ void expect_rotation(const mat3& r, const char* what, int i) {
 
 TEST(Svd3, DiagonalAndMirror) {
     Svd3 s = svd3(mat3(2, 0, 0, 0, 3, 0, 0, 0, -1));
-    EXPECT_EQ(s.sigma, vec3(3, 2, -1));
+    EXPECT_EQ(s.sigma, vec3(2, 3, -1));  // axes keep their order
+    EXPECT_EQ(s.u, mat3(1));
+    EXPECT_EQ(s.v, mat3(1));
     expect_rotation(s.u, "u", 0);
     expect_rotation(s.v, "v", 0);
 }
@@ -36,10 +38,8 @@ TEST(Svd3, ReconstructsRandomShearedMatrices) {
         Svd3 d = svd3(a);
         expect_rotation(d.u, "u", i);
         expect_rotation(d.v, "v", i);
-        ASSERT_GE(std::fabs(d.sigma.x), std::fabs(d.sigma.y)) << i;
-        ASSERT_GE(std::fabs(d.sigma.y), std::fabs(d.sigma.z)) << i;
-        ASSERT_GE(d.sigma.y, 0.0) << i;
-        ASSERT_EQ(d.sigma.z < 0, determinant3(a) < 0) << i;
+        int negative = (d.sigma.x < 0) + (d.sigma.y < 0) + (d.sigma.z < 0);
+        ASSERT_EQ(negative, determinant3(a) < 0 ? 1 : 0) << i;
         test::LMat3 us = test::to_long(d.u);
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) us[c][r] *= d.sigma[c];
@@ -50,9 +50,17 @@ TEST(Svd3, ReconstructsRandomShearedMatrices) {
     std::printf("svd3 worst relative reconstruction %.3Lg\n", worst);
 }
 
+TEST(Svd3, ShearInAPlaneRotatesOnlyInThatPlane) {
+    Svd3 s = svd3(mat3(1, 0, 0, 0.5, 1, 0, 0, 0, 1));  // hxy = 0.5
+    EXPECT_EQ(s.u[2], vec3(0, 0, 1));
+    EXPECT_EQ(s.v[2], vec3(0, 0, 1));
+    EXPECT_EQ(s.sigma.z, 1);
+    EXPECT_NEAR(s.sigma.x * s.sigma.y, 1.0, 1e-15);  // det 1
+}
+
 TEST(Svd3, SingularMatrix) {
     Svd3 s = svd3(mat3(1, 0, 0, 2, 0, 0, 0, 0, 1));  // two parallel columns
-    EXPECT_NEAR(s.sigma.z, 0.0, 1e-15);
+    EXPECT_NEAR(std::min({std::fabs(s.sigma.x), std::fabs(s.sigma.y), std::fabs(s.sigma.z)}), 0.0, 1e-15);
     expect_rotation(s.u, "u", 0);
     expect_rotation(s.v, "v", 0);
 }

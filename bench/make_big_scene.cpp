@@ -1,0 +1,308 @@
+// Writes a large, valid glTF 2.0 scene for whole-run benchmarks (bench/inspect_scale):
+//
+//   make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf] OUT
+//
+// N nodes in a hierarchy at most D levels deep, a mix of TRS nodes and matrix nodes (plain,
+// sheared and mirrored), about half of them instancing one triangle mesh, and a filler
+// bufferView (read through an unsigned-byte accessor) so that the binary data is M MB
+// (1 MB = 1,000,000 bytes; M may be fractional, 0 leaves only the triangle's 44 bytes).
+// With --format gltf, OUT is the JSON and the binary data goes beside it as OUT's stem + .bin.
+//
+// The bytes depend only on the arguments: the pseudo-random values come from SplitMix64
+// and are turned into numbers with +, -, *, / and sqrt alone (IEEE-exact everywhere, no
+// libm sin/cos), and numbers are written in their shortest round-trip form.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gltf/glb.hpp"
+#include "text/json_text.hpp"
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// SplitMix64 (Steele, Lea, Flood 2014): tiny, and the same sequence on every platform.
+class Random {
+public:
+    explicit Random(uint64_t seed) : state_(seed) {}
+    uint64_t next() {
+        uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+    size_t index(size_t n) { return static_cast<size_t>(uniform() * static_cast<double>(n)); }
+    bool chance(double p) { return uniform() < p; }
+
+    // A unit quaternion (x, y, z, w): a point drawn in the 4-cube, kept when inside the unit
+    // ball and not too near the centre, then normalised.
+    void quaternion(double q[4]) {
+        for (;;) {
+            double n2 = 0;
+            for (int i = 0; i < 4; ++i) {
+                q[i] = uniform(-1, 1);
+                n2 += q[i] * q[i];
+            }
+            if (n2 > 0.01 && n2 <= 1) {
+                double n = std::sqrt(n2);
+                for (int i = 0; i < 4; ++i) q[i] /= n;
+                return;
+            }
+        }
+    }
+
+private:
+    uint64_t state_;
+};
+
+// Rounded to a multiple of 2^-20 (about 1e-6): exporters write short numbers, and these
+// print in at most ~8 significant digits.
+double tidy(double v) { return std::round(v * 1048576.0) / 1048576.0; }
+
+// Column-major 3×3 rotation of a unit quaternion.
+void rotation_matrix(const double q[4], double r[9]) {
+    const double x = q[0], y = q[1], z = q[2], w = q[3];
+    r[0] = 1 - 2 * (y * y + z * z), r[1] = 2 * (x * y + z * w), r[2] = 2 * (x * z - y * w);
+    r[3] = 2 * (x * y - z * w), r[4] = 1 - 2 * (x * x + z * z), r[5] = 2 * (y * z + x * w);
+    r[6] = 2 * (x * z + y * w), r[7] = 2 * (y * z - x * w), r[8] = 1 - 2 * (x * x + y * y);
+}
+
+enum class Kind { trs, trs_partial, matrix, sheared, mirrored, identity };
+
+Kind pick_kind(Random& rng) {
+    double u = rng.uniform();
+    if (u < 0.30) return Kind::trs;
+    if (u < 0.40) return Kind::trs_partial;
+    if (u < 0.65) return Kind::matrix;
+    if (u < 0.80) return Kind::sheared;
+    if (u < 0.95) return Kind::mirrored;
+    return Kind::identity;
+}
+
+const char* kind_name(Kind k) {
+    switch (k) {
+        case Kind::trs: return "trs";
+        case Kind::trs_partial: return "trs_partial";
+        case Kind::matrix: return "matrix";
+        case Kind::sheared: return "sheared";
+        case Kind::mirrored: return "mirrored";
+        case Kind::identity: return "identity";
+    }
+    return "";
+}
+
+// Sets the node's transform members for its kind.
+void add_transform(json& node, Kind kind, Random& rng) {
+    double t[3], q[4], s[3];
+    for (double& v : t) v = tidy(rng.uniform(-10, 10));
+    rng.quaternion(q);
+    for (double& v : s) v = tidy(rng.uniform(0.5, 2.0));
+    switch (kind) {
+        case Kind::identity: return;
+        case Kind::trs:
+        case Kind::trs_partial: {
+            // A partial TRS node leaves out one or two of the three members.
+            bool has_t = true, has_r = true, has_s = true;
+            if (kind == Kind::trs_partial) {
+                size_t drop = rng.index(3);
+                (drop == 0 ? has_t : drop == 1 ? has_r : has_s) = false;
+                if (rng.chance(0.5)) (drop == 0 ? has_r : has_t) = false;
+            }
+            if (has_t) node["translation"] = {t[0], t[1], t[2]};
+            if (has_r) node["rotation"] = {q[0], q[1], q[2], q[3]};  // full precision: unit length
+            if (has_s) node["scale"] = {s[0], s[1], s[2]};
+            return;
+        }
+        case Kind::matrix:
+        case Kind::sheared:
+        case Kind::mirrored: {
+            double r[9];
+            rotation_matrix(q, r);
+            if (kind == Kind::mirrored) s[rng.index(3)] *= -1;
+            // Linear part L = R · K · S, K the identity or an upper unit-triangular shear.
+            double k[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+            if (kind == Kind::sheared) {
+                k[3] = tidy(rng.uniform(0.1, 0.6));    // column 1, row 0
+                if (rng.chance(0.5)) k[6] = tidy(rng.uniform(-0.5, 0.5));  // column 2, row 0
+                if (rng.chance(0.5)) k[7] = tidy(rng.uniform(-0.5, 0.5));  // column 2, row 1
+            }
+            std::vector<double> m(16, 0.0);
+            for (int col = 0; col < 3; ++col)
+                for (int row = 0; row < 3; ++row) {
+                    double v = 0;
+                    for (int i = 0; i < 3; ++i) v += r[i * 3 + row] * k[col * 3 + i];
+                    m[static_cast<size_t>(col * 4 + row)] = v * s[col];
+                }
+            m[12] = t[0], m[13] = t[1], m[14] = t[2], m[15] = 1;
+            node["matrix"] = m;
+            return;
+        }
+    }
+}
+
+struct Options {
+    long long nodes = 10000;
+    double bin_mb = 0;
+    int depth = 8;
+    uint64_t seed = 20240611;
+    std::string format = "glb";
+    std::string out;
+};
+
+[[noreturn]] void usage(const std::string& message) {
+    if (!message.empty()) std::cerr << "make_big_scene: " << message << "\n";
+    std::cerr << "usage: make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf] OUT\n";
+    std::exit(2);
+}
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usage(a + " needs a value");
+            return argv[++i];
+        };
+        try {
+            if (a == "--nodes") o.nodes = std::stoll(value());
+            else if (a == "--bin-mb") o.bin_mb = std::stod(value());
+            else if (a == "--depth") o.depth = std::stoi(value());
+            else if (a == "--seed") o.seed = std::stoull(value());
+            else if (a == "--format") o.format = value();
+            else if (a == "-h" || a == "--help") usage("");
+            else if (!a.empty() && a[0] == '-') usage("unknown option " + a);
+            else if (o.out.empty()) o.out = a;
+            else usage("one OUT only");
+        } catch (const std::logic_error&) {
+            usage("bad value for " + a);
+        }
+    }
+    if (o.out.empty()) usage("OUT is required");
+    if (o.nodes < 1 || o.nodes > 10'000'000) usage("--nodes must be 1..10000000");
+    if (!(o.bin_mb >= 0) || o.bin_mb > 3000) usage("--bin-mb must be 0..3000");
+    if (o.depth < 1) usage("--depth must be at least 1");
+    if (o.format != "glb" && o.format != "gltf") usage("--format is glb or gltf");
+    return o;
+}
+
+void put_f32(std::string& out, float v) {
+    char b[4];
+    std::memcpy(b, &v, 4);  // little-endian hosts only (as GLB itself)
+    out.append(b, 4);
+}
+
+bool write_file(const std::string& path, const std::string& bytes) {
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    f.close();
+    if (!f) {
+        std::cerr << "make_big_scene: cannot write " << path << "\n";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Options o = parse(argc, argv);
+    Random rng(o.seed);
+    const size_t n = static_cast<size_t>(o.nodes);
+
+    // Binary data: the triangle's positions and indices, then the filler.
+    std::string bin;
+    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    for (float v : pos) put_f32(bin, v);
+    for (uint16_t i : {0, 1, 2}) bin.push_back(static_cast<char>(i)), bin.push_back('\0');
+    bin.append(2, '\0');  // align the filler to 4
+    const size_t filler_at = bin.size();
+    const auto wanted = static_cast<size_t>(std::llround(o.bin_mb * 1e6));
+    const size_t filler = wanted > filler_at ? wanted - filler_at : 0;
+    bin.reserve(filler_at + filler);
+    Random filler_rng(o.seed ^ 0xF111E4ull);  // its own stream: the nodes do not depend on M
+    for (size_t i = 0; i < filler; i += 8) {
+        uint64_t r = filler_rng.next();
+        bin.append(reinterpret_cast<const char*>(&r), std::min<size_t>(8, filler - i));
+    }
+
+    // Hierarchy: the first few nodes are roots; every later node picks a random parent among
+    // the earlier nodes that are less than depth-1 levels deep.
+    const size_t roots = std::min<size_t>(n, 8);
+    std::vector<int> level(n, 0);
+    std::vector<std::vector<size_t>> children(n);
+    std::vector<size_t> can_parent;
+    for (size_t i = 0; i < n; ++i) {
+        if (i >= roots) {
+            size_t p = can_parent[rng.index(can_parent.size())];
+            children[p].push_back(i);
+            level[i] = level[p] + 1;
+        }
+        if (level[i] + 1 < o.depth) can_parent.push_back(i);
+    }
+
+    json doc;
+    doc["asset"] = {{"version", "2.0"}, {"generator", "shrt bench/make_big_scene"}};
+    doc["scene"] = 0;
+    json root_list = json::array();
+    for (size_t i = 0; i < roots; ++i) root_list.push_back(i);
+    doc["scenes"] = {{{"name", "Big"}, {"nodes", root_list}}};
+
+    json nodes = json::array();
+    size_t counts[6] = {};
+    for (size_t i = 0; i < n; ++i) {
+        json node;
+        const Kind kind = pick_kind(rng);
+        ++counts[static_cast<int>(kind)];
+        node["name"] = std::string(kind_name(kind)) + "_" + std::to_string(i);
+        if (!children[i].empty()) node["children"] = children[i];
+        if (rng.chance(0.5)) node["mesh"] = 0;
+        add_transform(node, kind, rng);
+        nodes.push_back(std::move(node));
+    }
+    doc["nodes"] = std::move(nodes);
+    doc["meshes"] = {{{"name", "Triangle"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}};
+    doc["accessors"] = {
+        {{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
+         {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+        {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}};
+    json views = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}, {"target", 34962}},
+                  {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}, {"target", 34963}}};
+    if (filler > 0) {
+        views.push_back({{"buffer", 0}, {"byteOffset", filler_at}, {"byteLength", filler}, {"name", "filler"}});
+        doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5121}, {"count", filler},
+                                    {"type", "SCALAR"}, {"name", "filler"}});
+    }
+    doc["bufferViews"] = std::move(views);
+
+    std::filesystem::path out(o.out);
+    std::filesystem::path bin_path = out;
+    bin_path.replace_extension(".bin");
+    json buffer = {{"byteLength", bin.size()}};
+    if (o.format == "gltf") buffer = {{"uri", bin_path.filename().string()}, {"byteLength", bin.size()}};
+    doc["buffers"] = json::array({buffer});
+
+    const std::string text = shrt::dump_json(doc, -1);
+    bool ok = o.format == "glb" ? write_file(o.out, shrt::write_glb(text, &bin))
+                                : write_file(o.out, text + "\n") && write_file(bin_path.string(), bin);
+    if (!ok) return 1;
+    std::cerr << "make_big_scene: " << o.out << ": " << n << " nodes (";
+    for (int k = 0; k < 6; ++k)
+        std::cerr << (k ? ", " : "") << counts[k] << " " << kind_name(static_cast<Kind>(k));
+    int max_level = 0;
+    for (int l : level) max_level = std::max(max_level, l);
+    std::cerr << "), " << max_level + 1 << " levels, JSON " << text.size() << " bytes, BIN " << bin.size()
+              << " bytes\n";
+    return 0;
+}
