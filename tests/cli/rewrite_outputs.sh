@@ -26,5 +26,28 @@ for input in scene.gltf embedded.gltf scene.glb; do
     done
   done
 done
+
+# A file with no matrices comes out with the same JSON document (keys, order, values).
+"$shrt" rewrite "$data/scene.gltf" -o "$out/split.gltf" --shear split
+"$shrt" rewrite "$out/split.gltf" -o "$out/again.gltf"
+node -e '
+  const fs = require("fs");
+  const [a, b] = process.argv.slice(1).map((f) => JSON.stringify(JSON.parse(fs.readFileSync(f, "utf8"))));
+  if (a !== b) { console.log("a document without matrices changed"); process.exit(1); }
+' "$out/split.gltf" "$out/again.gltf" || failed=1
+
+# --in-place replaces the file atomically and leaves its external files alone; -o naming
+# the same file through a symlink is refused.
+mkdir -p "$out/inplace"
+cp "$data/scene.gltf" "$data/scene.bin" "$data/checker tex.png" "$out/inplace/"
+"$shrt" rewrite --in-place "$out/inplace/scene.gltf" --shear split -q
+cmp -s "$out/inplace/scene.bin" "$data/scene.bin" || { echo "--in-place touched scene.bin"; failed=1; }
+node "$validator/validate.js" "$out/inplace/scene.gltf" || failed=1
+ls "$out/inplace" | grep -q shrt- && { echo "--in-place left a temporary file"; failed=1; }
+ln -s scene.gltf "$out/inplace/link.gltf"
+if "$shrt" rewrite "$out/inplace/scene.gltf" -o "$out/inplace/link.gltf" 2>/dev/null; then
+  echo "-o through a symlink to the input was not refused"; failed=1
+fi
+
 echo "$checked outputs checked"
 exit $failed
