@@ -11,6 +11,7 @@
 // The bytes depend only on the arguments: the pseudo-random values come from SplitMix64
 // and are turned into numbers with +, -, *, / and sqrt alone (IEEE-exact everywhere, no
 // libm sin/cos), and numbers are written in their shortest round-trip form.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -103,51 +104,108 @@ const char* kind_name(Kind k) {
     return "";
 }
 
+// What the Khronos glTF-Validator (2.0.0-dev.3.10) checks before it reports
+// NODE_MATRIX_NON_TRS: the matrix decomposed as T · R · S (S from the column lengths, R the
+// quaternion of the normalised columns) and recomposed has the same maximum absolute column
+// sum, within 5e-5. Most sheared matrices pass; the few that do not are drawn again, here
+// with half the tolerance since the validator computes in single precision.
+double max_column_sum(const double m[16]) {
+    double best = 0;
+    for (int c = 0; c < 4; ++c) {
+        double sum = 0;
+        for (int r = 0; r < 4; ++r) sum += std::fabs(m[c * 4 + r]);
+        best = std::max(best, sum);
+    }
+    return best;
+}
+
+bool validator_accepts(const double m[16]) {
+    const double det = m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) +
+                       m[8] * (m[1] * m[6] - m[5] * m[2]);
+    if (det == 0) return false;
+    double s[3];
+    for (int c = 0; c < 3; ++c)
+        s[c] = std::sqrt(m[c * 4] * m[c * 4] + m[c * 4 + 1] * m[c * 4 + 1] + m[c * 4 + 2] * m[c * 4 + 2]);
+    if (det < 0) s[0] = -s[0];
+    double f[9];
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) f[c * 3 + r] = m[c * 4 + r] / s[c];
+    double q[4];  // x y z w, from the (not orthogonal) matrix f, as vector_math does
+    const double trace = f[0] + f[4] + f[8];
+    if (trace > 0) {
+        double c = std::sqrt(trace + 1);
+        q[3] = c * 0.5;
+        c = 0.5 / c;
+        q[0] = (f[5] - f[7]) * c, q[1] = (f[6] - f[2]) * c, q[2] = (f[1] - f[3]) * c;
+    } else {
+        int b = f[0] < f[4] ? (f[4] < f[8] ? 2 : 1) : (f[0] < f[8] ? 2 : 0);
+        int a = (b + 1) % 3, a0 = (b + 2) % 3;
+        double c = std::sqrt(f[b * 3 + b] - f[a * 3 + a] - f[a0 * 3 + a0] + 1);
+        q[b] = c * 0.5;
+        c = 0.5 / c;
+        q[3] = (f[a * 3 + a0] - f[a0 * 3 + a]) * c;
+        q[a] = (f[b * 3 + a] + f[a * 3 + b]) * c;
+        q[a0] = (f[b * 3 + a0] + f[a0 * 3 + b]) * c;
+    }
+    double r[9];
+    rotation_matrix(q, r);
+    double back[16];
+    for (int c = 0; c < 3; ++c) {
+        for (int row = 0; row < 3; ++row) back[c * 4 + row] = r[c * 3 + row] * s[c];
+        back[c * 4 + 3] = 0;
+    }
+    for (int row = 0; row < 4; ++row) back[12 + row] = m[12 + row];
+    return std::fabs(max_column_sum(back) - max_column_sum(m)) < 2.5e-5;
+}
+
 // Sets the node's transform members for its kind.
 void add_transform(json& node, Kind kind, Random& rng) {
-    double t[3], q[4], s[3];
-    for (double& v : t) v = tidy(rng.uniform(-10, 10));
-    rng.quaternion(q);
-    for (double& v : s) v = tidy(rng.uniform(0.5, 2.0));
-    switch (kind) {
-        case Kind::identity: return;
-        case Kind::trs:
-        case Kind::trs_partial: {
-            // A partial TRS node leaves out one or two of the three members.
-            bool has_t = true, has_r = true, has_s = true;
-            if (kind == Kind::trs_partial) {
-                size_t drop = rng.index(3);
-                (drop == 0 ? has_t : drop == 1 ? has_r : has_s) = false;
-                if (rng.chance(0.5)) (drop == 0 ? has_r : has_t) = false;
-            }
-            if (has_t) node["translation"] = {t[0], t[1], t[2]};
-            if (has_r) node["rotation"] = {q[0], q[1], q[2], q[3]};  // full precision: unit length
-            if (has_s) node["scale"] = {s[0], s[1], s[2]};
-            return;
-        }
-        case Kind::matrix:
-        case Kind::sheared:
-        case Kind::mirrored: {
-            double r[9];
-            rotation_matrix(q, r);
-            if (kind == Kind::mirrored) s[rng.index(3)] *= -1;
-            // Linear part L = R · K · S, K the identity or an upper unit-triangular shear.
-            double k[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-            if (kind == Kind::sheared) {
-                k[3] = tidy(rng.uniform(0.1, 0.6));    // column 1, row 0
-                if (rng.chance(0.5)) k[6] = tidy(rng.uniform(-0.5, 0.5));  // column 2, row 0
-                if (rng.chance(0.5)) k[7] = tidy(rng.uniform(-0.5, 0.5));  // column 2, row 1
-            }
-            std::vector<double> m(16, 0.0);
-            for (int col = 0; col < 3; ++col)
-                for (int row = 0; row < 3; ++row) {
-                    double v = 0;
-                    for (int i = 0; i < 3; ++i) v += r[i * 3 + row] * k[col * 3 + i];
-                    m[static_cast<size_t>(col * 4 + row)] = v * s[col];
+    for (;;) {
+        double t[3], q[4], s[3];
+        for (double& v : t) v = tidy(rng.uniform(-10, 10));
+        rng.quaternion(q);
+        for (double& v : s) v = tidy(rng.uniform(0.5, 2.0));
+        switch (kind) {
+            case Kind::identity: return;
+            case Kind::trs:
+            case Kind::trs_partial: {
+                // A partial TRS node leaves out one or two of the three members.
+                bool has_t = true, has_r = true, has_s = true;
+                if (kind == Kind::trs_partial) {
+                    size_t drop = rng.index(3);
+                    (drop == 0 ? has_t : drop == 1 ? has_r : has_s) = false;
+                    if (rng.chance(0.5)) (drop == 0 ? has_r : has_t) = false;
                 }
-            m[12] = t[0], m[13] = t[1], m[14] = t[2], m[15] = 1;
-            node["matrix"] = m;
-            return;
+                if (has_t) node["translation"] = {t[0], t[1], t[2]};
+                if (has_r) node["rotation"] = {q[0], q[1], q[2], q[3]};  // full precision: unit length
+                if (has_s) node["scale"] = {s[0], s[1], s[2]};
+                return;
+            }
+            case Kind::matrix:
+            case Kind::sheared:
+            case Kind::mirrored: {
+                double r[9];
+                rotation_matrix(q, r);
+                if (kind == Kind::mirrored) s[rng.index(3)] *= -1;
+                // Linear part L = R · K · S, K the identity or an upper unit-triangular shear.
+                double k[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+                if (kind == Kind::sheared) {
+                    k[3] = tidy(rng.uniform(0.1, 0.6));                         // column 1, row 0
+                    if (rng.chance(0.5)) k[6] = tidy(rng.uniform(-0.5, 0.5));  // column 2, row 0
+                    if (rng.chance(0.5)) k[7] = tidy(rng.uniform(-0.5, 0.5));  // column 2, row 1
+                }
+                double m[16] = {};
+                for (int col = 0; col < 3; ++col)
+                    for (int row = 0; row < 3; ++row) {
+                        double v = 0;
+                        for (int i = 0; i < 3; ++i) v += r[i * 3 + row] * k[col * 3 + i];
+                        m[col * 4 + row] = v * s[col];
+                    }
+                m[12] = t[0], m[13] = t[1], m[14] = t[2], m[15] = 1;
+                if (!validator_accepts(m)) continue;  // draw this node again
+                node["matrix"] = std::vector<double>(m, m + 16);
+                return;
+            }
         }
     }
 }

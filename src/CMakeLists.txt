@@ -27,11 +27,13 @@ target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
 
 add_library(shrt_io STATIC
   io/atomic_file.cpp
-  io/byte_source.cpp)
+  io/byte_source.cpp
+  io/find_assets.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_io PUBLIC shrt_flags)
 
 add_library(shrt_gltf STATIC
+  gltf/accessor.cpp
   gltf/document.cpp
   gltf/glb.cpp
   gltf/node_graph.cpp
@@ -43,8 +45,11 @@ target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text)
 
 add_library(shrt_report STATIC
   report/inspect_output.cpp
+  report/lint_output.cpp
   report/transform_report.cpp
   ops/inspect_nodes.cpp
+  ops/lint_checks.cpp
+  ops/lint_obj.cpp
   ops/rewrite_nodes.cpp)
 target_link_libraries(shrt_report PUBLIC shrt_text shrt_gltf)
 
@@ -52,12 +57,15 @@ add_library(shrt_cli STATIC
   cli/convention_options.cpp
   cli/diagnostics.cpp
   cli/input_options.cpp
+  cli/lint_policy.cpp
   cli/transform_options.cpp
   commands/compose.cpp
   commands/decompose.cpp
   commands/inspect.cpp
+  commands/lint.cpp
   commands/rewrite.cpp)
-target_link_libraries(shrt_cli PUBLIC shrt_report CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(shrt_cli PUBLIC shrt_report CLI11::CLI11 Threads::Threads)
 
 add_executable(shrt cli/main.cpp)
 target_link_libraries(shrt PRIVATE shrt_cli)

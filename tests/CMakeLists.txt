@@ -26,6 +26,7 @@ shrt_unit_test(test_text
   unit/number_text_test.cpp)
 
 shrt_unit_test(test_gltf
+  unit/atomic_file_test.cpp
   unit/document_test.cpp
   unit/glb_test.cpp
   unit/node_graph_test.cpp

@@ -83,6 +83,11 @@ bool copy_external_files(const Document& doc, bool buffers_too, const fs::path& 
             std::optional<std::string> name = percent_decode(uri);
             fs::path relative(name.value_or(uri));
             if (relative.is_absolute()) continue;  // allowed by --allow-external-uris: stays where it is
+            if (relative.lexically_normal().string().rfind("..", 0) == 0) {
+                error = where + ": '" + uri + "' lies outside the asset's folder and cannot be copied beside the output; "
+                        "write the output into the input's folder";
+                return false;
+            }
             std::shared_ptr<ByteSource> source = open_file_source(from->string(), error);
             std::string bytes;
             if (!source || !source->read(0, source->size(), bytes, error)) {
@@ -110,7 +115,8 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     const bool to_stdout = output == "-";
     fs::path out_path(output);
     fs::path out_dir = to_stdout || out_path.parent_path().empty() ? fs::path(".") : out_path.parent_path();
-    const bool moved = !same_folder(out_dir, doc.base_dir);
+    // Standard output has no folder: its document keeps the URIs as they are.
+    const bool moved = !to_stdout && !same_folder(out_dir, doc.base_dir);
     std::error_code ec;
     if (!to_stdout && !std::filesystem::is_directory(out_dir, ec)) {
         r.ok = false;
@@ -150,7 +156,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     }
 
     if (format == ContainerFormat::glb) {
-        std::string text = dump_json(out);
+        std::string text = dump_json(out, -1, JsonZero::keep_sign);
         if (20 + text.size() + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
             r.ok = false;
             r.error = "GLB output would exceed 4 GiB";
@@ -158,7 +164,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         }
         document = write_glb(text, bin.empty() && !out.contains("buffers") ? nullptr : &bin);
     } else {
-        document = dump_json(out, 2) + "\n";
+        document = dump_json(out, 2, JsonZero::keep_sign) + "\n";
     }
 
     for (const PendingFile& f : files) {

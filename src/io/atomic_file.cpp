@@ -31,6 +31,27 @@ bool write_all(int fd, std::string_view bytes, std::string& error) {
 bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error) {
     if (target == "-") return write_all(STDOUT_FILENO, bytes, error);
 
+    // A device, FIFO or socket (/dev/stdout, /dev/null, a pipe) is written to, never
+    // replaced: renaming over it would put a regular file where the device was.
+    struct stat existing {};
+    if (::stat(target.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
+        if (S_ISDIR(existing.st_mode)) {
+            error = "is a directory";
+            return false;
+        }
+        int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
+        if (fd < 0) {
+            error = std::string("cannot open: ") + std::strerror(errno);
+            return false;
+        }
+        bool ok = write_all(fd, bytes, error);
+        if (::close(fd) != 0 && ok) {
+            error = std::string("close failed: ") + std::strerror(errno);
+            ok = false;
+        }
+        return ok;
+    }
+
     std::filesystem::path path(target);
     std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
     std::string pattern = (dir / ("." + path.filename().string() + ".shrt-XXXXXX")).string();

@@ -162,7 +162,12 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
         const Decomposition& d = report.decomposition;
 
         if (opt.to == RewriteTarget::matrix) {
-            if (t->source == TransformSource::trs && !t->has_matrix) {
+            if (t->has_matrix && t->has_trs) {
+                // Invalid both ways (NODE_MATRIX_TRS); the matrix is the one in effect.
+                node = with_transform(node, json{{"matrix", node["matrix"]}});
+                result.warnings.push_back(label + ": had both matrix and TRS; the TRS members were removed");
+                ++result.changed;
+            } else if (t->source == TransformSource::trs) {
                 if (animated.count(index)) {
                     result.warnings.push_back(label + ": animated, keeps TRS");
                 } else if (d.singular) {
@@ -173,6 +178,7 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
                 }
             }
         } else if (t->has_matrix) {
+            if (t->has_trs) result.warnings.push_back(label + ": had both matrix and TRS; the matrix is used");
             if (!d.affine) {
                 result.errors.push_back(label + ".matrix: bottom row is not 0 0 0 1");
                 result.ok = false;

@@ -9,7 +9,10 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json array3(const vec3& v) { return json::array({v.x, v.y, v.z}); }
+// -0 becomes 0: these values also go into documents (--extras), which keep signs as read.
+double unsigned_zero(double v) { return v + 0.0; }
+
+json array3(const vec3& v) { return json::array({unsigned_zero(v.x), unsigned_zero(v.y), unsigned_zero(v.z)}); }
 
 std::string_view unit_name(AngleUnit unit) { return unit == AngleUnit::degrees ? "deg" : "rad"; }
 
@@ -86,7 +89,8 @@ json transform_json(const TransformReport& r, const Convention& c) {
         out["rotation"] = json{{"quaternion", json::array({q.x, q.y, q.z, q.w})},
                                {"euler", euler}};
         out["scale"] = array3(d.scale);
-        out["shear"] = json{{"xy", d.shear.xy}, {"xz", d.shear.xz}, {"yz", d.shear.yz}};
+        out["shear"] = json{{"xy", unsigned_zero(d.shear.xy)}, {"xz", unsigned_zero(d.shear.xz)},
+                            {"yz", unsigned_zero(d.shear.yz)}};
     }
     out["determinant"] = d.determinant;
     out["reconstruction_error"] = r.reconstruction_error;  // NaN is written as null

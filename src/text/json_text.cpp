@@ -12,18 +12,26 @@ using json = nlohmann::ordered_json;
 
 bool is_container(const json& v) { return v.is_object() || v.is_array(); }
 
-void write(std::string& out, const json& v, int indent, int depth);
+struct Style {
+    int indent;
+    JsonZero zero;
+};
+
+void write(std::string& out, const json& v, const Style& style, int depth);
 
 void newline(std::string& out, int indent, int depth) {
     out += '\n';
     out.append(static_cast<size_t>(indent * depth), ' ');
 }
 
-void write_scalar(std::string& out, const json& v) {
+void write_scalar(std::string& out, const json& v, const Style& style) {
     switch (v.type()) {
         case json::value_t::number_float: {
             double d = v.get<double>();
-            out += std::isfinite(d) ? format_shortest(d) : "null";
+            if (d == 0.0 && std::signbit(d) && style.zero == JsonZero::keep_sign)
+                out += "-0.0";
+            else
+                out += std::isfinite(d) ? format_shortest(d) : "null";
             break;
         }
         case json::value_t::number_integer: out += std::to_string(v.get<int64_t>()); break;
@@ -32,21 +40,23 @@ void write_scalar(std::string& out, const json& v) {
     }
 }
 
-void write_array(std::string& out, const json& v, int indent, int depth) {
+void write_array(std::string& out, const json& v, const Style& style, int depth) {
+    const int indent = style.indent;
     bool flat = indent < 0 || std::none_of(v.begin(), v.end(), is_container);
     out += '[';
     bool first = true;
     for (const json& item : v) {
         if (!first) out += flat && indent >= 0 ? ", " : ",";
         if (!flat) newline(out, indent, depth + 1);
-        write(out, item, indent, depth + 1);
+        write(out, item, style, depth + 1);
         first = false;
     }
     if (!flat && !v.empty()) newline(out, indent, depth);
     out += ']';
 }
 
-void write_object(std::string& out, const json& v, int indent, int depth) {
+void write_object(std::string& out, const json& v, const Style& style, int depth) {
+    const int indent = style.indent;
     out += '{';
     bool first = true;
     for (auto it = v.begin(); it != v.end(); ++it) {
@@ -54,27 +64,27 @@ void write_object(std::string& out, const json& v, int indent, int depth) {
         if (indent >= 0) newline(out, indent, depth + 1);
         out += json(it.key()).dump();
         out += indent >= 0 ? ": " : ":";
-        write(out, it.value(), indent, depth + 1);
+        write(out, it.value(), style, depth + 1);
         first = false;
     }
     if (indent >= 0 && !v.empty()) newline(out, indent, depth);
     out += '}';
 }
 
-void write(std::string& out, const json& v, int indent, int depth) {
+void write(std::string& out, const json& v, const Style& style, int depth) {
     if (v.is_object())
-        write_object(out, v, indent, depth);
+        write_object(out, v, style, depth);
     else if (v.is_array())
-        write_array(out, v, indent, depth);
+        write_array(out, v, style, depth);
     else
-        write_scalar(out, v);
+        write_scalar(out, v, style);
 }
 
 }  // namespace
 
-std::string dump_json(const json& value, int indent) {
+std::string dump_json(const json& value, int indent, JsonZero zero) {
     std::string out;
-    write(out, value, indent, 0);
+    write(out, value, Style{indent, zero}, 0);
     return out;
 }
 

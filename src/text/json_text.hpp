@@ -11,9 +11,12 @@
 
 namespace shrt {
 
+// Reports write -0 as 0; documents keep what they read.
+enum class JsonZero { unsigned_zero, keep_sign };
+
 // indent < 0: one line. Otherwise objects and arrays of containers break across lines,
 // and arrays of plain values stay on one line: "translation": [1, 2, 3].
 // Non-finite numbers are written as null.
-std::string dump_json(const nlohmann::ordered_json& value, int indent = -1);
+std::string dump_json(const nlohmann::ordered_json& value, int indent = -1, JsonZero zero = JsonZero::unsigned_zero);
 
 }  // namespace shrt

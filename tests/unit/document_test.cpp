@@ -79,6 +79,17 @@ TEST_F(Output, WhatTinygltfLosesIsKept) {
     EXPECT_NE(text.find("18446744073709551615"), std::string::npos);
 }
 
+TEST_F(Output, NegativeZeroKeepsItsSign) {
+    std::string error;
+    json j = json::parse(R"({"asset": {"version": "2.0", "extras": {"z": -0.0, "one": 1.5}}})");
+    std::optional<Document> doc = load_document_from(memory_source(j.dump()), "mem", dir, LoadOptions{}, error);
+    ASSERT_TRUE(doc) << error;
+    ASSERT_TRUE(save_document(*doc, (dir / "z.gltf").string(), ContainerFormat::gltf).ok);
+    std::string text = read_bytes(dir / "z.gltf");
+    EXPECT_NE(text.find("\"z\": -0.0"), std::string::npos) << text;
+    EXPECT_TRUE(std::signbit(json::parse(text)["asset"]["extras"]["z"].get<double>()));
+}
+
 TEST_F(Output, GlbOutputMergesBuffersIntoOneBinChunk) {
     Document doc = load(kData / "scene.gltf");
     ASSERT_TRUE(save_document(doc, (dir / "out.glb").string(), ContainerFormat::glb).ok);

@@ -140,6 +140,13 @@ TEST(RewriteNodes, ToMatrixKeepsAnimatedAndSingularTrs) {
     EXPECT_EQ(r.warnings.size(), 2u);
 }
 
+TEST(RewriteNodes, ToMatrixRemovesTrsBesideAMatrix) {
+    json doc = json::parse(R"({"nodes": [{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 4,0,0,1], "scale": [2,2,2]}]})");
+    RewriteResult r = rewrite_nodes(doc, options(ShearPolicy::keep, RewriteTarget::matrix));
+    EXPECT_EQ(doc["nodes"][0].dump(), R"({"matrix":[1,0,0,0,0,1,0,0,0,0,1,0,4,0,0,1]})");
+    EXPECT_EQ(r.warnings.at(0), "nodes[0]: had both matrix and TRS; the TRS members were removed");
+}
+
 TEST(RewriteNodes, ExtrasRecordTheDecompositionAndKeepOtherExtras) {
     json doc = json::parse(R"({"nodes": [{"matrix": [1,0,0,0, 0,0,1,0, 0,-1,0,0, 0,0,0,1], "extras": {"mine": [null, {}]}},
                                          {"extras": "text"}]})");

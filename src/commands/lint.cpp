@@ -1,0 +1,165 @@
+// shrt lint: transform and vertex-data checks for CI, files checked in parallel and
+// reported in input order.
+#include <algorithm>
+#include <atomic>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "cli/command.hpp"
+#include "cli/diagnostics.hpp"
+#include "cli/exit_code.hpp"
+#include "cli/lint_policy.hpp"
+#include "io/find_assets.hpp"
+#include "report/lint_output.hpp"
+#include "text/json_text.hpp"
+
+namespace shrt {
+namespace {
+
+struct LintArgs {
+    std::vector<std::string> paths;
+    std::string format = "text";
+    unsigned jobs = 0;
+    LintPolicyArgs policy;
+};
+
+bool looks_like_obj(const std::string& path, const ByteSource& source) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".obj") return true;
+    if (ext == ".gltf" || ext == ".glb") return false;
+    std::string head, error;
+    source.read(0, std::min<uint64_t>(source.size(), 64), head, error);
+    size_t first = head.find_first_not_of(" \t\r\n");
+    return !looks_like_glb(source) && (first == std::string::npos || head[first] != '{');
+}
+
+LintedFile lint_one(const std::string& path, const LintPolicy& policy, bool& unreadable) {
+    LintedFile out;
+    out.file = path;
+    std::string error;
+    std::shared_ptr<ByteSource> source = path == "-" ? read_stdin_source(error) : open_file_source(path, error);
+    if (source && looks_like_obj(path, *source)) {
+        out.findings = lint_obj(*source, policy);
+        return out;
+    }
+    std::optional<Document> doc;
+    if (source) {
+        std::filesystem::path dir = path == "-" ? "." : std::filesystem::path(path).parent_path();
+        doc = load_document_from(source, path, dir.empty() ? "." : dir, LoadOptions{}, error);
+    }
+    if (!doc) {
+        unreadable = true;
+        out.findings.push_back({"unreadable", Severity::error, error, "", "", ""});
+        return out;
+    }
+    out.findings = lint_document(*doc, policy);
+    return out;
+}
+
+int run_lint(const LintArgs& args) {
+    std::string error;
+    std::optional<ResolvedLintPolicy> policy = resolve_lint_policy(args.policy, error);
+    if (!policy) {
+        print_error("", error + " (see 'shrt lint --help')");
+        return exit_usage;
+    }
+    FoundAssets found = find_assets(args.paths);
+    int status = exit_ok;
+    for (const std::string& e : found.errors) {
+        print_error("", e);
+        status = exit_bad_input;
+    }
+
+    const size_t n = found.files.size();
+    std::vector<LintedFile> results(n);
+    std::vector<char> unreadable(n, 0);
+    std::atomic<size_t> next{0};
+    auto worker = [&] {
+        for (size_t i = next++; i < n; i = next++) {
+            bool bad = false;
+            results[i] = lint_one(found.files[i], policy->policy, bad);
+            unreadable[i] = bad;
+        }
+    };
+    unsigned jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+    jobs = static_cast<unsigned>(std::min<size_t>(jobs, std::max<size_t>(n, 1)));
+    std::vector<std::thread> threads;
+    for (unsigned t = 1; t < jobs; ++t) threads.emplace_back(worker);
+    worker();
+    for (std::thread& t : threads) t.join();
+
+    for (size_t i = 0; i < n; ++i)
+        if (unreadable[i]) status = exit_bad_input;
+    LintSummary summary = summarize(results);
+    if (args.format == "json") {
+        std::cout << dump_json(lint_json(results), 2) << '\n';
+    } else if (args.format == "sarif") {
+        std::cout << dump_json(lint_sarif(results), 2) << '\n';
+    } else {
+        for (const LintedFile& f : results) std::cout << (args.format == "github" ? lint_github(f) : lint_text(f));
+        if (args.format == "text" && summary.errors + summary.warnings + summary.infos > 0)
+            std::cout << lint_text_summary(summary);
+    }
+
+    if (status == exit_ok && policy->fail_on) {
+        Severity level = *policy->fail_on;
+        bool fail = (summary.errors > 0 && level <= Severity::error) ||
+                    (summary.warnings > 0 && level <= Severity::warning) || (summary.infos > 0 && level <= Severity::info);
+        if (fail) status = exit_findings;
+    }
+    return status;
+}
+
+std::string check_list() {
+    std::string text = "Checks (default severity):\n";
+    for (const CheckInfo& c : all_checks())
+        text += "  " + std::string(c.id) + " (" + std::string(severity_name(c.severity)) + "): " + std::string(c.summary) + "\n";
+    return text;
+}
+
+}  // namespace
+
+Command add_lint_command(CLI::App& parent) {
+    auto args = std::make_shared<LintArgs>();
+    CLI::App* app = parent.add_subcommand("lint", "Check transforms and vertex data; exit 1 on findings");
+    app->footer("Directories are searched recursively for .gltf, .glb and .obj files.\n" + check_list());
+    app->add_option("paths", args->paths, "files or directories ('-' is standard input)")->required()->type_name("PATH");
+    app->add_option("--format", args->format, "text, json, sarif (SARIF 2.1.0) or github (workflow annotations)")
+        ->check(CLI::IsMember({"text", "json", "sarif", "github"}))
+        ->capture_default_str();
+    app->add_option("--fail-on", args->policy.fail_on, "exit 1 on findings at or above: error (default), warning, info, never")
+        ->check(CLI::IsMember({"error", "warning", "info", "never"}))
+        ->type_name("LEVEL");
+    app->add_option("--enable", args->policy.enable, "turn a check on (comma list allowed)")
+        ->delimiter(',')
+        ->type_name("ID")
+        ->allow_extra_args(false)
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    app->add_option("--disable", args->policy.disable, "turn a check off (comma list allowed)")
+        ->delimiter(',')
+        ->type_name("ID")
+        ->allow_extra_args(false)
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    app->add_option("--severity", args->policy.severity, "change a check's severity")
+        ->type_name("ID=LEVEL")
+        ->allow_extra_args(false)
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    app->add_option("--shear-tolerance", args->policy.shear_tolerance, "shear at or below this counts as none (1e-6)")
+        ->check(CLI::NonNegativeNumber)
+        ->type_name("EPS");
+    app->add_option("--order", args->policy.order, "Euler sequence for gimbal-lock (xyz)")->type_name("SEQ");
+    app->add_option("--config", args->policy.config,
+                    "JSON file with fail_on, enable, disable, severity, shear_tolerance, order; flags win")
+        ->type_name("FILE");
+    app->add_option("-j,--jobs", args->jobs, "files checked in parallel (default: the number of cores)")
+        ->check(CLI::PositiveNumber)
+        ->type_name("N");
+    return {app, [args] { return run_lint(*args); }};
+}
+
+}  // namespace shrt

@@ -1,0 +1,243 @@
+#include "gltf/accessor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "gltf/resources.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// Reads a non-negative integer member; `fallback` when absent.
+bool member_uint(const json& obj, const char* key, uint64_t fallback, uint64_t& out, const std::string& where,
+                 std::string& error) {
+    auto it = obj.find(key);
+    if (it == obj.end()) {
+        out = fallback;
+        return true;
+    }
+    if (!it->is_number_unsigned()) {
+        error = where + "." + key + ": not a non-negative integer";
+        return false;
+    }
+    out = it->get<uint64_t>();
+    return true;
+}
+
+double decode(const unsigned char* p, int type, bool normalized) {
+    switch (type) {
+        case 5120: {
+            int8_t v;
+            std::memcpy(&v, p, 1);
+            return normalized ? std::max(v / 127.0, -1.0) : v;
+        }
+        case 5121: return normalized ? p[0] / 255.0 : p[0];
+        case 5122: {
+            int16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? std::max(v / 32767.0, -1.0) : v;
+        }
+        case 5123: {
+            uint16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? v / 65535.0 : v;
+        }
+        case 5125: {
+            uint32_t v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+        default: {
+            float v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+    }
+}
+
+// The bytes [offset, offset + length) of bufferView `view`, or an error.
+const unsigned char* view_bytes(const Document& doc, BufferCache& buffers, uint64_t view, uint64_t& stride,
+                                uint64_t& view_length, const std::string& where, std::string& error) {
+    const json& views = doc.json.value("bufferViews", json::array());
+    if (!views.is_array() || view >= views.size() || !views[view].is_object()) {
+        error = where + ": bufferView " + std::to_string(view) + " does not exist";
+        return nullptr;
+    }
+    const json& v = views[view];
+    const std::string vwhere = "bufferViews[" + std::to_string(view) + "]";
+    uint64_t buffer = 0, offset = 0, length = 0;
+    if (!member_uint(v, "buffer", UINT64_MAX, buffer, vwhere, error) ||
+        !member_uint(v, "byteOffset", 0, offset, vwhere, error) ||
+        !member_uint(v, "byteLength", UINT64_MAX, length, vwhere, error) ||
+        !member_uint(v, "byteStride", 0, stride, vwhere, error))
+        return nullptr;
+    if (buffer == UINT64_MAX || length == UINT64_MAX) {
+        error = vwhere + ": buffer and byteLength are required";
+        return nullptr;
+    }
+    const std::string* bytes = buffers.get(buffer, error);
+    if (!bytes) return nullptr;
+    if (offset > bytes->size() || length > bytes->size() - offset) {
+        error = vwhere + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
+                std::to_string(buffer) + " (" + std::to_string(bytes->size()) + " bytes)";
+        return nullptr;
+    }
+    view_length = length;
+    return reinterpret_cast<const unsigned char*>(bytes->data()) + offset;
+}
+
+// Reads `count` elements of `components` × `type` from a view, overflow-safe.
+bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uint64_t offset, uint64_t count,
+                   int components, int type, bool normalized, std::vector<double>& out, size_t out_stride,
+                   const std::vector<uint64_t>* targets, const std::string& where, std::string& error) {
+    uint64_t stride = 0, length = 0;
+    const unsigned char* base = view_bytes(doc, buffers, view, stride, length, where, error);
+    if (!base) return false;
+    const uint64_t element = static_cast<uint64_t>(component_size(type)) * components;
+    if (stride == 0) stride = element;
+    if (count == 0) return true;
+    // offset + (count − 1) × stride + element <= length, without overflow.
+    if (offset > length || element > length - offset ||
+        (count - 1) > (length - offset - element) / stride) {
+        error = where + ": count " + std::to_string(count) + " × stride " + std::to_string(stride) + " exceeds bufferView " +
+                std::to_string(view) + " (" + std::to_string(length) + " bytes)";
+        return false;
+    }
+    const int size = component_size(type);
+    for (uint64_t i = 0; i < count; ++i) {
+        const unsigned char* p = base + offset + i * stride;
+        size_t row = static_cast<size_t>(targets ? (*targets)[i] : i);
+        for (int c = 0; c < components; ++c) out[row * out_stride + c] = decode(p + c * size, type, normalized);
+    }
+    return true;
+}
+
+}  // namespace
+
+const std::string* BufferCache::get(size_t index, std::string& error) {
+    if (index >= buffers_.size()) buffers_.resize(index + 1);
+    if (!buffers_[index]) {
+        std::optional<std::string> bytes = load_buffer(doc_, index, error);
+        if (!bytes) return nullptr;
+        buffers_[index] = std::move(*bytes);
+    }
+    return &*buffers_[index];
+}
+
+int component_count(const std::string& type) {
+    if (type == "SCALAR") return 1;
+    if (type == "VEC2") return 2;
+    if (type == "VEC3") return 3;
+    if (type == "VEC4" || type == "MAT2") return 4;
+    if (type == "MAT3") return 9;
+    if (type == "MAT4") return 16;
+    return 0;
+}
+
+int component_size(int component_type) {
+    switch (component_type) {
+        case 5120:
+        case 5121: return 1;
+        case 5122:
+        case 5123: return 2;
+        case 5125:
+        case 5126: return 4;
+        default: return 0;
+    }
+}
+
+std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buffers, size_t index, std::string& error) {
+    const std::string where = "accessors[" + std::to_string(index) + "]";
+    const json& list = doc.json.value("accessors", json::array());
+    if (!list.is_array() || index >= list.size() || !list[index].is_object()) {
+        error = where + ": does not exist";
+        return std::nullopt;
+    }
+    const json& a = list[index];
+    AccessorData out;
+    uint64_t count = 0, type = 0, offset = 0, view = UINT64_MAX;
+    if (!member_uint(a, "count", UINT64_MAX, count, where, error) ||
+        !member_uint(a, "componentType", 0, type, where, error) ||
+        !member_uint(a, "byteOffset", 0, offset, where, error) || !member_uint(a, "bufferView", UINT64_MAX, view, where, error))
+        return std::nullopt;
+    out.components = a.contains("type") && a["type"].is_string() ? component_count(a["type"].get<std::string>()) : 0;
+    out.component_type = static_cast<int>(std::min<uint64_t>(type, 1 << 20));
+    if (count == UINT64_MAX || out.components == 0 || component_size(out.component_type) == 0) {
+        error = where + ": count, a known type and a known componentType are required";
+        return std::nullopt;
+    }
+    out.normalized = a.value("normalized", false);
+    // Refuse before allocating: the data must fit in its view, or (no view, sparse only)
+    // the count must not exceed what a document of this size could describe.
+    if (view == UINT64_MAX && !a.contains("sparse")) {
+        error = where + ": no bufferView and no sparse values";
+        return std::nullopt;
+    }
+    if (view == UINT64_MAX && count > 64 * doc.source->size() + (1u << 20)) {
+        error = where + ": count " + std::to_string(count) + " is implausible for a file of " +
+                std::to_string(doc.source->size()) + " bytes";
+        return std::nullopt;
+    }
+    if (view != UINT64_MAX) {
+        uint64_t stride = 0, length = 0;
+        if (!view_bytes(doc, buffers, view, stride, length, where, error)) return std::nullopt;
+        uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
+        uint64_t step = stride ? stride : element;
+        if (count > 0 && (count - 1 > length / step || offset > length)) {
+            error = where + ": count " + std::to_string(count) + " × stride " + std::to_string(step) +
+                    " exceeds bufferView " + std::to_string(view) + " (" + std::to_string(length) + " bytes)";
+            return std::nullopt;
+        }
+    }
+    out.count = static_cast<size_t>(count);
+    out.values.assign(out.count * out.components, 0.0);
+    if (view != UINT64_MAX &&
+        !read_elements(doc, buffers, view, offset, count, out.components, out.component_type, out.normalized, out.values,
+                       out.components, nullptr, where, error))
+        return std::nullopt;
+
+    auto sparse = a.find("sparse");
+    if (sparse == a.end()) return out;
+    const std::string swhere = where + ".sparse";
+    if (!sparse->is_object() || !sparse->contains("indices") || !sparse->contains("values") ||
+        !(*sparse)["indices"].is_object() || !(*sparse)["values"].is_object()) {
+        error = swhere + ": indices and values are required";
+        return std::nullopt;
+    }
+    uint64_t scount = 0, itype = 0, iview = 0, ioffset = 0, vview = 0, voffset = 0;
+    const json& si = (*sparse)["indices"];
+    const json& sv = (*sparse)["values"];
+    if (!member_uint(*sparse, "count", UINT64_MAX, scount, swhere, error) ||
+        !member_uint(si, "bufferView", UINT64_MAX, iview, swhere + ".indices", error) ||
+        !member_uint(si, "componentType", 0, itype, swhere + ".indices", error) ||
+        !member_uint(si, "byteOffset", 0, ioffset, swhere + ".indices", error) ||
+        !member_uint(sv, "bufferView", UINT64_MAX, vview, swhere + ".values", error) ||
+        !member_uint(sv, "byteOffset", 0, voffset, swhere + ".values", error))
+        return std::nullopt;
+    if (scount == UINT64_MAX || scount > count || (itype != 5121 && itype != 5123 && itype != 5125)) {
+        error = swhere + ": count must be at most " + std::to_string(count) + " and indices unsigned integers";
+        return std::nullopt;
+    }
+    std::vector<double> raw(static_cast<size_t>(scount));
+    if (!read_elements(doc, buffers, iview, ioffset, scount, 1, static_cast<int>(itype), false, raw, 1, nullptr,
+                       swhere + ".indices", error))
+        return std::nullopt;
+    std::vector<uint64_t> targets(raw.size());
+    for (size_t i = 0; i < raw.size(); ++i) {
+        if (raw[i] >= static_cast<double>(count)) {
+            error = swhere + ".indices[" + std::to_string(i) + "]: " + std::to_string(static_cast<uint64_t>(raw[i])) +
+                    " is past the accessor's count " + std::to_string(count);
+            return std::nullopt;
+        }
+        targets[i] = static_cast<uint64_t>(raw[i]);
+    }
+    if (!read_elements(doc, buffers, vview, voffset, scount, out.components, out.component_type, out.normalized,
+                       out.values, out.components, &targets, swhere + ".values", error))
+        return std::nullopt;
+    return out;
+}
+
+}  // namespace shrt

@@ -1,0 +1,305 @@
+#include "ops/lint_checks.hpp"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "gltf/accessor.hpp"
+#include "gltf/node_graph.hpp"
+#include "gltf/node_transform.hpp"
+#include "text/number_text.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+constexpr double kQuaternionTolerance = 5e-6;  // | |q| − 1 |, as glTF-Validator's ROTATION_NON_UNIT
+constexpr double kNormalTolerance = 1e-3;      // | |n| − 1 |, CLI.md
+
+std::string num(double v) { return format_significant(v, 6); }
+
+class Collector {
+public:
+    Collector(const LintPolicy& policy, std::vector<Finding>& out) : policy_(policy), out_(out) {}
+    bool enabled(std::string_view id) const { return index(id) >= 0 && policy_.enabled[index(id)]; }
+    void add(std::string_view id, std::string location, std::string pointer, std::string message, std::string fix = {}) {
+        int i = index(id);
+        if (i < 0 || !policy_.enabled[i]) return;
+        out_.push_back({std::string(id), policy_.severity[i], std::move(message), std::move(location), std::move(pointer),
+                        std::move(fix)});
+    }
+
+private:
+    static int index(std::string_view id) {
+        const auto& checks = all_checks();
+        for (size_t i = 0; i < checks.size(); ++i)
+            if (checks[i].id == id) return static_cast<int>(i);
+        return -1;
+    }
+    const LintPolicy& policy_;
+    std::vector<Finding>& out_;
+};
+
+std::set<int> animated_nodes(const json& doc) {
+    std::set<int> out;
+    for (const json& a : doc.value("animations", json::array())) {
+        if (!a.is_object()) continue;
+        for (const json& c : a.value("channels", json::array())) {
+            if (!c.is_object() || !c.contains("target") || !c["target"].is_object()) continue;
+            const json& t = c["target"];
+            if (t.contains("node") && t["node"].is_number_integer() && t.value("path", "") != "weights")
+                out.insert(static_cast<int>(t["node"].get<int64_t>()));
+        }
+    }
+    return out;
+}
+
+std::string largest_shear(const Shear& h) {
+    const char* name = "xy";
+    double v = h.xy;
+    if (std::fabs(h.xz) > std::fabs(v)) name = "xz", v = h.xz;
+    if (std::fabs(h.yz) > std::fabs(v)) name = "yz", v = h.yz;
+    return std::string("shear ") + name + "=" + num(v);
+}
+
+void lint_nodes(const Document& doc, const LintPolicy& policy, Collector& out) {
+    const json& j = doc.json;
+    NodeGraph graph = build_node_graph(j);
+    for (const std::string& p : graph.problems) out.add("node-graph", "", "/nodes", p);
+    const size_t n = node_count(j);
+    const std::set<int> animated = animated_nodes(j);
+    Convention c;
+    c.orders = {policy.order};
+    c.tolerances.shear = policy.shear_tolerance;
+
+    std::vector<std::optional<NodeTransform>> local(n);
+    for (size_t i = 0; i < n; ++i) {
+        const json& node = j["nodes"][i];
+        if (!node.is_object()) continue;
+        std::string label = "node " + std::to_string(i);
+        if (node.contains("name") && node["name"].is_string()) label += " \"" + node["name"].get<std::string>() + "\"";
+        const std::string pointer = "/nodes/" + std::to_string(i);
+        std::string why;
+        local[i] = read_node_transform(node, why);
+        if (!local[i]) {
+            bool finite = why.find("not finite") == std::string::npos;
+            out.add(finite ? "invalid-transform" : "non-finite", label, pointer, why);
+            continue;
+        }
+        const NodeTransform& t = *local[i];
+        if (t.has_matrix && t.has_trs)
+            out.add("matrix-and-trs", label, pointer, "has both matrix and translation/rotation/scale; the matrix is used",
+                    "shrt rewrite --to trs");
+        TransformReport r = report_transform(t.matrix, c);
+        const Decomposition& d = r.decomposition;
+        if (t.has_matrix) {
+            if (!d.affine) {
+                out.add("non-affine-matrix", label, pointer + "/matrix",
+                        "bottom row " + num(d.bottom_row.x) + " " + num(d.bottom_row.y) + " " + num(d.bottom_row.z) + " " +
+                            num(d.bottom_row.w) + " is not 0 0 0 1");
+                continue;
+            }
+            if (has_shear(d.shear, policy.shear_tolerance))
+                out.add("matrix-not-trs", label, pointer + "/matrix",
+                        largest_shear(d.shear) + " exceeds " + num(policy.shear_tolerance), "shrt rewrite --shear split");
+            if (t.matrix == mat4(1.0))
+                out.add("identity-matrix", label, pointer + "/matrix", "matrix is the identity", "shrt rewrite --to trs");
+            if (animated.count(static_cast<int>(i)))
+                out.add("animated-node-matrix", label, pointer, "animated, but uses a matrix (animation needs TRS)",
+                        "shrt rewrite --to trs");
+        }
+        if (t.source == TransformSource::trs && node.contains("rotation")) {
+            double len = glm::length(t.rotation);
+            if (std::fabs(len - 1.0) > kQuaternionTolerance)
+                out.add("non-unit-quaternion", label, pointer + "/rotation",
+                        "rotation length " + format_significant(len, 9) + " is not 1");
+        }
+        if (d.affine) {
+            if (d.determinant < 0.0)
+                out.add("reflection", label, pointer, "determinant " + num(d.determinant) + ": mirrored, winding flips");
+            if (d.singular)
+                out.add("singular-transform", label, pointer,
+                        "scale " + num(d.scale.x) + " " + num(d.scale.y) + " " + num(d.scale.z) + " has a zero");
+            else if (!is_uniform_scale(d.scale, c.tolerances.uniform_scale))
+                out.add("non-uniform-scale", label, pointer,
+                        "scale " + num(std::fabs(d.scale.x)) + " " + num(std::fabs(d.scale.y)) + " " +
+                            num(std::fabs(d.scale.z)));
+            if (!r.euler.empty() && r.euler[0].gimbal_lock && t.source != TransformSource::none)
+                out.add("gimbal-lock", label, pointer,
+                        "rotation at gimbal lock in " + sequence_name(policy.order) + " (middle angle " +
+                            num(radians_to_degrees(r.euler[0].radians.y)) + " deg)");
+        }
+    }
+
+    // World transforms, walking the checked forest only.
+    std::vector<mat4> world(n, mat4(1.0));
+    std::vector<bool> known(n, false);
+    for (int i : graph.order) {
+        if (!local[i]) continue;
+        int p = graph.parent[i];
+        if (p >= 0 && !known[p]) continue;
+        world[i] = p >= 0 ? world[p] * local[i]->matrix : local[i]->matrix;
+        known[i] = true;
+        const json& node = j["nodes"][i];
+        std::string label = "node " + std::to_string(i);
+        if (node.contains("name") && node["name"].is_string()) label += " \"" + node["name"].get<std::string>() + "\"";
+        const std::string pointer = "/nodes/" + std::to_string(i);
+        if (node.contains("skin") && world[i] != mat4(1.0))
+            out.add("skinned-node-transform", label, pointer,
+                    "skinned mesh node has a non-identity world transform, which renderers ignore");
+        if (p >= 0 && out.enabled("world-shear")) {
+            Decomposition wd = decompose(world[i]);
+            Decomposition ld = decompose(local[i]->matrix);
+            if (wd.affine && has_shear(wd.shear, policy.shear_tolerance) && !has_shear(ld.shear, policy.shear_tolerance) &&
+                !has_shear(decompose(world[p]).shear, policy.shear_tolerance))
+                out.add("world-shear", label, pointer,
+                        "world " + largest_shear(wd.shear) + " from a non-uniform scale above a rotated node");
+        }
+    }
+}
+
+// Every accessor a mesh primitive uses as an attribute, with its semantic; morph targets
+// are marked, since their NORMAL deltas are not unit vectors.
+struct AttributeUse {
+    std::string semantic;
+    bool target = false;
+};
+
+void lint_accessors(const Document& doc, Collector& out) {
+    std::map<size_t, AttributeUse> uses;
+    for (const json& mesh : doc.json.value("meshes", json::array())) {
+        if (!mesh.is_object()) continue;
+        for (const json& prim : mesh.value("primitives", json::array())) {
+            if (!prim.is_object()) continue;
+            auto note = [&](const json& attributes, bool target) {
+                if (!attributes.is_object()) return;
+                for (auto it = attributes.begin(); it != attributes.end(); ++it)
+                    if (it->is_number_unsigned()) uses.emplace(it->get<size_t>(), AttributeUse{it.key(), target});
+            };
+            note(prim.value("attributes", json::object()), false);
+            for (const json& t : prim.value("targets", json::array())) note(t, true);
+        }
+    }
+    BufferCache buffers(doc);
+    for (const auto& [index, use] : uses) {
+        const std::string label = "accessor " + std::to_string(index) + " (" + use.semantic + (use.target ? ", morph target" : "") + ")";
+        const std::string pointer = "/accessors/" + std::to_string(index);
+        if (!out.enabled("non-finite") && !out.enabled("non-unit-normal") && !out.enabled("invalid-tangent-w")) return;
+        std::string error;
+        std::optional<AccessorData> a = read_accessor(doc, buffers, index, error);
+        if (!a) {
+            out.add("invalid-accessor", label, pointer, error);
+            continue;
+        }
+        size_t bad = 0, first = 0;
+        for (size_t i = 0; i < a->count; ++i)
+            for (int k = 0; k < a->components; ++k)
+                if (!std::isfinite(a->values[i * a->components + k])) {
+                    if (bad++ == 0) first = i;
+                    break;
+                }
+        if (bad)
+            out.add("non-finite", label, pointer,
+                    std::to_string(bad) + " of " + std::to_string(a->count) + " elements hold NaN or infinity (first: element " +
+                        std::to_string(first) + ")");
+        if (use.semantic == "NORMAL" && !use.target && a->components == 3) {
+            size_t off = 0, worst_at = 0;
+            double worst = 0;
+            for (size_t i = 0; i < a->count; ++i) {
+                const double* v = &a->values[i * 3];
+                double dev = std::fabs(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - 1.0);
+                if (dev > kNormalTolerance) {
+                    ++off;
+                    if (dev > worst) worst = dev, worst_at = i;
+                }
+            }
+            if (off)
+                out.add("non-unit-normal", label, pointer,
+                        std::to_string(off) + " of " + std::to_string(a->count) + " normals are off unit length by more than " +
+                            num(kNormalTolerance) + " (worst " + num(worst) + " at element " + std::to_string(worst_at) + ")");
+        }
+        if (use.semantic == "TANGENT" && !use.target && a->components == 4) {
+            size_t badw = 0, at = 0;
+            double example = 0;
+            for (size_t i = 0; i < a->count; ++i) {
+                double w = a->values[i * 4 + 3];
+                if (w != 1.0 && w != -1.0) {
+                    if (badw++ == 0) at = i, example = w;
+                }
+            }
+            if (badw)
+                out.add("invalid-tangent-w", label, pointer,
+                        std::to_string(badw) + " of " + std::to_string(a->count) + " tangents have w other than 1 or -1 (w=" +
+                            num(example) + " at element " + std::to_string(at) + ")");
+        }
+    }
+}
+
+}  // namespace
+
+std::string_view severity_name(Severity s) {
+    switch (s) {
+        case Severity::error: return "error";
+        case Severity::warning: return "warning";
+        case Severity::info: return "info";
+    }
+    return "error";
+}
+
+std::optional<Severity> parse_severity(std::string_view name) {
+    if (name == "error") return Severity::error;
+    if (name == "warning") return Severity::warning;
+    if (name == "info") return Severity::info;
+    return std::nullopt;
+}
+
+const std::vector<CheckInfo>& all_checks() {
+    static const std::vector<CheckInfo> checks = {
+        {"matrix-not-trs", Severity::error, "node matrix has shear beyond tolerance", "NODE_MATRIX_NON_TRS"},
+        {"non-affine-matrix", Severity::error, "node matrix bottom row is not 0 0 0 1", "NODE_MATRIX_NON_TRS"},
+        {"matrix-and-trs", Severity::error, "node has both matrix and TRS", "NODE_MATRIX_TRS"},
+        {"animated-node-matrix", Severity::error, "animation targets a node that uses a matrix", ""},
+        {"non-unit-quaternion", Severity::error, "rotation not unit length", "ROTATION_NON_UNIT"},
+        {"non-finite", Severity::error, "NaN or infinity in a transform or vertex attribute", ""},
+        {"node-graph", Severity::error, "cycle or node with several parents", "NODE_LOOP, NODE_PARENT_OVERRIDE"},
+        {"invalid-tangent-w", Severity::error, "TANGENT w not +1 or -1", ""},
+        {"invalid-transform", Severity::error, "node transform member of the wrong type or size", ""},
+        {"invalid-accessor", Severity::error, "vertex attribute data that cannot be read", ""},
+        {"non-unit-normal", Severity::warning, "NORMAL length off 1 by more than 1e-3", ""},
+        {"reflection", Severity::warning, "negative determinant: mirrored node, winding flips", ""},
+        {"singular-transform", Severity::warning, "a zero scale", ""},
+        {"skinned-node-transform", Severity::warning, "skinned mesh node with a non-identity transform (ignored by renderers)",
+         ""},
+        {"world-shear", Severity::warning, "world transform sheared by a non-uniform scale above a rotated child", ""},
+        {"identity-matrix", Severity::info, "matrix present but identity", "NODE_MATRIX_DEFAULT"},
+        {"non-uniform-scale", Severity::info, "scale differs by axis", ""},
+        {"gimbal-lock", Severity::info, "rotation at gimbal lock in the chosen --order", ""},
+        {"index-out-of-range", Severity::error, "OBJ face refers to a vertex that does not exist", ""},
+        {"malformed-line", Severity::error, "OBJ statement that does not parse", ""},
+    };
+    return checks;
+}
+
+const CheckInfo* find_check(std::string_view id) {
+    for (const CheckInfo& c : all_checks())
+        if (c.id == id) return &c;
+    return nullptr;
+}
+
+LintPolicy::LintPolicy() {
+    for (const CheckInfo& c : all_checks()) {
+        enabled.push_back(true);
+        severity.push_back(c.severity);
+    }
+}
+
+std::vector<Finding> lint_document(const Document& doc, const LintPolicy& policy) {
+    std::vector<Finding> findings;
+    Collector out(policy, findings);
+    lint_nodes(doc, policy, out);
+    lint_accessors(doc, out);
+    return findings;
+}
+
+}  // namespace shrt

@@ -1,0 +1,61 @@
+// shrt lint's checks (CLI.md, lint): stable ids, default severities, a finding per problem
+// with the measured value in its message and the shrt command that fixes it, if any.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gltf/document.hpp"
+#include "report/transform_report.hpp"
+
+namespace shrt {
+
+enum class Severity { info = 0, warning = 1, error = 2 };
+
+std::string_view severity_name(Severity s);
+std::optional<Severity> parse_severity(std::string_view name);
+
+struct CheckInfo {
+    std::string_view id;
+    Severity severity;
+    std::string_view summary;
+    std::string_view validator_code;  // the glTF-Validator code it matches, or empty
+};
+
+// Every check, in the order of CLI.md's table.
+const std::vector<CheckInfo>& all_checks();
+const CheckInfo* find_check(std::string_view id);
+
+struct Finding {
+    std::string id;
+    Severity severity = Severity::error;
+    std::string message;
+    std::string location;  // "node 3 \"Wheel.L\"", "accessor 2", or empty for the file
+    std::string pointer;   // JSON pointer, e.g. "/nodes/3"
+    std::string fix;       // e.g. "shrt rewrite --shear split"
+};
+
+struct LintPolicy {
+    std::vector<bool> enabled;        // by index of all_checks()
+    std::vector<Severity> severity;   // by index of all_checks()
+    double shear_tolerance = 1e-6;
+    Sequence order{{0, 1, 2}};
+    LintPolicy();
+};
+
+// The findings for one glTF document, in node then accessor order.
+std::vector<Finding> lint_document(const Document& doc, const LintPolicy& policy);
+
+}  // namespace shrt
+
+namespace shrt {
+
+// Wavefront OBJ: non-finite, non-unit-normal, index-out-of-range (a face referring to a
+// vertex, texture coordinate or normal that does not exist, or index 0) and malformed-line
+// (a v, vt, vn or f statement that does not parse). Streams the file; memory stays flat.
+std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy);
+
+}  // namespace shrt

@@ -1,0 +1,117 @@
+#include "report/lint_output.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+std::string located(const Finding& f) { return f.location.empty() ? f.message : f.location + ": " + f.message; }
+
+// GitHub annotation properties and messages escape %, CR, LF (and , : in properties).
+std::string escape_github(const std::string& s, bool property) {
+    std::string out;
+    for (char c : s) {
+        if (c == '%') out += "%25";
+        else if (c == '\r') out += "%0D";
+        else if (c == '\n') out += "%0A";
+        else if (property && c == ':') out += "%3A";
+        else if (property && c == ',') out += "%2C";
+        else out += c;
+    }
+    return out;
+}
+
+std::string_view sarif_level(Severity s) {
+    return s == Severity::error ? "error" : s == Severity::warning ? "warning" : "note";
+}
+
+}  // namespace
+
+LintSummary summarize(const std::vector<LintedFile>& files) {
+    LintSummary s;
+    s.files = files.size();
+    for (const LintedFile& f : files)
+        for (const Finding& x : f.findings)
+            ++(x.severity == Severity::error ? s.errors : x.severity == Severity::warning ? s.warnings : s.infos);
+    return s;
+}
+
+std::string lint_text(const LintedFile& file) {
+    std::string out;
+    for (const Finding& f : file.findings) {
+        out += file.file + ": ";
+        if (!f.location.empty()) out += f.location + ": ";
+        out += std::string(severity_name(f.severity)) + " " + f.id + ": " + f.message;
+        if (!f.fix.empty()) out += " (fix: " + f.fix + ")";
+        out += '\n';
+    }
+    return out;
+}
+
+std::string lint_text_summary(const LintSummary& s) {
+    auto plural = [](size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); };
+    return plural(s.files, "file") + ": " + plural(s.errors, "error") + ", " + plural(s.warnings, "warning") + ", " +
+           std::to_string(s.infos) + " info\n";
+}
+
+std::string lint_github(const LintedFile& file) {
+    std::string out;
+    for (const Finding& f : file.findings) {
+        const char* command = f.severity == Severity::error ? "error" : f.severity == Severity::warning ? "warning" : "notice";
+        std::string message = located(f) + (f.fix.empty() ? "" : " (fix: " + f.fix + ")");
+        out += std::string("::") + command + " file=" + escape_github(file.file, true) + ",title=" + escape_github(f.id, true) +
+               "::" + escape_github(message, false) + "\n";
+    }
+    return out;
+}
+
+json lint_json(const std::vector<LintedFile>& files) {
+    json doc;
+    doc["shrt"] = SHRT_VERSION;
+    json list = json::array();
+    for (const LintedFile& f : files) {
+        json findings = json::array();
+        for (const Finding& x : f.findings) {
+            json j = {{"id", x.id}, {"severity", severity_name(x.severity)}, {"location", x.location}};
+            if (!x.pointer.empty()) j["pointer"] = x.pointer;
+            j["message"] = x.message;
+            if (!x.fix.empty()) j["fix"] = x.fix;
+            findings.push_back(std::move(j));
+        }
+        list.push_back({{"file", f.file}, {"findings", std::move(findings)}});
+    }
+    doc["files"] = std::move(list);
+    LintSummary s = summarize(files);
+    doc["summary"] = {{"files", s.files}, {"error", s.errors}, {"warning", s.warnings}, {"info", s.infos}};
+    return doc;
+}
+
+json lint_sarif(const std::vector<LintedFile>& files) {
+    json rules = json::array();
+    auto rule = [](std::string_view id, std::string_view text, Severity s) {
+        return json{{"id", id},
+                    {"shortDescription", {{"text", text}}},
+                    {"defaultConfiguration", {{"level", sarif_level(s)}}}};
+    };
+    for (const CheckInfo& c : all_checks()) rules.push_back(rule(c.id, c.summary, c.severity));
+    rules.push_back(rule("unreadable", "the file could not be read or parsed", Severity::error));
+
+    json results = json::array();
+    for (const LintedFile& f : files)
+        for (const Finding& x : f.findings) {
+            json location = {{"physicalLocation", {{"artifactLocation", {{"uri", f.file}}}}}};
+            if (!x.location.empty()) location["logicalLocations"] = json::array({{{"fullyQualifiedName", x.location}}});
+            if (!x.pointer.empty()) location["properties"] = {{"jsonPointer", x.pointer}};
+            json result = {{"ruleId", x.id},
+                           {"level", sarif_level(x.severity)},
+                           {"message", {{"text", x.message + (x.fix.empty() ? "" : " (fix: " + x.fix + ")")}}},
+                           {"locations", json::array({location})}};
+            results.push_back(std::move(result));
+        }
+    json driver = {{"name", "shrt"}, {"version", SHRT_VERSION}, {"rules", std::move(rules)}};
+    return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
+            {"version", "2.1.0"},
+            {"runs", json::array({{{"tool", {{"driver", std::move(driver)}}}, {"results", std::move(results)}}})}};
+}
+
+}  // namespace shrt

@@ -1,0 +1,34 @@
+// shrt lint output: text, JSON, SARIF 2.1.0 and GitHub workflow annotations.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ops/lint_checks.hpp"
+
+namespace shrt {
+
+struct LintedFile {
+    std::string file;
+    std::vector<Finding> findings;  // an unreadable file has one, id "unreadable"
+};
+
+struct LintSummary {
+    size_t files = 0, errors = 0, warnings = 0, infos = 0;
+};
+
+LintSummary summarize(const std::vector<LintedFile>& files);
+
+// "FILE: node 3 "Wheel.L": error matrix-not-trs: MESSAGE (fix: COMMAND)", one a line.
+std::string lint_text(const LintedFile& file);
+std::string lint_text_summary(const LintSummary& summary);
+
+// "::error file=FILE,title=ID::LOCATION: MESSAGE"
+std::string lint_github(const LintedFile& file);
+
+nlohmann::ordered_json lint_json(const std::vector<LintedFile>& files);
+nlohmann::ordered_json lint_sarif(const std::vector<LintedFile>& files);
+
+}  // namespace shrt
