@@ -90,8 +90,11 @@ int run_lint(const LintArgs& args) {
     worker();
     for (std::thread& t : threads) t.join();
 
-    for (size_t i = 0; i < n; ++i)
-        if (unreadable[i]) status = exit_bad_input;
+    for (size_t i = 0; i < n; ++i) {
+        if (!unreadable[i]) continue;
+        print_error(results[i].file, results[i].findings.front().message);
+        status = exit_bad_input;
+    }
     LintSummary summary = summarize(results);
     if (args.format == "json") {
         std::cout << dump_json(lint_json(results), 2) << '\n';

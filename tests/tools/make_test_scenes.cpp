@@ -289,6 +289,11 @@ int main(int argc, char** argv) {
     json singular = graph_doc({{{"name", "Flat"}, {"matrix", column_major({1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 5, 0, 1})}}},
                               {0});
     ok = ok && write(dir / "singular.gltf", shrt::dump_json(singular, 2) + "\n");
+    // For lint's exit codes: nothing to report, and an info-level finding only.
+    ok = ok && write(dir / "clean.gltf",
+                     shrt::dump_json(graph_doc({{{"name", "Plain"}, {"translation", {1.0, 2.0, 3.0}}}}, {0}), 2) + "\n");
+    ok = ok && write(dir / "info-only.gltf",
+                     shrt::dump_json(graph_doc({{{"name", "Stretched"}, {"scale", {1.0, 2.0, 1.0}}}}, {0}), 2) + "\n");
     if (!ok) {
         std::cerr << "make_test_scenes: cannot write to " << dir << "\n";
         return 1;
