@@ -37,6 +37,7 @@ add_library(shrt_gltf STATIC
   gltf/document.cpp
   gltf/glb.cpp
   gltf/node_graph.cpp
+  gltf/node_queries.cpp
   gltf/node_transform.cpp
   gltf/resources.cpp
   gltf/save_document.cpp

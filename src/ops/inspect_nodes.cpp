@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gltf/node_graph.hpp"
+#include "gltf/node_queries.hpp"
 #include "math/quaternion.hpp"
 
 namespace shrt {
@@ -64,15 +65,11 @@ std::optional<InspectResult> inspect_nodes(const Document& doc, const InspectOpt
         if (!local[i] && node.is_object()) result.errors.push_back("nodes[" + std::to_string(i) + "]." + why);
     }
 
-    std::vector<mat4> world(n, mat4(1.0));
-    std::vector<bool> world_known(n, false);
-    for (int i : graph.order) {
-        if (!local[i]) continue;
-        int p = graph.parent[i];
-        if (p >= 0 && !world_known[p]) continue;
-        world[i] = p >= 0 ? world[p] * local[i]->matrix : local[i]->matrix;
-        world_known[i] = true;
-    }
+    std::vector<std::optional<mat4>> matrices(n);
+    for (size_t i = 0; i < n; ++i)
+        if (local[i]) matrices[i] = local[i]->matrix;
+    const std::vector<std::optional<mat4>> world = opt.world ? world_matrices(graph, matrices)
+                                                             : std::vector<std::optional<mat4>>(n);
 
     std::vector<bool> members = opt.scene ? scene_members(j, *opt.scene, graph) : std::vector<bool>(n, true);
     for (size_t i = 0; i < n; ++i) {
@@ -88,7 +85,7 @@ std::optional<InspectResult> inspect_nodes(const Document& doc, const InspectOpt
         e.matrix_and_trs = t.has_matrix && t.has_trs;
         e.local = t.source == TransformSource::trs ? report_authored_trs(t, opt.convention)
                                                    : report_transform(t.matrix, opt.convention);
-        if (opt.world && world_known[i]) e.world = report_transform(world[i], opt.convention);
+        if (world[i]) e.world = report_transform(*world[i], opt.convention);
 
         ++result.summary.nodes;
         if (t.has_matrix) ++result.summary.with_matrix;

@@ -6,6 +6,7 @@
 
 #include "gltf/accessor.hpp"
 #include "gltf/node_graph.hpp"
+#include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
 #include "text/number_text.hpp"
 
@@ -41,20 +42,6 @@ private:
     std::vector<Finding>& out_;
 };
 
-std::set<int> animated_nodes(const json& doc) {
-    std::set<int> out;
-    for (const json& a : doc.value("animations", json::array())) {
-        if (!a.is_object()) continue;
-        for (const json& c : a.value("channels", json::array())) {
-            if (!c.is_object() || !c.contains("target") || !c["target"].is_object()) continue;
-            const json& t = c["target"];
-            if (t.contains("node") && t["node"].is_number_integer() && t.value("path", "") != "weights")
-                out.insert(static_cast<int>(t["node"].get<int64_t>()));
-        }
-    }
-    return out;
-}
-
 std::string largest_shear(const Shear& h) {
     const char* name = "xy";
     double v = h.xy;
@@ -77,8 +64,7 @@ void lint_nodes(const Document& doc, const LintPolicy& policy, Collector& out) {
     for (size_t i = 0; i < n; ++i) {
         const json& node = j["nodes"][i];
         if (!node.is_object()) continue;
-        std::string label = "node " + std::to_string(i);
-        if (node.contains("name") && node["name"].is_string()) label += " \"" + node["name"].get<std::string>() + "\"";
+        const std::string label = node_label(static_cast<int>(i), node, LabelStyle::prose);
         const std::string pointer = "/nodes/" + std::to_string(i);
         std::string why;
         local[i] = read_node_transform(node, why);
@@ -133,26 +119,24 @@ void lint_nodes(const Document& doc, const LintPolicy& policy, Collector& out) {
     }
 
     // World transforms, walking the checked forest only.
-    std::vector<mat4> world(n, mat4(1.0));
-    std::vector<bool> known(n, false);
+    std::vector<std::optional<mat4>> matrices(n);
+    for (size_t i = 0; i < n; ++i)
+        if (local[i]) matrices[i] = local[i]->matrix;
+    std::vector<std::optional<mat4>> world = world_matrices(graph, matrices);
     for (int i : graph.order) {
-        if (!local[i]) continue;
-        int p = graph.parent[i];
-        if (p >= 0 && !known[p]) continue;
-        world[i] = p >= 0 ? world[p] * local[i]->matrix : local[i]->matrix;
-        known[i] = true;
+        if (!world[i]) continue;
         const json& node = j["nodes"][i];
-        std::string label = "node " + std::to_string(i);
-        if (node.contains("name") && node["name"].is_string()) label += " \"" + node["name"].get<std::string>() + "\"";
+        const std::string label = node_label(i, node, LabelStyle::prose);
         const std::string pointer = "/nodes/" + std::to_string(i);
-        if (node.contains("skin") && world[i] != mat4(1.0))
+        int p = graph.parent[i];
+        if (node.contains("skin") && *world[i] != mat4(1.0))
             out.add("skinned-node-transform", label, pointer,
                     "skinned mesh node has a non-identity world transform, which renderers ignore");
         if (p >= 0 && out.enabled("world-shear")) {
-            Decomposition wd = decompose(world[i]);
-            Decomposition ld = decompose(local[i]->matrix);
-            if (wd.affine && has_shear(wd.shear, policy.shear_tolerance) && !has_shear(ld.shear, policy.shear_tolerance) &&
-                !has_shear(decompose(world[p]).shear, policy.shear_tolerance))
+            Decomposition wd = decompose(*world[i]);
+            if (wd.affine && has_shear(wd.shear, policy.shear_tolerance) &&
+                !has_shear(decompose(local[i]->matrix).shear, policy.shear_tolerance) &&
+                !has_shear(decompose(*world[p]).shear, policy.shear_tolerance))
                 out.add("world-shear", label, pointer,
                         "world " + largest_shear(wd.shear) + " from a non-uniform scale above a rotated node");
         }

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "gltf/node_graph.hpp"
+#include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
@@ -14,40 +15,6 @@ namespace shrt {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-// Nodes animated in translation, rotation or scale: glTF requires them to use TRS.
-std::set<int> animated_nodes(const json& doc) {
-    std::set<int> out;
-    auto anims = doc.find("animations");
-    if (anims == doc.end() || !anims->is_array()) return out;
-    for (const json& a : *anims) {
-        if (!a.is_object() || !a.contains("channels") || !a["channels"].is_array()) continue;
-        for (const json& c : a["channels"]) {
-            if (!c.is_object() || !c.contains("target") || !c["target"].is_object()) continue;
-            const json& t = c["target"];
-            std::string path = t.value("path", "");
-            if (t.contains("node") && t["node"].is_number_integer() && path != "weights")
-                out.insert(static_cast<int>(t["node"].get<int64_t>()));
-        }
-    }
-    return out;
-}
-
-// Nodes a skin uses: splitting them would move the joint itself.
-std::set<int> joint_nodes(const json& doc) {
-    std::set<int> out;
-    auto skins = doc.find("skins");
-    if (skins == doc.end() || !skins->is_array()) return out;
-    for (const json& s : *skins) {
-        if (!s.is_object()) continue;
-        if (s.contains("joints") && s["joints"].is_array())
-            for (const json& j : s["joints"])
-                if (j.is_number_integer()) out.insert(static_cast<int>(j.get<int64_t>()));
-        if (s.contains("skeleton") && s["skeleton"].is_number_integer())
-            out.insert(static_cast<int>(s["skeleton"].get<int64_t>()));
-    }
-    return out;
-}
 
 json vec_json(const vec3& v) { return json::array({v.x + 0.0, v.y + 0.0, v.z + 0.0}); }
 
@@ -86,12 +53,6 @@ json matrix_json(const mat4& m) {
     json a = json::array();
     for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4] + 0.0);
     return a;
-}
-
-std::string node_label(int i, const json& node) {
-    std::string label = "nodes[" + std::to_string(i) + "]";
-    if (node.contains("name") && node["name"].is_string()) label += " \"" + node["name"].get<std::string>() + "\"";
-    return label;
 }
 
 std::string shear_text(const Shear& h) {
@@ -150,7 +111,7 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
     for (size_t i = 0; i < n; ++i) {
         json& node = nodes[i];
         const int index = static_cast<int>(i);
-        const std::string label = node_label(index, node);
+        const std::string label = node_label(index, node, LabelStyle::array);
         std::string why;
         std::optional<NodeTransform> t = read_node_transform(node, why);
         if (!t) {

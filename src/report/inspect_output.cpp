@@ -9,14 +9,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-std::string join(std::initializer_list<double> values, int digits) {
-    std::string s;
-    for (double v : values) {
-        if (!s.empty()) s += ' ';
-        s += format_significant(v, digits);
-    }
-    return s;
-}
 
 std::string join(const std::vector<std::string>& words, const char* sep, const char* empty) {
     std::string s;
@@ -35,14 +27,14 @@ std::vector<std::string> transform_cells(const TransformReport& r, const Convent
     if (!d.affine) {
         cells.assign(4 + c.orders.size(), "-");
     } else {
-        cells.push_back(join({d.translation.x, d.translation.y, d.translation.z}, digits));
-        cells.push_back(join({d.quaternion.x, d.quaternion.y, d.quaternion.z, d.quaternion.w}, digits));
+        cells.push_back(join_significant({d.translation.x, d.translation.y, d.translation.z}, digits));
+        cells.push_back(join_significant({d.quaternion.x, d.quaternion.y, d.quaternion.z, d.quaternion.w}, digits));
         for (const EulerAngles& e : r.euler)
-            cells.push_back(join({angle_out(e.radians.x, c.unit), angle_out(e.radians.y, c.unit),
+            cells.push_back(join_significant({angle_out(e.radians.x, c.unit), angle_out(e.radians.y, c.unit),
                                   angle_out(e.radians.z, c.unit)},
                                  digits));
-        cells.push_back(join({d.scale.x, d.scale.y, d.scale.z}, digits));
-        cells.push_back(join({d.shear.xy, d.shear.xz, d.shear.yz}, digits));
+        cells.push_back(join_significant({d.scale.x, d.scale.y, d.scale.z}, digits));
+        cells.push_back(join_significant({d.shear.xy, d.shear.xz, d.shear.yz}, digits));
     }
     cells.push_back(format_significant(d.determinant, digits));
     cells.push_back(d.affine ? format_significant(r.reconstruction_error, digits) : "-");

@@ -23,14 +23,6 @@ void write_row(std::ostream& out, std::string_view label, const std::string& val
     out << values << '\n';
 }
 
-std::string join(std::initializer_list<double> values, int digits) {
-    std::string s;
-    for (double v : values) {
-        if (!s.empty()) s += ' ';
-        s += format_significant(v, digits);
-    }
-    return s;
-}
 
 }  // namespace
 
@@ -102,21 +94,21 @@ void write_transform_text(std::ostream& out, const TransformReport& r, const Con
     const Decomposition& d = r.decomposition;
     if (!d.affine) {
         const vec4& b = d.bottom_row;
-        write_row(out, "bottom row", join({b.x, b.y, b.z, b.w}, digits) + "  (not affine: no decomposition)");
+        write_row(out, "bottom row", join_significant({b.x, b.y, b.z, b.w}, digits) + "  (not affine: no decomposition)");
     } else {
         const vec3& t = d.translation;
         const quat& q = d.quaternion;
-        write_row(out, "translation", join({t.x, t.y, t.z}, digits));
-        write_row(out, "quaternion xyzw", join({q.x, q.y, q.z, q.w}, digits));
+        write_row(out, "translation", join_significant({t.x, t.y, t.z}, digits));
+        write_row(out, "quaternion xyzw", join_significant({q.x, q.y, q.z, q.w}, digits));
         for (size_t i = 0; i < c.orders.size(); ++i) {
             vec3 a = r.euler[i].radians;
             std::string label = "euler " + sequence_name(c.orders[i]) + " (" + std::string(unit_name(c.unit)) + ")";
             write_row(out, label,
-                      join({angle_out(a.x, c.unit), angle_out(a.y, c.unit), angle_out(a.z, c.unit)}, digits) +
+                      join_significant({angle_out(a.x, c.unit), angle_out(a.y, c.unit), angle_out(a.z, c.unit)}, digits) +
                           (r.euler[i].gimbal_lock ? "  gimbal lock" : ""));
         }
-        write_row(out, "scale", join({d.scale.x, d.scale.y, d.scale.z}, digits));
-        write_row(out, "shear xy xz yz", join({d.shear.xy, d.shear.xz, d.shear.yz}, digits));
+        write_row(out, "scale", join_significant({d.scale.x, d.scale.y, d.scale.z}, digits));
+        write_row(out, "shear xy xz yz", join_significant({d.shear.xy, d.shear.xz, d.shear.yz}, digits));
     }
     write_row(out, "determinant", format_significant(d.determinant, digits));
     if (d.affine) write_row(out, "reconstruction error", format_significant(r.reconstruction_error, digits));

@@ -48,6 +48,15 @@ std::string format_shortest(double value) { return to_text(value, std::nullopt);
 
 std::string format_significant(double value, int digits) { return to_text(value, digits); }
 
+std::string join_significant(std::initializer_list<double> values, int digits) {
+    std::string s;
+    for (double v : values) {
+        if (!s.empty()) s += ' ';
+        s += format_significant(v, digits);
+    }
+    return s;
+}
+
 std::vector<std::string_view> split_number_list(std::string_view text) {
     // Commas separate fields; whitespace separates tokens within a field. A field with no
     // token (",," or a trailing comma) yields an empty token for the caller to reject.

@@ -18,6 +18,9 @@ std::string format_shortest(double value);
 // At most `digits` significant digits (like %g); -0 is written as 0.
 std::string format_significant(double value, int digits);
 
+// Values to `digits` significant digits, separated by single spaces: "1 0.5 -2".
+std::string join_significant(std::initializer_list<double> values, int digits);
+
 // Tokens separated by spaces, tabs or commas (empty tokens between commas are kept, so
 // "1,,2" is an error for the caller rather than silently two numbers).
 std::vector<std::string_view> split_number_list(std::string_view text);

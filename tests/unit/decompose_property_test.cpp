@@ -13,6 +13,18 @@ namespace {
 
 using test::ld;
 
+// H·S of a decomposition, in long double.
+test::LMat3 shear_times_scale(const Decomposition& d) {
+    test::LMat3 hs;
+    hs[0][0] = d.scale.x;
+    hs[1][0] = static_cast<ld>(d.shear.xy) * d.scale.y;
+    hs[1][1] = d.scale.y;
+    hs[2][0] = static_cast<ld>(d.shear.xz) * d.scale.z;
+    hs[2][1] = static_cast<ld>(d.shear.yz) * d.scale.z;
+    hs[2][2] = d.scale.z;
+    return hs;
+}
+
 struct Worst {
     ld reconstruction = 0, orthogonality = 0, determinant = 0, quaternion_norm = 0, quaternion_matrix = 0;
 };
@@ -39,13 +51,7 @@ Worst check_random_matrices(uint64_t seed, int count) {
         Decomposition d = decompose(affine(a, t));
         if (d.singular) continue;  // scale ratios stay below 1e12 · 4: never expected
         test::LMat3 r = test::to_long(d.rotation);
-        test::LMat3 hs;
-        hs[0][0] = d.scale.x;
-        hs[1][0] = static_cast<ld>(d.shear.xy) * d.scale.y;
-        hs[1][1] = d.scale.y;
-        hs[2][0] = static_cast<ld>(d.shear.xz) * d.scale.z;
-        hs[2][1] = static_cast<ld>(d.shear.yz) * d.scale.z;
-        hs[2][2] = d.scale.z;
+        test::LMat3 hs = shear_times_scale(d);
         test::LMat3 rhs = test::mul(r, hs);
         w.reconstruction = std::max(w.reconstruction, test::max_abs_diff<3>(a, rhs) / test::max_abs<3>(a));
         w.orthogonality = std::max(w.orthogonality, test::max_abs_diff<3>(test::mul(test::transpose(r), r),
@@ -96,13 +102,7 @@ TEST(DecomposeProperty, OrthonormalForNearlyParallelColumns) {
         ASSERT_FALSE(d.singular) << i;
         test::LMat3 r = test::to_long(d.rotation);
         worst_orth = std::max(worst_orth, test::max_abs_diff<3>(test::mul(test::transpose(r), r), test::identity_long()));
-        test::LMat3 hs;
-        hs[0][0] = d.scale.x;
-        hs[1][0] = static_cast<ld>(d.shear.xy) * d.scale.y;
-        hs[1][1] = d.scale.y;
-        hs[2][0] = static_cast<ld>(d.shear.xz) * d.scale.z;
-        hs[2][1] = static_cast<ld>(d.shear.yz) * d.scale.z;
-        hs[2][2] = d.scale.z;
+        test::LMat3 hs = shear_times_scale(d);
         worst_rec = std::max(worst_rec, test::max_abs_diff<3>(a, test::mul(r, hs)) / test::max_abs<3>(a));
     }
     std::printf("nearly parallel columns, condition 1e4..1e12: orthogonality %.3Lg, reconstruction %.3Lg\n",

@@ -1,0 +1,56 @@
+#include "gltf/node_queries.hpp"
+
+namespace shrt {
+
+using json = nlohmann::ordered_json;
+
+std::set<int> animated_nodes(const json& doc) {
+    std::set<int> out;
+    auto anims = doc.find("animations");
+    if (anims == doc.end() || !anims->is_array()) return out;
+    for (const json& a : *anims) {
+        if (!a.is_object() || !a.contains("channels") || !a["channels"].is_array()) continue;
+        for (const json& c : a["channels"]) {
+            if (!c.is_object() || !c.contains("target") || !c["target"].is_object()) continue;
+            const json& t = c["target"];
+            if (t.contains("node") && t["node"].is_number_integer() && t.value("path", "") != "weights")
+                out.insert(static_cast<int>(t["node"].get<int64_t>()));
+        }
+    }
+    return out;
+}
+
+std::set<int> joint_nodes(const json& doc) {
+    std::set<int> out;
+    auto skins = doc.find("skins");
+    if (skins == doc.end() || !skins->is_array()) return out;
+    for (const json& s : *skins) {
+        if (!s.is_object()) continue;
+        if (s.contains("joints") && s["joints"].is_array())
+            for (const json& j : s["joints"])
+                if (j.is_number_integer()) out.insert(static_cast<int>(j.get<int64_t>()));
+        if (s.contains("skeleton") && s["skeleton"].is_number_integer())
+            out.insert(static_cast<int>(s["skeleton"].get<int64_t>()));
+    }
+    return out;
+}
+
+std::string node_label(int index, const json& node, LabelStyle style) {
+    std::string label = style == LabelStyle::array ? "nodes[" + std::to_string(index) + "]" : "node " + std::to_string(index);
+    if (node.is_object() && node.contains("name") && node["name"].is_string())
+        label += " \"" + node["name"].get<std::string>() + "\"";
+    return label;
+}
+
+std::vector<std::optional<mat4>> world_matrices(const NodeGraph& graph, const std::vector<std::optional<mat4>>& local) {
+    std::vector<std::optional<mat4>> world(local.size());
+    for (int i : graph.order) {
+        if (!local[i]) continue;
+        int p = graph.parent[i];
+        if (p >= 0 && !world[p]) continue;
+        world[i] = p >= 0 ? *world[p] * *local[i] : *local[i];
+    }
+    return world;
+}
+
+}  // namespace shrt
