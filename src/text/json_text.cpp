@@ -12,6 +12,22 @@ using json = nlohmann::ordered_json;
 
 bool is_container(const json& v) { return v.is_object() || v.is_array(); }
 
+// Most keys and strings need no escaping; those are copied as they are, the rest go
+// through nlohmann's escaper (which also checks UTF-8).
+void write_string(std::string& out, const std::string& s) {
+    bool plain = std::none_of(s.begin(), s.end(), [](char c) {
+        auto u = static_cast<unsigned char>(c);
+        return u < 0x20 || u == '"' || u == '\\' || u >= 0x80;
+    });
+    if (!plain) {
+        out += json(s).dump();
+        return;
+    }
+    out += '"';
+    out += s;
+    out += '"';
+}
+
 struct Style {
     int indent;
     JsonZero zero;
@@ -36,7 +52,8 @@ void write_scalar(std::string& out, const json& v, const Style& style) {
         }
         case json::value_t::number_integer: out += std::to_string(v.get<int64_t>()); break;
         case json::value_t::number_unsigned: out += std::to_string(v.get<uint64_t>()); break;
-        default: out += v.dump(); break;  // strings (escaped), booleans, null
+        case json::value_t::string: write_string(out, v.get_ref<const std::string&>()); break;
+        default: out += v.dump(); break;  // booleans, null
     }
 }
 
@@ -62,7 +79,7 @@ void write_object(std::string& out, const json& v, const Style& style, int depth
     for (auto it = v.begin(); it != v.end(); ++it) {
         if (!first) out += ',';
         if (indent >= 0) newline(out, indent, depth + 1);
-        out += json(it.key()).dump();
+        write_string(out, it.key());
         out += indent >= 0 ? ": " : ":";
         write(out, it.value(), style, depth + 1);
         first = false;
