@@ -46,32 +46,33 @@ NodeGraph build_node_graph(const nlohmann::ordered_json& doc) {
     std::vector<std::vector<int>> children(n);
     for (size_t i = 0; i < n; ++i) {
         const auto& node = doc["nodes"][i];
-        const std::string where = "nodes[" + std::to_string(i) + "]";
+        // Built only for a message: most nodes never need it.
+        auto where = [i] { return "nodes[" + std::to_string(i) + "]"; };
         if (!node.is_object()) {
-            g.problems.push_back(where + ": not an object");
+            g.problems.push_back(where() + ": not an object");
             continue;
         }
         auto list = node.find("children");
         if (list == node.end()) continue;
         if (!list->is_array()) {
-            g.problems.push_back(where + ".children: not an array");
+            g.problems.push_back(where() + ".children: not an array");
             continue;
         }
         for (size_t k = 0; k < list->size(); ++k) {
             const auto& c = (*list)[k];
             if (!c.is_number_integer() || c.get<int64_t>() < 0 || c.get<int64_t>() >= static_cast<int64_t>(n)) {
-                g.problems.push_back(where + ".children[" + std::to_string(k) + "]: " + c.dump() +
+                g.problems.push_back(where() + ".children[" + std::to_string(k) + "]: " + c.dump() +
                                      " is not a node index");
                 continue;
             }
             int child = static_cast<int>(c.get<int64_t>());
             if (g.parent[child] >= 0) {
-                g.problems.push_back(where + ": child " + std::to_string(child) + " already has parent " +
+                g.problems.push_back(where() + ": child " + std::to_string(child) + " already has parent " +
                                      std::to_string(g.parent[child]));
                 continue;
             }
             if (child == static_cast<int>(i)) {
-                g.problems.push_back(where + ": is its own child");
+                g.problems.push_back(where() + ": is its own child");
                 g.in_cycle[i] = true;
                 continue;
             }

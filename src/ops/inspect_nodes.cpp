@@ -71,6 +71,7 @@ std::optional<InspectResult> inspect_nodes(const Document& doc, const InspectOpt
     const std::vector<std::optional<mat4>> world = opt.world ? world_matrices(graph, matrices)
                                                              : std::vector<std::optional<mat4>>(n);
 
+    result.nodes.reserve(n);
     std::vector<bool> members = opt.scene ? scene_members(j, *opt.scene, graph) : std::vector<bool>(n, true);
     for (size_t i = 0; i < n; ++i) {
         if (!members[i] || !local[i]) continue;
