@@ -9,6 +9,7 @@
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/input_options.hpp"
 #include "cli/lint_policy.hpp"
 #include "io/find_assets.hpp"
 #include "report/lint_output.hpp"
@@ -22,6 +23,7 @@ struct LintArgs {
     std::string format = "text";
     unsigned jobs = 0;
     LintPolicyArgs policy;
+    InputArgs input;
 };
 
 bool looks_like_obj(const std::string& path, const ByteSource& source) {
@@ -31,11 +33,12 @@ bool looks_like_obj(const std::string& path, const ByteSource& source) {
     if (ext == ".gltf" || ext == ".glb") return false;
     std::string head, error;
     source.read(0, std::min<uint64_t>(source.size(), 64), head, error);
+    if (head.compare(0, 3, "\xEF\xBB\xBF") == 0) head.erase(0, 3);  // JSON with a byte-order mark
     size_t first = head.find_first_not_of(" \t\r\n");
     return !looks_like_glb(source) && (first == std::string::npos || head[first] != '{');
 }
 
-LintedFile lint_one(const std::string& path, const LintPolicy& policy, bool& unreadable) {
+LintedFile lint_one(const std::string& path, const LintPolicy& policy, const LoadOptions& load, bool& unreadable) {
     LintedFile out;
     out.file = path;
     std::string error;
@@ -47,7 +50,7 @@ LintedFile lint_one(const std::string& path, const LintPolicy& policy, bool& unr
     std::optional<Document> doc;
     if (source) {
         std::filesystem::path dir = path == "-" ? "." : std::filesystem::path(path).parent_path();
-        doc = load_document_from(source, path, dir.empty() ? "." : dir, LoadOptions{}, error);
+        doc = load_document_from(source, path, dir.empty() ? "." : dir, load, error);
     }
     if (!doc) {
         unreadable = true;
@@ -79,7 +82,7 @@ int run_lint(const LintArgs& args) {
     auto worker = [&] {
         for (size_t i = next++; i < n; i = next++) {
             bool bad = false;
-            results[i] = lint_one(found.files[i], policy->policy, bad);
+            results[i] = lint_one(found.files[i], policy->policy, resolve_input(args.input), bad);
             unreadable[i] = bad;
         }
     };
@@ -162,6 +165,8 @@ Command add_lint_command(CLI::App& parent) {
     app->add_option("-j,--jobs", args->jobs, "files checked in parallel (default: the number of cores)")
         ->check(CLI::PositiveNumber)
         ->type_name("N");
+    app->add_flag("--allow-external-uris", args->input.allow_external_uris,
+                  "follow buffer URIs outside the asset's folder");
     return {app, [args] { return run_lint(*args); }};
 }
 

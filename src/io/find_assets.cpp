@@ -25,7 +25,7 @@ FoundAssets find_assets(const std::vector<std::string>& paths) {
             continue;
         }
         std::vector<std::string> found;
-        fs::recursive_directory_iterator it(path, fs::directory_options::skip_permission_denied, ec), end;
+        fs::recursive_directory_iterator it(path, ec), end;
         for (; !ec && it != end; it.increment(ec))
             if (it->is_regular_file(ec) && is_asset(it->path())) found.push_back(it->path().string());
         if (ec) out.errors.push_back(path + ": cannot read: " + ec.message());

@@ -169,7 +169,9 @@ void lint_accessors(const Document& doc, Collector& out) {
     for (const auto& [index, use] : uses) {
         const std::string label = "accessor " + std::to_string(index) + " (" + use.semantic + (use.target ? ", morph target" : "") + ")";
         const std::string pointer = "/accessors/" + std::to_string(index);
-        if (!out.enabled("non-finite") && !out.enabled("non-unit-normal") && !out.enabled("invalid-tangent-w")) return;
+        if (!out.enabled("non-finite") && !out.enabled("non-unit-normal") && !out.enabled("invalid-tangent-w") &&
+            !out.enabled("invalid-accessor"))
+            return;
         std::string error;
         std::optional<AccessorData> a = read_accessor(doc, buffers, index, error);
         if (!a) {

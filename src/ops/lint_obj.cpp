@@ -38,6 +38,10 @@ public:
         if (kind == "v" || kind == "vn" || kind == "vt") {
             size_t min = kind == "vt" ? 1 : 3, max = kind == "v" ? 7 : (kind == "vt" ? 3 : 3);
             if (t.size() - 1 < min || t.size() - 1 > max) return malformed(number, kind, "wrong number of values");
+            // Counted even when bad, so later indices still refer to the right statements.
+            if (kind == "v") ++vertices_;
+            if (kind == "vt") ++texcoords_;
+            if (kind == "vn") ++normals_;
             double v[7];
             for (size_t i = 1; i < t.size(); ++i) {
                 std::optional<double> d = parse_double(t[i]);
@@ -45,10 +49,7 @@ public:
                 v[i - 1] = *d;
                 if (!std::isfinite(*d)) return add(number, "non-finite", std::string(kind) + " holds " + std::string(t[i]));
             }
-            if (kind == "v") ++vertices_;
-            if (kind == "vt") ++texcoords_;
             if (kind == "vn") {
-                ++normals_;
                 double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
                 if (std::fabs(len - 1.0) > 1e-3)
                     add(number, "non-unit-normal", "normal length " + format_significant(len, 6) + " is off 1 by more than 0.001");
@@ -67,6 +68,12 @@ public:
                 add(f.line, "index-out-of-range",
                     std::string(names[f.slot]) + " index " + std::to_string(f.index) + " past the " +
                         std::to_string(counts[f.slot]) + " in the file");
+        for (size_t slot = 0; slot < 3; ++slot)
+            if (unlisted_max_[slot] > static_cast<int64_t>(counts[slot]))
+                add_raw("index-out-of-range", "",
+                        "up to " + std::to_string(unlisted_[slot]) + " more " + names[slot] +
+                            " references past the end (largest index " + std::to_string(unlisted_max_[slot]) + ", " +
+                            std::to_string(counts[slot]) + " in the file)");
         for (auto& [id, extra] : overflow_)
             if (extra) add_raw(id, "", std::to_string(extra) + " more " + id + " findings not listed");
     }
@@ -93,9 +100,12 @@ private:
             index = static_cast<int64_t>(*d);
             int64_t count = static_cast<int64_t>(counts[slot]);
             if (index > count) {
-                // Absolute indices may name a vertex defined further down: decided at the end.
-                if (forward_.size() < kMaxFindingsPerCheck) forward_.push_back({slot, index, number});
-                max_forward_[slot] = std::max(max_forward_[slot], index);
+                // Absolute indices may name a vertex defined further down: decided at the end,
+                // individually for the first few, by the largest index for the rest.
+                if (forward_.size() < kMaxFindingsPerCheck)
+                    forward_.push_back({slot, index, number});
+                else
+                    unlisted_max_[slot] = std::max(unlisted_max_[slot], index), ++unlisted_[slot];
             } else if (index == 0 || -index > count) {
                 add(number, "index-out-of-range",
                     std::string(names[slot]) + " index " + std::to_string(index) +
@@ -130,7 +140,8 @@ private:
         uint64_t line;
     };
     std::vector<Forward> forward_;
-    int64_t max_forward_[3] = {0, 0, 0};
+    int64_t unlisted_max_[3] = {0, 0, 0};
+    uint64_t unlisted_[3] = {0, 0, 0};
     uint64_t vertices_ = 0, texcoords_ = 0, normals_ = 0;
     std::map<std::string, size_t> listed_, overflow_;
 };

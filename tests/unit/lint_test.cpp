@@ -174,9 +174,20 @@ TEST(Lint, ObjChecks) {
                          "line 13 non-finite: v holds nan",
                          "line 14 malformed-line: f: too few vertices",
                          "line 15 malformed-line: v: 'a' is not a number",
-                         "line 10 index-out-of-range: vertex index 9 past the 3 in the file",
+                         "line 10 index-out-of-range: vertex index 9 past the 5 in the file",  // bad v lines count too
                          "line 12 index-out-of-range: normal index 3 past the 2 in the file",
                      }));
+}
+
+TEST(Lint, ObjBadVertexStillCountsAndManyForwardReferencesAreSummed) {
+    std::vector<Finding> f = lint_obj(*memory_source("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), LintPolicy());
+    ASSERT_EQ(f.size(), 1u);
+    EXPECT_EQ(f[0].id, "non-finite");  // and no index-out-of-range for index 3
+    std::string many = "v 0 0 0\n";
+    for (int i = 0; i < 30; ++i) many += "f 1 1 " + std::to_string(100 + i) + "\n";
+    std::vector<Finding> g = lint_obj(*memory_source(many), LintPolicy());
+    ASSERT_EQ(g.size(), 21u);
+    EXPECT_EQ(g.back().message, "up to 10 more vertex references past the end (largest index 129, 1 in the file)");
 }
 
 TEST(LintOutput, SarifHasTheRequiredMembers) {
