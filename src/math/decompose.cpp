@@ -105,6 +105,104 @@ void complete_basis(GramSchmidt& g) {
     g.q[m] = glm::cross(g.q[(m + 1) % 3], g.q[(m + 2) % 3]);
 }
 
+}  // namespace
+
+// Modified Gram-Schmidt with the singular cases: the path for everything fast_qr leaves.
+QrDecomposition qr_decompose_general(const mat3& a) {
+    GramSchmidt g = orthogonalise(a, {});
+    // Which scales count as zero depends on the largest one, known only now; dropping a
+    // column can only enlarge the others, so this settles within three rounds.
+    for (int round = 0; round < 3; ++round) {
+        double smax = std::max({g.u[0][0], g.u[1][1], g.u[2][2]});
+        std::array<bool, 3> zero = g.zero;
+        for (int k = 0; k < 3; ++k) zero[k] = zero[k] || g.u[k][k] <= kSingularRatio * smax;
+        if (zero == g.zero) break;
+        g = orthogonalise(a, zero);
+    }
+    QrDecomposition out;
+    const std::array<bool, 3> zero = g.zero;  // complete_basis fills these columns in
+    out.singular = zero[0] || zero[1] || zero[2];
+    complete_basis(g);
+    out.q = mat3(g.q[0], g.q[1], g.q[2]);
+    out.scale = vec3(g.u[0][0], g.u[1][1], g.u[2][2]);
+    if (!zero[1]) out.shear.xy = g.u[0][1] / g.u[1][1];
+    if (!zero[2]) {
+        out.shear.xz = g.u[0][2] / g.u[2][2];
+        out.shear.yz = g.u[1][2] / g.u[2][2];
+    }
+    return out;
+}
+
+namespace {
+
+// The fast path: orthogonalise() and qr_decompose_general() recoded in straight lines
+// for the case they settle in one round, with no zero column and no scaled norm; when it
+// returns true its results are theirs, bit for bit (the same operations in the same
+// order). The general code's loops over passes, columns and zero flags, its rounds and
+// its copies of GramSchmidt cost more than the arithmetic they wrap.
+struct FastQr {
+    vec3 q0, q1, q2;
+    double u00, u01, u11, u02, u12, u22;  // U, as GramSchmidt::u
+    bool mirrored;                         // det Q < 0
+};
+
+// The norms orthogonalise() takes without scaled_norm().
+inline bool plain_norm(double n2) { return n2 > 1e-300 && n2 < 1e300; }
+
+[[gnu::always_inline]] inline bool fast_qr(const mat3& a, FastQr& f) {
+    const vec3 a0 = a[0], a1 = a[1], a2 = a[2];
+    const double d00 = glm::dot(a0, a0), d11 = glm::dot(a1, a1), d22 = glm::dot(a2, a2);
+
+    f.u00 = std::sqrt(d00);
+    f.q0 = a0 / f.u00;
+
+    // Column 1: project, and again when the first pass cost more than half the squared
+    // norm (Kahan's criterion, as in orthogonalise()).
+    const double c1 = glm::dot(f.q0, a1);
+    vec3 v = a1 - c1 * f.q0;
+    f.u01 = 0.0 + c1;
+    double e11 = glm::dot(v, v);
+    if (!(e11 >= 0.5 * d11)) {
+        const double c1b = glm::dot(f.q0, v);
+        v -= c1b * f.q0;
+        f.u01 += c1b;
+        e11 = glm::dot(v, v);
+    }
+    f.u11 = std::sqrt(e11);
+    f.q1 = v / f.u11;
+
+    // Column 2: modified Gram-Schmidt against q0 then q1, each pass.
+    const double c02 = glm::dot(f.q0, a2);
+    vec3 w = a2 - c02 * f.q0;
+    const double c12 = glm::dot(f.q1, w);
+    w -= c12 * f.q1;
+    f.u02 = 0.0 + c02;
+    f.u12 = 0.0 + c12;
+    double e22 = glm::dot(w, w);
+    if (!(e22 >= 0.5 * d22)) {
+        const double c02b = glm::dot(f.q0, w);
+        w -= c02b * f.q0;
+        const double c12b = glm::dot(f.q1, w);
+        w -= c12b * f.q1;
+        f.u02 += c02b;
+        f.u12 += c12b;
+        e22 = glm::dot(w, w);
+    }
+    f.u22 = std::sqrt(e22);
+    f.q2 = w / f.u22;
+    // det Q = q0·(q1 × q2) is ±1 within a few ulps and q2 = w / |w|, so the sign of
+    // (q0 × q1)·w is that of det Q, and known before the square root and division.
+    f.mirrored = glm::dot(glm::cross(f.q0, f.q1), w) < 0.0;
+
+    const double smax = std::max({f.u00, f.u11, f.u22});
+    const double zero_below = kSingularRatio * smax;
+    // Non-short-circuit: one predictable branch for the caller.
+    return plain_norm(d00) & plain_norm(e11) & plain_norm(e22) & (f.u00 > zero_below) & (f.u11 > zero_below) &
+           (f.u22 > zero_below);
+}
+
+inline Shear fast_shear(const FastQr& f) { return Shear{f.u01 / f.u11, f.u02 / f.u22, f.u12 / f.u22}; }
+
 void negate_axis(Decomposition& d, int k) {
     d.rotation[k] = -d.rotation[k];
     d.scale[k] = -d.scale[k];
@@ -158,28 +256,14 @@ std::string_view reflection_policy_name(ReflectionPolicy policy) {
 double determinant3(const mat3& a) { return glm::dot(a[0], glm::cross(a[1], a[2])); }
 
 QrDecomposition qr_decompose(const mat3& a) {
-    GramSchmidt g = orthogonalise(a, {});
-    // Which scales count as zero depends on the largest one, known only now; dropping a
-    // column can only enlarge the others, so this settles within three rounds.
-    for (int round = 0; round < 3; ++round) {
-        double smax = std::max({g.u[0][0], g.u[1][1], g.u[2][2]});
-        std::array<bool, 3> zero = g.zero;
-        for (int k = 0; k < 3; ++k) zero[k] = zero[k] || g.u[k][k] <= kSingularRatio * smax;
-        if (zero == g.zero) break;
-        g = orthogonalise(a, zero);
-    }
     QrDecomposition out;
-    const std::array<bool, 3> zero = g.zero;  // complete_basis fills these columns in
-    out.singular = zero[0] || zero[1] || zero[2];
-    complete_basis(g);
-    out.q = mat3(g.q[0], g.q[1], g.q[2]);
-    out.scale = vec3(g.u[0][0], g.u[1][1], g.u[2][2]);
-    if (!zero[1]) out.shear.xy = g.u[0][1] / g.u[1][1];
-    if (!zero[2]) {
-        out.shear.xz = g.u[0][2] / g.u[2][2];
-        out.shear.yz = g.u[1][2] / g.u[2][2];
+    if (FastQr f; fast_qr(a, f)) [[likely]] {
+        out.q = mat3(f.q0, f.q1, f.q2);
+        out.scale = vec3(f.u00, f.u11, f.u22);
+        out.shear = fast_shear(f);
+        return out;
     }
-    return out;
+    return qr_decompose_general(a);
 }
 
 Decomposition decompose(const mat4& m, ReflectionPolicy policy) {
@@ -191,11 +275,20 @@ Decomposition decompose(const mat4& m, ReflectionPolicy policy) {
         d.determinant = glm::determinant(m);
         return d;
     }
-    mat3 a = linear_part(m);
+    const mat3 a = linear_part(m);
     d.translation = translation_part(m);
     d.determinant = determinant3(a);
 
-    QrDecomposition qr = qr_decompose(a);
+    if (FastQr f; fast_qr(a, f)) [[likely]] {
+        d.rotation = mat3(f.q0, f.q1, f.q2);
+        d.scale = vec3(f.u00, f.u11, f.u22);
+        d.shear = fast_shear(f);
+        d.reflection = f.mirrored;
+        if (d.reflection) apply_reflection(d, policy);
+        d.quaternion = quaternion_from_matrix(d.rotation);
+        return d;
+    }
+    QrDecomposition qr = qr_decompose_general(a);
     d.rotation = qr.q;
     d.scale = qr.scale;
     d.shear = qr.shear;

@@ -39,6 +39,11 @@ struct QrDecomposition {
 };
 QrDecomposition qr_decompose(const mat3& a);
 
+// The loop-based QR that handles every case (zero scales, scaled norms). qr_decompose and
+// decompose take a straight-line path for the common case and must agree with this one
+// bit for bit; exposed so a test can hold them to it.
+QrDecomposition qr_decompose_general(const mat3& a);
+
 Decomposition decompose(const mat4& m, ReflectionPolicy policy = ReflectionPolicy::automatic);
 
 // max_ij |M − compose(t, quaternion, shear, scale)|_ij / max(1, max_ij |M_ij|), from the

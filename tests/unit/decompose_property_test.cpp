@@ -111,6 +111,33 @@ TEST(DecomposeProperty, OrthonormalForNearlyParallelColumns) {
     EXPECT_LE(worst_rec, 2e-15L);
 }
 
+// decompose() takes a straight-line path for the common case; it must give the general
+// loop's results bit for bit, or a change to one of them has not reached the other.
+TEST(DecomposeProperty, FastPathEqualsGeneralPathBitForBit) {
+    const uint64_t seed = 0x5eed0009;
+    SCOPED_TRACE(test::seed_note(seed));
+    test::Random rnd(seed);
+    for (int i = 0; i < 100000; ++i) {
+        mat3 a;
+        if (i % 2 == 0) {
+            vec3 s(rnd.log_uniform(1e-6, 1e6), rnd.log_uniform(1e-6, 1e6), rnd.log_uniform(1e-6, 1e6));
+            if (rnd.coin()) s[rnd.integer(0, 2)] *= -1;
+            a = compose_linear(rnd.rotation_matrix(), Shear{rnd.uniform(-2, 2), rnd.uniform(-2, 2), rnd.uniform(-2, 2)}, s);
+        } else {  // nearly parallel columns
+            double kappa = std::pow(10.0, rnd.uniform(0, 12));
+            a = rnd.rotation_matrix() * mat3(1, 0, 0, 0, rnd.log_uniform(1 / kappa, 1), 0, 0, 0, 1 / kappa) *
+                rnd.rotation_matrix();
+        }
+        QrDecomposition fast = qr_decompose(a), general = qr_decompose_general(a);
+        ASSERT_EQ(fast.q, general.q) << i;
+        ASSERT_EQ(fast.scale, general.scale) << i;
+        ASSERT_EQ(fast.shear, general.shear) << i;
+        ASSERT_EQ(fast.singular, general.singular) << i;
+        Decomposition d = decompose(mat4(a));
+        ASSERT_EQ(d.reflection, determinant3(general.q) < 0.0) << i;
+    }
+}
+
 TEST(DecomposeProperty, ComposeOfPartsReproducesTheMatrix) {
     const uint64_t seed = 0x5eed0002;
     SCOPED_TRACE(test::seed_note(seed));
