@@ -121,7 +121,9 @@ int run_lint(const LintArgs& args) {
 std::string check_list() {
     std::string text = "Checks (default severity):\n";
     for (const CheckInfo& c : all_checks())
-        text += "  " + std::string(c.id) + " (" + std::string(severity_name(c.severity)) + "): " + std::string(c.summary) + "\n";
+        text += "  " + std::string(c.id) + " (" + std::string(severity_name(c.severity)) +
+                (c.validator_code.empty() ? "" : "; glTF-Validator " + std::string(c.validator_code)) +
+                "): " + std::string(c.summary) + "\n";
     return text;
 }
 

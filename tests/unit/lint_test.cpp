@@ -78,8 +78,6 @@ struct Case {
 };
 
 TEST(Lint, EachCheckFindsExactlyItsProblem) {
-    const double nan_free_big = 1e308;
-    (void)nan_free_big;
     std::vector<Case> cases = {
         {"matrix-not-trs", asset({{{"matrix", matrix({1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})}}})},
         {"non-affine-matrix", asset({{{"matrix", matrix({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0.5, 0, 0, 0, 1})}}})},
