@@ -10,6 +10,7 @@ namespace shrt {
 namespace {
 
 constexpr uint64_t kChunk = 1 << 20;
+constexpr size_t kMaxLine = 16 << 20;  // longer lines are reported, not held in memory
 constexpr size_t kMaxFindingsPerCheck = 20;  // then one line says how many more
 
 std::vector<std::string_view> tokens(std::string_view line) {
@@ -58,6 +59,10 @@ public:
             if (t.size() < (kind == "f" ? 4u : 2u)) return malformed(number, kind, "too few vertices");
             for (size_t i = 1; i < t.size(); ++i) reference(t[i], number, kind);
         }
+    }
+
+    void overlong(uint64_t number, size_t limit) {
+        malformed(number, "line", "longer than " + std::to_string(limit >> 20) + " MiB");
     }
 
     void finish() {
@@ -153,18 +158,37 @@ std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy
     ObjLinter linter(policy, findings);
     std::string chunk, carry, error;
     uint64_t number = 0;
+    bool too_long = false;  // the current line passed kMaxLine: skip to its end
+    auto end_line = [&] {
+        ++number;
+        if (too_long)
+            linter.overlong(number, kMaxLine);
+        else
+            linter.line(carry, number);
+        carry.clear();
+        too_long = false;
+    };
+    auto keep = [&](const std::string& from, size_t start, size_t count) {
+        if (too_long) return;
+        if (carry.size() + count > kMaxLine) {
+            too_long = true;
+            carry.clear();
+            carry.shrink_to_fit();
+            return;
+        }
+        carry.append(from, start, count);
+    };
     for (uint64_t at = 0; at < source.size(); at += kChunk) {
         if (!source.read(at, std::min(kChunk, source.size() - at), chunk, error)) break;
         size_t start = 0;
         for (size_t nl = chunk.find('\n'); nl != std::string::npos; nl = chunk.find('\n', start)) {
-            carry.append(chunk, start, nl - start);
-            linter.line(carry, ++number);
-            carry.clear();
+            keep(chunk, start, nl - start);
+            end_line();
             start = nl + 1;
         }
-        carry.append(chunk, start, std::string::npos);
+        keep(chunk, start, chunk.size() - start);
     }
-    if (!carry.empty()) linter.line(carry, ++number);
+    if (!carry.empty() || too_long) end_line();
     linter.finish();
     return findings;
 }

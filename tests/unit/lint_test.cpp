@@ -188,6 +188,14 @@ TEST(Lint, ObjBadVertexStillCountsAndManyForwardReferencesAreSummed) {
     EXPECT_EQ(g.back().message, "up to 10 more vertex references past the end (largest index 129, 1 in the file)");
 }
 
+TEST(Lint, ObjLineLongerThan16MiBIsReportedNotKept) {
+    std::string obj = "v 0 0 0\n# " + std::string(17 << 20, 'x') + "\nv 1 0 0\n";
+    std::vector<Finding> f = lint_obj(*memory_source(obj), LintPolicy());
+    ASSERT_EQ(f.size(), 1u);
+    EXPECT_EQ(f[0].location, "line 2");
+    EXPECT_EQ(f[0].message, "line: longer than 16 MiB");
+}
+
 TEST(LintOutput, SarifHasTheRequiredMembers) {
     LintedFile file{"a.gltf", lint_json(asset({{{"scale", {1.0, 1.0, -1.0}}}}))};
     json sarif = json::parse(lint_sarif({file}).dump());
