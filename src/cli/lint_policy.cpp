@@ -13,13 +13,6 @@ namespace {
 
 using json = nlohmann::json;
 
-int check_index(const std::string& id) {
-    const auto& checks = all_checks();
-    for (size_t i = 0; i < checks.size(); ++i)
-        if (checks[i].id == id) return static_cast<int>(i);
-    return -1;
-}
-
 bool set_enabled(ResolvedLintPolicy& r, const std::string& id, bool on, std::string& error) {
     int i = check_index(id);
     if (i < 0) {

@@ -23,21 +23,15 @@ std::string num(double v) { return format_significant(v, 6); }
 class Collector {
 public:
     Collector(const LintPolicy& policy, std::vector<Finding>& out) : policy_(policy), out_(out) {}
-    bool enabled(std::string_view id) const { return index(id) >= 0 && policy_.enabled[index(id)]; }
+    bool enabled(std::string_view id) const { return policy_.is_enabled(id); }
     void add(std::string_view id, std::string location, std::string pointer, std::string message, std::string fix = {}) {
-        int i = index(id);
+        int i = check_index(id);
         if (i < 0 || !policy_.enabled[i]) return;
         out_.push_back({std::string(id), policy_.severity[i], std::move(message), std::move(location), std::move(pointer),
                         std::move(fix)});
     }
 
 private:
-    static int index(std::string_view id) {
-        const auto& checks = all_checks();
-        for (size_t i = 0; i < checks.size(); ++i)
-            if (checks[i].id == id) return static_cast<int>(i);
-        return -1;
-    }
     const LintPolicy& policy_;
     std::vector<Finding>& out_;
 };
@@ -267,10 +261,16 @@ const std::vector<CheckInfo>& all_checks() {
     return checks;
 }
 
-const CheckInfo* find_check(std::string_view id) {
-    for (const CheckInfo& c : all_checks())
-        if (c.id == id) return &c;
-    return nullptr;
+int check_index(std::string_view id) {
+    const auto& checks = all_checks();
+    for (size_t i = 0; i < checks.size(); ++i)
+        if (checks[i].id == id) return static_cast<int>(i);
+    return -1;
+}
+
+bool LintPolicy::is_enabled(std::string_view id) const {
+    int i = check_index(id);
+    return i >= 0 && enabled[i];
 }
 
 LintPolicy::LintPolicy() {

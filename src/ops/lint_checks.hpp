@@ -27,7 +27,7 @@ struct CheckInfo {
 
 // Every check, in the order of CLI.md's table.
 const std::vector<CheckInfo>& all_checks();
-const CheckInfo* find_check(std::string_view id);
+int check_index(std::string_view id);  // index in all_checks(), -1 for an unknown id
 
 struct Finding {
     std::string id;
@@ -44,6 +44,7 @@ struct LintPolicy {
     double shear_tolerance = 1e-6;
     Sequence order{{0, 1, 2}};
     LintPolicy();
+    bool is_enabled(std::string_view id) const;
 };
 
 // The findings for one glTF document, in node then accessor order.

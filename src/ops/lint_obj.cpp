@@ -126,15 +126,13 @@ private:
         add_raw(id, "line " + std::to_string(number), std::move(message));
     }
     void add_raw(const std::string& id, std::string location, std::string message) {
-        const auto& checks = all_checks();
-        for (size_t i = 0; i < checks.size(); ++i) {
-            if (checks[i].id != id || !policy_.enabled[i]) continue;
-            if (!location.empty() && listed_[id]++ >= kMaxFindingsPerCheck) {
-                ++overflow_[id];
-                return;
-            }
-            out_.push_back({id, policy_.severity[i], std::move(message), std::move(location), "", ""});
+        int i = check_index(id);
+        if (i < 0 || !policy_.enabled[i]) return;
+        if (!location.empty() && listed_[id]++ >= kMaxFindingsPerCheck) {
+            ++overflow_[id];
+            return;
         }
+        out_.push_back({id, policy_.severity[i], std::move(message), std::move(location), "", ""});
     }
 
     const LintPolicy& policy_;

@@ -147,13 +147,12 @@ TEST(Lint, CatchesWhatTheValidatorMisses) {
 TEST(Lint, PolicyDisablesAndRetunes) {
     json doc = asset({{{"scale", {1.0, 1.0, -1.0}}}});
     LintPolicy off;
-    const auto& checks = all_checks();
-    for (size_t i = 0; i < checks.size(); ++i)
-        if (checks[i].id == "reflection") off.enabled[i] = false;
+    off.enabled[check_index("reflection")] = false;
     EXPECT_TRUE(lint_json(doc, off).empty());
+    EXPECT_FALSE(off.is_enabled("reflection"));
+    EXPECT_EQ(check_index("no-such-check"), -1);
     LintPolicy severe;
-    for (size_t i = 0; i < checks.size(); ++i)
-        if (checks[i].id == "reflection") severe.severity[i] = Severity::error;
+    severe.severity[check_index("reflection")] = Severity::error;
     EXPECT_EQ(lint_json(doc, severe).at(0).severity, Severity::error);
     LintPolicy loose;
     loose.shear_tolerance = 1e-4;
