@@ -26,6 +26,7 @@ add_library(shrt_text STATIC
 target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
 
 add_library(shrt_io STATIC
+  io/asset_kind.cpp
   io/atomic_file.cpp
   io/byte_source.cpp
   io/find_assets.cpp)

@@ -11,6 +11,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
 #include "cli/lint_policy.hpp"
+#include "io/asset_kind.hpp"
 #include "io/find_assets.hpp"
 #include "report/lint_output.hpp"
 #include "text/json_text.hpp"
@@ -26,16 +27,13 @@ struct LintArgs {
     InputArgs input;
 };
 
+// By the extension, else by the first bytes: neither GLB nor a JSON object means OBJ.
 bool looks_like_obj(const std::string& path, const ByteSource& source) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".obj") return true;
-    if (ext == ".gltf" || ext == ".glb") return false;
+    AssetKind kind = kind_from_extension(path);
+    if (kind != AssetKind::unknown) return kind == AssetKind::obj;
     std::string head, error;
-    source.read(0, std::min<uint64_t>(source.size(), 64), head, error);
-    if (head.compare(0, 3, "\xEF\xBB\xBF") == 0) head.erase(0, 3);  // JSON with a byte-order mark
-    size_t first = head.find_first_not_of(" \t\r\n");
-    return !looks_like_glb(source) && (first == std::string::npos || head[first] != '{');
+    source.read(0, std::min<uint64_t>(source.size(), 4096), head, error);
+    return !looks_like_glb(source) && !starts_like_json_object(head);
 }
 
 LintedFile lint_one(const std::string& path, const LintPolicy& policy, const LoadOptions& load, bool& unreadable) {

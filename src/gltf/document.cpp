@@ -47,6 +47,12 @@ bool check_asset_version(const nlohmann::ordered_json& doc, std::string& error) 
 
 }  // namespace
 
+bool starts_like_json_object(std::string_view text) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    size_t first = text.find_first_not_of(" \t\r\n");
+    return first != std::string_view::npos && text[first] == '{';
+}
+
 std::string_view container_name(ContainerFormat format) { return format == ContainerFormat::glb ? "glb" : "gltf"; }
 
 std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, std::string name,
@@ -66,13 +72,9 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
         doc.bin = layout->bin;
     } else if (!source->read(0, source->size(), text, error)) {
         return std::nullopt;
-    } else if (!options.format) {
-        size_t first = text.find_first_not_of(" \t\r\n");
-        bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
-        if (!bom && (first == std::string::npos || text[first] != '{')) {
-            error = "not glTF: neither JSON ('{') nor GLB ('glTF' magic)";
-            return std::nullopt;
-        }
+    } else if (!options.format && !starts_like_json_object(text)) {
+        error = "not glTF: neither JSON ('{') nor GLB ('glTF' magic)";
+        return std::nullopt;
     }
     if (!parse_json(text, doc.json, error) || !check_asset_version(doc.json, error)) return std::nullopt;
     doc.source = std::move(source);

@@ -44,4 +44,8 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
 
 std::string_view container_name(ContainerFormat format);
 
+// True when the text, after an optional byte-order mark and white space, opens a JSON
+// object: how a .gltf is told from other files.
+bool starts_like_json_object(std::string_view text);
+
 }  // namespace shrt

@@ -1,10 +1,10 @@
 #include "gltf/save_document.hpp"
 
-#include <cctype>
 #include <limits>
 
 #include "gltf/resources.hpp"
 #include "gltf/uri.hpp"
+#include "io/asset_kind.hpp"
 #include "io/atomic_file.hpp"
 #include "text/json_text.hpp"
 
@@ -103,11 +103,11 @@ bool copy_external_files(const Document& doc, bool buffers_too, const fs::path& 
 }  // namespace
 
 std::optional<ContainerFormat> format_from_extension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".glb") return ContainerFormat::glb;
-    if (ext == ".gltf") return ContainerFormat::gltf;
-    return std::nullopt;
+    switch (kind_from_extension(path)) {
+        case AssetKind::glb: return ContainerFormat::glb;
+        case AssetKind::gltf: return ContainerFormat::gltf;
+        default: return std::nullopt;
+    }
 }
 
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format) {

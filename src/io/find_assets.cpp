@@ -1,20 +1,11 @@
 #include "io/find_assets.hpp"
 
+#include "io/asset_kind.hpp"
+
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 namespace shrt {
-namespace {
-
-bool is_asset(const std::filesystem::path& p) {
-    std::string ext = p.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".gltf" || ext == ".glb" || ext == ".obj";
-}
-
-}  // namespace
-
 FoundAssets find_assets(const std::vector<std::string>& paths) {
     namespace fs = std::filesystem;
     FoundAssets out;
@@ -27,7 +18,7 @@ FoundAssets find_assets(const std::vector<std::string>& paths) {
         std::vector<std::string> found;
         fs::recursive_directory_iterator it(path, ec), end;
         for (; !ec && it != end; it.increment(ec))
-            if (it->is_regular_file(ec) && is_asset(it->path())) found.push_back(it->path().string());
+            if (it->is_regular_file(ec) && kind_from_extension(it->path().string()) != AssetKind::unknown) found.push_back(it->path().string());
         if (ec) out.errors.push_back(path + ": cannot read: " + ec.message());
         std::sort(found.begin(), found.end());
         out.files.insert(out.files.end(), found.begin(), found.end());

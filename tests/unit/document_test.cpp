@@ -12,6 +12,7 @@
 #include "gltf/document.hpp"
 #include "gltf/resources.hpp"
 #include "gltf/save_document.hpp"
+#include "io/asset_kind.hpp"
 #include "io/byte_source.hpp"
 
 namespace shrt {
@@ -163,6 +164,21 @@ TEST(Document, ErrorsNameTheProblem) {
     EXPECT_EQ(error, "asset: missing (not a glTF 2.0 document)");
     EXPECT_FALSE(load_document("/nonexistent/x.gltf", LoadOptions{}, error));
     EXPECT_EQ(error, "cannot open: No such file or directory");
+}
+
+TEST(Document, TellsGltfJsonAndExtensions) {
+    EXPECT_TRUE(starts_like_json_object("{}"));
+    EXPECT_TRUE(starts_like_json_object(" \r\n\t{"));
+    EXPECT_TRUE(starts_like_json_object("\xEF\xBB\xBF{"));
+    EXPECT_FALSE(starts_like_json_object("[]"));
+    EXPECT_FALSE(starts_like_json_object("v 0 0 0"));
+    EXPECT_FALSE(starts_like_json_object(""));
+    EXPECT_EQ(kind_from_extension("a/B.GLTF"), AssetKind::gltf);
+    EXPECT_EQ(kind_from_extension("x.Glb"), AssetKind::glb);
+    EXPECT_EQ(kind_from_extension("mesh.obj"), AssetKind::obj);
+    EXPECT_EQ(kind_from_extension("-"), AssetKind::unknown);
+    EXPECT_EQ(format_from_extension("out.GLB"), ContainerFormat::glb);
+    EXPECT_EQ(format_from_extension("out.obj"), std::nullopt);
 }
 
 TEST(Document, DeepNestingIsAnErrorNotACrash) {
