@@ -55,6 +55,7 @@ void lint_nodes(const Document& doc, const LintPolicy& policy, Collector& out) {
     c.tolerances.shear = policy.shear_tolerance;
 
     std::vector<std::optional<NodeTransform>> local(n);
+    std::vector<bool> local_sheared(n, false);
     for (size_t i = 0; i < n; ++i) {
         const json& node = j["nodes"][i];
         if (!node.is_object()) continue;
@@ -73,6 +74,7 @@ void lint_nodes(const Document& doc, const LintPolicy& policy, Collector& out) {
                     "shrt rewrite --to trs");
         TransformReport r = report_transform(t.matrix, c);
         const Decomposition& d = r.decomposition;
+        local_sheared[i] = d.affine && has_shear(d.shear, policy.shear_tolerance);
         if (t.has_matrix) {
             if (!d.affine) {
                 out.add("non-affine-matrix", label, pointer + "/matrix",
@@ -117,23 +119,26 @@ void lint_nodes(const Document& doc, const LintPolicy& policy, Collector& out) {
     for (size_t i = 0; i < n; ++i)
         if (local[i]) matrices[i] = local[i]->matrix;
     std::vector<std::optional<mat4>> world = world_matrices(graph, matrices);
+    // world-shear is reported where shear first appears: a sheared world under an unsheared
+    // parent world, the node itself unsheared. Each world matrix is decomposed once,
+    // parents before children.
+    const bool check_world_shear = out.enabled("world-shear");
+    std::vector<bool> world_sheared(n, false);
     for (int i : graph.order) {
         if (!world[i]) continue;
         const json& node = j["nodes"][i];
         const std::string label = node_label(i, node, LabelStyle::prose);
         const std::string pointer = "/nodes/" + std::to_string(i);
-        int p = graph.parent[i];
         if (node.contains("skin") && *world[i] != mat4(1.0))
             out.add("skinned-node-transform", label, pointer,
                     "skinned mesh node has a non-identity world transform, which renderers ignore");
-        if (p >= 0 && out.enabled("world-shear")) {
-            Decomposition wd = decompose(*world[i]);
-            if (wd.affine && has_shear(wd.shear, policy.shear_tolerance) &&
-                !has_shear(decompose(local[i]->matrix).shear, policy.shear_tolerance) &&
-                !has_shear(decompose(*world[p]).shear, policy.shear_tolerance))
-                out.add("world-shear", label, pointer,
-                        "world " + largest_shear(wd.shear) + " from a non-uniform scale above a rotated node");
-        }
+        if (!check_world_shear) continue;
+        Decomposition wd = decompose(*world[i]);
+        world_sheared[i] = wd.affine && has_shear(wd.shear, policy.shear_tolerance);
+        int p = graph.parent[i];
+        if (p >= 0 && world_sheared[i] && !local_sheared[i] && !world_sheared[p])
+            out.add("world-shear", label, pointer,
+                    "world " + largest_shear(wd.shear) + " from a non-uniform scale above a rotated node");
     }
 }
 
