@@ -77,6 +77,12 @@ void add_convention_options(CLI::App& app, ConventionArgs& args) {
         ->capture_default_str();
 }
 
+void add_precision_option(CLI::App& app, int& digits) {
+    app.add_option("--precision", digits, "significant digits of text output")
+        ->check(CLI::Range(1, 17))
+        ->capture_default_str();
+}
+
 Convention resolve_convention(const ConventionArgs& args) {
     Convention c;
     c.orders.clear();

@@ -28,6 +28,9 @@ void add_convention_options(CLI::App& app, ConventionArgs& args);
 // Valid after CLI11 has checked the values.
 Convention resolve_convention(const ConventionArgs& args);
 
+// --precision N: significant digits of text output (1 to 17).
+void add_precision_option(CLI::App& app, int& digits);
+
 // CLI11 check: a comma list of numbers whose count is one of `counts`.
 CLI::Validator number_list(std::vector<size_t> counts);
 std::vector<double> parse_number_list(const std::string& text);

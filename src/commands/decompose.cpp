@@ -122,9 +122,7 @@ Command add_decompose_command(CLI::App& parent) {
     app->add_option("--format", args->format, "text, json (one document) or jsonl (one object a line)")
         ->check(CLI::IsMember({"text", "json", "jsonl"}))
         ->capture_default_str();
-    app->add_option("--precision", args->precision, "significant digits of text output")
-        ->check(CLI::Range(1, 17))
-        ->capture_default_str();
+    add_precision_option(*app, args->precision);
     add_convention_options(*app, args->convention);
     return {app, [args] { return run_decompose(*args); }};
 }

@@ -101,9 +101,7 @@ Command add_inspect_command(CLI::App& parent) {
     app->add_option("--format", args->format, "text, json, jsonl or csv")
         ->check(CLI::IsMember({"text", "json", "jsonl", "csv"}))
         ->capture_default_str();
-    app->add_option("--precision", args->precision, "significant digits of text output")
-        ->check(CLI::Range(1, 17))
-        ->capture_default_str();
+    add_precision_option(*app, args->precision);
     add_convention_options(*app, args->convention);
     add_input_options(*app, args->input, false);
     return {app, [args] { return run_inspect(*args); }};

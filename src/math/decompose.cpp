@@ -10,8 +10,6 @@
 namespace shrt {
 namespace {
 
-// A scale is zero when |s_k| <= this × max|s| (CONVENTIONS §3.5).
-constexpr double kSingularRatio = 1e-12;
 
 // |v| for a v whose squares over- or underflow.
 double scaled_norm(const vec3& v) {
@@ -115,7 +113,7 @@ QrDecomposition qr_decompose_general(const mat3& a) {
     for (int round = 0; round < 3; ++round) {
         double smax = std::max({g.u[0][0], g.u[1][1], g.u[2][2]});
         std::array<bool, 3> zero = g.zero;
-        for (int k = 0; k < 3; ++k) zero[k] = zero[k] || g.u[k][k] <= kSingularRatio * smax;
+        for (int k = 0; k < 3; ++k) zero[k] = zero[k] || g.u[k][k] <= kZeroScaleRatio * smax;
         if (zero == g.zero) break;
         g = orthogonalise(a, zero);
     }
@@ -195,7 +193,7 @@ inline bool plain_norm(double n2) { return n2 > 1e-300 && n2 < 1e300; }
     f.mirrored = glm::dot(glm::cross(f.q0, f.q1), w) < 0.0;
 
     const double smax = std::max({f.u00, f.u11, f.u22});
-    const double zero_below = kSingularRatio * smax;
+    const double zero_below = kZeroScaleRatio * smax;
     // Non-short-circuit: one predictable branch for the caller.
     return plain_norm(d00) & plain_norm(e11) & plain_norm(e22) & (f.u00 > zero_below) & (f.u11 > zero_below) &
            (f.u22 > zero_below);

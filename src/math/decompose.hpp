@@ -8,6 +8,9 @@
 
 namespace shrt {
 
+// A scale is zero when |s_k| <= this × max|s| (CONVENTIONS §3.5).
+inline constexpr double kZeroScaleRatio = 1e-12;
+
 // Which scale axis carries a mirror (CONVENTIONS §3.4).
 enum class ReflectionPolicy { automatic, x, y, z, all };
 

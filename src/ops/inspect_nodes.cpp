@@ -23,7 +23,7 @@ TransformReport report_authored_trs(const NodeTransform& t, const Convention& c)
     d.determinant = t.scale.x * t.scale.y * t.scale.z;
     d.reflection = d.determinant < 0.0;
     double smax = std::max({std::fabs(t.scale.x), std::fabs(t.scale.y), std::fabs(t.scale.z)});
-    for (int k = 0; k < 3; ++k) d.singular = d.singular || std::fabs(t.scale[k]) <= 1e-12 * smax;
+    for (int k = 0; k < 3; ++k) d.singular = d.singular || std::fabs(t.scale[k]) <= kZeroScaleRatio * smax;
     return report_parts(d, 0.0, c);
 }
 

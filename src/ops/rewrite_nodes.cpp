@@ -119,6 +119,9 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
             result.ok = false;
             continue;
         }
+        // Only matrices, TRS turned into matrices, and --extras need the decomposition.
+        const bool changes = opt.to == RewriteTarget::trs ? t->has_matrix : t->has_trs;
+        if (!changes && !opt.extras) continue;
         TransformReport report = report_transform(t->matrix, c);
         const Decomposition& d = report.decomposition;
 
