@@ -14,7 +14,9 @@ add_library(shrt_math STATIC
   math/normal_matrix.cpp
   math/quaternion.cpp
   math/svd3.cpp
-  math/transform_flags.cpp)
+  math/transform_flags.cpp
+  math/triangle_winding.cpp
+  math/vertex_transform.cpp)
 target_include_directories(shrt_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_math PUBLIC shrt_flags glm::glm)
 
@@ -35,20 +37,26 @@ target_link_libraries(shrt_io PUBLIC shrt_flags)
 
 add_library(shrt_gltf STATIC
   gltf/accessor.cpp
+  gltf/accessor_encode.cpp
+  gltf/data_references.cpp
   gltf/document.cpp
   gltf/glb.cpp
   gltf/node_graph.cpp
   gltf/node_queries.cpp
   gltf/node_transform.cpp
+  gltf/repack_buffers.cpp
   gltf/resources.cpp
   gltf/save_document.cpp
   gltf/uri.cpp)
 target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text)
 
 add_library(shrt_report STATIC
+  report/bake_report.cpp
   report/inspect_output.cpp
   report/lint_output.cpp
   report/transform_report.cpp
+  ops/bake_plan.cpp
+  ops/bake_transforms.cpp
   ops/inspect_nodes.cpp
   ops/lint_checks.cpp
   ops/lint_obj.cpp
@@ -60,7 +68,9 @@ add_library(shrt_cli STATIC
   cli/diagnostics.cpp
   cli/input_options.cpp
   cli/lint_policy.cpp
+  cli/output_options.cpp
   cli/transform_options.cpp
+  commands/bake.cpp
   commands/compose.cpp
   commands/decompose.cpp
   commands/inspect.cpp

@@ -18,21 +18,29 @@ shrt_unit_test(test_math
   unit/euler_property_test.cpp
   unit/normal_matrix_test.cpp
   unit/quaternion_test.cpp
-  unit/svd3_test.cpp)
+  unit/svd3_test.cpp
+  unit/vertex_transform_test.cpp)
 
 shrt_unit_test(test_text
   unit/json_text_test.cpp
   unit/matrix_text_test.cpp
   unit/number_text_test.cpp)
 
+# Scenes built in code, shared by make_test_scenes and the unit tests.
+add_library(shrt_test_scenes STATIC tools/bake_scene.cpp)
+target_link_libraries(shrt_test_scenes PUBLIC nlohmann_json::nlohmann_json shrt_flags)
+
 shrt_unit_test(test_gltf
+  unit/accessor_encode_test.cpp
   unit/atomic_file_test.cpp
+  unit/bake_oracle_test.cpp
   unit/document_test.cpp
   unit/glb_test.cpp
   unit/lint_test.cpp
   unit/node_graph_test.cpp
   unit/rewrite_nodes_test.cpp
   unit/uri_test.cpp)
+target_link_libraries(test_gltf PRIVATE shrt_test_scenes)
 target_compile_definitions(test_gltf PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Golden tests of the command line: tests/golden/CASE/ holds `args` (one argument a
@@ -59,7 +67,7 @@ add_custom_target(update-golden
 
 # The generator of tests/data/ and data/ (see its header comment).
 add_executable(make_test_scenes tools/make_test_scenes.cpp)
-target_link_libraries(make_test_scenes PRIVATE shrt_gltf shrt_text)
+target_link_libraries(make_test_scenes PRIVATE shrt_gltf shrt_text shrt_test_scenes)
 
 # Whole-command checks that need several steps or other tools.
 add_test(NAME data.generated-scenes-current
@@ -68,4 +76,8 @@ add_test(NAME data.generated-scenes-current
 add_test(NAME cli.rewrite-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rewrite_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
-set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate PROPERTIES LABELS cli)
+add_test(NAME cli.bake-outputs-validate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_outputs.sh $<TARGET_FILE:shrt>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
+                     PROPERTIES LABELS cli)

@@ -25,4 +25,6 @@ void print_error(std::string_view where, std::string_view message) { print("erro
 
 void print_warning(std::string_view where, std::string_view message) { print("warning", where, message); }
 
+void print_note(std::string_view where, std::string_view message) { print("note", where, message); }
+
 }  // namespace shrt

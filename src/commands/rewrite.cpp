@@ -6,8 +6,7 @@
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
-#include "gltf/save_document.hpp"
-#include "io/atomic_file.hpp"
+#include "cli/output_options.hpp"
 #include "ops/rewrite_nodes.hpp"
 
 namespace shrt {
@@ -15,12 +14,10 @@ namespace {
 
 struct RewriteArgs {
     std::vector<std::string> files;
-    std::string output;
-    bool in_place = false;
+    OutputArgs output;
     std::string to = "trs";
     std::string shear = "keep";
     bool extras = false;
-    std::string output_format;
     bool quiet = false;
     ConventionArgs convention;
     InputArgs input;
@@ -33,8 +30,7 @@ ShearPolicy shear_policy(const std::string& name) {
     return ShearPolicy::keep;
 }
 
-int rewrite_one(const std::string& input, const std::string& output, const RewriteArgs& args,
-                const RewriteOptions& options) {
+int rewrite_one(const std::string& input, const RewriteArgs& args, const RewriteOptions& options) {
     std::string error;
     std::optional<Document> doc = load_document(input, resolve_input(args.input), error);
     if (!doc) {
@@ -46,34 +42,11 @@ int rewrite_one(const std::string& input, const std::string& output, const Rewri
         for (const std::string& w : r.warnings) print_warning(input, w);
     for (const std::string& e : r.errors) print_error(input, e);
     if (!r.ok) return exit_bad_input;
-
-    ContainerFormat format = doc->format;
-    if (!args.output_format.empty())
-        format = args.output_format == "glb" ? ContainerFormat::glb : ContainerFormat::gltf;
-    else if (std::optional<ContainerFormat> by_name = format_from_extension(output))
-        format = *by_name;
-
-    SaveResult saved = save_document(*doc, output, format);
-    if (!saved.ok) {
-        print_error(saved.write_failed ? "" : input, saved.error);
-        return saved.write_failed ? exit_write_failed : exit_bad_input;
-    }
-    return exit_ok;
+    return write_output(*doc, input, args.output);
 }
 
 int run_rewrite(const RewriteArgs& args) {
-    if (args.in_place == !args.output.empty()) {
-        print_error("", "give either -o OUT or --in-place (see 'shrt rewrite --help')");
-        return exit_usage;
-    }
-    if (!args.output.empty() && args.files.size() != 1) {
-        print_error("", "-o takes one input file; use --in-place for several (see 'shrt rewrite --help')");
-        return exit_usage;
-    }
-    if (!args.output.empty() && args.output != "-" && same_file(args.files[0], args.output)) {
-        print_error(args.files[0], "-o names the input itself; use --in-place to replace it");
-        return exit_usage;
-    }
+    if (int usage = check_output_args(args.output, args.files, "rewrite")) return usage;
     RewriteOptions options;
     options.to = args.to == "matrix" ? RewriteTarget::matrix : RewriteTarget::trs;
     options.shear = shear_policy(args.shear);
@@ -81,14 +54,7 @@ int run_rewrite(const RewriteArgs& args) {
     options.convention = resolve_convention(args.convention);
 
     int status = exit_ok;
-    for (const std::string& file : args.files) {
-        if (args.in_place && file == "-") {
-            print_error("", "--in-place cannot replace standard input");
-            status = std::max(status, static_cast<int>(exit_usage));
-            continue;
-        }
-        status = std::max(status, rewrite_one(file, args.in_place ? file : args.output, args, options));
-    }
+    for (const std::string& file : args.files) status = std::max(status, rewrite_one(file, args, options));
     return status;
 }
 
@@ -101,8 +67,7 @@ Command add_rewrite_command(CLI::App& parent) {
         "Only the nodes that must change are touched; every other part of the file is kept.\n"
         "The output format follows -o's extension (.gltf, .glb) unless --output-format says.\n");
     app->add_option("files", args->files, "glTF file(s) ('-' is standard input)")->required()->type_name("FILE");
-    app->add_option("-o,--output", args->output, "output file ('-' is standard output)")->type_name("OUT");
-    app->add_flag("--in-place", args->in_place, "replace each input (atomically)");
+    add_output_options(*app, args->output);
     app->add_option("--to", args->to, "trs (node matrices become translation/rotation/scale) or matrix")
         ->check(CLI::IsMember({"trs", "matrix"}))
         ->capture_default_str();
@@ -112,8 +77,6 @@ Command add_rewrite_command(CLI::App& parent) {
         ->check(CLI::IsMember({"keep", "split", "drop", "error"}))
         ->capture_default_str();
     app->add_flag("--extras", args->extras, "record each node's decomposition in node.extras.shrt");
-    app->add_option("--output-format", args->output_format, "gltf or glb, when -o's extension should not decide")
-        ->check(CLI::IsMember({"gltf", "glb"}));
     app->add_flag("-q,--quiet", args->quiet, "no warnings on standard error");
     add_convention_options(*app, args->convention);
     add_input_options(*app, args->input, true);

@@ -1,6 +1,7 @@
 #include "gltf/node_transform.hpp"
 
 #include <cmath>
+#include <set>
 
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
@@ -34,6 +35,32 @@ bool read_numbers(const json& node, const char* key, size_t count, double* out, 
 }
 
 }  // namespace
+
+// The node with its transform members replaced by `transform`, placed where the first
+// old transform member was, every other member in its place.
+json with_transform(const json& node, const json& transform) {
+    static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
+    json out = json::object();
+    bool placed = false;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+        if (members.count(it.key())) {
+            if (!placed)
+                for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
+            placed = true;
+            continue;
+        }
+        out[it.key()] = it.value();
+    }
+    if (!placed)
+        for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
+    return out;
+}
+
+json matrix_json(const mat4& m) {
+    json a = json::array();
+    for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4] + 0.0);
+    return a;
+}
 
 std::string_view transform_source_name(TransformSource source) {
     switch (source) {

@@ -30,4 +30,11 @@ struct NodeTransform {
 // numbers, got 12".
 std::optional<NodeTransform> read_node_transform(const nlohmann::ordered_json& node, std::string& error);
 
+// The node with its transform members (matrix, translation, rotation, scale) replaced by
+// those in `transform`, placed where the first old one was, every other member in its place.
+nlohmann::ordered_json with_transform(const nlohmann::ordered_json& node, const nlohmann::ordered_json& transform);
+
+// A glTF `matrix` member: 16 numbers, column-major.
+nlohmann::ordered_json matrix_json(const mat4& m);
+
 }  // namespace shrt

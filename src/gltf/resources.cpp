@@ -23,6 +23,14 @@ std::optional<std::string> load_buffer(const Document& doc, size_t index, std::s
         return std::nullopt;
     }
     const uint64_t length = length_it->get<uint64_t>();
+    if (auto held = doc.held_buffers.find(index); held != doc.held_buffers.end()) {
+        if (length > held->second.size()) {
+            error = where + ": byteLength " + std::to_string(length) + " exceeds the " +
+                    std::to_string(held->second.size()) + " bytes held";
+            return std::nullopt;
+        }
+        return held->second.substr(0, length);
+    }
 
     std::string bytes, source;
     auto uri = buffer.find("uri");

@@ -135,8 +135,9 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             r.ok = false;
             return r;
         }
-    } else if (doc.format == ContainerFormat::glb && out.contains("buffers") && out["buffers"].is_array() &&
-               !out["buffers"].empty() && out["buffers"][0].is_object() && !out["buffers"][0].contains("uri")) {
+    } else if ((doc.format == ContainerFormat::glb || doc.held_buffers.count(0)) && out.contains("buffers") &&
+               out["buffers"].is_array() && !out["buffers"].empty() && out["buffers"][0].is_object() &&
+               !out["buffers"][0].contains("uri")) {
         std::optional<std::string> bytes = load_buffer(doc, 0, r.error);
         if (!bytes) {
             r.ok = false;

@@ -3,7 +3,7 @@
 // - GLB output has one BIN buffer: every buffer merged, bufferView offsets moved, 4-byte
 //   aligned; images keep their URIs.
 // - .gltf output from a GLB puts the BIN chunk in OUTPUT_STEM.bin beside it (a data URI when
-//   writing to standard output).
+//   writing to standard output); so does a buffer 0 held in memory without a uri.
 // - External files are referenced where they are when the output goes to the input's
 //   folder, and copied beside the output (same relative path) otherwise.
 // Every file is written atomically; the document itself last.

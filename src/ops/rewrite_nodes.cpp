@@ -29,32 +29,6 @@ json trs_members(const vec3& t, const quat& q, const vec3& s) {
     return m;
 }
 
-// The node with its transform members replaced by `transform`, placed where the first
-// old transform member was, every other member in its place.
-json with_transform(const json& node, const json& transform) {
-    static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
-    json out = json::object();
-    bool placed = false;
-    for (auto it = node.begin(); it != node.end(); ++it) {
-        if (members.count(it.key())) {
-            if (!placed)
-                for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
-            placed = true;
-            continue;
-        }
-        out[it.key()] = it.value();
-    }
-    if (!placed)
-        for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
-    return out;
-}
-
-json matrix_json(const mat4& m) {
-    json a = json::array();
-    for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4] + 0.0);
-    return a;
-}
-
 std::string shear_text(const Shear& h) {
     return "shear xy=" + format_significant(h.xy, 6) + " xz=" + format_significant(h.xz, 6) +
            " yz=" + format_significant(h.yz, 6);

@@ -4,12 +4,9 @@
 # usage: rewrite_outputs.sh SHRT TESTS_DATA_DIR VALIDATOR_DIR
 set -euo pipefail
 shrt=$1 data=$2 validator=$3
-if [ ! -d "$validator/node_modules/gltf-validator" ]; then
-  echo "glTF-Validator is not installed: run 'npm ci --prefix $validator' (.ci/test does)"
-  exit 1
-fi
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+# shellcheck source=common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+require_validator "$validator"
 mkdir -p "$out/a" "$out/b"
 failed=0 checked=0
 variants=("--to trs" "--to trs --shear split" "--to trs --shear drop" "--to matrix" "--extras --order zxz")

@@ -5,7 +5,8 @@
 // What the scenes hold: a four-deep hierarchy, a mesh shared by a mirrored and a plain
 // node, sheared, singular and identity matrices, an animated TRS node, a skin, a camera,
 // extensions and extras on many objects (null, [], {} and a 64-bit integer among them),
-// an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB.
+// an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB; and
+// bake.gltf, the cases of shrt bake (tools/bake_scene.hpp).
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bake_scene.hpp"
 #include "gltf/glb.hpp"
 #include "gltf/uri.hpp"
 #include "text/json_text.hpp"
@@ -294,6 +296,10 @@ int main(int argc, char** argv) {
                      shrt::dump_json(graph_doc({{{"name", "Plain"}, {"translation", {1.0, 2.0, 3.0}}}}, {0}), 2) + "\n");
     ok = ok && write(dir / "info-only.gltf",
                      shrt::dump_json(graph_doc({{{"name", "Stretched"}, {"scale", {1.0, 2.0, 1.0}}}}, {0}), 2) + "\n");
+    // The bake cases (tools/bake_scene.hpp), self-contained with a data URI.
+    shrt::test::BuiltScene bake = shrt::test::build_bake_scene();
+    bake.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + shrt::encode_base64(bake.bin);
+    ok = ok && write(dir / "bake.gltf", shrt::dump_json(bake.json, 2) + "\n");
     if (!ok) {
         std::cerr << "make_test_scenes: cannot write to " << dir << "\n";
         return 1;

@@ -1,0 +1,57 @@
+#include "cli/output_options.hpp"
+
+#include "cli/diagnostics.hpp"
+#include "cli/exit_code.hpp"
+#include "gltf/save_document.hpp"
+#include "io/atomic_file.hpp"
+
+namespace shrt {
+
+void add_output_options(CLI::App& app, OutputArgs& args) {
+    app.add_option("-o,--output", args.output, "output file ('-' is standard output)")->type_name("OUT");
+    app.add_flag("--in-place", args.in_place, "replace each input (atomically)");
+    app.add_option("--output-format", args.output_format, "gltf or glb, when -o's extension should not decide")
+        ->check(CLI::IsMember({"gltf", "glb"}));
+}
+
+int check_output_args(const OutputArgs& args, const std::vector<std::string>& files, const std::string& command) {
+    if (args.in_place == !args.output.empty()) {
+        print_error("", "give either -o OUT or --in-place (see 'shrt " + command + " --help')");
+        return exit_usage;
+    }
+    if (!args.output.empty() && files.size() != 1) {
+        print_error("", "-o takes one input file; use --in-place for several (see 'shrt " + command + " --help')");
+        return exit_usage;
+    }
+    if (!args.output.empty() && args.output != "-" && same_file(files[0], args.output)) {
+        print_error(files[0], "-o names the input itself; use --in-place to replace it");
+        return exit_usage;
+    }
+    for (const std::string& file : files)
+        if (args.in_place && file == "-") {
+            print_error("", "--in-place cannot replace standard input");
+            return exit_usage;
+        }
+    return exit_ok;
+}
+
+const std::string& output_for(const OutputArgs& args, const std::string& input) {
+    return args.in_place ? input : args.output;
+}
+
+int write_output(const Document& doc, const std::string& input, const OutputArgs& args) {
+    const std::string& output = output_for(args, input);
+    ContainerFormat format = doc.format;
+    if (!args.output_format.empty())
+        format = args.output_format == "glb" ? ContainerFormat::glb : ContainerFormat::gltf;
+    else if (std::optional<ContainerFormat> by_name = format_from_extension(output))
+        format = *by_name;
+    SaveResult saved = save_document(doc, output, format);
+    if (!saved.ok) {
+        print_error(saved.write_failed ? "" : input, saved.error);
+        return saved.write_failed ? exit_write_failed : exit_bad_input;
+    }
+    return exit_ok;
+}
+
+}  // namespace shrt

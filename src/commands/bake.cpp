@@ -1,0 +1,103 @@
+// shrt bake: node transforms written into vertex data, nodes left with identity.
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "cli/diagnostics.hpp"
+#include "cli/exit_code.hpp"
+#include "cli/input_options.hpp"
+#include "cli/output_options.hpp"
+#include "ops/bake_transforms.hpp"
+#include "report/bake_report.hpp"
+#include "text/json_text.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+struct BakeArgs {
+    std::vector<std::string> files;
+    OutputArgs output;
+    std::string scene;  // N, "all", or empty for the default scene
+    std::string report;
+    bool quiet = false;
+    InputArgs input;
+};
+
+int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& options, json& report) {
+    std::string error;
+    std::optional<Document> doc = load_document(input, resolve_input(args.input), error);
+    if (!doc) {
+        print_error(input, error);
+        BakeResult failed;
+        failed.ok = false;
+        failed.errors.push_back(error);
+        report.push_back(bake_file_json(input, output_for(args.output, input), failed));
+        return exit_bad_input;
+    }
+    BakeResult r = bake_transforms(*doc, options);
+    report.push_back(bake_file_json(input, output_for(args.output, input), r));
+    if (!args.quiet) {
+        for (const KeptTransform& k : r.kept) print_note(input, kept_transform_text(k));
+        for (const std::string& w : r.warnings) print_warning(input, w);
+    }
+    for (const std::string& e : r.errors) print_error(input, e);
+    if (!r.ok) return exit_bad_input;
+    return write_output(*doc, input, args.output);
+}
+
+int run_bake(const BakeArgs& args) {
+    if (int usage = check_output_args(args.output, args.files, "bake")) return usage;
+    if (!args.report.empty() && args.output.output == "-") {
+        print_error("", "--report json and -o - would both write to standard output");
+        return exit_usage;
+    }
+    BakeOptions options;
+    if (args.scene == "all") {
+        options.all_scenes = true;
+    } else if (!args.scene.empty()) {
+        options.scene = std::stoi(args.scene);  // checked by the option's validator
+    }
+    int status = exit_ok;
+    json report = json::array();
+    for (const std::string& file : args.files) status = std::max(status, bake_one(file, args, options, report));
+    if (!args.report.empty()) {
+        json doc;
+        doc["shrt"] = SHRT_VERSION;
+        doc["files"] = std::move(report);
+        std::cout << dump_json(doc, 2) << '\n';
+    }
+    return status;
+}
+
+}  // namespace
+
+Command add_bake_command(CLI::App& parent) {
+    auto args = std::make_shared<BakeArgs>();
+    CLI::App* app = parent.add_subcommand("bake", "Write node transforms into vertex data; nodes become identity");
+    app->footer(
+        "Transforms are pushed down the hierarchy (parent x child). Animated nodes, skins and joints,\n"
+        "cameras, lights and instanced nodes keep their transforms, and notes on standard error say so;\n"
+        "their subtrees are baked relative to them. The output format follows -o's extension.\n");
+    app->add_option("files", args->files, "glTF file(s) ('-' is standard input)")->required()->type_name("FILE");
+    add_output_options(*app, args->output);
+    app->add_option("--scene", args->scene, "N or all (default: the default scene, else all)")
+        ->check(CLI::Validator(
+            [](std::string& value) {
+                if (value == "all" || (!value.empty() && value.size() < 10 &&
+                                       value.find_first_not_of("0123456789") == std::string::npos))
+                    return std::string();
+                return "'" + value + "' is neither a scene number nor 'all'";
+            },
+            ""))
+        ->type_name("N|all");
+    app->add_option("--report", args->report, "json: a report of what was baked and kept, on standard output")
+        ->check(CLI::IsMember({"json"}))
+        ->type_name("FORMAT");
+    app->add_flag("-q,--quiet", args->quiet, "no notes or warnings on standard error");
+    add_input_options(*app, args->input, true);
+    return {app, [args] { return run_bake(*args); }};
+}
+
+}  // namespace shrt

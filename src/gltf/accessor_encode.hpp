@@ -1,0 +1,23 @@
+// Accessor values back into bytes, the inverse of read_accessor: float32, or integers with
+// the glTF 2.0 §3.11 formulas for normalized ones (KHR_mesh_quantization), e.g. int8
+// c = round(f·127).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shrt {
+
+// True when every value can be stored as `component_type` without changing what reads
+// back beyond the type's own rounding: normalized values within [-1, 1] (signed) or
+// [0, 1] (unsigned), unnormalized values whole and in range, floats finite or not.
+bool values_fit(const std::vector<double>& values, int component_type, bool normalized);
+
+// Tightly packed little-endian components (the caller checked values_fit).
+std::string encode_values(const std::vector<double>& values, int component_type, bool normalized);
+
+// The component as the buffer holds it: the float32 value, or the integer code (for
+// normalized types too). Accessor min/max are stated in these terms (glTF 2.0 §5.1.1).
+double buffer_value(double value, int component_type, bool normalized);
+
+}  // namespace shrt

@@ -1,0 +1,105 @@
+#include "gltf/repack_buffers.hpp"
+
+#include <optional>
+#include <vector>
+
+#include "gltf/resources.hpp"
+#include "gltf/uri.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+void pad_to_4(std::string& bytes) {
+    while (bytes.size() % 4) bytes.push_back('\0');
+}
+
+json& array_member(json& doc, const char* key) {
+    if (!doc.contains(key) || !doc[key].is_array()) doc[key] = json::array();
+    return doc[key];
+}
+
+}  // namespace
+
+NewBufferViews::NewBufferViews(Document& doc) : doc_(doc), buffer_(array_member(doc.json, "buffers").size()) {}
+
+size_t NewBufferViews::add(std::string_view bytes, int target, uint64_t stride) {
+    pad_to_4(bytes_);
+    json view = {{"buffer", buffer_}, {"byteOffset", bytes_.size()}, {"byteLength", bytes.size()}};
+    if (stride) view["byteStride"] = stride;
+    view["target"] = static_cast<uint64_t>(target);
+    bytes_ += bytes;
+    json& views = array_member(doc_.json, "bufferViews");
+    views.push_back(std::move(view));
+    return views.size() - 1;
+}
+
+void NewBufferViews::finish() {
+    if (bytes_.empty()) return;
+    array_member(doc_.json, "buffers").push_back({{"byteLength", bytes_.size()}});
+    doc_.held_buffers[buffer_] = std::move(bytes_);
+    bytes_.clear();
+}
+
+bool repack_buffers(Document& doc, std::string& error) {
+    json& buffers = array_member(doc.json, "buffers");
+    std::vector<std::optional<std::string>> loaded(buffers.size());
+    bool all_data_uris = !buffers.empty();
+    for (size_t i = 0; i < buffers.size(); ++i) {
+        const json& b = buffers[i];
+        bool data = b.is_object() && b.contains("uri") && b["uri"].is_string() &&
+                    is_data_uri(b["uri"].get_ref<const std::string&>());
+        // Buffers added by the operation itself do not decide how the output stores data.
+        if (!data && !doc.held_buffers.count(i)) all_data_uris = false;
+    }
+    std::string packed;
+    if (doc.json.contains("bufferViews") && doc.json["bufferViews"].is_array()) {
+        size_t k = 0;
+        for (json& view : doc.json["bufferViews"]) {
+            const std::string where = "bufferViews[" + std::to_string(k++) + "]";
+            if (!view.is_object() || !view.contains("buffer") || !view["buffer"].is_number_unsigned() ||
+                view["buffer"].get<uint64_t>() >= buffers.size() || !view.contains("byteLength") ||
+                !view["byteLength"].is_number_unsigned()) {
+                error = where + ": needs a buffer index and a byteLength";
+                return false;
+            }
+            const size_t b = view["buffer"].get<size_t>();
+            if (!loaded[b]) {
+                loaded[b] = load_buffer(doc, b, error);
+                if (!loaded[b]) return false;
+            }
+            const uint64_t offset = view.value("byteOffset", uint64_t{0});
+            const uint64_t length = view["byteLength"].get<uint64_t>();
+            if (offset > loaded[b]->size() || length > loaded[b]->size() - offset) {
+                error = where + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
+                        std::to_string(b) + " (" + std::to_string(loaded[b]->size()) + " bytes)";
+                return false;
+            }
+            pad_to_4(packed);
+            view["buffer"] = uint64_t{0};
+            if (packed.size() || view.contains("byteOffset")) view["byteOffset"] = packed.size();
+            packed.append(*loaded[b], offset, length);
+        }
+    }
+    json first = buffers.empty() || !buffers[0].is_object() ? json::object() : buffers[0];
+    first.erase("uri");
+    first["byteLength"] = packed.size();
+    doc.held_buffers.clear();
+    if (packed.empty()) {
+        doc.json.erase("buffers");
+        return true;
+    }
+    if (all_data_uris) {
+        json out = json::object();
+        out["uri"] = "data:application/octet-stream;base64," + encode_base64(packed);
+        for (auto it = first.begin(); it != first.end(); ++it) out[it.key()] = it.value();
+        buffers = json::array({out});
+    } else {
+        buffers = json::array({first});
+        doc.held_buffers[0] = std::move(packed);
+    }
+    return true;
+}
+
+}  // namespace shrt

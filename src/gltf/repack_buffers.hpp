@@ -1,0 +1,37 @@
+// Binary data an operation rewrites: new bufferViews collected while it works, then every
+// view still in the document packed into one buffer, so that no dead bytes remain between
+// them.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "gltf/document.hpp"
+
+namespace shrt {
+
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;  // bufferView targets
+
+// New bufferViews, appended to the document as they are added; their bytes wait in a
+// buffer of their own, appended by finish().
+class NewBufferViews {
+public:
+    explicit NewBufferViews(Document& doc);
+    // A bufferView holding `bytes`, 4-byte aligned; `stride` 0 leaves byteStride out.
+    size_t add(std::string_view bytes, int target, uint64_t stride = 0);
+    bool empty() const { return bytes_.empty(); }
+    // Appends the buffer behind the new views (held in memory).
+    void finish();
+
+private:
+    Document& doc_;
+    size_t buffer_;
+    std::string bytes_;
+};
+
+// Every bufferView copied into buffer 0, 4-byte aligned, in view order; other buffers
+// are gone. The new buffer is held in memory, or is a data URI when every buffer was one.
+// Errors name the view or buffer that could not be read.
+bool repack_buffers(Document& doc, std::string& error);
+
+}  // namespace shrt

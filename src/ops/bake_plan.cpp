@@ -1,0 +1,133 @@
+#include "ops/bake_plan.hpp"
+
+#include <cmath>
+
+#include "gltf/node_queries.hpp"
+#include "gltf/node_transform.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+bool is_affine(const mat4& m) {
+    return m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0;
+}
+
+bool is_finite(const mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+// Reasons a node's world transform must stay, from the node itself.
+std::vector<std::string> own_reasons(const json& node, bool joint) {
+    std::vector<std::string> out;
+    if (joint) out.push_back("skin joint");
+    if (node.contains("skin")) out.push_back("skinned mesh");
+    if (node.contains("camera")) out.push_back("camera");
+    auto ext = node.find("extensions");
+    if (ext != node.end() && ext->is_object())
+        for (auto it = ext->begin(); it != ext->end(); ++it) {
+            if (it.key() == "KHR_lights_punctual")
+                out.push_back("light");
+            else if (it.key() == "EXT_mesh_gpu_instancing")
+                out.push_back("GPU instancing");
+            else
+                out.push_back("extension " + it.key());
+        }
+    return out;
+}
+
+}  // namespace
+
+BakePlan plan_bake(const json& doc, const NodeGraph& graph, const std::vector<int>& scenes) {
+    BakePlan plan;
+    const size_t count = node_count(doc);
+    plan.nodes.resize(count);
+    if (!graph.problems.empty()) {
+        plan.errors = graph.problems;
+        return plan;
+    }
+    static const json no_nodes = json::array();
+    const json& nodes = count ? doc["nodes"] : no_nodes;
+
+    std::vector<bool> scene_root(count, false);
+    const json* scene_list = doc.contains("scenes") && doc["scenes"].is_array() ? &doc["scenes"] : nullptr;
+    for (int s : scenes) {
+        if (!scene_list || s < 0 || static_cast<size_t>(s) >= scene_list->size() || !(*scene_list)[s].is_object()) {
+            plan.errors.push_back("scenes[" + std::to_string(s) + "]: does not exist");
+            continue;
+        }
+        const json& scene = (*scene_list)[s];
+        const json& list = scene.contains("nodes") && scene["nodes"].is_array() ? scene["nodes"] : no_nodes;
+        for (size_t k = 0; k < list.size(); ++k) {
+            if (!list[k].is_number_unsigned() || list[k].get<uint64_t>() >= count) {
+                plan.errors.push_back("scenes[" + std::to_string(s) + "].nodes[" + std::to_string(k) +
+                                      "]: not a node index");
+                continue;
+            }
+            scene_root[list[k].get<size_t>()] = true;
+        }
+    }
+
+    const std::set<int> animated = animated_nodes(doc);
+    const std::set<int> joints = joint_nodes(doc);
+    std::vector<mat4> local(count, mat4(1.0));
+    std::vector<NodeTransform> given(count);
+    for (size_t i = 0; i < count; ++i) {
+        std::string error;
+        std::optional<NodeTransform> t = nodes[i].is_object() ? read_node_transform(nodes[i], error) : std::nullopt;
+        if (!t) {
+            plan.errors.push_back("nodes[" + std::to_string(i) + "]" + (nodes[i].is_object() ? "." + error : ": not an object"));
+            continue;
+        }
+        given[i] = *t;
+        local[i] = t->matrix;
+    }
+    if (!plan.errors.empty()) return plan;
+
+    // The parent of an animated node cannot push its transform into the node's TRS.
+    std::vector<int> animated_child(count, -1);
+    for (int a : animated)
+        if (a >= 0 && static_cast<size_t>(a) < count && graph.parent[a] >= 0) animated_child[graph.parent[a]] = a;
+
+    std::vector<mat4> pushed(count, mat4(1.0));  // what the node's parent hands down
+    for (int i : graph.order) {
+        const int p = graph.parent[i];
+        const bool in_scene = scene_root[i] || (p >= 0 && plan.nodes[p].role != BakeRole::outside);
+        if (!in_scene) continue;
+        NodeBake& b = plan.nodes[i];
+        const mat4 e = scene_root[i] ? local[i] : pushed[i] * local[i];
+        const bool has_transform = given[i].has_matrix || given[i].has_trs;
+
+        if (animated.count(i)) {
+            b.role = BakeRole::kept;
+            b.reasons.push_back("animated");
+            b.local = local[i];
+        } else {
+            b.reasons = own_reasons(nodes[i], joints.count(i) > 0);
+            if (animated_child[i] >= 0)
+                b.reasons.push_back("parent of animated " + node_label(animated_child[i], nodes[animated_child[i]], LabelStyle::prose));
+            if (!is_finite(e))
+                b.reasons.push_back("non-finite transform");
+            else if (!is_affine(e))
+                b.reasons.push_back("non-affine transform");
+            if (!b.reasons.empty()) {
+                b.role = BakeRole::absorbed;
+                b.local = e;
+                b.rewrite_local = e != local[i];
+            } else {
+                b.role = BakeRole::cleared;
+                b.rewrite_local = has_transform;
+                if (nodes[i].contains("mesh") && e != mat4(1.0)) b.mesh = e;
+                for (const json& c : nodes[i].value("children", json::array()))
+                    if (c.is_number_unsigned() && c.get<size_t>() < count) pushed[c.get<size_t>()] = e;
+            }
+        }
+    }
+    return plan;
+}
+
+}  // namespace shrt

@@ -1,0 +1,43 @@
+// Which node transforms `shrt bake` can write into vertex data, and what each node and
+// mesh becomes. Transforms are pushed down the hierarchy as parent × child: a node that is
+// cleared hands its accumulated transform E = pushed · local to its children and its mesh.
+// A node whose transform must stay keeps it:
+// - kept (its local transform exactly as it was): animated nodes, whose channels write TRS
+//   in the parent's frame. Their parent must therefore not push anything into them;
+// - absorbed (its world transform as it was, written as pushed · local): the parent of an
+//   animated node, skin joints and skinned mesh nodes (skinning uses the joints' world
+//   matrices and ignores the mesh node's), cameras, lights, GPU instancing (instances are
+//   placed in the node's frame), other node extensions, non-affine transforms.
+// Their subtrees are still baked relative to them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gltf/node_graph.hpp"
+#include "math/types.hpp"
+
+namespace shrt {
+
+enum class BakeRole { outside, cleared, kept, absorbed };
+
+struct NodeBake {
+    BakeRole role = BakeRole::outside;   // outside: not in a baked scene, left alone
+    std::vector<std::string> reasons;    // why the transform stays (kept, absorbed)
+    mat4 local{1.0};                     // the node's local transform after baking
+    bool rewrite_local = false;          // its transform members must be rewritten
+    std::optional<mat4> mesh;            // transform written into its mesh, when not identity
+};
+
+struct BakePlan {
+    std::vector<NodeBake> nodes;
+    std::vector<std::string> errors;  // with JSON paths; bake refuses the file then
+};
+
+// `scenes`: indices of the scenes to bake.
+BakePlan plan_bake(const nlohmann::ordered_json& doc, const NodeGraph& graph, const std::vector<int>& scenes);
+
+}  // namespace shrt

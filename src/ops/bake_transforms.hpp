@@ -1,0 +1,44 @@
+// shrt bake: node transforms written into the vertex data of what the nodes draw, nodes
+// left with identity (ops/bake_plan.hpp says which can be, and why others keep theirs).
+// POSITION by M, NORMAL by the normal matrix, TANGENT by A with w·sign(det A), morph
+// targets by the linear part (CONVENTIONS §5); faces reversed under a negative
+// determinant. A mesh drawn under different transforms is duplicated; users under equal
+// ones keep sharing it. The binary data is rewritten into one buffer without the
+// accessors and bufferViews the bake left unreferenced.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gltf/document.hpp"
+
+namespace shrt {
+
+struct BakeOptions {
+    std::optional<int> scene;  // one scene; else `all_scenes`, else the default scene (or all)
+    bool all_scenes = false;
+};
+
+struct KeptTransform {
+    int node = 0;
+    std::string label;                 // node 3 "Camera"
+    std::vector<std::string> reasons;  // "camera", "animated", ...
+};
+
+struct BakeResult {
+    bool ok = true;
+    std::vector<std::string> errors;    // with JSON paths; nothing is to be written then
+    std::vector<std::string> warnings;  // promoted accessors, zero-length normals, kept data
+    std::vector<KeptTransform> kept;
+    std::vector<int> scenes;            // baked
+    size_t nodes_cleared = 0;           // nodes that had a transform and now have none
+    size_t meshes_baked = 0;            // meshes (originals and copies) whose data changed
+    size_t meshes_added = 0;            // copies for meshes drawn under different transforms
+    size_t primitives_reversed = 0;     // winding reversed (negative determinant)
+    size_t accessors_promoted = 0;      // integer data that no longer fit, written as float
+};
+
+BakeResult bake_transforms(Document& doc, const BakeOptions& options);
+
+}  // namespace shrt

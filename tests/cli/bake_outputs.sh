@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Every file `shrt bake` writes from the test scenes passes the Khronos glTF-Validator with
+# no errors (the inputs have none), two runs give the same bytes, a bake leaves its input
+# and the input's external files untouched, and a baked file bakes to itself.
+# usage: bake_outputs.sh SHRT TESTS_DATA_DIR VALIDATOR_DIR
+set -euo pipefail
+shrt=$1 data=$2 validator=$3
+# shellcheck source=common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+require_validator "$validator"
+mkdir -p "$out/a" "$out/b" "$out/in"
+cp "$data/bake.gltf" "$data/scene.gltf" "$data/scene.bin" "$data/checker tex.png" "$data/embedded.gltf" \
+  "$data/scene.glb" "$out/in/"
+sums=$(cd "$out/in" && sha256sum -- *)
+failed=0 checked=0
+for input in bake.gltf scene.gltf embedded.gltf scene.glb; do
+  for scene in "" "--scene all"; do
+    for ext in gltf glb; do
+      name="${input%.*}-${input##*.}$(echo "$scene" | tr -dc 'a-z').$ext"
+      # shellcheck disable=SC2086
+      "$shrt" bake "$out/in/$input" -o "$out/a/$name" $scene -q 2>"$out/err" ||
+        { echo "$name: exit $?: $(cat "$out/err")"; failed=1; continue; }
+      # shellcheck disable=SC2086
+      "$shrt" bake "$out/in/$input" -o "$out/b/$name" $scene -q
+      cmp -s "$out/a/$name" "$out/b/$name" || { echo "$name: two runs differ"; failed=1; }
+      node "$validator/validate.js" "$out/a/$name" || failed=1
+      checked=$((checked + 1))
+    done
+  done
+done
+[ "$sums" = "$(cd "$out/in" && sha256sum -- *)" ] || { echo "a bake changed its input files"; failed=1; }
+
+# Baking a baked file changes no vertex data: only the kept (animated) node has a
+# transform left, and it draws nothing itself.
+"$shrt" bake "$out/a/bake-gltf.gltf" -o "$out/again.gltf" -q
+cmp -s "$out/a/bake-gltf.gltf" "$out/again.gltf" || { echo "a baked file changed when baked again"; failed=1; }
+
+# --in-place on a copy with an external buffer: the document and its new buffer are
+# replaced, no temporary file stays behind, and the result validates.
+mkdir -p "$out/inplace"
+cp "$data/scene.gltf" "$data/scene.bin" "$data/checker tex.png" "$out/inplace/"
+"$shrt" bake --in-place "$out/inplace/scene.gltf" -q
+node "$validator/validate.js" "$out/inplace/scene.gltf" || failed=1
+ls -a "$out/inplace" | grep -q shrt- && { echo "--in-place left a temporary file"; failed=1; }
+
+echo "$checked outputs checked"
+exit $failed
