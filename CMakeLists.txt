@@ -45,6 +45,27 @@ if(SHRT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# Install: the binary, the man page, and a CMake package (find_package(shrt) gives
+# shrt::shrt and shrt_add_asset(), see cmake/shrtConfig.cmake.in).
 include(GNUInstallDirs)
-install(TARGETS shrt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+include(CMakePackageConfigHelpers)
+set(SHRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/shrt)
+install(TARGETS shrt EXPORT shrtTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES man/shrt.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(EXPORT shrtTargets NAMESPACE shrt:: DESTINATION ${SHRT_CMAKE_DIR})
+configure_package_config_file(cmake/shrtConfig.cmake.in ${CMAKE_BINARY_DIR}/shrtConfig.cmake
+                              INSTALL_DESTINATION ${SHRT_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/shrtConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/shrtConfig.cmake ${CMAKE_BINARY_DIR}/shrtConfigVersion.cmake
+        DESTINATION ${SHRT_CMAKE_DIR})
+
+# cpack -G DEB: a Debian package whose Depends are computed from the libraries the binary
+# links against (dpkg-shlibdeps).
+set(CPACK_PACKAGE_NAME shrt)
+set(CPACK_PACKAGE_CONTACT "shrt developers <shrt@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_STRIP_FILES ON)
+include(CPack)

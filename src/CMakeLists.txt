@@ -21,6 +21,7 @@ target_include_directories(shrt_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_math PUBLIC shrt_flags glm::glm)
 
 add_library(shrt_text STATIC
+  text/depfile.cpp
   text/json_text.cpp
   text/matrix_text.cpp
   text/number_text.cpp

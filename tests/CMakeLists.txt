@@ -79,5 +79,13 @@ add_test(NAME cli.rewrite-outputs-validate
 add_test(NAME cli.bake-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+add_test(NAME cli.depfile-ninja
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/depfile_ninja.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.install-package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.locale-independent
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/locale.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
+                     cli.depfile-ninja cli.install-package cli.locale-independent
                      PROPERTIES LABELS cli)

@@ -2,6 +2,7 @@
 
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
+#include "gltf/resources.hpp"
 #include "gltf/save_document.hpp"
 #include "io/atomic_file.hpp"
 
@@ -12,6 +13,8 @@ void add_output_options(CLI::App& app, OutputArgs& args) {
     app.add_flag("--in-place", args.in_place, "replace each input (atomically)");
     app.add_option("--output-format", args.output_format, "gltf or glb, when -o's extension should not decide")
         ->check(CLI::IsMember({"gltf", "glb"}));
+    app.add_option("--depfile", args.depfile, "write a Make/Ninja depfile of the files each output was made from")
+        ->type_name("FILE");
 }
 
 int check_output_args(const OutputArgs& args, const std::vector<std::string>& files, const std::string& command) {
@@ -27,6 +30,10 @@ int check_output_args(const OutputArgs& args, const std::vector<std::string>& fi
         print_error(files[0], "-o names the input itself; use --in-place to replace it");
         return exit_usage;
     }
+    if (!args.depfile.empty() && args.output == "-") {
+        print_error("", "--depfile needs an output file: -o FILE or --in-place");
+        return exit_usage;
+    }
     for (const std::string& file : files)
         if (args.in_place && file == "-") {
             print_error("", "--in-place cannot replace standard input");
@@ -39,7 +46,14 @@ const std::string& output_for(const OutputArgs& args, const std::string& input) 
     return args.in_place ? input : args.output;
 }
 
-int write_output(const Document& doc, const std::string& input, const OutputArgs& args) {
+std::vector<std::string> inputs_of(const Document& doc, const std::string& input) {
+    std::vector<std::string> out = {input};
+    for (const std::filesystem::path& p : external_files(doc)) out.push_back(p.string());
+    return out;
+}
+
+int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs) {
+    const OutputArgs& args = args_;
     const std::string& output = output_for(args, input);
     ContainerFormat format = doc.format;
     if (!args.output_format.empty())
@@ -51,7 +65,26 @@ int write_output(const Document& doc, const std::string& input, const OutputArgs
         print_error(saved.write_failed ? "" : input, saved.error);
         return saved.write_failed ? exit_write_failed : exit_bad_input;
     }
+    record(output, std::move(inputs));
     return exit_ok;
+}
+
+void OutputWriter::record(const std::string& output, std::vector<std::string> inputs) {
+    rules_.push_back({output, std::move(inputs)});
+}
+
+int OutputWriter::finish(int status) {
+    if (args_.depfile.empty() || status != exit_ok) return status;
+    std::string text, error;
+    if (!make_depfile(rules_, text, error)) {
+        print_error(args_.depfile, error);
+        return exit_write_failed;
+    }
+    if (!write_file_atomically(args_.depfile, text, error)) {
+        print_error(args_.depfile, error);
+        return exit_write_failed;
+    }
+    return status;
 }
 
 }  // namespace shrt

@@ -1,5 +1,6 @@
-// -o/--output, --in-place and --output-format, for the commands that write a glTF file
-// (rewrite, bake): the checks of the pair, and writing one result.
+// -o/--output, --in-place, --output-format and --depfile, for the commands that write
+// files (rewrite, bake): the checks of the options, writing each result, and the depfile
+// of everything the outputs were made from.
 #pragma once
 
 #include <string>
@@ -8,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gltf/document.hpp"
+#include "text/depfile.hpp"
 
 namespace shrt {
 
@@ -15,19 +17,38 @@ struct OutputArgs {
     std::string output;         // "-" is standard output
     bool in_place = false;
     std::string output_format;  // empty: by -o's extension, else the input's format
+    std::string depfile;        // empty: none
 };
 
 void add_output_options(CLI::App& app, OutputArgs& args);
 
-// Exactly one of -o and --in-place, -o with one input only, not naming the input itself.
-// Prints the problem and returns exit_usage, else exit_ok.
+// Exactly one of -o and --in-place, -o with one input only, not naming the input itself;
+// --depfile needs a named output. Prints the problem and returns exit_usage, else exit_ok.
 int check_output_args(const OutputArgs& args, const std::vector<std::string>& files, const std::string& command);
 
 // Where the result for `input` goes: -o's target, or the input itself with --in-place.
 const std::string& output_for(const OutputArgs& args, const std::string& input);
 
-// Saves `doc` for `input` (format by --output-format, else -o's extension, else the
-// input's); prints any error and returns the exit status.
-int write_output(const Document& doc, const std::string& input, const OutputArgs& args);
+// What an output made from `doc` depends on: the asset as named and every file its
+// buffers and images name. Call it before an operation changes the document.
+std::vector<std::string> inputs_of(const Document& doc, const std::string& input);
+
+// Writes the results of one run and, at its end, the depfile.
+class OutputWriter {
+public:
+    explicit OutputWriter(const OutputArgs& args) : args_(args) {}
+    // Saves `doc` for `input` (format by --output-format, else -o's extension, else the
+    // input's); prints any error and returns the exit status.
+    int write(const Document& doc, const std::string& input, std::vector<std::string> inputs);
+    // Records an output written some other way.
+    void record(const std::string& output, std::vector<std::string> inputs);
+    // Writes the depfile when one was asked for and `status` is success; returns the
+    // status, raised to exit_write_failed if the depfile cannot be written.
+    int finish(int status);
+
+private:
+    const OutputArgs& args_;
+    std::vector<DepRule> rules_;
+};
 
 }  // namespace shrt

@@ -25,7 +25,8 @@ struct BakeArgs {
     InputArgs input;
 };
 
-int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& options, json& report) {
+int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& options, json& report,
+             OutputWriter& outputs) {
     std::string error;
     std::optional<Document> doc = load_document(input, resolve_input(args.input), error);
     if (!doc) {
@@ -36,6 +37,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
         report.push_back(bake_file_json(input, output_for(args.output, input), failed));
         return exit_bad_input;
     }
+    std::vector<std::string> inputs = inputs_of(*doc, input);
     BakeResult r = bake_transforms(*doc, options);
     report.push_back(bake_file_json(input, output_for(args.output, input), r));
     if (!args.quiet) {
@@ -44,7 +46,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     }
     for (const std::string& e : r.errors) print_error(input, e);
     if (!r.ok) return exit_bad_input;
-    return write_output(*doc, input, args.output);
+    return outputs.write(*doc, input, std::move(inputs));
 }
 
 int run_bake(const BakeArgs& args) {
@@ -59,16 +61,17 @@ int run_bake(const BakeArgs& args) {
     } else if (!args.scene.empty()) {
         options.scene = std::stoi(args.scene);  // checked by the option's validator
     }
+    OutputWriter outputs(args.output);
     int status = exit_ok;
     json report = json::array();
-    for (const std::string& file : args.files) status = std::max(status, bake_one(file, args, options, report));
+    for (const std::string& file : args.files) status = std::max(status, bake_one(file, args, options, report, outputs));
     if (!args.report.empty()) {
         json doc;
         doc["shrt"] = SHRT_VERSION;
         doc["files"] = std::move(report);
         std::cout << dump_json(doc, 2) << '\n';
     }
-    return status;
+    return outputs.finish(status);
 }
 
 }  // namespace

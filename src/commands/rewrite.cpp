@@ -30,19 +30,21 @@ ShearPolicy shear_policy(const std::string& name) {
     return ShearPolicy::keep;
 }
 
-int rewrite_one(const std::string& input, const RewriteArgs& args, const RewriteOptions& options) {
+int rewrite_one(const std::string& input, const RewriteArgs& args, const RewriteOptions& options,
+                OutputWriter& outputs) {
     std::string error;
     std::optional<Document> doc = load_document(input, resolve_input(args.input), error);
     if (!doc) {
         print_error(input, error);
         return exit_bad_input;
     }
+    std::vector<std::string> inputs = inputs_of(*doc, input);
     RewriteResult r = rewrite_nodes(doc->json, options);
     if (!args.quiet)
         for (const std::string& w : r.warnings) print_warning(input, w);
     for (const std::string& e : r.errors) print_error(input, e);
     if (!r.ok) return exit_bad_input;
-    return write_output(*doc, input, args.output);
+    return outputs.write(*doc, input, std::move(inputs));
 }
 
 int run_rewrite(const RewriteArgs& args) {
@@ -53,9 +55,10 @@ int run_rewrite(const RewriteArgs& args) {
     options.extras = args.extras;
     options.convention = resolve_convention(args.convention);
 
+    OutputWriter outputs(args.output);
     int status = exit_ok;
-    for (const std::string& file : args.files) status = std::max(status, rewrite_one(file, args, options));
-    return status;
+    for (const std::string& file : args.files) status = std::max(status, rewrite_one(file, args, options, outputs));
+    return outputs.finish(status);
 }
 
 }  // namespace

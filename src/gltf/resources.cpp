@@ -9,6 +9,22 @@ std::optional<std::filesystem::path> resource_path(const Document& doc, const st
     return resolve_file_uri(uri, doc.base_dir, doc.allow_external_uris, error);
 }
 
+std::vector<std::filesystem::path> external_files(const Document& doc) {
+    std::vector<std::filesystem::path> out;
+    for (const char* array : {"buffers", "images"}) {
+        auto list = doc.json.find(array);
+        if (list == doc.json.end() || !list->is_array()) continue;
+        for (const auto& item : *list) {
+            if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+            const std::string& uri = item["uri"].get_ref<const std::string&>();
+            if (is_data_uri(uri)) continue;
+            std::string error;
+            if (std::optional<std::filesystem::path> path = resource_path(doc, uri, error)) out.push_back(*path);
+        }
+    }
+    return out;
+}
+
 std::optional<std::string> load_buffer(const Document& doc, size_t index, std::string& error) {
     const std::string where = "buffers[" + std::to_string(index) + "]";
     const auto& buffers = doc.json.find("buffers");

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gltf/document.hpp"
 
@@ -13,6 +14,10 @@ namespace shrt {
 // Exactly buffers[index].byteLength bytes. Errors name the buffer and the source, e.g.
 // "buffers[1]: byteLength 1000 exceeds the 800 bytes of 'a.bin'".
 std::optional<std::string> load_buffer(const Document& doc, size_t index, std::string& error);
+
+// Every file the document's buffers and images name by URI (not data URIs), in the order
+// they appear, where the sandbox allows it: what an output depends on besides the asset.
+std::vector<std::filesystem::path> external_files(const Document& doc);
 
 // The file a relative, non-data URI of the document names (checked against the sandbox).
 std::optional<std::filesystem::path> resource_path(const Document& doc, const std::string& uri, std::string& error);

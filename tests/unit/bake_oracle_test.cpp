@@ -190,6 +190,45 @@ void expect_same_vertex(const Vertex& want, const Vertex& got, const Drawn& draw
 
 vec3 face_normal(const std::array<Vertex, 3>& t) { return glm::cross(t[1].p - t[0].p, t[2].p - t[0].p); }
 
+// Compares what every node draws in `input` and `baked`; returns the number of vertex
+// normals whose face direction was compared.
+size_t expect_draws_the_same(const Document& input, const Document& baked) {
+    std::map<int, std::vector<Drawn>> want = draw(input), got = draw(baked);
+    EXPECT_EQ(want.size(), got.size());
+    size_t triangles = 0;
+    for (const auto& [index, prims] : want) {
+        EXPECT_EQ(prims.size(), got[index].size());
+        if (prims.size() != got[index].size()) continue;
+        for (size_t p = 0; p < prims.size(); ++p) {
+            const Drawn &w = prims[p], &g = got[index][p];
+            const std::string where = "nodes[" + std::to_string(index) + "] primitive " + std::to_string(p);
+            EXPECT_EQ(w.triangles.size(), g.triangles.size()) << where;
+            EXPECT_EQ(w.vertices.size(), g.vertices.size()) << where;
+            if (w.triangles.size() != g.triangles.size() || w.vertices.size() != g.vertices.size()) continue;
+            for (size_t k = 0; k < w.vertices.size(); ++k) expect_same_vertex(w.vertices[k], g.vertices[k], w, where);
+            for (size_t k = 0; k < w.triangles.size(); ++k) {
+                const std::string tw = where + " triangle " + std::to_string(k);
+                for (int c = 0; c < 3; ++c) expect_same_vertex(w.triangles[k][c], g.triangles[k][c], w, tw);
+                // The front face agrees with the vertex normals in the output wherever it
+                // did in the input (the cofactor identity, with the winding restored).
+                const vec3 fw = face_normal(w.triangles[k]), fg = face_normal(g.triangles[k]);
+                for (int c = 0; c < 3; ++c) {
+                    if (!w.triangles[k][c].n || glm::length(fw) == 0) {
+                        continue;
+                    }
+                    const double before = glm::dot(fw, *w.triangles[k][c].n), after = glm::dot(fg, *g.triangles[k][c].n);
+                    if (before == 0) {
+                        continue;
+                    }
+                    ++triangles;
+                    EXPECT_EQ(before > 0, after > 0) << tw << " vertex " << c << " front face against its normal";
+                }
+            }
+        }
+    }
+    return triangles;
+}
+
 class BakeOracle : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -208,41 +247,10 @@ protected:
 };
 
 TEST_F(BakeOracle, EveryDrawnVertexAndFaceIsWhereItWas) {
-    std::map<int, std::vector<Drawn>> want = draw(input), got = draw(baked);
-    ASSERT_EQ(want.size(), got.size());
-    size_t triangles = 0, agreeing = 0;
-    for (const auto& [index, prims] : want) {
-        ASSERT_EQ(prims.size(), got[index].size());
-        for (size_t p = 0; p < prims.size(); ++p) {
-            const Drawn &w = prims[p], &g = got[index][p];
-            const std::string where = "nodes[" + std::to_string(index) + "] primitive " + std::to_string(p);
-            ASSERT_EQ(w.triangles.size(), g.triangles.size()) << where;
-            ASSERT_EQ(w.vertices.size(), g.vertices.size()) << where;
-            for (size_t k = 0; k < w.vertices.size(); ++k) expect_same_vertex(w.vertices[k], g.vertices[k], w, where);
-            for (size_t k = 0; k < w.triangles.size(); ++k) {
-                const std::string tw = where + " triangle " + std::to_string(k);
-                for (int c = 0; c < 3; ++c) expect_same_vertex(w.triangles[k][c], g.triangles[k][c], w, tw);
-                // The front face agrees with the vertex normals in the output wherever it
-                // did in the input (the cofactor identity, with the winding restored).
-                const vec3 fw = face_normal(w.triangles[k]), fg = face_normal(g.triangles[k]);
-                for (int c = 0; c < 3; ++c) {
-                    if (!w.triangles[k][c].n || glm::length(fw) == 0) {
-                        continue;
-                    }
-                    const double before = glm::dot(fw, *w.triangles[k][c].n), after = glm::dot(fg, *g.triangles[k][c].n);
-                    if (before == 0) continue;
-                    ++triangles;
-                    agreeing += (before > 0) == (after > 0);
-                    EXPECT_EQ(before > 0, after > 0) << tw << " vertex " << c << " front face against its normal";
-                }
-            }
-        }
-    }
     // Vertices of faces with a defined normal and face direction: Quad under Leaf, MirrorX,
     // UnderSpin and Elsewhere (4 × 6; Zero flattens its faces), Strip (9), Quantized under two
     // nodes (2 × 2: one normal lies in the face's plane), Morph (3).
-    EXPECT_EQ(triangles, 40u);
-    EXPECT_EQ(agreeing, triangles);
+    EXPECT_EQ(expect_draws_the_same(input, baked), 40u);
 }
 
 TEST_F(BakeOracle, NodesBecomeIdentityExceptThoseThatMustKeepTheirTransform) {
@@ -347,6 +355,34 @@ TEST_F(BakeOracle, SparseDataIsDensifiedAndNothingReplacedIsLeftBehind) {
     EXPECT_EQ(unreferenced(after.buffer_views), 0);
     EXPECT_EQ(baked.json["buffers"].size(), 1u);
     EXPECT_EQ(baked.held_buffers.size(), 0u);  // data URIs in, a data URI out
+}
+
+// tests/data/scene.gltf: a skin, an animated joint, a camera, a node extension, a shared
+// mesh under a sheared parent chain.
+TEST(Bake, SkinsCamerasAndExtensionsKeepTheirPlace) {
+    std::string error;
+    std::optional<Document> input = load_document(SHRT_TEST_DATA_DIR "/scene.gltf", LoadOptions{}, error);
+    std::optional<Document> baked = load_document(SHRT_TEST_DATA_DIR "/scene.gltf", LoadOptions{}, error);
+    ASSERT_TRUE(input && baked) << error;
+    BakeResult r = bake_transforms(*baked, BakeOptions{});
+    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
+    EXPECT_EQ(expect_draws_the_same(*input, *baked), 6u);  // the triangle of Hand (baked) and of Mirror (kept)
+    const json& in = input->json["nodes"];
+    const json& out = baked->json["nodes"];
+    EXPECT_EQ(out[0], in[0]);  // Root: a joint, and the parent of the animated Joint
+    EXPECT_EQ(out[7], in[7]);  // Joint: animated
+    EXPECT_EQ(out[8], in[8]);  // Camera, under Root
+    EXPECT_EQ(out[9], in[9]);  // Skinned: never baked
+    EXPECT_EQ(baked->json["meshes"][1], input->json["meshes"][1]);
+    // Mirror (an extension) takes what its cleared parent Body handed down: Body × Mirror.
+    std::string e;
+    const mat4 body = read_node_transform(in[1], e)->matrix, mirror = read_node_transform(in[4], e)->matrix;
+    EXPECT_EQ(out[4]["matrix"], matrix_json(body * mirror));
+    EXPECT_FALSE(out[1].contains("matrix"));
+    EXPECT_FALSE(out[3].contains("rotation") || out[3].contains("scale"));
+    std::vector<int> kept;
+    for (const KeptTransform& k : r.kept) kept.push_back(k.node);
+    EXPECT_EQ(kept, (std::vector<int>{0, 4, 7, 8}));
 }
 
 TEST(Bake, SceneOptionBakesOnlyThatScene) {
