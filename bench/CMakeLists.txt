@@ -9,6 +9,6 @@ add_executable(bench_accuracy accuracy_table.cpp)
 target_link_libraries(bench_accuracy PRIVATE shrt_math glm::glm)
 
 # A large valid glTF scene for whole-run benchmarks (bench/inspect_scale):
-# make_big_scene --nodes N --bin-mb M [--depth D] [--format glb|gltf] OUT
+# make_big_scene --nodes N --bin-mb M [--depth D] [--format glb|gltf] [--meshes K --vertices V ...] OUT
 add_executable(make_big_scene make_big_scene.cpp)
 target_link_libraries(make_big_scene PRIVATE shrt_gltf shrt_text)

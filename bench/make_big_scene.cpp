@@ -1,11 +1,16 @@
 // Writes a large, valid glTF 2.0 scene for whole-run benchmarks (bench/inspect_scale):
 //
-//   make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf] OUT
+//   make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf]
+//                  [--meshes K --vertices V [--morph] [--quantized]] OUT
 //
 // N nodes in a hierarchy at most D levels deep, a mix of TRS nodes and matrix nodes (plain,
-// sheared and mirrored), about half of them instancing one triangle mesh, and a filler
-// bufferView (read through an unsigned-byte accessor) so that the binary data is M MB
-// (1 MB = 1,000,000 bytes; M may be fractional, 0 leaves only the triangle's 44 bytes).
+// sheared and mirrored), about half of them drawing a mesh, and a filler bufferView (read
+// through an unsigned-byte accessor) so that the binary data is M MB (1 MB = 1,000,000
+// bytes; M may be fractional, 0 leaves only the meshes).
+// The mesh is one triangle, or with --vertices V, K meshes of V vertices each (a wavy grid
+// 100 vertices wide, with NORMAL, TANGENT, TEXCOORD_0 and indices), the mesh nodes taking
+// them in turn; --morph adds a target with POSITION and NORMAL deltas, --quantized stores
+// normals and tangents as normalized int8 (KHR_mesh_quantization).
 // With --format gltf, OUT is the JSON and the binary data goes beside it as OUT's stem + .bin.
 //
 // The bytes depend only on the arguments: the pseudo-random values come from SplitMix64
@@ -20,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -216,12 +222,17 @@ struct Options {
     int depth = 8;
     uint64_t seed = 20240611;
     std::string format = "glb";
+    long long meshes = 1;
+    long long vertices = 0;  // 0: the one triangle
+    bool morph = false;
+    bool quantized = false;
     std::string out;
 };
 
 [[noreturn]] void usage(const std::string& message) {
     if (!message.empty()) std::cerr << "make_big_scene: " << message << "\n";
-    std::cerr << "usage: make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf] OUT\n";
+    std::cerr << "usage: make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf]\n"
+                 "                      [--meshes K --vertices V [--morph] [--quantized]] OUT\n";
     std::exit(2);
 }
 
@@ -239,6 +250,10 @@ Options parse(int argc, char** argv) {
             else if (a == "--depth") o.depth = std::stoi(value());
             else if (a == "--seed") o.seed = std::stoull(value());
             else if (a == "--format") o.format = value();
+            else if (a == "--meshes") o.meshes = std::stoll(value());
+            else if (a == "--vertices") o.vertices = std::stoll(value());
+            else if (a == "--morph") o.morph = true;
+            else if (a == "--quantized") o.quantized = true;
             else if (a == "-h" || a == "--help") usage("");
             else if (!a.empty() && a[0] == '-') usage("unknown option " + a);
             else if (o.out.empty()) o.out = a;
@@ -252,6 +267,9 @@ Options parse(int argc, char** argv) {
     if (!(o.bin_mb >= 0) || o.bin_mb > 3000) usage("--bin-mb must be 0..3000");
     if (o.depth < 1) usage("--depth must be at least 1");
     if (o.format != "glb" && o.format != "gltf") usage("--format is glb or gltf");
+    if (o.meshes < 1 || o.meshes > 1'000'000) usage("--meshes must be 1..1000000");
+    if (o.vertices != 0 && (o.vertices < 200 || o.vertices > 100'000'000)) usage("--vertices must be 200..100000000");
+    if ((o.morph || o.quantized || o.meshes > 1) && o.vertices == 0) usage("--meshes, --morph, --quantized need --vertices");
     return o;
 }
 
@@ -272,6 +290,96 @@ bool write_file(const std::string& path, const std::string& bytes) {
     return true;
 }
 
+void put_i8(std::string& out, double v) { out.push_back(static_cast<char>(static_cast<int8_t>(std::lround(v * 127)))); }
+
+// Appends `bytes` as a 4-byte aligned bufferView and an accessor over it.
+struct Blob {
+    std::string& bin;
+    json& views;
+    json& accessors;
+    size_t add(const std::string& bytes, json accessor, std::optional<int> target, size_t stride = 0) {
+        while (bin.size() % 4) bin.push_back('\0');
+        json view = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes.size()}};
+        if (stride) view["byteStride"] = stride;
+        if (target) view["target"] = *target;
+        bin += bytes;
+        views.push_back(std::move(view));
+        accessor["bufferView"] = views.size() - 1;
+        accessors.push_back(std::move(accessor));
+        return accessors.size() - 1;
+    }
+};
+
+// A wavy grid of `v` vertices, 100 wide: positions, unit normals, unit tangents with w ±1,
+// texture coordinates and triangle indices; the optional morph target lifts it.
+json make_grid_mesh(size_t index, size_t v, const Options& o, Random& rng, Blob& blob) {
+    const size_t width = 100, rows = v / width;
+    std::string pos, nrm, tan, uv, idx, dpos, dnrm;
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    float dlo[3] = {INFINITY, INFINITY, INFINITY}, dhi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (size_t k = 0; k < v; ++k) {
+        const float p[3] = {static_cast<float>(k % width) * 0.01f, static_cast<float>(k / width) * 0.01f,
+                            static_cast<float>(tidy(rng.uniform(-0.05, 0.05)))};
+        for (int c = 0; c < 3; ++c) put_f32(pos, p[c]), lo[c] = std::min(lo[c], p[c]), hi[c] = std::max(hi[c], p[c]);
+        double q[4];
+        rng.quaternion(q);  // its first three components, normalised, give a unit direction
+        const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+        const double nv[3] = {q[0] / n, q[1] / n, q[2] / n};
+        // A unit tangent perpendicular to the normal: normalize(cross(normal, axis)).
+        double t[3] = {nv[1] * 0 - nv[2] * 1, nv[2] * 0 - nv[0] * 0, nv[0] * 1 - nv[1] * 0};
+        const double tl = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+        for (double& c : t) c = tl > 1e-6 ? c / tl : 1.0 / std::sqrt(3.0);
+        const double w = rng.chance(0.5) ? 1.0 : -1.0;
+        if (o.quantized) {
+            for (double c : nv) put_i8(nrm, c);
+            nrm.push_back('\0');
+            for (double c : t) put_i8(tan, c);
+            put_i8(tan, w);
+        } else {
+            for (double c : nv) put_f32(nrm, static_cast<float>(c));
+            for (double c : t) put_f32(tan, static_cast<float>(c));
+            put_f32(tan, static_cast<float>(w));
+        }
+        put_f32(uv, p[0]), put_f32(uv, p[1]);
+        if (o.morph) {
+            const float d[3] = {0, 0, static_cast<float>(tidy(rng.uniform(0, 0.1)))};
+            for (int c = 0; c < 3; ++c) put_f32(dpos, d[c]), dlo[c] = std::min(dlo[c], d[c]), dhi[c] = std::max(dhi[c], d[c]);
+            for (double c : {0.0, 0.0, 0.0}) put_f32(dnrm, static_cast<float>(c + tidy(rng.uniform(-0.1, 0.1))));
+        }
+    }
+    const bool wide = v > 65535;
+    for (size_t r = 0; r + 1 < rows; ++r)
+        for (size_t c = 0; c + 1 < width; ++c) {
+            const uint32_t a = static_cast<uint32_t>(r * width + c), b = a + 1, d = a + static_cast<uint32_t>(width), e = d + 1;
+            for (uint32_t i : {a, b, e, a, e, d}) {
+                if (wide) idx.append(reinterpret_cast<const char*>(&i), 4);
+                else idx.push_back(static_cast<char>(i & 0xFF)), idx.push_back(static_cast<char>(i >> 8));
+            }
+        }
+    auto vec = [&](const char* type, int comp, size_t count) {
+        return json{{"componentType", comp}, {"count", count}, {"type", type}};
+    };
+    json attributes;
+    json a = vec("VEC3", 5126, v);
+    a["min"] = {lo[0], lo[1], lo[2]}, a["max"] = {hi[0], hi[1], hi[2]};
+    attributes["POSITION"] = blob.add(pos, a, 34962);
+    json na = vec("VEC3", o.quantized ? 5120 : 5126, v), ta = vec("VEC4", o.quantized ? 5120 : 5126, v);
+    if (o.quantized) na["normalized"] = true, ta["normalized"] = true;
+    attributes["NORMAL"] = blob.add(nrm, na, 34962, o.quantized ? 4 : 0);
+    attributes["TANGENT"] = blob.add(tan, ta, 34962);
+    attributes["TEXCOORD_0"] = blob.add(uv, vec("VEC2", 5126, v), 34962);
+    const size_t indices = blob.add(idx, vec("SCALAR", wide ? 5125 : 5123, 6 * (rows - 1) * (width - 1)), 34963);
+    json primitive = {{"attributes", attributes}, {"indices", indices}};
+    if (o.morph) {
+        json d = vec("VEC3", 5126, v);
+        d["min"] = {dlo[0], dlo[1], dlo[2]}, d["max"] = {dhi[0], dhi[1], dhi[2]};
+        primitive["targets"] = {{{"POSITION", blob.add(dpos, d, 34962)}, {"NORMAL", blob.add(dnrm, vec("VEC3", 5126, v), 34962)}}};
+    }
+    json mesh = {{"name", "Grid_" + std::to_string(index)}, {"primitives", {primitive}}};
+    if (o.morph) mesh["weights"] = {0.5};
+    return mesh;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -279,12 +387,25 @@ int main(int argc, char** argv) {
     Random rng(o.seed);
     const size_t n = static_cast<size_t>(o.nodes);
 
-    // Binary data: the triangle's positions and indices, then the filler.
+    // Binary data: the meshes, then the filler.
     std::string bin;
-    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    for (float v : pos) put_f32(bin, v);
-    for (uint16_t i : {0, 1, 2}) bin.push_back(static_cast<char>(i)), bin.push_back('\0');
-    bin.append(2, '\0');  // align the filler to 4
+    json views = json::array(), accessors = json::array(), meshes = json::array();
+    Blob blob{bin, views, accessors};
+    if (o.vertices == 0) {
+        std::string pos, idx;
+        const float p[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+        for (float v : p) put_f32(pos, v);
+        for (uint16_t i : {0, 1, 2}) idx.push_back(static_cast<char>(i)), idx.push_back('\0');
+        json position = {{"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}};
+        const size_t pa = blob.add(pos, position, 34962);
+        const size_t ia = blob.add(idx, {{"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}, 34963);
+        meshes.push_back({{"name", "Triangle"}, {"primitives", {{{"attributes", {{"POSITION", pa}}}, {"indices", ia}}}}});
+    } else {
+        Random mesh_rng(o.seed ^ 0x3E5Bull);  // its own stream: the nodes do not depend on the meshes
+        for (long long k = 0; k < o.meshes; ++k)
+            meshes.push_back(make_grid_mesh(static_cast<size_t>(k), static_cast<size_t>(o.vertices), o, mesh_rng, blob));
+    }
+    while (bin.size() % 4) bin.push_back('\0');  // align the filler to 4
     const size_t filler_at = bin.size();
     const auto wanted = static_cast<size_t>(std::llround(o.bin_mb * 1e6));
     const size_t filler = wanted > filler_at ? wanted - filler_at : 0;
@@ -319,29 +440,26 @@ int main(int argc, char** argv) {
 
     json nodes = json::array();
     size_t counts[6] = {};
+    size_t mesh_users = 0;
     for (size_t i = 0; i < n; ++i) {
         json node;
         const Kind kind = pick_kind(rng);
         ++counts[static_cast<int>(kind)];
         node["name"] = std::string(kind_name(kind)) + "_" + std::to_string(i);
         if (!children[i].empty()) node["children"] = children[i];
-        if (rng.chance(0.5)) node["mesh"] = 0;
+        if (rng.chance(0.5)) node["mesh"] = mesh_users++ % meshes.size();
         add_transform(node, kind, rng);
         nodes.push_back(std::move(node));
     }
     doc["nodes"] = std::move(nodes);
-    doc["meshes"] = {{{"name", "Triangle"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}};
-    doc["accessors"] = {
-        {{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
-         {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-        {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}};
-    json views = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}, {"target", 34962}},
-                  {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}, {"target", 34963}}};
+    doc["meshes"] = std::move(meshes);
+    if (o.quantized) doc["extensionsUsed"] = doc["extensionsRequired"] = {"KHR_mesh_quantization"};
     if (filler > 0) {
         views.push_back({{"buffer", 0}, {"byteOffset", filler_at}, {"byteLength", filler}, {"name", "filler"}});
-        doc["accessors"].push_back({{"bufferView", 2}, {"componentType", 5121}, {"count", filler},
-                                    {"type", "SCALAR"}, {"name", "filler"}});
+        accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5121}, {"count", filler},
+                             {"type", "SCALAR"}, {"name", "filler"}});
     }
+    doc["accessors"] = std::move(accessors);
     doc["bufferViews"] = std::move(views);
 
     std::filesystem::path out(o.out);

@@ -118,6 +118,8 @@ bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uin
 }  // namespace
 
 const std::string* BufferCache::get(size_t index, std::string& error) {
+    // Bytes an operation holds are used where they are; checked like any other buffer.
+    if (doc_.held_buffers.count(index)) return held_buffer(doc_, index, error);
     if (index >= buffers_.size()) buffers_.resize(index + 1);
     if (!buffers_[index]) {
         std::optional<std::string> bytes = load_buffer(doc_, index, error);

@@ -42,9 +42,8 @@ void NewBufferViews::finish() {
     bytes_.clear();
 }
 
-bool repack_buffers(Document& doc, std::string& error) {
+bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
     json& buffers = array_member(doc.json, "buffers");
-    std::vector<std::optional<std::string>> loaded(buffers.size());
     bool all_data_uris = !buffers.empty();
     for (size_t i = 0; i < buffers.size(); ++i) {
         const json& b = buffers[i];
@@ -65,21 +64,19 @@ bool repack_buffers(Document& doc, std::string& error) {
                 return false;
             }
             const size_t b = view["buffer"].get<size_t>();
-            if (!loaded[b]) {
-                loaded[b] = load_buffer(doc, b, error);
-                if (!loaded[b]) return false;
-            }
+            const std::string* bytes = cache.get(b, error);
+            if (!bytes) return false;
             const uint64_t offset = view.value("byteOffset", uint64_t{0});
             const uint64_t length = view["byteLength"].get<uint64_t>();
-            if (offset > loaded[b]->size() || length > loaded[b]->size() - offset) {
+            if (offset > bytes->size() || length > bytes->size() - offset) {
                 error = where + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
-                        std::to_string(b) + " (" + std::to_string(loaded[b]->size()) + " bytes)";
+                        std::to_string(b) + " (" + std::to_string(bytes->size()) + " bytes)";
                 return false;
             }
             pad_to_4(packed);
             view["buffer"] = uint64_t{0};
             if (packed.size() || view.contains("byteOffset")) view["byteOffset"] = packed.size();
-            packed.append(*loaded[b], offset, length);
+            packed.append(*bytes, offset, length);
         }
     }
     json first = buffers.empty() || !buffers[0].is_object() ? json::object() : buffers[0];

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "gltf/accessor.hpp"
 #include "gltf/document.hpp"
 
 namespace shrt {
@@ -31,7 +32,8 @@ private:
 
 // Every bufferView copied into buffer 0, 4-byte aligned, in view order; other buffers
 // are gone. The new buffer is held in memory, or is a data URI when every buffer was one.
-// Errors name the view or buffer that could not be read.
-bool repack_buffers(Document& doc, std::string& error);
+// Errors name the view or buffer that could not be read. `buffers` (of this document)
+// must not be used afterwards: the buffers it holds are replaced.
+bool repack_buffers(Document& doc, BufferCache& buffers, std::string& error);
 
 }  // namespace shrt

@@ -25,6 +25,22 @@ std::vector<std::filesystem::path> external_files(const Document& doc) {
     return out;
 }
 
+const std::string* held_buffer(const Document& doc, size_t index, std::string& error) {
+    auto held = doc.held_buffers.find(index);
+    if (held == doc.held_buffers.end()) {
+        error = "buffers[" + std::to_string(index) + "]: not held in memory";
+        return nullptr;
+    }
+    const auto& buffers = doc.json.find("buffers");
+    if (buffers == doc.json.end() || !buffers->is_array() || index >= buffers->size() || !(*buffers)[index].is_object() ||
+        !(*buffers)[index].contains("byteLength") || !(*buffers)[index]["byteLength"].is_number_unsigned() ||
+        (*buffers)[index]["byteLength"].get<uint64_t>() > held->second.size()) {
+        error = "buffers[" + std::to_string(index) + "]: byteLength does not match the bytes held";
+        return nullptr;
+    }
+    return &held->second;
+}
+
 std::optional<std::string> load_buffer(const Document& doc, size_t index, std::string& error) {
     const std::string where = "buffers[" + std::to_string(index) + "]";
     const auto& buffers = doc.json.find("buffers");

@@ -28,11 +28,16 @@ bool merge_buffers(const Document& doc, json& out, std::string& bin, std::string
     }
     std::vector<uint64_t> base;
     for (size_t i = 0; i < buffers->size(); ++i) {
-        std::optional<std::string> bytes = load_buffer(doc, i, error);
+        std::optional<std::string> loaded;
+        const std::string* bytes = doc.held_buffers.count(i) ? held_buffer(doc, i, error) : nullptr;
+        if (!bytes && !doc.held_buffers.count(i) && (loaded = load_buffer(doc, i, error))) bytes = &*loaded;
         if (!bytes) return false;
         while (bin.size() % 4) bin.push_back('\0');
         base.push_back(bin.size());
-        bin += *bytes;
+        if (buffers->size() == 1)
+            bin = *bytes;  // one buffer: no offsets move
+        else
+            bin += *bytes;
     }
     if (out.contains("bufferViews") && out["bufferViews"].is_array()) {
         size_t k = 0;

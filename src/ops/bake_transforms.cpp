@@ -76,6 +76,7 @@ public:
     }
 
     void finish() { views_.finish(); }
+    BufferCache& buffers() { return buffers_; }
 
 private:
     bool fail(const std::string& message) {
@@ -411,7 +412,7 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
         std::string why_not;
         if (!remove_orphaned_data(j, before, why_not))
             r.warnings.push_back("the data the bake replaced is kept in the file: " + why_not);
-        if (!repack_buffers(doc, error)) {
+        if (!repack_buffers(doc, baker.buffers(), error)) {
             r.ok = false;
             r.errors.push_back(error);
             return r;
