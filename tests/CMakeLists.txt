@@ -86,6 +86,8 @@ add_test(NAME cli.install-package
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.locale-independent
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/locale.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.man-matches-help
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_matches_help.sh $<TARGET_FILE:shrt> ${CMAKE_SOURCE_DIR}/man/shrt.1)
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
-                     cli.depfile-ninja cli.install-package cli.locale-independent
+                     cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
                      PROPERTIES LABELS cli)
