@@ -1,7 +1,8 @@
 # Layers, each knowing only the ones above it in this list:
 #   math/    pure mathematics on GLM types
-#   io/      bytes in (files, standard input) and out (atomic writes)
+#   io/      bytes in (files, standard input) and out (atomic writes), line streams
 #   text/    numbers, matrices, tables and JSON as text
+#   obj/     OBJ files rewritten as streams
 #   gltf/    the glTF document model: GLB container, JSON, URIs, node graph
 #   ops/     operations on documents (inspect, rewrite, ...)
 #   report/  results rendered as JSON, text and CSV
@@ -29,9 +30,18 @@ add_library(shrt_io STATIC
   io/asset_kind.cpp
   io/atomic_file.cpp
   io/byte_source.cpp
-  io/find_assets.cpp)
+  io/byte_stream.cpp
+  io/find_assets.cpp
+  io/parallel_lines.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shrt_io PUBLIC shrt_flags)
+find_package(Threads REQUIRED)
+target_link_libraries(shrt_io PUBLIC shrt_flags Threads::Threads)
+
+# OBJ files rewritten as streams: knows math, io and text, nothing of glTF.
+add_library(shrt_obj STATIC
+  obj/apply_obj.cpp
+  obj/transform_lines.cpp)
+target_link_libraries(shrt_obj PUBLIC shrt_math shrt_io shrt_text)
 
 add_library(shrt_gltf STATIC
   gltf/accessor.cpp
@@ -66,8 +76,7 @@ add_library(shrt_cli STATIC
   commands/inspect.cpp
   commands/lint.cpp
   commands/rewrite.cpp)
-find_package(Threads REQUIRED)
-target_link_libraries(shrt_cli PUBLIC shrt_report CLI11::CLI11 Threads::Threads)
+target_link_libraries(shrt_cli PUBLIC shrt_report shrt_obj CLI11::CLI11 Threads::Threads)
 
 add_executable(shrt cli/main.cpp)
 target_link_libraries(shrt PRIVATE shrt_cli)

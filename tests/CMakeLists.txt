@@ -25,6 +25,10 @@ shrt_unit_test(test_text
   unit/matrix_text_test.cpp
   unit/number_text_test.cpp)
 
+shrt_unit_test(test_obj
+  unit/apply_obj_test.cpp
+  unit/obj_normal_oracle_test.cpp)
+
 shrt_unit_test(test_gltf
   unit/atomic_file_test.cpp
   unit/document_test.cpp

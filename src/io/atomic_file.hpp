@@ -2,14 +2,43 @@
 // folder, flushed to disk, then renamed over the target (CLI.md, Output).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
+#include "io/byte_stream.hpp"
+
 namespace shrt {
 
-// "-" writes to standard output instead, and a target that exists and is not a regular
-// file (a device, a FIFO) is written to directly. False, with `error` set, on any failure;
-// the temporary file is removed and the target left as it was.
+// A file written piece by piece that appears only on commit(). "-" writes to standard
+// output instead, and a target that exists and is not a regular file (a device, a FIFO)
+// is written to directly: neither can be held back, so what was written stays written.
+// A writer destroyed without commit() removes its temporary file (abort()).
+class AtomicFileWriter final : public ByteSink {
+public:
+    AtomicFileWriter() = default;
+    ~AtomicFileWriter() override;
+    AtomicFileWriter(const AtomicFileWriter&) = delete;
+    AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+    // Creates the temporary file (or opens the device). False, with `error` set, when it
+    // cannot: "is a directory", "cannot create a file in DIR: ...".
+    bool open(const std::string& target, std::string& error);
+    bool write(std::string_view bytes, std::string& error) override;
+    // Flushes to disk and renames into place; on failure the temporary file is removed and
+    // the target left as it was.
+    bool commit(std::string& error);
+    void abort();
+
+private:
+    std::string target_;
+    std::string temporary_;  // empty when writing directly
+    int fd_ = -1;
+    bool owns_fd_ = false;
+    uint64_t written_ = 0, flushed_ = 0;  // bytes written, and handed to the disk early
+};
+
+// The same, for bytes already whole.
 bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error);
 
 // True when both paths name the same existing file (after links).

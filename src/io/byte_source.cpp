@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "io/byte_stream.hpp"
+
 namespace shrt {
 namespace {
 
@@ -85,18 +87,9 @@ std::shared_ptr<ByteSource> open_file_source(const std::string& path, std::strin
 }
 
 std::shared_ptr<ByteSource> read_stdin_source(std::string& error) {
+    std::unique_ptr<InputStream> in = InputStream::open("-", error);
     std::string bytes;
-    char buf[1 << 16];
-    for (;;) {
-        ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            error = errno_text("read failed");
-            return nullptr;
-        }
-        if (n == 0) break;
-        bytes.append(buf, static_cast<size_t>(n));
-    }
+    if (!in || !in->read_rest(bytes, error)) return nullptr;
     return std::make_shared<MemorySource>(std::move(bytes));
 }
 
