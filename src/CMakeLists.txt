@@ -59,6 +59,7 @@ add_library(shrt_report STATIC
   report/inspect_output.cpp
   report/lint_output.cpp
   report/transform_report.cpp
+  ops/apply_root.cpp
   ops/inspect_nodes.cpp
   ops/lint_checks.cpp
   ops/lint_obj.cpp

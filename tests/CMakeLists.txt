@@ -30,6 +30,7 @@ shrt_unit_test(test_obj
   unit/obj_normal_oracle_test.cpp)
 
 shrt_unit_test(test_gltf
+  unit/apply_root_test.cpp
   unit/atomic_file_test.cpp
   unit/document_test.cpp
   unit/glb_test.cpp

@@ -1,6 +1,7 @@
 #include "gltf/node_transform.hpp"
 
 #include <cmath>
+#include <set>
 
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
@@ -68,6 +69,45 @@ std::optional<NodeTransform> read_node_transform(const json& node, std::string& 
         t.matrix = compose(t.translation, matrix_from_quaternion(t.rotation), Shear{}, t.scale);
     }
     return t;
+}
+
+namespace {
+// + 0.0 turns -0 into 0.
+json vec_json(const vec3& v) { return json::array({v.x + 0.0, v.y + 0.0, v.z + 0.0}); }
+}  // namespace
+
+json quaternion_json(const quat& q) { return json::array({q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0}); }
+
+json trs_members(const vec3& t, const quat& q, const vec3& s) {
+    json m = json::object();
+    if (t != vec3(0.0)) m["translation"] = vec_json(t);
+    if (q != quat(1, 0, 0, 0)) m["rotation"] = quaternion_json(q);
+    if (s != vec3(1.0)) m["scale"] = vec_json(s);
+    return m;
+}
+
+json with_transform(const json& node, const json& transform) {
+    static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
+    json out = json::object();
+    bool placed = false;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+        if (members.count(it.key())) {
+            if (!placed)
+                for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
+            placed = true;
+            continue;
+        }
+        out[it.key()] = it.value();
+    }
+    if (!placed)
+        for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
+    return out;
+}
+
+json matrix_json(const mat4& m) {
+    json a = json::array();
+    for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4] + 0.0);
+    return a;
 }
 
 }  // namespace shrt

@@ -30,4 +30,15 @@ struct NodeTransform {
 // numbers, got 12".
 std::optional<NodeTransform> read_node_transform(const nlohmann::ordered_json& node, std::string& error);
 
+// Writing transforms back. Numbers are written as computed, -0 as 0.
+nlohmann::ordered_json quaternion_json(const quat& q);  // [x, y, z, w]
+nlohmann::ordered_json matrix_json(const mat4& m);      // 16 numbers, column-major
+// {"translation", "rotation", "scale"} with members equal to their default left out,
+// exactly: a translation of 5e-6 is kept.
+nlohmann::ordered_json trs_members(const vec3& translation, const quat& rotation, const vec3& scale);
+// The node with its transform members replaced by those of `transform`, placed where the
+// first old transform member was (at the end if it had none), every other member in its
+// place.
+nlohmann::ordered_json with_transform(const nlohmann::ordered_json& node, const nlohmann::ordered_json& transform);
+
 }  // namespace shrt

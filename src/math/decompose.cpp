@@ -312,4 +312,10 @@ double reconstruction_error(const mat4& m, const Decomposition& d) {
     return err / mag;
 }
 
+double error_without_shear(const mat4& m, const Decomposition& d) {
+    Decomposition without_shear = d;
+    without_shear.shear = Shear{};
+    return reconstruction_error(m, without_shear);
+}
+
 }  // namespace shrt

@@ -54,6 +54,9 @@ Decomposition decompose(const mat4& m, ReflectionPolicy policy = ReflectionPolic
 // anything is not finite.
 double reconstruction_error(const mat4& m, const Decomposition& d);
 
+// The same for T·R·S, the shear left out: what a glTF TRS node would lose of M.
+double error_without_shear(const mat4& m, const Decomposition& d);
+
 double determinant3(const mat3& a);
 
 }  // namespace shrt

@@ -16,45 +16,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json vec_json(const vec3& v) { return json::array({v.x + 0.0, v.y + 0.0, v.z + 0.0}); }
-
-json quat_json(const quat& q) { return json::array({q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0}); }
-
-// TRS members with defaults left out, exactly: a translation of 5e-6 is kept.
-json trs_members(const vec3& t, const quat& q, const vec3& s) {
-    json m = json::object();
-    if (t != vec3(0.0)) m["translation"] = vec_json(t);
-    if (q != quat(1, 0, 0, 0)) m["rotation"] = quat_json(q);
-    if (s != vec3(1.0)) m["scale"] = vec_json(s);
-    return m;
-}
-
-// The node with its transform members replaced by `transform`, placed where the first
-// old transform member was, every other member in its place.
-json with_transform(const json& node, const json& transform) {
-    static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
-    json out = json::object();
-    bool placed = false;
-    for (auto it = node.begin(); it != node.end(); ++it) {
-        if (members.count(it.key())) {
-            if (!placed)
-                for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
-            placed = true;
-            continue;
-        }
-        out[it.key()] = it.value();
-    }
-    if (!placed)
-        for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
-    return out;
-}
-
-json matrix_json(const mat4& m) {
-    json a = json::array();
-    for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4] + 0.0);
-    return a;
-}
-
 std::string shear_text(const Shear& h) {
     return "shear xy=" + format_significant(h.xy, 6) + " xz=" + format_significant(h.xz, 6) +
            " yz=" + format_significant(h.yz, 6);
@@ -149,9 +110,7 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
                 continue;
             }
             // Representable as TRS: no shear, and a zero scale that loses nothing.
-            Decomposition without_shear = d;
-            without_shear.shear = Shear{};
-            double trs_error = reconstruction_error(t->matrix, without_shear);
+            double trs_error = error_without_shear(t->matrix, d);
             bool sheared = has_shear(d.shear, c.tolerances.shear) || trs_error > c.tolerances.shear;
             if (!sheared) {
                 node = with_transform(node, trs_members(d.translation, d.quaternion, d.scale));
@@ -176,7 +135,7 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
                 if (node.contains("name") && node["name"].is_string())
                     child["name"] = node["name"].get<std::string>() + ".shear";
                 quat vt = quaternion_from_matrix(glm::transpose(svd.v));
-                if (vt != quat(1, 0, 0, 0)) child["rotation"] = quat_json(vt);
+                if (vt != quat(1, 0, 0, 0)) child["rotation"] = quaternion_json(vt);
                 move_payload(node, child);
                 node = with_transform(node, trs_members(d.translation, quaternion_from_matrix(svd.u), svd.sigma));
                 node["children"] = json::array({static_cast<int64_t>(nodes.size())});

@@ -8,6 +8,7 @@
 #include "math/quaternion.hpp"
 #include "ops/rewrite_nodes.hpp"
 #include "test_support.hpp"
+#include "world_walk.hpp"
 
 namespace shrt {
 namespace {
@@ -20,21 +21,7 @@ json matrix_json(const mat4& m) {
     return a;
 }
 
-// World matrices by walking parents directly (not NodeGraph's order).
-std::vector<mat4> world_matrices(const json& doc) {
-    size_t n = doc["nodes"].size();
-    std::vector<int> parent(n, -1);
-    for (size_t i = 0; i < n; ++i)
-        for (const json& c : doc["nodes"][i].value("children", json::array())) parent[c.get<int>()] = static_cast<int>(i);
-    std::vector<mat4> world(n);
-    for (size_t i = 0; i < n; ++i) {
-        std::string error;
-        mat4 m(1.0);
-        for (int k = static_cast<int>(i); k >= 0; k = parent[k]) m = read_node_transform(doc["nodes"][k], error)->matrix * m;
-        world[i] = m;
-    }
-    return world;
-}
+std::vector<mat4> world_matrices(const json& doc) { return test::walk_world_matrices(doc); }
 
 RewriteOptions options(ShearPolicy shear, RewriteTarget to = RewriteTarget::trs) {
     RewriteOptions o;
