@@ -15,7 +15,7 @@
 namespace shrt {
 
 struct LineChunkOptions {
-    size_t chunk_bytes = 1 << 20;  // input per chunk, extended to the end of its last line
+    size_t chunk_bytes = 512 << 10;  // input per chunk, extended to the end of its last line
     size_t max_line = 1 << 20;     // longer lines (bytes before the '\n') are an error
     unsigned threads = 2;          // worker threads, at least 1
 };

@@ -1,5 +1,6 @@
 #include "obj/transform_lines.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -51,7 +52,9 @@ public:
         size_ += to - from;
     }
     char* room(size_t n) {
-        if (size_ + n > s_.size()) s_.resize(std::max(2 * s_.size(), size_ + n + (1 << 16)));
+        // Whole capacity first (a reused string has it), then by half again: little zero
+        // filling, and a capacity that settles after the first chunks.
+        if (size_ + n > s_.size()) s_.resize(std::max({s_.capacity(), size_ + n + (1 << 16), s_.size() / 2 * 3}));
         return s_.data() + size_;
     }
     void advance(char* end) { size_ = static_cast<size_t>(end - s_.data()); }
