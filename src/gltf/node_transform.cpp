@@ -5,6 +5,7 @@
 
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
+#include "math/svd3.hpp"
 
 namespace shrt {
 namespace {
@@ -84,6 +85,12 @@ json trs_members(const vec3& t, const quat& q, const vec3& s) {
     if (q != quat(1, 0, 0, 0)) m["rotation"] = quaternion_json(q);
     if (s != vec3(1.0)) m["scale"] = vec_json(s);
     return m;
+}
+
+ShearSplit split_shear(const mat4& m) {
+    Svd3 svd = svd3(linear_part(m));
+    return {trs_members(translation_part(m), quaternion_from_matrix(svd.u), svd.sigma),
+            trs_members(vec3(0.0), quaternion_from_matrix(glm::transpose(svd.v)), vec3(1.0))};
 }
 
 json with_transform(const json& node, const json& transform) {

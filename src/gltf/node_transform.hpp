@@ -36,6 +36,14 @@ nlohmann::ordered_json matrix_json(const mat4& m);      // 16 numbers, column-ma
 // {"translation", "rotation", "scale"} with members equal to their default left out,
 // exactly: a translation of 5e-6 is kept.
 nlohmann::ordered_json trs_members(const vec3& translation, const quat& rotation, const vec3& scale);
+// A sheared affine M as two TRS transforms, exactly (to rounding): outer T·R(U)·S(Σ) and
+// inner R(Vᵀ), from the singular value decomposition of its linear part A = U·Σ·Vᵀ
+// (math/svd3.hpp); a node carrying `inner` below one carrying `outer` is placed by M.
+struct ShearSplit {
+    nlohmann::ordered_json outer, inner;  // trs_members of each
+};
+ShearSplit split_shear(const mat4& m);
+
 // The node with its transform members replaced by those of `transform`, placed where the
 // first old transform member was (at the end if it had none), every other member in its
 // place.

@@ -7,6 +7,7 @@
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
 #include "math/transform_flags.hpp"
+#include "text/number_text.hpp"
 
 namespace shrt {
 namespace {
@@ -141,37 +142,55 @@ ApplyRootResult apply_root(json& doc, const mat4& m, const ApplyRootOptions& opt
     }
 
     const Decomposition d = decompose(m, options.reflection);
-    const bool trs = d.affine && !has_shear(d.shear, options.shear_tolerance) &&
-                     error_without_shear(m, d) <= options.shear_tolerance;
-    const json transform = trs ? trs_members(d.translation, d.quaternion, d.scale) : json{{"matrix", matrix_json(m)}};
-    result.as_matrix = !trs;
+    if (!d.affine) {
+        result.errors.push_back("the transform is not affine (bottom row " +
+                                join_significant({d.bottom_row.x, d.bottom_row.y, d.bottom_row.z, d.bottom_row.w}, 17) +
+                                "): a glTF node cannot carry it");
+        result.ok = false;
+        return result;
+    }
+    // The transforms of the nodes that carry M, outermost first: TRS, or two TRS for a
+    // shear (glTF requires node matrices to be TRS, so a sheared matrix would be invalid).
+    std::vector<json> levels;
+    if (has_shear(d.shear, options.shear_tolerance) || error_without_shear(m, d) > options.shear_tolerance) {
+        ShearSplit split = split_shear(m);
+        levels = {split.outer, split.inner};
+        result.split = true;
+    } else {
+        levels = {trs_members(d.translation, d.quaternion, d.scale)};
+    }
 
     std::vector<int> outside = outside_scenes(graph, all_roots);
     std::map<std::vector<int>, int> carrier_of;
     result.carriers.assign(scenes->size(), -1);
     for (size_t s = 0; s < scenes->size(); ++s) {
-        if (roots[s].empty()) continue;
-        if (auto done = carrier_of.find(roots[s]); done != carrier_of.end()) {
-            result.carriers[s] = done->second;
-            if (roots[s].size() > 1 || done->second != roots[s][0]) (*scenes)[s]["nodes"] = json::array({done->second});
-            continue;
-        }
+        const std::vector<int>& scene_roots = roots[s];
+        if (scene_roots.empty()) continue;
         int carrier;
-        if (roots[s].size() == 1 && free_identity_root(doc, roots[s][0]).empty()) {
-            carrier = roots[s][0];
-            json& node = doc["nodes"][static_cast<size_t>(carrier)];
-            node = with_transform(node, transform);
-            ++result.reused;
+        if (auto done = carrier_of.find(scene_roots); done != carrier_of.end()) {
+            carrier = done->second;
         } else {
-            json node = transform;
-            node["children"] = json::array();
-            for (int r : roots[s]) node["children"].push_back(r);
-            carrier = static_cast<int>(node_count(doc));
-            doc["nodes"].push_back(std::move(node));
-            (*scenes)[s]["nodes"] = json::array({carrier});
-            ++result.added;
+            const bool reuse = scene_roots.size() == 1 && free_identity_root(doc, scene_roots[0]).empty();
+            const size_t fresh = levels.size() - (reuse ? 1 : 0);
+            const int base = static_cast<int>(node_count(doc));
+            for (size_t k = 0; k < fresh; ++k) {
+                json node = levels[k];
+                if (k + 1 < fresh)
+                    node["children"] = json::array({base + static_cast<int>(k) + 1});
+                else
+                    node["children"] = json(reuse ? std::vector<int>{scene_roots[0]} : scene_roots);
+                doc["nodes"].push_back(std::move(node));
+            }
+            if (reuse) {
+                json& node = doc["nodes"][static_cast<size_t>(scene_roots[0])];
+                node = with_transform(node, levels.back());
+                ++result.reused;
+            }
+            result.added += fresh;
+            carrier = fresh > 0 ? base : scene_roots[0];
+            carrier_of[scene_roots] = carrier;
         }
-        carrier_of[roots[s]] = carrier;
+        if (scene_roots != std::vector<int>{carrier}) (*scenes)[s]["nodes"] = json::array({carrier});
         result.carriers[s] = carrier;
     }
     if (outside.size() == 1)

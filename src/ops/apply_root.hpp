@@ -5,8 +5,10 @@
 // a new node appended to `nodes` (so no index moves), or, when the scene has a single
 // root that is the identity and nothing else refers to, that node itself (see
 // free_identity_root). Scenes listing the same roots share one such root. M is written
-// as translation/rotation/scale when it is affine and its shear and its TRS
-// reconstruction error are within the tolerance, else as `matrix`. Nodes in no scene are
+// as translation/rotation/scale when its shear and its TRS reconstruction error are
+// within the tolerance; a sheared M, which a glTF node matrix may not hold (it must be
+// decomposable to TRS), takes two TRS nodes, outer T·R(U)·S(Σ) and inner R(Vᵀ) (the
+// inner one may be the reused root). A non-affine M is refused. Nodes in no scene are
 // left as they are (and listed in a warning); the rest of the document is untouched.
 #pragma once
 
@@ -26,13 +28,13 @@ struct ApplyRootOptions {
 };
 
 struct ApplyRootResult {
-    bool ok = true;                     // false: invalid document (node graph, scenes); write nothing
+    bool ok = true;                     // false: invalid document (node graph, scenes) or M; write nothing
     std::vector<std::string> errors;    // with JSON paths
     std::vector<std::string> warnings;  // nodes in no scene, no scenes at all
-    std::vector<int> carriers;          // per scene, the node that carries M (-1: the scene is empty)
+    std::vector<int> carriers;          // per scene, its root now, carrying M (-1: the scene is empty)
     size_t added = 0;                   // nodes appended
-    size_t reused = 0;                  // identity roots that took M
-    bool as_matrix = false;             // M written as `matrix` (sheared or not affine)
+    size_t reused = 0;                  // identity roots that took M (or its inner part)
+    bool split = false;                 // M is sheared: two nodes carry it
 };
 
 ApplyRootResult apply_root(nlohmann::ordered_json& doc, const mat4& m, const ApplyRootOptions& options = {});

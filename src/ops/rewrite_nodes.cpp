@@ -8,7 +8,6 @@
 #include "gltf/node_transform.hpp"
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
-#include "math/svd3.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
@@ -130,14 +129,13 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
             } else if (opt.shear == ShearPolicy::split) {
                 // T·A = T·R(U)·S(Σ) · R(Vᵀ): the node keeps T·R(U)·S(Σ), a new child gets R(Vᵀ)
                 // and everything the node carried, so every world matrix is unchanged.
-                Svd3 svd = svd3(linear_part(t->matrix));
+                ShearSplit parts = split_shear(t->matrix);
                 json child = json::object();
                 if (node.contains("name") && node["name"].is_string())
                     child["name"] = node["name"].get<std::string>() + ".shear";
-                quat vt = quaternion_from_matrix(glm::transpose(svd.v));
-                if (vt != quat(1, 0, 0, 0)) child["rotation"] = quaternion_json(vt);
+                for (auto it = parts.inner.begin(); it != parts.inner.end(); ++it) child[it.key()] = it.value();
                 move_payload(node, child);
-                node = with_transform(node, trs_members(d.translation, quaternion_from_matrix(svd.u), svd.sigma));
+                node = with_transform(node, parts.outer);
                 node["children"] = json::array({static_cast<int64_t>(nodes.size())});
                 if (opt.extras) record_extras(node, report, c, result.warnings, label);
                 nodes.push_back(std::move(child));  // invalidates `node`

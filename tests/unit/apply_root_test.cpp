@@ -45,7 +45,7 @@ TEST(ApplyRoot, NewRootCarriesTheTransformAboveTheFormerRoots) {
     ASSERT_TRUE(r.ok);
     EXPECT_EQ(r.added, 1u);
     EXPECT_EQ(r.reused, 0u);
-    EXPECT_FALSE(r.as_matrix);
+    EXPECT_FALSE(r.split);
     EXPECT_EQ(r.carriers, std::vector<int>{4});
     ASSERT_EQ(doc["nodes"].size(), 5u);
     const json& root = doc["nodes"][4];
@@ -67,24 +67,62 @@ TEST(ApplyRoot, NewRootCarriesTheTransformAboveTheFormerRoots) {
     EXPECT_EQ(r.warnings[0], "nodes[3] is in no scene; left as it was");
 }
 
-TEST(ApplyRoot, ShearedTransformIsWrittenAsItsMatrixAndAMirrorAsTrs) {
+// glTF requires node matrices to be TRS: a shear takes two TRS nodes, exactly.
+TEST(ApplyRoot, ShearedTransformTakesTwoTrsNodesAndAMirrorOne) {
     json doc = json::parse(kScene);
-    const mat4 sheared = compose(vec3(0, 1, 0), mat3(1.0), Shear{0.5, 0, 0}, vec3(1.0));
+    const std::vector<mat4> world_before = world_matrices(doc);
+    const mat4 sheared = compose(vec3(0, 1, 0), euler_to_matrix(Sequence{{2, 1, 0}}, Frame::extrinsic, vec3(10, 20, 30),
+                                                                AngleUnit::degrees),
+                                 Shear{0.5, -0.25, 0.125}, vec3(2, -1, 0.5));
     ApplyRootResult r = apply_root(doc, sheared);
     ASSERT_TRUE(r.ok);
-    EXPECT_TRUE(r.as_matrix);
-    EXPECT_EQ(doc["nodes"][4].dump(), R"({"matrix":[1.0,0.0,0.0,0.0,0.5,1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,1.0,0.0,1.0],"children":[0,2]})");
+    EXPECT_TRUE(r.split);
+    EXPECT_EQ(r.added, 2u);
+    EXPECT_EQ(r.carriers, std::vector<int>{4});
+    ASSERT_EQ(doc["nodes"].size(), 6u);
+    EXPECT_EQ(doc["nodes"][4]["children"], json({5}));
+    EXPECT_EQ(doc["nodes"][5]["children"], json({0, 2}));
+    for (int i : {4, 5}) {
+        EXPECT_FALSE(doc["nodes"][i].contains("matrix"));
+        std::string error;
+        EXPECT_TRUE(read_node_transform(doc["nodes"][i], error)->has_trs) << i;
+    }
+    EXPECT_EQ(doc["nodes"][5].size(), 2u);  // a rotation and the children only
+    const std::vector<mat4> world_after = world_matrices(doc);
+    for (int i : {0, 1, 2}) EXPECT_LT(test::max_abs_diff<4>(world_after[i], sheared * world_before[i]), 1e-14) << i;
 
     json mirrored = json::parse(kScene);
     r = apply_root(mirrored, compose(vec3(0.0), mat3(1.0), Shear{}, vec3(1, 1, -1)));
     ASSERT_TRUE(r.ok);
+    EXPECT_FALSE(r.split);
     EXPECT_EQ(mirrored["nodes"][4].dump(), R"({"scale":[1.0,1.0,-1.0],"children":[0,2]})");
 
     // Shear within the tolerance is TRS (losing at most the tolerance).
     json slight = json::parse(kScene);
     r = apply_root(slight, compose(vec3(0.0), mat3(1.0), Shear{1e-9, 0, 0}, vec3(1.0)));
-    EXPECT_FALSE(r.as_matrix);
+    EXPECT_FALSE(r.split);
     EXPECT_EQ(slight["nodes"][4].dump(), R"({"children":[0,2]})");
+
+    // A free identity root takes the inner part.
+    json reuse = json::parse(R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}],
+        "nodes": [{"name": "Root", "children": [1]}, {"mesh": 0}]})");
+    r = apply_root(reuse, sheared);
+    ASSERT_TRUE(r.ok);
+    EXPECT_EQ(r.reused, 1u);
+    EXPECT_EQ(r.added, 1u);
+    EXPECT_EQ(reuse["scenes"][0].dump(), R"({"nodes":[2]})");
+    EXPECT_EQ(reuse["nodes"][2]["children"], json({0}));
+    EXPECT_LT(test::max_abs_diff<4>(world_matrices(reuse)[1], sheared), 1e-14);
+
+    json refused = json::parse(kScene);
+    const json before = refused;
+    mat4 projective(1.0);
+    projective[2][3] = 0.5;
+    r = apply_root(refused, projective);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.errors, std::vector<std::string>{"the transform is not affine (bottom row 0 0 0.5 1): a glTF node "
+                                                 "cannot carry it"});
+    EXPECT_EQ(refused, before);
 }
 
 TEST(ApplyRoot, ReusesASingleIdentityRootThatNothingReferences) {
