@@ -12,3 +12,7 @@ target_link_libraries(bench_accuracy PRIVATE shrt_math glm::glm)
 # make_big_scene --nodes N --bin-mb M [--depth D] [--format glb|gltf] OUT
 add_executable(make_big_scene make_big_scene.cpp)
 target_link_libraries(make_big_scene PRIVATE shrt_gltf shrt_text)
+
+# A large OBJ file of v/vt/vn/f lines for bench/obj_apply: make_big_obj --mb M OUT
+add_executable(make_big_obj make_big_obj.cpp)
+target_link_libraries(make_big_obj PRIVATE shrt_flags glm::glm)

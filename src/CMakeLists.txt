@@ -71,7 +71,9 @@ add_library(shrt_cli STATIC
   cli/diagnostics.cpp
   cli/input_options.cpp
   cli/lint_policy.cpp
+  cli/output_options.cpp
   cli/transform_options.cpp
+  commands/apply.cpp
   commands/compose.cpp
   commands/decompose.cpp
   commands/inspect.cpp

@@ -23,7 +23,8 @@ shrt_unit_test(test_math
 shrt_unit_test(test_text
   unit/json_text_test.cpp
   unit/matrix_text_test.cpp
-  unit/number_text_test.cpp)
+  unit/number_text_test.cpp
+  unit/transform_options_test.cpp)
 
 shrt_unit_test(test_obj
   unit/apply_obj_test.cpp
@@ -73,4 +74,8 @@ add_test(NAME data.generated-scenes-current
 add_test(NAME cli.rewrite-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rewrite_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
-set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate PROPERTIES LABELS cli)
+add_test(NAME cli.apply-outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/apply_outputs.sh $<TARGET_FILE:shrt>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.apply-outputs
+                     PROPERTIES LABELS cli)

@@ -17,5 +17,6 @@ Command add_compose_command(CLI::App& parent);
 Command add_inspect_command(CLI::App& parent);
 Command add_rewrite_command(CLI::App& parent);
 Command add_lint_command(CLI::App& parent);
+Command add_apply_command(CLI::App& parent);
 
 }  // namespace shrt

@@ -1,4 +1,4 @@
-// --input-format and --allow-external-uris, for commands that read glTF files.
+// --input-format and --allow-external-uris, for commands that read glTF (and OBJ) files.
 #pragma once
 
 #include <string>
@@ -14,7 +14,8 @@ struct InputArgs {
     bool allow_external_uris = false;
 };
 
-void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris);
+// --input-format takes gltf and glb, and obj too with `reads_obj`.
+void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris, bool reads_obj = false);
 LoadOptions resolve_input(const InputArgs& args);
 
 }  // namespace shrt

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
         shrt::add_inspect_command(app),
         shrt::add_lint_command(app),
         shrt::add_rewrite_command(app),
+        shrt::add_apply_command(app),
         shrt::add_decompose_command(app),
         shrt::add_compose_command(app),
     };

@@ -30,9 +30,32 @@ void add_transform_options(CLI::App& app, TransformArgs& args) {
         matrix->excludes(app.get_option(name));
 }
 
+void add_preset_option(CLI::App& app, TransformArgs& args) {
+    auto* preset = app.add_option("--preset", args.preset,
+                                  "a named transform instead of the options above: z-up-to-y-up (-90 degrees about x) "
+                                  "or y-up-to-z-up (+90 degrees about x)")
+                       ->check(CLI::IsMember({"z-up-to-y-up", "y-up-to-z-up"}))
+                       ->type_name("NAME");
+    for (const char* name : {"--translate", "--rotate", "--quaternion", "--scale", "--shear", "--matrix"})
+        preset->excludes(app.get_option(name));
+}
+
+mat3 preset_rotation(const std::string& name) {
+    const double s = name == "z-up-to-y-up" ? -1.0 : 1.0;  // sin of the angle; its cos is 0
+    mat3 r(1.0);
+    r[1] = vec3(0, 0, s);   // y ↦ (0, 0, sin)
+    r[2] = vec3(0, -s, 0);  // z ↦ (0, −sin, 0)
+    return r;
+}
+
 std::optional<mat4> transform_from_args(const TransformArgs& args, const Convention& c, std::string& error) {
     Layout layout = *parse_layout(args.layout);
+    if (!args.preset.empty()) return affine(preset_rotation(args.preset), vec3(0.0));
     if (!args.matrix.empty()) return parse_matrix(args.matrix, layout).matrix;
+    if (c.orders.size() != 1 && !args.rotate.empty()) {
+        error = "--rotate takes one --order, got " + std::to_string(c.orders.size());
+        return std::nullopt;
+    }
 
     vec3 t(0.0), s(1.0);
     mat3 r(1.0);

@@ -22,10 +22,6 @@ struct ComposeArgs {
 
 int run_compose(const ComposeArgs& args) {
     Convention convention = resolve_convention(args.convention);
-    if (convention.orders.size() != 1 && !args.transform.rotate.empty()) {
-        print_error("compose", "--rotate takes one --order, got " + std::to_string(convention.orders.size()));
-        return exit_usage;
-    }
     std::string error;
     std::optional<mat4> m = transform_from_args(args.transform, convention, error);
     if (!m) {

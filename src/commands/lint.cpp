@@ -33,7 +33,7 @@ bool looks_like_obj(const std::string& path, const ByteSource& source) {
     if (kind != AssetKind::unknown) return kind == AssetKind::obj;
     std::string head, error;
     source.read(0, std::min<uint64_t>(source.size(), 4096), head, error);
-    return !looks_like_glb(source) && !starts_like_json_object(head);
+    return kind_from_bytes(head) == AssetKind::obj;
 }
 
 LintedFile lint_one(const std::string& path, const LintPolicy& policy, const LoadOptions& load, bool& unreadable) {

@@ -6,8 +6,7 @@
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
-#include "gltf/save_document.hpp"
-#include "io/atomic_file.hpp"
+#include "cli/output_options.hpp"
 #include "ops/rewrite_nodes.hpp"
 
 namespace shrt {
@@ -15,8 +14,7 @@ namespace {
 
 struct RewriteArgs {
     std::vector<std::string> files;
-    std::string output;
-    bool in_place = false;
+    OutputArgs out;
     std::string to = "trs";
     std::string shear = "keep";
     bool extras = false;
@@ -46,50 +44,18 @@ int rewrite_one(const std::string& input, const std::string& output, const Rewri
         for (const std::string& w : r.warnings) print_warning(input, w);
     for (const std::string& e : r.errors) print_error(input, e);
     if (!r.ok) return exit_bad_input;
-
-    ContainerFormat format = doc->format;
-    if (!args.output_format.empty())
-        format = args.output_format == "glb" ? ContainerFormat::glb : ContainerFormat::gltf;
-    else if (std::optional<ContainerFormat> by_name = format_from_extension(output))
-        format = *by_name;
-
-    SaveResult saved = save_document(*doc, output, format);
-    if (!saved.ok) {
-        print_error(saved.write_failed ? "" : input, saved.error);
-        return saved.write_failed ? exit_write_failed : exit_bad_input;
-    }
-    return exit_ok;
+    return save_as_requested(*doc, input, output, args.output_format);
 }
 
 int run_rewrite(const RewriteArgs& args) {
-    if (args.in_place == !args.output.empty()) {
-        print_error("", "give either -o OUT or --in-place (see 'shrt rewrite --help')");
-        return exit_usage;
-    }
-    if (!args.output.empty() && args.files.size() != 1) {
-        print_error("", "-o takes one input file; use --in-place for several (see 'shrt rewrite --help')");
-        return exit_usage;
-    }
-    if (!args.output.empty() && args.output != "-" && same_file(args.files[0], args.output)) {
-        print_error(args.files[0], "-o names the input itself; use --in-place to replace it");
-        return exit_usage;
-    }
     RewriteOptions options;
     options.to = args.to == "matrix" ? RewriteTarget::matrix : RewriteTarget::trs;
     options.shear = shear_policy(args.shear);
     options.extras = args.extras;
     options.convention = resolve_convention(args.convention);
-
-    int status = exit_ok;
-    for (const std::string& file : args.files) {
-        if (args.in_place && file == "-") {
-            print_error("", "--in-place cannot replace standard input");
-            status = std::max(status, static_cast<int>(exit_usage));
-            continue;
-        }
-        status = std::max(status, rewrite_one(file, args.in_place ? file : args.output, args, options));
-    }
-    return status;
+    return for_each_output(args.files, args.out, "rewrite", [&](const std::string& input, const std::string& output) {
+        return rewrite_one(input, output, args, options);
+    });
 }
 
 }  // namespace
@@ -101,8 +67,7 @@ Command add_rewrite_command(CLI::App& parent) {
         "Only the nodes that must change are touched; every other part of the file is kept.\n"
         "The output format follows -o's extension (.gltf, .glb) unless --output-format says.\n");
     app->add_option("files", args->files, "glTF file(s) ('-' is standard input)")->required()->type_name("FILE");
-    app->add_option("-o,--output", args->output, "output file ('-' is standard output)")->type_name("OUT");
-    app->add_flag("--in-place", args->in_place, "replace each input (atomically)");
+    add_output_options(*app, args->out);
     app->add_option("--to", args->to, "trs (node matrices become translation/rotation/scale) or matrix")
         ->check(CLI::IsMember({"trs", "matrix"}))
         ->capture_default_str();

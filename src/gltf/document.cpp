@@ -53,6 +53,11 @@ bool starts_like_json_object(std::string_view text) {
     return first != std::string_view::npos && text[first] == '{';
 }
 
+AssetKind kind_from_bytes(std::string_view head) {
+    if (head.substr(0, 4) == "glTF") return AssetKind::glb;
+    return starts_like_json_object(head) ? AssetKind::gltf : AssetKind::obj;
+}
+
 std::string_view container_name(ContainerFormat format) { return format == ContainerFormat::glb ? "glb" : "gltf"; }
 
 std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, std::string name,

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf/glb.hpp"
+#include "io/asset_kind.hpp"
 #include "io/byte_source.hpp"
 
 namespace shrt {
@@ -47,5 +48,9 @@ std::string_view container_name(ContainerFormat format);
 // True when the text, after an optional byte-order mark and white space, opens a JSON
 // object: how a .gltf is told from other files.
 bool starts_like_json_object(std::string_view text);
+
+// What the first bytes of a file say it is: the GLB magic "glTF", a JSON object (.gltf),
+// else OBJ (CLI.md: an input's format, sniffed).
+AssetKind kind_from_bytes(std::string_view head);
 
 }  // namespace shrt

@@ -1,0 +1,197 @@
+// shrt apply: one transform given on the command line, applied to glTF scenes (a new
+// root node per scene, see ops/apply_root.hpp) or to an OBJ file's vertex data
+// (streamed, see obj/apply_obj.hpp).
+#include <algorithm>
+#include <memory>
+#include <thread>
+
+#include "cli/command.hpp"
+#include "cli/diagnostics.hpp"
+#include "cli/exit_code.hpp"
+#include "cli/input_options.hpp"
+#include "cli/output_options.hpp"
+#include "cli/transform_options.hpp"
+#include "io/atomic_file.hpp"
+#include "obj/apply_obj.hpp"
+#include "ops/apply_root.hpp"
+#include "text/number_text.hpp"
+
+namespace shrt {
+namespace {
+
+struct ApplyArgs {
+    std::vector<std::string> files;
+    OutputArgs out;
+    TransformArgs transform;
+    ConventionArgs convention;  // the angles of --rotate
+    InputArgs input;
+    std::string output_format;
+    int precision = 0;  // 0: shortest at float precision
+    bool quiet = false;
+};
+
+// What every input gets.
+struct ApplyPlan {
+    mat4 m{1.0};
+    ApplyRootOptions root;
+    ObjApplyOptions obj;
+};
+
+// --input-format, else the extension, else the first bytes.
+AssetKind input_kind(const std::string& input, const std::string& input_format, InputStream& stream,
+                     std::string& error, bool& read_failed) {
+    if (input_format == "obj") return AssetKind::obj;
+    if (input_format == "gltf") return AssetKind::gltf;
+    if (input_format == "glb") return AssetKind::glb;
+    if (input != "-") {
+        AssetKind by_name = kind_from_extension(input);
+        if (by_name != AssetKind::unknown) return by_name;
+    }
+    std::string_view head;
+    read_failed = !stream.peek(4096, head, error);
+    return kind_from_bytes(head);
+}
+
+std::string output_name(const std::string& output) { return output == "-" ? "standard output" : output; }
+
+// Refuses a conversion between OBJ and glTF, which apply does not do.
+bool output_matches(bool obj, const std::string& output, const std::string& output_format) {
+    AssetKind by_name = kind_from_extension(output);
+    if (obj && ((!output_format.empty() && output_format != "obj") ||
+                (output_format.empty() && (by_name == AssetKind::gltf || by_name == AssetKind::glb)))) {
+        print_error(output, "the input is OBJ and is written as OBJ; apply does not convert it to glTF");
+        return false;
+    }
+    if (!obj && (output_format == "obj" || (output_format.empty() && by_name == AssetKind::obj))) {
+        print_error(output, "the input is glTF and is written as glTF; apply does not convert it to OBJ");
+        return false;
+    }
+    return true;
+}
+
+int apply_gltf(Document& doc, const std::string& input, const std::string& output, const ApplyArgs& args,
+               const ApplyPlan& plan) {
+    ApplyRootResult r = apply_root(doc.json, plan.m, plan.root);
+    if (!args.quiet)
+        for (const std::string& w : r.warnings) print_warning(input, w);
+    for (const std::string& e : r.errors) print_error(input, e);
+    if (!r.ok) return exit_bad_input;
+    // `--bake` goes here: the roots apply_root made carry M, and baking writes every
+    // node's transform into its vertex data before the document is saved.
+    return save_as_requested(doc, input, output, args.output_format);
+}
+
+int apply_obj_file(InputStream& in, const std::string& input, const std::string& output, const ApplyArgs& args,
+                   const ApplyPlan& plan) {
+    std::string error;
+    AtomicFileWriter out;
+    if (!out.open(output, error)) {
+        print_error(output, error);
+        return exit_write_failed;
+    }
+    ObjApplyResult r = apply_obj(in, out, plan.obj);
+    using Failure = LinePipelineResult::Failure;
+    switch (r.run.failure) {
+        case Failure::none: break;
+        case Failure::line: print_error(input + ":" + std::to_string(r.run.line), r.run.error); return exit_bad_input;
+        case Failure::read: print_error(input, r.run.error); return exit_bad_input;
+        case Failure::write: print_error(output_name(output), r.run.error); return exit_write_failed;
+    }
+    if (!out.commit(error)) {
+        print_error(output_name(output), error);
+        return exit_write_failed;
+    }
+    if (!args.quiet && r.counts.zero_normals > 0)
+        print_warning(input, std::to_string(r.counts.zero_normals) +
+                                 (r.counts.zero_normals == 1 ? " normal maps" : " normals map") +
+                                 " to zero length under the transform; left as written");
+    return exit_ok;
+}
+
+int apply_one(const std::string& input, const std::string& output, const ApplyArgs& args, const ApplyPlan& plan) {
+    std::string error;
+    std::unique_ptr<InputStream> stream = InputStream::open(input, error);
+    if (!stream) {
+        print_error(input, error);
+        return exit_bad_input;
+    }
+    bool read_failed = false;
+    AssetKind kind = input_kind(input, args.input.input_format, *stream, error, read_failed);
+    if (read_failed) {
+        print_error(input, error);
+        return exit_bad_input;
+    }
+    if (!output_matches(kind == AssetKind::obj, output, args.output_format)) return exit_usage;
+    if (kind == AssetKind::obj) return apply_obj_file(*stream, input, output, args, plan);
+
+    LoadOptions load = resolve_input(args.input);
+    std::optional<Document> doc;
+    if (input == "-") {
+        std::string bytes;
+        if (stream->read_rest(bytes, error))
+            doc = load_document_from(memory_source(std::move(bytes)), input, ".", load, error);
+    } else {
+        stream.reset();
+        doc = load_document(input, load, error);
+    }
+    if (!doc) {
+        print_error(input, error);
+        return exit_bad_input;
+    }
+    return apply_gltf(*doc, input, output, args, plan);
+}
+
+int run_apply(const ApplyArgs& args) {
+    std::string error;
+    std::optional<mat4> m = transform_from_args(args.transform, resolve_convention(args.convention), error);
+    if (!m) {
+        print_error("", error + " (see 'shrt apply --help')");
+        return exit_usage;
+    }
+    const vec4 bottom((*m)[0][3], (*m)[1][3], (*m)[2][3], (*m)[3][3]);
+    if (bottom != vec4(0, 0, 0, 1)) {
+        print_error("", "the matrix's bottom row is " +
+                            join_significant({bottom.x, bottom.y, bottom.z, bottom.w}, 17) +
+                            ", not 0 0 0 1: apply takes affine transforms only (numbers in row-major order need "
+                            "--layout row-major)");
+        return exit_usage;
+    }
+    ApplyPlan plan;
+    plan.m = *m;
+    plan.obj.transform = *m;
+    plan.obj.precision = args.precision;
+    // Each worker holds chunks in memory: their number bounds the memory used.
+    plan.obj.chunks.threads = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
+    return for_each_output(args.files, args.out, "apply", [&](const std::string& input, const std::string& output) {
+        return apply_one(input, output, args, plan);
+    });
+}
+
+}  // namespace
+
+Command add_apply_command(CLI::App& parent) {
+    auto args = std::make_shared<ApplyArgs>();
+    CLI::App* app = parent.add_subcommand("apply", "Apply one transform to a glTF scene or an OBJ file");
+    app->footer(
+        "M = T*R*H*S from the transform options (none given: the identity), or a --preset.\n"
+        "glTF: each scene gets a root node carrying M above its former roots; nothing else changes.\n"
+        "OBJ: v by M, vn by the normal matrix, faces reversed under a mirror; every other byte kept.\n"
+        "The format is the input's: -o's extension chooses .gltf or .glb for glTF.\n");
+    app->add_option("files", args->files, "glTF or OBJ file(s) ('-' is standard input)")->required()->type_name("FILE");
+    add_output_options(*app, args->out);
+    add_transform_options(*app, args->transform);
+    add_preset_option(*app, args->transform);
+    add_angle_options(*app, args->convention);
+    add_input_options(*app, args->input, true, true);
+    app->add_option("--output-format", args->output_format,
+                    "gltf or glb (glTF input), obj (OBJ input), when -o's extension should not decide")
+        ->check(CLI::IsMember({"gltf", "glb", "obj"}));
+    app->add_option("--precision", args->precision,
+                    "OBJ: significant digits of the numbers written (default: the shortest that reads back as the "
+                    "same float)")
+        ->check(CLI::Range(1, 17));
+    app->add_flag("-q,--quiet", args->quiet, "no warnings on standard error");
+    return {app, [args] { return run_apply(*args); }};
+}
+
+}  // namespace shrt
