@@ -77,5 +77,7 @@ add_test(NAME cli.rewrite-outputs-validate
 add_test(NAME cli.apply-outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/apply_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
-set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.apply-outputs
+add_test(NAME cli.man-options
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_options.sh $<TARGET_FILE:shrt> ${CMAKE_SOURCE_DIR}/man/shrt.1)
+set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.apply-outputs cli.man-options
                      PROPERTIES LABELS cli)
