@@ -24,7 +24,12 @@ shrt_unit_test(test_math
 shrt_unit_test(test_text
   unit/json_text_test.cpp
   unit/matrix_text_test.cpp
-  unit/number_text_test.cpp)
+  unit/number_text_test.cpp
+  unit/transform_options_test.cpp)
+
+shrt_unit_test(test_obj
+  unit/apply_obj_test.cpp
+  unit/obj_normal_oracle_test.cpp)
 
 # Scenes built in code, shared by make_test_scenes and the unit tests.
 add_library(shrt_test_scenes STATIC tools/bake_scene.cpp)
@@ -32,6 +37,7 @@ target_link_libraries(shrt_test_scenes PUBLIC nlohmann_json::nlohmann_json shrt_
 
 shrt_unit_test(test_gltf
   unit/accessor_encode_test.cpp
+  unit/apply_root_test.cpp
   unit/atomic_file_test.cpp
   unit/bake_oracle_test.cpp
   unit/document_test.cpp
@@ -86,8 +92,11 @@ add_test(NAME cli.install-package
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.locale-independent
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/locale.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.apply-outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/apply_outputs.sh $<TARGET_FILE:shrt>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
 add_test(NAME cli.man-matches-help
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_matches_help.sh $<TARGET_FILE:shrt> ${CMAKE_SOURCE_DIR}/man/shrt.1)
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
-                     cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
+                     cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
                      PROPERTIES LABELS cli)

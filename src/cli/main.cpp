@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
         shrt::add_lint_command(app),
         shrt::add_rewrite_command(app),
         shrt::add_bake_command(app),
+        shrt::add_apply_command(app),
         shrt::add_decompose_command(app),
         shrt::add_compose_command(app),
     };

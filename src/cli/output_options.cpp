@@ -8,11 +8,16 @@
 
 namespace shrt {
 
-void add_output_options(CLI::App& app, OutputArgs& args) {
+void add_output_options(CLI::App& app, OutputArgs& args, OutputFormats formats) {
     app.add_option("-o,--output", args.output, "output file ('-' is standard output)")->type_name("OUT");
     app.add_flag("--in-place", args.in_place, "replace each input (atomically)");
-    app.add_option("--output-format", args.output_format, "gltf or glb, when -o's extension should not decide")
-        ->check(CLI::IsMember({"gltf", "glb"}));
+    if (formats == OutputFormats::gltf_or_obj)
+        app.add_option("--output-format", args.output_format,
+                       "gltf or glb (glTF input), obj (OBJ input), when -o's extension should not decide")
+            ->check(CLI::IsMember({"gltf", "glb", "obj"}));
+    else
+        app.add_option("--output-format", args.output_format, "gltf or glb, when -o's extension should not decide")
+            ->check(CLI::IsMember({"gltf", "glb"}));
     app.add_option("--depfile", args.depfile, "write a Make/Ninja depfile of the files each output was made from")
         ->type_name("FILE");
 }

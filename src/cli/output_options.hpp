@@ -20,7 +20,9 @@ struct OutputArgs {
     std::string depfile;        // empty: none
 };
 
-void add_output_options(CLI::App& app, OutputArgs& args);
+// What --output-format offers: gltf and glb, or (apply) obj too.
+enum class OutputFormats { gltf, gltf_or_obj };
+void add_output_options(CLI::App& app, OutputArgs& args, OutputFormats formats = OutputFormats::gltf);
 
 // Exactly one of -o and --in-place, -o with one input only, not naming the input itself;
 // --depfile needs a named output. Prints the problem and returns exit_usage, else exit_ok.

@@ -5,6 +5,7 @@
 
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
+#include "math/svd3.hpp"
 
 namespace shrt {
 namespace {
@@ -35,32 +36,6 @@ bool read_numbers(const json& node, const char* key, size_t count, double* out, 
 }
 
 }  // namespace
-
-// The node with its transform members replaced by `transform`, placed where the first
-// old transform member was, every other member in its place.
-json with_transform(const json& node, const json& transform) {
-    static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
-    json out = json::object();
-    bool placed = false;
-    for (auto it = node.begin(); it != node.end(); ++it) {
-        if (members.count(it.key())) {
-            if (!placed)
-                for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
-            placed = true;
-            continue;
-        }
-        out[it.key()] = it.value();
-    }
-    if (!placed)
-        for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
-    return out;
-}
-
-json matrix_json(const mat4& m) {
-    json a = json::array();
-    for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4] + 0.0);
-    return a;
-}
 
 std::string_view transform_source_name(TransformSource source) {
     switch (source) {
@@ -95,6 +70,51 @@ std::optional<NodeTransform> read_node_transform(const json& node, std::string& 
         t.matrix = compose(t.translation, matrix_from_quaternion(t.rotation), Shear{}, t.scale);
     }
     return t;
+}
+
+namespace {
+// + 0.0 turns -0 into 0.
+json vec_json(const vec3& v) { return json::array({v.x + 0.0, v.y + 0.0, v.z + 0.0}); }
+}  // namespace
+
+json quaternion_json(const quat& q) { return json::array({q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0}); }
+
+json trs_members(const vec3& t, const quat& q, const vec3& s) {
+    json m = json::object();
+    if (t != vec3(0.0)) m["translation"] = vec_json(t);
+    if (q != quat(1, 0, 0, 0)) m["rotation"] = quaternion_json(q);
+    if (s != vec3(1.0)) m["scale"] = vec_json(s);
+    return m;
+}
+
+ShearSplit split_shear(const mat4& m) {
+    Svd3 svd = svd3(linear_part(m));
+    return {trs_members(translation_part(m), quaternion_from_matrix(svd.u), svd.sigma),
+            trs_members(vec3(0.0), quaternion_from_matrix(glm::transpose(svd.v)), vec3(1.0))};
+}
+
+json with_transform(const json& node, const json& transform) {
+    static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
+    json out = json::object();
+    bool placed = false;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+        if (members.count(it.key())) {
+            if (!placed)
+                for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
+            placed = true;
+            continue;
+        }
+        out[it.key()] = it.value();
+    }
+    if (!placed)
+        for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
+    return out;
+}
+
+json matrix_json(const mat4& m) {
+    json a = json::array();
+    for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4] + 0.0);
+    return a;
 }
 
 }  // namespace shrt

@@ -30,11 +30,23 @@ struct NodeTransform {
 // numbers, got 12".
 std::optional<NodeTransform> read_node_transform(const nlohmann::ordered_json& node, std::string& error);
 
-// The node with its transform members (matrix, translation, rotation, scale) replaced by
-// those in `transform`, placed where the first old one was, every other member in its place.
-nlohmann::ordered_json with_transform(const nlohmann::ordered_json& node, const nlohmann::ordered_json& transform);
+// Writing transforms back. Numbers are written as computed, -0 as 0.
+nlohmann::ordered_json quaternion_json(const quat& q);  // [x, y, z, w]
+nlohmann::ordered_json matrix_json(const mat4& m);      // 16 numbers, column-major
+// {"translation", "rotation", "scale"} with members equal to their default left out,
+// exactly: a translation of 5e-6 is kept.
+nlohmann::ordered_json trs_members(const vec3& translation, const quat& rotation, const vec3& scale);
+// A sheared affine M as two TRS transforms, exactly (to rounding): outer T·R(U)·S(Σ) and
+// inner R(Vᵀ), from the singular value decomposition of its linear part A = U·Σ·Vᵀ
+// (math/svd3.hpp); a node carrying `inner` below one carrying `outer` is placed by M.
+struct ShearSplit {
+    nlohmann::ordered_json outer, inner;  // trs_members of each
+};
+ShearSplit split_shear(const mat4& m);
 
-// A glTF `matrix` member: 16 numbers, column-major.
-nlohmann::ordered_json matrix_json(const mat4& m);
+// The node with its transform members replaced by those of `transform`, placed where the
+// first old transform member was (at the end if it had none), every other member in its
+// place.
+nlohmann::ordered_json with_transform(const nlohmann::ordered_json& node, const nlohmann::ordered_json& transform);
 
 }  // namespace shrt

@@ -8,26 +8,12 @@
 #include "gltf/node_transform.hpp"
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
-#include "math/svd3.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-json vec_json(const vec3& v) { return json::array({v.x + 0.0, v.y + 0.0, v.z + 0.0}); }
-
-json quat_json(const quat& q) { return json::array({q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0}); }
-
-// TRS members with defaults left out, exactly: a translation of 5e-6 is kept.
-json trs_members(const vec3& t, const quat& q, const vec3& s) {
-    json m = json::object();
-    if (t != vec3(0.0)) m["translation"] = vec_json(t);
-    if (q != quat(1, 0, 0, 0)) m["rotation"] = quat_json(q);
-    if (s != vec3(1.0)) m["scale"] = vec_json(s);
-    return m;
-}
 
 std::string shear_text(const Shear& h) {
     return "shear xy=" + format_significant(h.xy, 6) + " xz=" + format_significant(h.xz, 6) +
@@ -123,9 +109,7 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
                 continue;
             }
             // Representable as TRS: no shear, and a zero scale that loses nothing.
-            Decomposition without_shear = d;
-            without_shear.shear = Shear{};
-            double trs_error = reconstruction_error(t->matrix, without_shear);
+            double trs_error = error_without_shear(t->matrix, d);
             bool sheared = has_shear(d.shear, c.tolerances.shear) || trs_error > c.tolerances.shear;
             if (!sheared) {
                 node = with_transform(node, trs_members(d.translation, d.quaternion, d.scale));
@@ -145,14 +129,13 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
             } else if (opt.shear == ShearPolicy::split) {
                 // T·A = T·R(U)·S(Σ) · R(Vᵀ): the node keeps T·R(U)·S(Σ), a new child gets R(Vᵀ)
                 // and everything the node carried, so every world matrix is unchanged.
-                Svd3 svd = svd3(linear_part(t->matrix));
+                ShearSplit parts = split_shear(t->matrix);
                 json child = json::object();
                 if (node.contains("name") && node["name"].is_string())
                     child["name"] = node["name"].get<std::string>() + ".shear";
-                quat vt = quaternion_from_matrix(glm::transpose(svd.v));
-                if (vt != quat(1, 0, 0, 0)) child["rotation"] = quat_json(vt);
+                for (auto it = parts.inner.begin(); it != parts.inner.end(); ++it) child[it.key()] = it.value();
                 move_payload(node, child);
-                node = with_transform(node, trs_members(d.translation, quaternion_from_matrix(svd.u), svd.sigma));
+                node = with_transform(node, parts.outer);
                 node["children"] = json::array({static_cast<int64_t>(nodes.size())});
                 if (opt.extras) record_extras(node, report, c, result.warnings, label);
                 nodes.push_back(std::move(child));  // invalidates `node`

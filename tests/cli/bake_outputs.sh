@@ -5,29 +5,14 @@
 # usage: bake_outputs.sh SHRT TESTS_DATA_DIR VALIDATOR_DIR
 set -euo pipefail
 shrt=$1 data=$2 validator=$3
-# shellcheck source=common.sh
-source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-require_validator "$validator"
-mkdir -p "$out/a" "$out/b" "$out/in"
+# shellcheck source=output_checks.sh
+source "$(dirname "${BASH_SOURCE[0]}")/output_checks.sh"
+mkdir -p "$out/in"
 cp "$data/bake.gltf" "$data/scene.gltf" "$data/scene.bin" "$data/checker tex.png" "$data/embedded.gltf" \
   "$data/scene.glb" "$out/in/"
 sums=$(cd "$out/in" && sha256sum -- *)
-failed=0 checked=0
-for input in bake.gltf scene.gltf embedded.gltf scene.glb; do
-  for scene in "" "--scene all"; do
-    for ext in gltf glb; do
-      name="${input%.*}-${input##*.}$(echo "$scene" | tr -dc 'a-z').$ext"
-      # shellcheck disable=SC2086
-      "$shrt" bake "$out/in/$input" -o "$out/a/$name" $scene -q 2>"$out/err" ||
-        { echo "$name: exit $?: $(cat "$out/err")"; failed=1; continue; }
-      # shellcheck disable=SC2086
-      "$shrt" bake "$out/in/$input" -o "$out/b/$name" $scene -q
-      cmp -s "$out/a/$name" "$out/b/$name" || { echo "$name: two runs differ"; failed=1; }
-      node "$validator/validate.js" "$out/a/$name" || failed=1
-      checked=$((checked + 1))
-    done
-  done
-done
+data=$out/in variant_inputs=(bake.gltf scene.gltf embedded.gltf scene.glb)
+validate_variants bake "" "--scene all"
 [ "$sums" = "$(cd "$out/in" && sha256sum -- *)" ] || { echo "a bake changed its input files"; failed=1; }
 
 # Baking a baked file changes no vertex data: only the kept (animated) node has a
