@@ -20,6 +20,7 @@ target_link_libraries(shrt_math PUBLIC shrt_flags glm::glm)
 
 add_library(shrt_text STATIC
   text/json_text.cpp
+  text/json_writer.cpp
   text/matrix_text.cpp
   text/number_text.cpp
   text/table.cpp)

@@ -22,6 +22,7 @@ shrt_unit_test(test_math
 
 shrt_unit_test(test_text
   unit/json_text_test.cpp
+  unit/json_writer_test.cpp
   unit/matrix_text_test.cpp
   unit/number_text_test.cpp)
 

@@ -8,12 +8,9 @@
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
 #include "report/inspect_output.hpp"
-#include "text/json_text.hpp"
 
 namespace shrt {
 namespace {
-
-using json = nlohmann::ordered_json;
 
 struct InspectArgs {
     std::vector<std::string> files;
@@ -54,36 +51,30 @@ InspectedFile inspect_one(const std::string& path, const InspectArgs& args, cons
     return file;
 }
 
+InspectFormat parse_format(const std::string& name) {
+    if (name == "json") return InspectFormat::json;
+    if (name == "jsonl") return InspectFormat::jsonl;
+    if (name == "csv") return InspectFormat::csv;
+    return InspectFormat::text;
+}
+
 int run_inspect(const InspectArgs& args) {
     InspectOptions options;
     options.convention = resolve_convention(args.convention);
     options.world = args.world;
     if (args.scene >= 0) options.scene = args.scene;
-    InspectOutput out{options.convention, args.world, args.precision};
+    const InspectOutput settings{options.convention, args.world, args.precision, parse_format(args.format)};
 
     int status = exit_ok;
-    json files = json::array();
-    if (args.format == "csv") std::cout << inspect_csv_header(out);
-    bool first = true;
+    OutputBuffer out(&std::cout);
+    InspectReport report(settings, out);
+    report.begin();
     for (const std::string& path : args.files) {
         InspectedFile file = inspect_one(path, args, options, status);
-        if (args.format == "json") {
-            files.push_back(inspect_file_json(file, out));
-        } else if (args.format == "jsonl") {
-            std::cout << inspect_jsonl(file, out);
-        } else if (args.format == "csv") {
-            std::cout << inspect_csv_rows(file, out);
-        } else if (file.result) {
-            std::cout << (first ? "" : "\n") << inspect_text(file, out);
-            first = false;
-        }
+        report.add(file);
+        out.flush();  // before the next file's diagnostics, so a terminal shows them in order
     }
-    if (args.format == "json") {
-        json doc;
-        doc["shrt"] = SHRT_VERSION;
-        doc["files"] = std::move(files);
-        std::cout << dump_json(doc, 2) << '\n';
-    }
+    report.finish();
     return status;
 }
 

@@ -1,100 +1,128 @@
 #include "report/inspect_output.hpp"
 
-#include "text/json_text.hpp"
 #include "text/number_text.hpp"
 #include "text/table.hpp"
 
 namespace shrt {
 namespace {
 
-using json = nlohmann::ordered_json;
-
-
-std::string join(const std::vector<std::string>& words, const char* sep, const char* empty) {
-    std::string s;
-    for (const std::string& w : words) s += (s.empty() ? "" : sep) + w;
-    return s.empty() ? empty : s;
+void append_joined(std::string& out, std::initializer_list<double> values, int digits) {
+    bool first = true;
+    for (double v : values) {
+        if (!first) out += ' ';
+        append_significant(out, v, digits);
+        first = false;
+    }
 }
 
-std::string angle_label(const Convention& c, Sequence seq) {
-    return "euler " + sequence_name(seq) + (c.unit == AngleUnit::degrees ? " (deg)" : " (rad)");
+void append_flags(std::string& out, const std::vector<std::string>& flags, const char* sep) {
+    for (size_t i = 0; i < flags.size(); ++i) {
+        if (i) out += sep;
+        out += flags[i];
+    }
 }
 
 // translation … flags, as text cells.
-std::vector<std::string> transform_cells(const TransformReport& r, const Convention& c, int digits) {
+void transform_cells(Table& t, const TransformReport& r, const Convention& c, int digits) {
     const Decomposition& d = r.decomposition;
-    std::vector<std::string> cells;
+    std::string& s = t.cell_text();
     if (!d.affine) {
-        cells.assign(4 + c.orders.size(), "-");
+        for (size_t i = 0; i < 4 + c.orders.size(); ++i) t.cell("-");
     } else {
-        cells.push_back(join_significant({d.translation.x, d.translation.y, d.translation.z}, digits));
-        cells.push_back(join_significant({d.quaternion.x, d.quaternion.y, d.quaternion.z, d.quaternion.w}, digits));
-        for (const EulerAngles& e : r.euler)
-            cells.push_back(join_significant({angle_out(e.radians.x, c.unit), angle_out(e.radians.y, c.unit),
-                                  angle_out(e.radians.z, c.unit)},
-                                 digits));
-        cells.push_back(join_significant({d.scale.x, d.scale.y, d.scale.z}, digits));
-        cells.push_back(join_significant({d.shear.xy, d.shear.xz, d.shear.yz}, digits));
+        append_joined(s, {d.translation.x, d.translation.y, d.translation.z}, digits), t.end_cell();
+        append_joined(s, {d.quaternion.x, d.quaternion.y, d.quaternion.z, d.quaternion.w}, digits), t.end_cell();
+        for (const EulerAngles& e : r.euler) {
+            append_joined(s, {angle_out(e.radians.x, c.unit), angle_out(e.radians.y, c.unit), angle_out(e.radians.z, c.unit)},
+                          digits);
+            t.end_cell();
+        }
+        append_joined(s, {d.scale.x, d.scale.y, d.scale.z}, digits), t.end_cell();
+        append_joined(s, {d.shear.xy, d.shear.xz, d.shear.yz}, digits), t.end_cell();
     }
-    cells.push_back(format_significant(d.determinant, digits));
-    cells.push_back(d.affine ? format_significant(r.reconstruction_error, digits) : "-");
-    cells.push_back(join(r.flags, ",", "-"));
-    return cells;
-}
-
-std::vector<std::string> transform_header(const Convention& c) {
-    std::vector<std::string> h = {"translation", "quaternion xyzw"};
-    for (Sequence seq : c.orders) h.push_back(angle_label(c, seq));
-    for (const char* name : {"scale", "shear xy xz yz", "det", "error", "flags"}) h.emplace_back(name);
-    return h;
+    append_significant(s, d.determinant, digits), t.end_cell();
+    if (d.affine)
+        append_significant(s, r.reconstruction_error, digits), t.end_cell();
+    else
+        t.cell("-");
+    if (r.flags.empty())
+        t.cell("-");
+    else
+        append_flags(s, r.flags, ","), t.end_cell();
 }
 
 Table node_table(const InspectResult& r, const InspectOutput& out, bool world) {
-    Table t;
-    t.header = {"node", "name", "parent", "source"};
-    for (std::string& h : transform_header(out.convention)) t.header.push_back(std::move(h));
-    t.right_aligned = {true, false, true};
+    const Convention& c = out.convention;
+    std::vector<std::string> header = {"node", "name", "parent", "source", "translation", "quaternion xyzw"};
+    for (Sequence seq : c.orders)
+        header.push_back("euler " + sequence_name(seq) + (c.unit == AngleUnit::degrees ? " (deg)" : " (rad)"));
+    for (const char* name : {"scale", "shear xy xz yz", "det", "error", "flags"}) header.emplace_back(name);
+    Table t(std::move(header), {true, false, true});
     for (const NodeEntry& e : r.nodes) {
         if (world && !e.world) continue;
-        std::vector<std::string> row = {std::to_string(e.index), e.name.value_or("-"),
-                                        e.parent >= 0 ? std::to_string(e.parent) : "-",
-                                        std::string(transform_source_name(e.source))};
-        for (std::string& cell : transform_cells(world ? *e.world : e.local, out.convention, out.digits))
-            row.push_back(std::move(cell));
-        t.rows.push_back(std::move(row));
+        append_integer(t.cell_text(), e.index), t.end_cell();
+        t.cell(e.name ? std::string_view(*e.name) : "-");
+        if (e.parent >= 0)
+            append_integer(t.cell_text(), e.parent), t.end_cell();
+        else
+            t.cell("-");
+        t.cell(transform_source_name(e.source));
+        transform_cells(t, world ? *e.world : e.local, c, out.digits);
+        t.end_row();
     }
     return t;
 }
 
-json node_json(const NodeEntry& e, const InspectOutput& out) {
-    json j;
-    j["index"] = e.index;
-    j["name"] = e.name ? json(*e.name) : json(nullptr);
-    j["parent"] = e.parent >= 0 ? json(e.parent) : json(nullptr);
-    j["source"] = transform_source_name(e.source);
-    json fields = transform_json(e.local, out.convention);
-    for (auto& [key, value] : fields.items()) j[key] = std::move(value);
-    if (out.world) j["world"] = e.world ? transform_json(*e.world, out.convention) : json(nullptr);
-    return j;
+// index, name, parent, source, the transform's members, world: the members of a node's
+// JSON object, shared by json and jsonl.
+void write_node_members(JsonWriter& w, const NodeEntry& e, const InspectOutput& out) {
+    w.key("index").value(e.index);
+    if (e.name)
+        w.key("name").value(*e.name);
+    else
+        w.key("name").null();
+    if (e.parent >= 0)
+        w.key("parent").value(e.parent);
+    else
+        w.key("parent").null();
+    w.key("source").value(transform_source_name(e.source));
+    write_transform_json(w, e.local, out.convention);
+    if (!out.world) return;
+    w.key("world");
+    if (e.world) {
+        w.begin_object();
+        write_transform_json(w, *e.world, out.convention);
+        w.end_object();
+    } else {
+        w.null();
+    }
 }
 
-std::vector<std::string> csv_transform_header(const Convention& c, const std::string& prefix) {
-    std::vector<std::string> h;
-    for (const char* name : {"tx", "ty", "tz", "qx", "qy", "qz", "qw"}) h.push_back(prefix + name);
+void csv_header(std::string& line, const Convention& c, const char* prefix) {
+    auto name = [&](std::string_view n) {
+        line += ',';
+        line += prefix;
+        line += n;
+    };
+    for (const char* n : {"tx", "ty", "tz", "qx", "qy", "qz", "qw"}) name(n);
     for (Sequence seq : c.orders)
-        for (int i = 1; i <= 3; ++i) h.push_back(prefix + "euler_" + sequence_name(seq) + "_" + std::to_string(i));
-    for (const char* name : {"sx", "sy", "sz", "shear_xy", "shear_xz", "shear_yz", "determinant",
-                             "reconstruction_error", "flags"})
-        h.push_back(prefix + name);
-    return h;
+        for (int i = 1; i <= 3; ++i) name("euler_" + sequence_name(seq) + "_" + std::to_string(i));
+    for (const char* n : {"sx", "sy", "sz", "shear_xy", "shear_xz", "shear_yz", "determinant", "reconstruction_error",
+                          "flags"})
+        name(n);
 }
 
-std::vector<std::string> csv_transform_cells(const TransformReport* r, const Convention& c) {
-    size_t count = 7 + 3 * c.orders.size() + 9;
-    if (!r) return std::vector<std::string>(count);
+// ",tx,...,flags" of one transform; empty fields without one.
+void csv_transform_cells(std::string& line, const TransformReport* r, const Convention& c) {
+    const size_t count = 7 + 3 * c.orders.size() + 9;
+    if (!r) {
+        line.append(count, ',');
+        return;
+    }
     const Decomposition& d = r->decomposition;
-    std::vector<std::string> cells;
-    auto num = [&](double v) { cells.push_back(format_shortest(v)); };
+    auto num = [&](double v) {
+        line += ',';
+        append_shortest(line, v);
+    };
     if (d.affine) {
         for (int i = 0; i < 3; ++i) num(d.translation[i]);
         num(d.quaternion.x), num(d.quaternion.y), num(d.quaternion.z), num(d.quaternion.w);
@@ -103,97 +131,148 @@ std::vector<std::string> csv_transform_cells(const TransformReport* r, const Con
         for (int i = 0; i < 3; ++i) num(d.scale[i]);
         num(d.shear.xy), num(d.shear.xz), num(d.shear.yz);
     } else {
-        cells.resize(7 + 3 * c.orders.size() + 6);
+        line.append(7 + 3 * c.orders.size() + 6, ',');
     }
     num(d.determinant);
     if (d.affine)
         num(r->reconstruction_error);
     else
-        cells.emplace_back();
-    cells.push_back(csv_field(join(r->flags, ";", "")));
-    return cells;
-}
-
-std::string csv_line(const std::vector<std::string>& cells) {
-    std::string line;
-    for (size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
-    return line + "\n";
+        line += ',';
+    line += ',';
+    append_flags(line, r->flags, ";");  // flag names need no CSV quoting
 }
 
 }  // namespace
 
-std::string inspect_text(const InspectedFile& file, const InspectOutput& out) {
+InspectReport::InspectReport(const InspectOutput& settings, OutputBuffer& out)
+    : settings_(settings), out_(out), document_(out.text(), 2) {}
+
+void InspectReport::begin() {
+    if (settings_.format == InspectFormat::json) {
+        document_.begin_object();
+        document_.key("shrt").value(SHRT_VERSION);
+        document_.key("files").begin_array(false);
+    } else if (settings_.format == InspectFormat::csv) {
+        std::string& line = out_.text();
+        line += "file,index,name,parent,source";
+        csv_header(line, settings_.convention, "");
+        if (settings_.world) csv_header(line, settings_.convention, "world_");
+        line += '\n';
+    }
+}
+
+void InspectReport::add(const InspectedFile& file) {
+    switch (settings_.format) {
+        case InspectFormat::text: add_text(file); break;
+        case InspectFormat::json: add_json(file); break;
+        case InspectFormat::jsonl: add_jsonl(file); break;
+        case InspectFormat::csv: add_csv(file); break;
+    }
+    out_.flush_if_full();
+}
+
+void InspectReport::finish() {
+    if (settings_.format != InspectFormat::json) return;
+    document_.end_array();
+    document_.end_object();
+    out_.text() += '\n';
+}
+
+void InspectReport::add_text(const InspectedFile& file) {
+    if (!file.result) return;
+    std::string& text = out_.text();
+    if (!first_text_) text += '\n';
+    first_text_ = false;
     const InspectResult& r = *file.result;
     const NodeSummary& s = r.summary;
-    std::string text = file.file + " (" + file.format + "): " + std::to_string(s.nodes) + " node" +
-                       (s.nodes == 1 ? "" : "s") + ", " + std::to_string(s.with_matrix) + " with matrices, " +
-                       std::to_string(s.with_shear) + " with shear, " + std::to_string(s.mirrored) + " mirrored\n";
-    if (r.nodes.empty()) return text;
-    text += format_table(node_table(r, out, false), "  ");
-    if (out.world) {
+    text += file.file + " (" + file.format + "): " + std::to_string(s.nodes) + " node" + (s.nodes == 1 ? "" : "s") +
+            ", " + std::to_string(s.with_matrix) + " with matrices, " + std::to_string(s.with_shear) + " with shear, " +
+            std::to_string(s.mirrored) + " mirrored\n";
+    if (r.nodes.empty()) return;
+    node_table(r, settings_, false).format(text, "  ");
+    if (settings_.world) {
         text += "  world transforms:\n";
-        text += format_table(node_table(r, out, true), "  ");
+        node_table(r, settings_, true).format(text, "  ");
     }
-    return text;
 }
 
-json inspect_file_json(const InspectedFile& file, const InspectOutput& out) {
-    json j;
-    j["file"] = file.file;
-    j["format"] = file.format.empty() ? json(nullptr) : json(file.format);
+void InspectReport::add_json(const InspectedFile& file) {
+    JsonWriter& w = document_;
+    w.begin_object();
+    w.key("file").value(file.file);
+    if (file.format.empty())
+        w.key("format").null();
+    else
+        w.key("format").value(file.format);
     if (!file.result) {
-        j["error"] = file.error;
-        return j;
+        w.key("error").value(file.error);
+        w.end_object();
+        return;
     }
-    j["convention"] = convention_json(out.convention);
-    if (!file.result->errors.empty()) j["errors"] = file.result->errors;
-    json nodes = json::array();
-    for (const NodeEntry& e : file.result->nodes) nodes.push_back(node_json(e, out));
-    j["nodes"] = std::move(nodes);
-    return j;
+    w.key("convention");
+    write_convention_json(w, settings_.convention);
+    if (!file.result->errors.empty()) {
+        w.key("errors").begin_array(true);
+        for (const std::string& e : file.result->errors) w.value(e);
+        w.end_array();
+    }
+    w.key("nodes").begin_array(false);
+    for (const NodeEntry& e : file.result->nodes) {
+        w.begin_object();
+        write_node_members(w, e, settings_);
+        w.end_object();
+        out_.flush_if_full();
+    }
+    w.end_array();
+    w.end_object();
 }
 
-std::string inspect_jsonl(const InspectedFile& file, const InspectOutput& out) {
+void InspectReport::add_jsonl(const InspectedFile& file) {
+    std::string& text = out_.text();
+    JsonWriter w(text);
     if (!file.result) {
-        json j = {{"file", file.file}, {"error", file.error}};
-        return dump_json(j) + "\n";
+        w.begin_object();
+        w.key("file").value(file.file);
+        w.key("error").value(file.error);
+        w.end_object();
+        text += '\n';
+        return;
     }
-    std::string text;
-    json convention = convention_json(out.convention);
+    // The same convention on every line: rendered once.
+    std::string convention;
+    JsonWriter c(convention);
+    write_convention_json(c, settings_.convention);
     for (const NodeEntry& e : file.result->nodes) {
-        json j;
-        j["file"] = file.file;
-        j["format"] = file.format;
-        j["convention"] = convention;
-        json fields = node_json(e, out);
-        for (auto& [key, value] : fields.items()) j[key] = std::move(value);
-        text += dump_json(j) + "\n";
+        w.begin_object();
+        w.key("file").value(file.file);
+        w.key("format").value(file.format);
+        w.key("convention").raw(convention);
+        write_node_members(w, e, settings_);
+        w.end_object();
+        text += '\n';
+        out_.flush_if_full();
     }
-    return text;
 }
 
-std::string inspect_csv_header(const InspectOutput& out) {
-    std::vector<std::string> h = {"file", "index", "name", "parent", "source"};
-    for (std::string& c : csv_transform_header(out.convention, "")) h.push_back(std::move(c));
-    if (out.world)
-        for (std::string& c : csv_transform_header(out.convention, "world_")) h.push_back(std::move(c));
-    return csv_line(h);
-}
-
-std::string inspect_csv_rows(const InspectedFile& file, const InspectOutput& out) {
-    if (!file.result) return {};
-    std::string text;
+void InspectReport::add_csv(const InspectedFile& file) {
+    if (!file.result) return;
+    std::string& line = out_.text();
+    const std::string name = csv_field(file.file);
     for (const NodeEntry& e : file.result->nodes) {
-        std::vector<std::string> row = {csv_field(file.file), std::to_string(e.index), csv_field(e.name.value_or("")),
-                                        e.parent >= 0 ? std::to_string(e.parent) : "",
-                                        std::string(transform_source_name(e.source))};
-        for (std::string& c : csv_transform_cells(&e.local, out.convention)) row.push_back(std::move(c));
-        if (out.world)
-            for (std::string& c : csv_transform_cells(e.world ? &*e.world : nullptr, out.convention))
-                row.push_back(std::move(c));
-        text += csv_line(row);
+        line += name;
+        line += ',';
+        append_integer(line, e.index);
+        line += ',';
+        if (e.name) line += csv_field(*e.name);
+        line += ',';
+        if (e.parent >= 0) append_integer(line, e.parent);
+        line += ',';
+        line += transform_source_name(e.source);
+        csv_transform_cells(line, &e.local, settings_.convention);
+        if (settings_.world) csv_transform_cells(line, e.world ? &*e.world : nullptr, settings_.convention);
+        line += '\n';
+        out_.flush_if_full();
     }
-    return text;
 }
 
 }  // namespace shrt

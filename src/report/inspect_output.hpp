@@ -1,13 +1,14 @@
-// `shrt inspect` output: text table, JSON document, JSON lines and CSV (CLI.md).
+// `shrt inspect` output: text table, JSON document, JSON lines and CSV (CLI.md), written
+// file after file straight into an OutputBuffer.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "ops/inspect_nodes.hpp"
+#include "text/json_writer.hpp"
+#include "text/output_buffer.hpp"
 
 namespace shrt {
 
@@ -18,22 +19,35 @@ struct InspectedFile {
     std::string error;                   // why not
 };
 
+enum class InspectFormat { text, json, jsonl, csv };
+
 struct InspectOutput {
     Convention convention;
     bool world = false;
     int digits = 6;  // text only
+    InspectFormat format = InspectFormat::text;
 };
 
-// Summary line, then one aligned row per node (and a world table with --world).
-std::string inspect_text(const InspectedFile& file, const InspectOutput& out);
+// begin(), add() for each file in order, finish().
+class InspectReport {
+public:
+    InspectReport(const InspectOutput& settings, OutputBuffer& out);
+    void begin();  // the CSV header, or the opening of the JSON document
+    // text: a summary line and the node table (nothing for an unreadable file); json: an
+    // entry of "files"; jsonl: one line a node, or one with the error; csv: a row a node.
+    void add(const InspectedFile& file);
+    void finish();  // the closing of the JSON document
 
-// One entry of the "files" array.
-nlohmann::ordered_json inspect_file_json(const InspectedFile& file, const InspectOutput& out);
+private:
+    void add_text(const InspectedFile& file);
+    void add_json(const InspectedFile& file);
+    void add_jsonl(const InspectedFile& file);
+    void add_csv(const InspectedFile& file);
 
-// One line per node: {"file", "format", "convention", "index", ...}.
-std::string inspect_jsonl(const InspectedFile& file, const InspectOutput& out);
-
-std::string inspect_csv_header(const InspectOutput& out);
-std::string inspect_csv_rows(const InspectedFile& file, const InspectOutput& out);
+    const InspectOutput& settings_;
+    OutputBuffer& out_;
+    JsonWriter document_;  // --format json: open across add() calls
+    bool first_text_ = true;
+};
 
 }  // namespace shrt

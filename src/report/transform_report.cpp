@@ -2,17 +2,13 @@
 
 #include <ostream>
 
+#include "text/json_writer.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-// -0 becomes 0: these values also go into documents (--extras), which keep signs as read.
-double unsigned_zero(double v) { return v + 0.0; }
-
-json array3(const vec3& v) { return json::array({unsigned_zero(v.x), unsigned_zero(v.y), unsigned_zero(v.z)}); }
 
 std::string_view unit_name(AngleUnit unit) { return unit == AngleUnit::degrees ? "deg" : "rad"; }
 
@@ -50,44 +46,72 @@ TransformReport report_parts(const Decomposition& parts, double reconstruction_e
     return r;
 }
 
+void write_convention_json(JsonWriter& w, const Convention& c) {
+    w.begin_object();
+    w.key("order").begin_array(true);
+    for (Sequence seq : c.orders) w.value(sequence_name(seq));
+    w.end_array();
+    w.key("frame").value(frame_name(c.frame));
+    w.key("unit").value(unit_name(c.unit));
+    w.key("reflection").value(reflection_policy_name(c.reflection));
+    w.end_object();
+}
+
+void write_transform_json(JsonWriter& w, const TransformReport& r, const Convention& c) {
+    const Decomposition& d = r.decomposition;
+    auto numbers = [&w](std::initializer_list<double> values) {
+        w.begin_array(true);
+        for (double v : values) w.value(v);
+        w.end_array();
+    };
+    if (!d.affine) {
+        for (const char* name : {"translation", "rotation", "scale", "shear"}) w.key(name).null();
+        w.key("bottom_row");
+        numbers({d.bottom_row.x, d.bottom_row.y, d.bottom_row.z, d.bottom_row.w});
+    } else {
+        w.key("translation");
+        numbers({d.translation.x, d.translation.y, d.translation.z});
+        w.key("rotation").begin_object();
+        w.key("quaternion");
+        numbers({d.quaternion.x, d.quaternion.y, d.quaternion.z, d.quaternion.w});
+        w.key("euler").begin_object();
+        for (size_t i = 0; i < c.orders.size(); ++i) {
+            vec3 a = r.euler[i].radians;
+            w.key(sequence_name(c.orders[i]));
+            numbers({angle_out(a.x, c.unit), angle_out(a.y, c.unit), angle_out(a.z, c.unit)});
+        }
+        w.end_object();
+        w.end_object();
+        w.key("scale");
+        numbers({d.scale.x, d.scale.y, d.scale.z});
+        w.key("shear").begin_object();
+        w.key("xy").value(d.shear.xy);
+        w.key("xz").value(d.shear.xz);
+        w.key("yz").value(d.shear.yz);
+        w.end_object();
+    }
+    w.key("determinant").value(d.determinant);
+    w.key("reconstruction_error").value(r.reconstruction_error);  // NaN is written as null
+    w.key("flags").begin_array(true);
+    for (const std::string& f : r.flags) w.value(f);
+    w.end_array();
+}
+
+// The document forms are read back from the written text, so that there is one rendering.
 json convention_json(const Convention& c) {
-    json orders = json::array();
-    for (Sequence seq : c.orders) orders.push_back(sequence_name(seq));
-    return json{{"order", orders},
-                {"frame", frame_name(c.frame)},
-                {"unit", unit_name(c.unit)},
-                {"reflection", reflection_policy_name(c.reflection)}};
+    std::string text;
+    JsonWriter w(text);
+    write_convention_json(w, c);
+    return json::parse(text);
 }
 
 json transform_json(const TransformReport& r, const Convention& c) {
-    const Decomposition& d = r.decomposition;
-    json out;
-    if (!d.affine) {
-        out["translation"] = nullptr;
-        out["rotation"] = nullptr;
-        out["scale"] = nullptr;
-        out["shear"] = nullptr;
-        out["bottom_row"] = json::array({d.bottom_row.x, d.bottom_row.y, d.bottom_row.z,
-                                         d.bottom_row.w});
-    } else {
-        out["translation"] = array3(d.translation);
-        json euler = json::object();
-        for (size_t i = 0; i < c.orders.size(); ++i) {
-            vec3 a = r.euler[i].radians;
-            euler[sequence_name(c.orders[i])] = array3(vec3(angle_out(a.x, c.unit), angle_out(a.y, c.unit),
-                                                            angle_out(a.z, c.unit)));
-        }
-        const quat& q = d.quaternion;
-        out["rotation"] = json{{"quaternion", json::array({q.x, q.y, q.z, q.w})},
-                               {"euler", euler}};
-        out["scale"] = array3(d.scale);
-        out["shear"] = json{{"xy", unsigned_zero(d.shear.xy)}, {"xz", unsigned_zero(d.shear.xz)},
-                            {"yz", unsigned_zero(d.shear.yz)}};
-    }
-    out["determinant"] = d.determinant;
-    out["reconstruction_error"] = r.reconstruction_error;  // NaN is written as null
-    out["flags"] = r.flags;
-    return out;
+    std::string text;
+    JsonWriter w(text);
+    w.begin_object();
+    write_transform_json(w, r, c);
+    w.end_object();
+    return json::parse(text);
 }
 
 void write_transform_text(std::ostream& out, const TransformReport& r, const Convention& c, int digits) {

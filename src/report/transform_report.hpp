@@ -11,6 +11,7 @@
 #include "math/decompose.hpp"
 #include "math/euler.hpp"
 #include "math/transform_flags.hpp"
+#include "text/json_writer.hpp"
 
 namespace shrt {
 
@@ -37,10 +38,14 @@ TransformReport report_transform(const mat4& m, const Convention& convention);
 TransformReport report_parts(const Decomposition& parts, double reconstruction_error, const Convention& convention);
 
 // {"order": [...], "frame": ..., "unit": "deg"|"rad", "reflection": ...}
+void write_convention_json(JsonWriter& writer, const Convention& convention);
 nlohmann::ordered_json convention_json(const Convention& convention);
 
-// translation, rotation {quaternion, euler}, scale, shear, determinant,
-// reconstruction_error, flags (CLI.md); a non-affine matrix has "bottom_row" and nulls.
+// The members translation, rotation {quaternion, euler}, scale, shear, determinant,
+// reconstruction_error, flags (CLI.md), into the object being written; a non-affine
+// matrix has "bottom_row" and nulls. Zeros are written unsigned.
+void write_transform_json(JsonWriter& writer, const TransformReport& report, const Convention& convention);
+// The same as an object.
 nlohmann::ordered_json transform_json(const TransformReport& report, const Convention& convention);
 
 // Aligned "label  values" lines, numbers to `digits` significant digits.

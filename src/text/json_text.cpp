@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "text/json_writer.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
@@ -11,22 +12,6 @@ namespace {
 using json = nlohmann::ordered_json;
 
 bool is_container(const json& v) { return v.is_object() || v.is_array(); }
-
-// Most keys and strings need no escaping; those are copied as they are, the rest go
-// through nlohmann's escaper (which also checks UTF-8).
-void write_string(std::string& out, const std::string& s) {
-    bool plain = std::none_of(s.begin(), s.end(), [](char c) {
-        auto u = static_cast<unsigned char>(c);
-        return u < 0x20 || u == '"' || u == '\\' || u >= 0x80;
-    });
-    if (!plain) {
-        out += json(s).dump();
-        return;
-    }
-    out += '"';
-    out += s;
-    out += '"';
-}
 
 struct Style {
     int indent;
@@ -47,12 +32,15 @@ void write_scalar(std::string& out, const json& v, const Style& style) {
             if (d == 0.0 && std::signbit(d) && style.zero == JsonZero::keep_sign)
                 out += "-0.0";
             else
-                out += std::isfinite(d) ? format_shortest(d) : "null";
+                if (std::isfinite(d))
+                    append_shortest(out, d);
+                else
+                    out += "null";
             break;
         }
         case json::value_t::number_integer: out += std::to_string(v.get<int64_t>()); break;
         case json::value_t::number_unsigned: out += std::to_string(v.get<uint64_t>()); break;
-        case json::value_t::string: write_string(out, v.get_ref<const std::string&>()); break;
+        case json::value_t::string: append_json_string(out, v.get_ref<const std::string&>()); break;
         default: out += v.dump(); break;  // booleans, null
     }
 }
@@ -79,7 +67,7 @@ void write_object(std::string& out, const json& v, const Style& style, int depth
     for (auto it = v.begin(); it != v.end(); ++it) {
         if (!first) out += ',';
         if (indent >= 0) newline(out, indent, depth + 1);
-        write_string(out, it.key());
+        append_json_string(out, it.key());
         out += indent >= 0 ? ": " : ":";
         write(out, it.value(), style, depth + 1);
         first = false;

@@ -35,24 +35,44 @@ std::optional<double> parse_double(std::string_view token) {
 }
 
 namespace {
-std::string to_text(double value, std::optional<int> digits) {
-    if (value == 0.0) return "0";  // also -0
+void append_text(std::string& out, double value, std::optional<int> digits) {
+    if (value == 0.0) {  // also -0
+        out += '0';
+        return;
+    }
     char buf[64];
     auto res = digits ? std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, *digits)
                       : std::to_chars(buf, buf + sizeof buf, value);
-    return std::string(buf, res.ptr);
+    out.append(buf, res.ptr);
 }
 }  // namespace
 
-std::string format_shortest(double value) { return to_text(value, std::nullopt); }
+void append_shortest(std::string& out, double value) { append_text(out, value, std::nullopt); }
 
-std::string format_significant(double value, int digits) { return to_text(value, digits); }
+void append_significant(std::string& out, double value, int digits) { append_text(out, value, digits); }
+
+void append_integer(std::string& out, int64_t value) {
+    char buf[24];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, value).ptr);
+}
+
+std::string format_shortest(double value) {
+    std::string s;
+    append_shortest(s, value);
+    return s;
+}
+
+std::string format_significant(double value, int digits) {
+    std::string s;
+    append_significant(s, value, digits);
+    return s;
+}
 
 std::string join_significant(std::initializer_list<double> values, int digits) {
     std::string s;
     for (double v : values) {
         if (!s.empty()) s += ' ';
-        s += format_significant(v, digits);
+        append_significant(s, v, digits);
     }
     return s;
 }

@@ -1,6 +1,7 @@
 // Locale-independent reading and writing of numbers (std::from_chars / std::to_chars).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,6 +18,11 @@ std::string format_shortest(double value);
 
 // At most `digits` significant digits (like %g); -0 is written as 0.
 std::string format_significant(double value, int digits);
+
+// The same, appended to `out` without a string of their own: reports write millions.
+void append_shortest(std::string& out, double value);
+void append_significant(std::string& out, double value, int digits);
+void append_integer(std::string& out, int64_t value);
 
 // Values to `digits` significant digits, separated by single spaces: "1 0.5 -2".
 std::string join_significant(std::initializer_list<double> values, int digits);

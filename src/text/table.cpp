@@ -6,40 +6,50 @@ namespace shrt {
 namespace {
 
 // Display width in code points, so UTF-8 names line up.
-size_t width(const std::string& s) {
+size_t width(std::string_view s) {
     return static_cast<size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
 }
 
 }  // namespace
 
-std::string format_table(const Table& t, const std::string& indent) {
-    size_t columns = t.header.size();
-    for (const auto& r : t.rows) columns = std::max(columns, r.size());
-    std::vector<size_t> w(columns, 0);
-    auto measure = [&](const std::vector<std::string>& r) {
-        for (size_t c = 0; c < r.size(); ++c) w[c] = std::max(w[c], width(r[c]));
-    };
-    measure(t.header);
-    for (const auto& r : t.rows) measure(r);
+Table::Table(std::vector<std::string> header, std::vector<bool> right_aligned)
+    : header_(std::move(header)), right_aligned_(std::move(right_aligned)) {}
 
-    std::string out;
-    auto emit = [&](const std::vector<std::string>& r) {
-        std::string line = indent;
-        for (size_t c = 0; c < r.size(); ++c) {
-            size_t pad = w[c] - width(r[c]);
-            bool right = c < t.right_aligned.size() && t.right_aligned[c];
-            if (c > 0) line += "  ";
-            if (right) line.append(pad, ' ');
-            line += r[c];
-            if (!right && c + 1 < r.size()) line.append(pad, ' ');
+void Table::format(std::string& out, std::string_view indent) const {
+    // Row r holds cells [row_ends_[r-1], row_ends_[r]); cell k is text_[cell_ends_[k-1], cell_ends_[k]).
+    auto cell_at = [&](size_t k) {
+        size_t begin = k == 0 ? 0 : cell_ends_[k - 1];
+        return std::string_view(text_).substr(begin, cell_ends_[k] - begin);
+    };
+    std::vector<size_t> w(header_.size(), 0);
+    auto measure = [&](size_t column, std::string_view s) {
+        if (column >= w.size()) w.resize(column + 1, 0);
+        w[column] = std::max(w[column], width(s));
+    };
+    for (size_t c = 0; c < header_.size(); ++c) measure(c, header_[c]);
+    for (size_t r = 0, k = 0; r < row_ends_.size(); ++r)
+        for (size_t c = 0; k < row_ends_[r]; ++k, ++c) measure(c, cell_at(k));
+
+    auto emit = [&](size_t count, auto&& cell) {
+        size_t start = out.size();
+        out += indent;
+        for (size_t c = 0; c < count; ++c) {
+            std::string_view s = cell(c);
+            size_t pad = w[c] - width(s);
+            bool right = c < right_aligned_.size() && right_aligned_[c];
+            if (c > 0) out += "  ";
+            if (right) out.append(pad, ' ');
+            out += s;
+            if (!right && c + 1 < count) out.append(pad, ' ');
         }
-        while (!line.empty() && line.back() == ' ') line.pop_back();
-        out += line;
+        while (out.size() > start && out.back() == ' ') out.pop_back();
         out += '\n';
     };
-    if (!t.header.empty()) emit(t.header);
-    for (const auto& r : t.rows) emit(r);
-    return out;
+    if (!header_.empty()) emit(header_.size(), [&](size_t c) { return std::string_view(header_[c]); });
+    for (size_t r = 0; r < row_ends_.size(); ++r) {
+        size_t first = r == 0 ? 0 : row_ends_[r - 1];
+        emit(row_ends_[r] - first, [&](size_t c) { return cell_at(first + c); });
+    }
 }
 
 std::string csv_field(const std::string& value) {

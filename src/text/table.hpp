@@ -2,18 +2,39 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace shrt {
 
-struct Table {
-    std::vector<std::string> header;
-    std::vector<std::vector<std::string>> rows;
-    std::vector<bool> right_aligned;  // per column; missing entries mean left
-};
+// Cells are appended to one buffer, row by row: a table of 100,000 rows holds no string
+// per cell.
+class Table {
+public:
+    Table(std::vector<std::string> header, std::vector<bool> right_aligned);
 
-// Each line starts with `indent`; no trailing spaces.
-std::string format_table(const Table& table, const std::string& indent = "");
+    // Append a cell's text to cell_text(), then end_cell(); end_row() after the last.
+    std::string& cell_text() { return text_; }
+    void end_cell() { cell_ends_.push_back(text_.size()); }
+    void cell(std::string_view text) {
+        text_ += text;
+        end_cell();
+    }
+    void end_row() { row_ends_.push_back(cell_ends_.size()); }
+
+    size_t rows() const { return row_ends_.size(); }
+
+    // Appends the header and the rows, each line starting with `indent`, no trailing
+    // spaces.
+    void format(std::string& out, std::string_view indent) const;
+
+private:
+    std::vector<std::string> header_;
+    std::vector<bool> right_aligned_;  // per column; missing entries mean left
+    std::string text_;
+    std::vector<size_t> cell_ends_;  // offsets in text_
+    std::vector<size_t> row_ends_;   // offsets in cell_ends_
+};
 
 // CSV field per RFC 4180: quoted when it holds a comma, quote or line break.
 std::string csv_field(const std::string& value);

@@ -294,6 +294,18 @@ int main(int argc, char** argv) {
                      shrt::dump_json(graph_doc({{{"name", "Plain"}, {"translation", {1.0, 2.0, 3.0}}}}, {0}), 2) + "\n");
     ok = ok && write(dir / "info-only.gltf",
                      shrt::dump_json(graph_doc({{{"name", "Stretched"}, {"scale", {1.0, 2.0, 1.0}}}}, {0}), 2) + "\n");
+    // For the report formats: names that need escaping or quoting, -0, the largest and
+    // smallest doubles, a non-affine matrix, a name that is not a string.
+    json odd = graph_doc(
+        {{{"name", "comma, \"quote\"\nline\ttab \\ \u00e9 \u2603 \u0001"},
+          {"translation", {-0.0, 1.7976931348623157e308, 5e-324}},
+          {"rotation", {0.0, 0.0, -0.0, 1.0}},
+          {"scale", {1e-300, -0.0, 2.5}}},
+         {{"name", ""}, {"matrix", column_major({1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1, 0, -0.0, 0.1, 1e21, 1})}},
+         {{"name", "non-affine"}, {"matrix", column_major({1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})}},
+         {{"name", 5}, {"matrix", column_major({-0.0, 1, 0, 0, -1, -0.0, 0, 0, 0, 0, 1, 0, 1e-7, -2e-310, 0, 1})}}},
+        {0, 1, 2, 3});
+    ok = ok && write(dir / "odd-values.gltf", shrt::dump_json(odd, 2, shrt::JsonZero::keep_sign) + "\n");
     if (!ok) {
         std::cerr << "make_test_scenes: cannot write to " << dir << "\n";
         return 1;

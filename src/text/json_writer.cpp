@@ -1,0 +1,101 @@
+#include "text/json_writer.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "text/number_text.hpp"
+
+namespace shrt {
+
+void append_json_string(std::string& out, std::string_view text) {
+    bool plain = std::none_of(text.begin(), text.end(), [](char c) {
+        auto u = static_cast<unsigned char>(c);
+        return u < 0x20 || u == '"' || u == '\\' || u >= 0x80;
+    });
+    if (!plain) {  // nlohmann's escaper, which also checks UTF-8
+        out += nlohmann::ordered_json(std::string(text)).dump();
+        return;
+    }
+    out += '"';
+    out += text;
+    out += '"';
+}
+
+JsonWriter::JsonWriter(std::string& out, int indent) : out_(out), indent_(indent) { stack_.reserve(8); }
+
+void JsonWriter::newline(size_t depth) {
+    out_ += '\n';
+    out_.append(static_cast<size_t>(indent_) * depth, ' ');
+}
+
+void JsonWriter::before_value() {
+    if (stack_.empty() || stack_.back().object) return;  // top level, or after key()
+    Level& top = stack_.back();
+    if (top.count++ > 0) out_ += top.flat && indent_ >= 0 ? ", " : ",";
+    if (!top.flat && indent_ >= 0) newline(stack_.size());
+}
+
+JsonWriter& JsonWriter::key(std::string_view name) {
+    Level& top = stack_.back();
+    if (top.count++ > 0) out_ += ',';
+    if (indent_ >= 0) newline(stack_.size());
+    append_json_string(out_, name);
+    out_ += indent_ >= 0 ? ": " : ":";
+    return *this;
+}
+
+void JsonWriter::value(double number) {
+    before_value();
+    if (std::isfinite(number))
+        append_shortest(out_, number);
+    else
+        out_ += "null";
+}
+
+void JsonWriter::value(int64_t number) {
+    before_value();
+    append_integer(out_, number);
+}
+
+void JsonWriter::value(std::string_view text) {
+    before_value();
+    append_json_string(out_, text);
+}
+
+void JsonWriter::null() {
+    before_value();
+    out_ += "null";
+}
+
+void JsonWriter::raw(std::string_view json_text) {
+    before_value();
+    out_ += json_text;
+}
+
+void JsonWriter::begin_object() {
+    before_value();
+    out_ += '{';
+    stack_.push_back({true, false, 0});
+}
+
+void JsonWriter::begin_array(bool flat) {
+    before_value();
+    out_ += '[';
+    stack_.push_back({false, flat || indent_ < 0, 0});
+}
+
+void JsonWriter::close(char bracket) {
+    Level top = stack_.back();
+    stack_.pop_back();
+    if (!top.flat && top.count > 0 && indent_ >= 0) newline(stack_.size());
+    out_ += bracket;
+}
+
+void JsonWriter::end_object() { close('}'); }
+
+void JsonWriter::end_array() { close(']'); }
+
+}  // namespace shrt

@@ -1,0 +1,58 @@
+// JSON written straight into a string as it is produced, in the layout of dump_json: a
+// report of 100,000 nodes needs no document tree built, copied and freed first.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shrt {
+
+// Appends a JSON string literal: plain text copied, the rest escaped as nlohmann does.
+void append_json_string(std::string& out, std::string_view text);
+
+class JsonWriter {
+public:
+    // indent < 0: one line, no spaces. Otherwise the layout of dump_json(value, indent).
+    explicit JsonWriter(std::string& out, int indent = -1);
+
+    // Inside an object, before its value.
+    JsonWriter& key(std::string_view name);
+
+    void value(double number);  // shortest round-trip form; -0 as 0; non-finite as null
+    void value(int64_t number);
+    void value(int number) { value(static_cast<int64_t>(number)); }
+    void value(size_t number) { value(static_cast<int64_t>(number)); }
+    void value(std::string_view text);
+    void value(const char* text) { value(std::string_view(text)); }
+    void null();
+    // A value already written as JSON text in this writer's layout (a one-line writer's,
+    // or a scalar), copied as it is.
+    void raw(std::string_view json_text);
+
+    void begin_object();
+    void end_object();
+    // A flat array stays on one line ("[1, 2, 3]"); give it scalars only, as dump_json
+    // keeps exactly the arrays without containers flat.
+    void begin_array(bool flat);
+    void end_array();
+
+    std::string& out() { return out_; }
+
+private:
+    struct Level {
+        bool object;
+        bool flat;
+        size_t count;
+    };
+    void before_value();
+    void newline(size_t depth);
+    void close(char bracket);
+
+    std::string& out_;
+    int indent_;
+    std::vector<Level> stack_;
+};
+
+}  // namespace shrt

@@ -1,0 +1,34 @@
+// Report text on its way to a stream, handed on in pieces of about 64 KiB, so that a long
+// report never needs a buffer of its own size. Without a stream the text accumulates (tests).
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace shrt {
+
+class OutputBuffer {
+public:
+    explicit OutputBuffer(std::ostream* stream = nullptr) : stream_(stream) {}
+    ~OutputBuffer() { flush(); }
+    OutputBuffer(const OutputBuffer&) = delete;
+    OutputBuffer& operator=(const OutputBuffer&) = delete;
+
+    std::string& text() { return text_; }
+    // Call between records; cheap when there is little to hand on.
+    void flush_if_full() {
+        if (text_.size() >= kPiece) flush();
+    }
+    void flush() {
+        if (!stream_ || text_.empty()) return;
+        stream_->write(text_.data(), static_cast<std::streamsize>(text_.size()));
+        text_.clear();
+    }
+
+private:
+    static constexpr size_t kPiece = 64 << 10;
+    std::ostream* stream_;
+    std::string text_;
+};
+
+}  // namespace shrt
