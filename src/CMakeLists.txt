@@ -39,10 +39,13 @@ add_library(shrt_gltf STATIC
   gltf/document.cpp
   gltf/glb.cpp
   gltf/node_graph.cpp
+  gltf/load_node_table.cpp
   gltf/node_queries.cpp
+  gltf/node_table.cpp
   gltf/node_transform.cpp
   gltf/resources.cpp
   gltf/save_document.cpp
+  gltf/scan_node_table.cpp
   gltf/uri.cpp)
 target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text)
 

@@ -33,6 +33,7 @@ shrt_unit_test(test_gltf
   unit/lint_test.cpp
   unit/node_graph_test.cpp
   unit/rewrite_nodes_test.cpp
+  unit/scan_node_table_test.cpp
   unit/uri_test.cpp)
 target_compile_definitions(test_gltf PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

@@ -7,6 +7,7 @@
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
+#include "gltf/load_node_table.hpp"
 #include "report/inspect_output.hpp"
 
 namespace shrt {
@@ -28,7 +29,9 @@ InspectedFile inspect_one(const std::string& path, const InspectArgs& args, cons
     InspectedFile file;
     file.file = path;
     std::string error;
-    std::optional<Document> doc = load_document(path, resolve_input(args.input), error);
+    std::shared_ptr<ByteSource> source = path == "-" ? read_stdin_source(error) : open_file_source(path, error);
+    std::optional<LoadedNodes> doc;
+    if (source) doc = load_node_table(*source, resolve_input(args.input), error);
     if (!doc) {
         print_error(path, error);
         file.error = error;
@@ -36,7 +39,7 @@ InspectedFile inspect_one(const std::string& path, const InspectArgs& args, cons
         return file;
     }
     file.format = std::string(container_name(doc->format));
-    file.result = inspect_nodes(*doc, options, error);
+    file.result = inspect_nodes(std::move(doc->table), options, error);
     if (!file.result) {
         print_error(path, error);
         file.error = error;
@@ -45,9 +48,8 @@ InspectedFile inspect_one(const std::string& path, const InspectArgs& args, cons
     }
     for (const std::string& e : file.result->errors) print_error(path, e);
     if (!file.result->errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
-    for (const NodeEntry& e : file.result->nodes)
-        if (e.matrix_and_trs)
-            print_warning(path, "nodes[" + std::to_string(e.index) + "]: has both matrix and TRS; the matrix is used");
+    for (int i : file.result->matrix_and_trs)
+        print_warning(path, "nodes[" + std::to_string(i) + "]: has both matrix and TRS; the matrix is used");
     return file;
 }
 

@@ -10,9 +10,7 @@ std::string json_error_text(const std::exception& e) {
     return end != std::string::npos && what.front() == '[' ? what.substr(end + 2) : what;
 }
 
-bool parse_json(const std::string& text, nlohmann::ordered_json& out, std::string& error) {
-    std::string_view view(text);
-    if (view.substr(0, 3) == "\xEF\xBB\xBF") view.remove_prefix(3);  // a BOM is tolerated
+bool parse_json(std::string_view view, nlohmann::ordered_json& out, std::string& error) {
     try {
         out = nlohmann::ordered_json::parse(view.begin(), view.end());
     } catch (const nlohmann::ordered_json::exception& e) {
@@ -26,29 +24,62 @@ bool parse_json(const std::string& text, nlohmann::ordered_json& out, std::strin
     return true;
 }
 
-bool check_asset_version(const nlohmann::ordered_json& doc, std::string& error) {
+AssetVersion asset_version_of(const nlohmann::ordered_json& doc) {
+    AssetVersion a;
     auto asset = doc.find("asset");
-    if (asset == doc.end() || !asset->is_object()) {
+    a.is_object = asset != doc.end() && asset->is_object();
+    if (!a.is_object) return a;
+    auto version = asset->find("version");
+    if (version != asset->end() && version->is_string()) a.version = version->get<std::string>();
+    return a;
+}
+
+}  // namespace
+
+std::string_view without_bom(std::string_view text) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // tolerated before the JSON
+    return text;
+}
+
+bool check_asset_version(const AssetVersion& asset, std::string& error) {
+    if (!asset.is_object) {
         error = "asset: missing (not a glTF 2.0 document)";
         return false;
     }
-    auto version = asset->find("version");
-    if (version == asset->end() || !version->is_string()) {
+    if (!asset.version) {
         error = "asset.version: missing";
         return false;
     }
-    const std::string& v = version->get_ref<const std::string&>();
-    if (v.rfind("2.", 0) != 0) {
-        error = "asset.version: '" + v + "', only glTF 2.x is supported";
+    if (asset.version->rfind("2.", 0) != 0) {
+        error = "asset.version: '" + *asset.version + "', only glTF 2.x is supported";
         return false;
     }
     return true;
 }
 
-}  // namespace
+bool parse_gltf_json(std::string_view text, nlohmann::ordered_json& out, std::string& error) {
+    return parse_json(without_bom(text), out, error) && check_asset_version(asset_version_of(out), error);
+}
+
+bool read_json_text(const ByteSource& source, const LoadOptions& options, ContainerFormat& format,
+                    std::optional<ByteRange>& bin, std::string& text, std::string& error) {
+    format = options.format.value_or(looks_like_glb(source) ? ContainerFormat::glb : ContainerFormat::gltf);
+    if (format == ContainerFormat::glb) {
+        std::optional<GlbLayout> layout = read_glb_layout(source, error);
+        if (!layout) return false;
+        bin = layout->bin;
+        return source.read(layout->json.offset, layout->json.length, text, error);
+    }
+    if (!source.read(0, source.size(), text, error)) return false;
+    if (!options.format && !starts_like_json_object(text)) {
+        error = "not glTF: neither JSON ('{') nor GLB ('glTF' magic)";
+        return false;
+    }
+    return true;
+}
 
 bool starts_like_json_object(std::string_view text) {
-    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    text = without_bom(text);
     size_t first = text.find_first_not_of(" \t\r\n");
     return first != std::string_view::npos && text[first] == '{';
 }
@@ -62,21 +93,9 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
     doc.name = std::move(name);
     doc.base_dir = std::move(base_dir);
     doc.allow_external_uris = options.allow_external_uris;
-    doc.format = options.format.value_or(looks_like_glb(*source) ? ContainerFormat::glb : ContainerFormat::gltf);
-
     std::string text;
-    if (doc.format == ContainerFormat::glb) {
-        std::optional<GlbLayout> layout = read_glb_layout(*source, error);
-        if (!layout) return std::nullopt;
-        if (!source->read(layout->json.offset, layout->json.length, text, error)) return std::nullopt;
-        doc.bin = layout->bin;
-    } else if (!source->read(0, source->size(), text, error)) {
+    if (!read_json_text(*source, options, doc.format, doc.bin, text, error) || !parse_gltf_json(text, doc.json, error))
         return std::nullopt;
-    } else if (!options.format && !starts_like_json_object(text)) {
-        error = "not glTF: neither JSON ('{') nor GLB ('glTF' magic)";
-        return std::nullopt;
-    }
-    if (!parse_json(text, doc.json, error) || !check_asset_version(doc.json, error)) return std::nullopt;
     doc.source = std::move(source);
     return doc;
 }

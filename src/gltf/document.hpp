@@ -44,6 +44,21 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
 
 std::string_view container_name(ContainerFormat format);
 
+// The steps of loading, for loaders that need less than a Document (load_node_table).
+// The JSON text: the file, or a GLB's JSON chunk (`bin` then names its BIN chunk).
+bool read_json_text(const ByteSource& source, const LoadOptions& options, ContainerFormat& format,
+                    std::optional<ByteRange>& bin, std::string& text, std::string& error);
+// Parses it (a leading byte-order mark is tolerated) and checks asset.version.
+bool parse_gltf_json(std::string_view text, nlohmann::ordered_json& out, std::string& error);
+std::string_view without_bom(std::string_view text);
+
+// What `asset` says: enough to tell a glTF 2.x document.
+struct AssetVersion {
+    bool is_object = false;
+    std::optional<std::string> version;  // when a string
+};
+bool check_asset_version(const AssetVersion& asset, std::string& error);
+
 // True when the text, after an optional byte-order mark and white space, opens a JSON
 // object: how a .gltf is told from other files.
 bool starts_like_json_object(std::string_view text);

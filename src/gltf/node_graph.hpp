@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf/node_table.hpp"
+
 namespace shrt {
 
 struct NodeGraph {
@@ -16,7 +18,9 @@ struct NodeGraph {
     std::vector<std::string> problems;  // "nodes[4]: child 2 already has parent 1", ...
 };
 
-// Reads nodes[].children (index checks included); never loops, whatever the input.
+// Reads nodes[].children (index checks included) and checks that scenes list roots;
+// never loops, whatever the input.
+NodeGraph build_node_graph(const NodeTable& table);
 NodeGraph build_node_graph(const nlohmann::ordered_json& doc);
 
 // Number of nodes: the size of `nodes`, 0 if absent.

@@ -1,5 +1,6 @@
 #include "gltf/node_transform.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "math/compose.hpp"
@@ -10,26 +11,20 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-bool read_numbers(const json& node, const char* key, size_t count, double* out, bool& present, std::string& error) {
-    auto it = node.find(key);
-    present = it != node.end();
+template <size_t N>
+bool read_numbers(const NumberMember<N>& member, const char* key, double* out, bool& present, std::string& error) {
+    present = member.shape != NumberMember<N>::Shape::absent;
     if (!present) return true;
-    if (!it->is_array() || it->size() != count) {
-        error = std::string(key) + ": expected an array of " + std::to_string(count) + " numbers";
+    if (member.shape == NumberMember<N>::Shape::wrong) {
+        error = std::string(key) + ": expected an array of " + std::to_string(N) + " numbers";
         return false;
     }
-    for (size_t i = 0; i < count; ++i) {
-        const json& v = (*it)[i];
-        if (!v.is_number()) {
-            error = std::string(key) + "[" + std::to_string(i) + "]: not a number";
-            return false;
-        }
-        out[i] = v.get<double>();
-        if (!std::isfinite(out[i])) {
-            error = std::string(key) + "[" + std::to_string(i) + "]: not finite";
-            return false;
-        }
+    if (member.bad >= 0) {
+        error = std::string(key) + "[" + std::to_string(member.bad) + "]: " +
+                (member.bad_is_number ? "not finite" : "not a number");
+        return false;
     }
+    std::copy(member.values.begin(), member.values.end(), out);
     return true;
 }
 
@@ -45,12 +40,16 @@ std::string_view transform_source_name(TransformSource source) {
 }
 
 std::optional<NodeTransform> read_node_transform(const json& node, std::string& error) {
+    return read_node_transform(transform_members_from_json(node), error);
+}
+
+std::optional<NodeTransform> read_node_transform(const NodeRecord& node, std::string& error) {
     NodeTransform t;
     double m[16], tr[3], r[4], s[3];
     bool has_t = false, has_r = false, has_s = false;
-    if (!read_numbers(node, "matrix", 16, m, t.has_matrix, error) ||
-        !read_numbers(node, "translation", 3, tr, has_t, error) || !read_numbers(node, "rotation", 4, r, has_r, error) ||
-        !read_numbers(node, "scale", 3, s, has_s, error))
+    if (!read_numbers(node.matrix, "matrix", m, t.has_matrix, error) ||
+        !read_numbers(node.translation, "translation", tr, has_t, error) ||
+        !read_numbers(node.rotation, "rotation", r, has_r, error) || !read_numbers(node.scale, "scale", s, has_s, error))
         return std::nullopt;
     t.has_trs = has_t || has_r || has_s;
     if (has_t) t.translation = vec3(tr[0], tr[1], tr[2]);

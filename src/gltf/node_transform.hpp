@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf/node_table.hpp"
+
 #include "math/types.hpp"
 
 namespace shrt {
@@ -28,6 +30,7 @@ struct NodeTransform {
 
 // Reads and checks the members; `error` names the member, e.g. "matrix: expected 16
 // numbers, got 12".
+std::optional<NodeTransform> read_node_transform(const NodeRecord& node, std::string& error);
 std::optional<NodeTransform> read_node_transform(const nlohmann::ordered_json& node, std::string& error);
 
 }  // namespace shrt

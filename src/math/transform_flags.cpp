@@ -18,18 +18,30 @@ bool is_uniform_scale(const vec3& s, double relative_tolerance) {
     return hi - lo <= relative_tolerance * hi;
 }
 
-std::vector<std::string> transform_flags(const Decomposition& d, const Tolerances& tol, bool gimbal_lock) {
-    std::vector<std::string> flags;
+std::string_view FlagSet::flag_name(Flag f) {
+    static constexpr std::string_view names[] = {"shear", "reflection", "gimbal_lock", "non_uniform_scale",
+                                                 "singular", "non_affine"};
+    return names[f];
+}
+
+FlagSet transform_flag_set(const Decomposition& d, const Tolerances& tol, bool gimbal_lock) {
+    FlagSet flags;
     if (!d.affine) {
-        flags.emplace_back("non_affine");
+        flags.add(FlagSet::non_affine);
         return flags;
     }
-    if (has_shear(d.shear, tol.shear)) flags.emplace_back("shear");
-    if (d.reflection) flags.emplace_back("reflection");
-    if (gimbal_lock) flags.emplace_back("gimbal_lock");
-    if (!is_uniform_scale(d.scale, tol.uniform_scale)) flags.emplace_back("non_uniform_scale");
-    if (d.singular) flags.emplace_back("singular");
+    if (has_shear(d.shear, tol.shear)) flags.add(FlagSet::shear);
+    if (d.reflection) flags.add(FlagSet::reflection);
+    if (gimbal_lock) flags.add(FlagSet::gimbal_lock);
+    if (!is_uniform_scale(d.scale, tol.uniform_scale)) flags.add(FlagSet::non_uniform_scale);
+    if (d.singular) flags.add(FlagSet::singular);
     return flags;
+}
+
+std::vector<std::string> transform_flags(const Decomposition& d, const Tolerances& tol, bool gimbal_lock) {
+    std::vector<std::string> names;
+    transform_flag_set(d, tol, gimbal_lock).for_each_name([&](std::string_view n) { names.emplace_back(n); });
+    return names;
 }
 
 }  // namespace shrt

@@ -15,11 +15,13 @@ void append_joined(std::string& out, std::initializer_list<double> values, int d
     }
 }
 
-void append_flags(std::string& out, const std::vector<std::string>& flags, const char* sep) {
-    for (size_t i = 0; i < flags.size(); ++i) {
-        if (i) out += sep;
-        out += flags[i];
-    }
+void append_flags(std::string& out, FlagSet flags, const char* sep) {
+    bool first = true;
+    flags.for_each_name([&](std::string_view name) {
+        if (!first) out += sep;
+        out += name;
+        first = false;
+    });
 }
 
 // translation … flags, as text cells.
@@ -50,26 +52,24 @@ void transform_cells(Table& t, const TransformReport& r, const Convention& c, in
         append_flags(s, r.flags, ","), t.end_cell();
 }
 
-Table node_table(const InspectResult& r, const InspectOutput& out, bool world) {
-    const Convention& c = out.convention;
+Table node_table(const Convention& c) {
     std::vector<std::string> header = {"node", "name", "parent", "source", "translation", "quaternion xyzw"};
     for (Sequence seq : c.orders)
         header.push_back("euler " + sequence_name(seq) + (c.unit == AngleUnit::degrees ? " (deg)" : " (rad)"));
     for (const char* name : {"scale", "shear xy xz yz", "det", "error", "flags"}) header.emplace_back(name);
-    Table t(std::move(header), {true, false, true});
-    for (const NodeEntry& e : r.nodes) {
-        if (world && !e.world) continue;
-        append_integer(t.cell_text(), e.index), t.end_cell();
-        t.cell(e.name ? std::string_view(*e.name) : "-");
-        if (e.parent >= 0)
-            append_integer(t.cell_text(), e.parent), t.end_cell();
-        else
-            t.cell("-");
-        t.cell(transform_source_name(e.source));
-        transform_cells(t, world ? *e.world : e.local, c, out.digits);
-        t.end_row();
-    }
-    return t;
+    return Table(std::move(header), {true, false, true});
+}
+
+void node_row(Table& t, const NodeEntry& e, const TransformReport& r, const InspectOutput& out) {
+    append_integer(t.cell_text(), e.index), t.end_cell();
+    t.cell(e.name ? *e.name : "-");
+    if (e.parent >= 0)
+        append_integer(t.cell_text(), e.parent), t.end_cell();
+    else
+        t.cell("-");
+    t.cell(transform_source_name(e.source));
+    transform_cells(t, r, out.convention, out.digits);
+    t.end_row();
 }
 
 // index, name, parent, source, the transform's members, world: the members of a node's
@@ -88,9 +88,9 @@ void write_node_members(JsonWriter& w, const NodeEntry& e, const InspectOutput& 
     write_transform_json(w, e.local, out.convention);
     if (!out.world) return;
     w.key("world");
-    if (e.world) {
+    if (e.has_world) {
         w.begin_object();
-        write_transform_json(w, *e.world, out.convention);
+        write_transform_json(w, e.world, out.convention);
         w.end_object();
     } else {
         w.null();
@@ -180,19 +180,26 @@ void InspectReport::finish() {
 
 void InspectReport::add_text(const InspectedFile& file) {
     if (!file.result) return;
+    const InspectResult& r = *file.result;
+    NodeSummary s;
+    Table local = node_table(settings_.convention), world = node_table(settings_.convention);
+    for (size_t k = 0; k < r.size(); ++k) {
+        r.entry(k, entry_);
+        s.count(entry_, settings_.convention);
+        node_row(local, entry_, entry_.local, settings_);
+        if (settings_.world && entry_.has_world) node_row(world, entry_, entry_.world, settings_);
+    }
     std::string& text = out_.text();
     if (!first_text_) text += '\n';
     first_text_ = false;
-    const InspectResult& r = *file.result;
-    const NodeSummary& s = r.summary;
     text += file.file + " (" + file.format + "): " + std::to_string(s.nodes) + " node" + (s.nodes == 1 ? "" : "s") +
             ", " + std::to_string(s.with_matrix) + " with matrices, " + std::to_string(s.with_shear) + " with shear, " +
             std::to_string(s.mirrored) + " mirrored\n";
-    if (r.nodes.empty()) return;
-    node_table(r, settings_, false).format(text, "  ");
+    if (r.size() == 0) return;
+    local.format(text, "  ");
     if (settings_.world) {
         text += "  world transforms:\n";
-        node_table(r, settings_, true).format(text, "  ");
+        world.format(text, "  ");
     }
 }
 
@@ -217,9 +224,10 @@ void InspectReport::add_json(const InspectedFile& file) {
         w.end_array();
     }
     w.key("nodes").begin_array(false);
-    for (const NodeEntry& e : file.result->nodes) {
+    for (size_t k = 0; k < file.result->size(); ++k) {
+        file.result->entry(k, entry_);
         w.begin_object();
-        write_node_members(w, e, settings_);
+        write_node_members(w, entry_, settings_);
         w.end_object();
         out_.flush_if_full();
     }
@@ -242,12 +250,13 @@ void InspectReport::add_jsonl(const InspectedFile& file) {
     std::string convention;
     JsonWriter c(convention);
     write_convention_json(c, settings_.convention);
-    for (const NodeEntry& e : file.result->nodes) {
+    for (size_t k = 0; k < file.result->size(); ++k) {
+        file.result->entry(k, entry_);
         w.begin_object();
         w.key("file").value(file.file);
         w.key("format").value(file.format);
         w.key("convention").raw(convention);
-        write_node_members(w, e, settings_);
+        write_node_members(w, entry_, settings_);
         w.end_object();
         text += '\n';
         out_.flush_if_full();
@@ -257,19 +266,22 @@ void InspectReport::add_jsonl(const InspectedFile& file) {
 void InspectReport::add_csv(const InspectedFile& file) {
     if (!file.result) return;
     std::string& line = out_.text();
-    const std::string name = csv_field(file.file);
-    for (const NodeEntry& e : file.result->nodes) {
+    std::string name;
+    append_csv_field(name, file.file);
+    for (size_t k = 0; k < file.result->size(); ++k) {
+        file.result->entry(k, entry_);
+        const NodeEntry& e = entry_;
         line += name;
         line += ',';
         append_integer(line, e.index);
         line += ',';
-        if (e.name) line += csv_field(*e.name);
+        if (e.name) append_csv_field(line, *e.name);
         line += ',';
         if (e.parent >= 0) append_integer(line, e.parent);
         line += ',';
         line += transform_source_name(e.source);
         csv_transform_cells(line, &e.local, settings_.convention);
-        if (settings_.world) csv_transform_cells(line, e.world ? &*e.world : nullptr, settings_.convention);
+        if (settings_.world) csv_transform_cells(line, e.has_world ? &e.world : nullptr, settings_.convention);
         line += '\n';
         out_.flush_if_full();
     }

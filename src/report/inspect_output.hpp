@@ -48,6 +48,7 @@ private:
     OutputBuffer& out_;
     JsonWriter document_;  // --format json: open across add() calls
     bool first_text_ = true;
+    NodeEntry entry_;  // one for every node written, so that its lists are reused
 };
 
 }  // namespace shrt

@@ -27,14 +27,26 @@ double angle_out(double radians, AngleUnit unit) {
 }
 
 TransformReport report_transform(const mat4& m, const Convention& c) {
-    Decomposition d = decompose(m, c.reflection);
-    return report_parts(d, reconstruction_error(m, d), c);
+    TransformReport r;
+    report_transform(m, c, r);
+    return r;
 }
 
 TransformReport report_parts(const Decomposition& parts, double reconstruction_error, const Convention& c) {
     TransformReport r;
+    report_parts(parts, reconstruction_error, c, r);
+    return r;
+}
+
+void report_transform(const mat4& m, const Convention& c, TransformReport& out) {
+    Decomposition d = decompose(m, c.reflection);
+    report_parts(d, reconstruction_error(m, d), c, out);
+}
+
+void report_parts(const Decomposition& parts, double reconstruction_error, const Convention& c, TransformReport& r) {
     r.decomposition = parts;
     r.reconstruction_error = reconstruction_error;
+    r.euler.clear();
     bool locked = false;
     if (r.decomposition.affine) {
         for (Sequence seq : c.orders) {
@@ -42,8 +54,7 @@ TransformReport report_parts(const Decomposition& parts, double reconstruction_e
             locked = locked || r.euler.back().gimbal_lock;
         }
     }
-    r.flags = transform_flags(r.decomposition, c.tolerances, locked);
-    return r;
+    r.flags = transform_flag_set(r.decomposition, c.tolerances, locked);
 }
 
 void write_convention_json(JsonWriter& w, const Convention& c) {
@@ -93,7 +104,7 @@ void write_transform_json(JsonWriter& w, const TransformReport& r, const Convent
     w.key("determinant").value(d.determinant);
     w.key("reconstruction_error").value(r.reconstruction_error);  // NaN is written as null
     w.key("flags").begin_array(true);
-    for (const std::string& f : r.flags) w.value(f);
+    r.flags.for_each_name([&w](std::string_view name) { w.value(name); });
     w.end_array();
 }
 
@@ -137,7 +148,10 @@ void write_transform_text(std::ostream& out, const TransformReport& r, const Con
     write_row(out, "determinant", format_significant(d.determinant, digits));
     if (d.affine) write_row(out, "reconstruction error", format_significant(r.reconstruction_error, digits));
     std::string flags;
-    for (const std::string& f : r.flags) flags += (flags.empty() ? "" : " ") + f;
+    r.flags.for_each_name([&flags](std::string_view name) {
+        if (!flags.empty()) flags += ' ';
+        flags += name;
+    });
     write_row(out, "flags", flags.empty() ? "-" : flags);
 }
 

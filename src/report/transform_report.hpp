@@ -28,7 +28,7 @@ struct TransformReport {
     Decomposition decomposition;
     double reconstruction_error = 0.0;  // NaN when not affine
     std::vector<EulerAngles> euler;  // one per Convention::orders
-    std::vector<std::string> flags;
+    FlagSet flags;
 };
 
 TransformReport report_transform(const mat4& m, const Convention& convention);
@@ -36,6 +36,11 @@ TransformReport report_transform(const mat4& m, const Convention& convention);
 // Angles and flags for parts already known (a node's authored TRS); the reconstruction
 // error is the one given.
 TransformReport report_parts(const Decomposition& parts, double reconstruction_error, const Convention& convention);
+
+// The same into a report made before, so that its angle list is reused.
+void report_transform(const mat4& m, const Convention& convention, TransformReport& out);
+void report_parts(const Decomposition& parts, double reconstruction_error, const Convention& convention,
+                  TransformReport& out);
 
 // {"order": [...], "frame": ..., "unit": "deg"|"rad", "reflection": ...}
 void write_convention_json(JsonWriter& writer, const Convention& convention);

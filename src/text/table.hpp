@@ -37,6 +37,6 @@ private:
 };
 
 // CSV field per RFC 4180: quoted when it holds a comma, quote or line break.
-std::string csv_field(const std::string& value);
+void append_csv_field(std::string& out, std::string_view value);
 
 }  // namespace shrt

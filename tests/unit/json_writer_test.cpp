@@ -101,10 +101,16 @@ TEST(Table, PadsColumnsByCodePointsAndTrimsLineEnds) {
 }
 
 TEST(Table, CsvFieldsQuotedOnlyWhenNeeded) {
-    EXPECT_EQ(csv_field("plain name"), "plain name");
-    EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
-    EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
-    EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
+    auto field = [](std::string_view v) {
+        std::string out = "|";
+        append_csv_field(out, v);
+        return out;
+    };
+    EXPECT_EQ(field("plain name"), "|plain name");
+    EXPECT_EQ(field("a,b"), "|\"a,b\"");
+    EXPECT_EQ(field("say \"hi\""), "|\"say \"\"hi\"\"\"");
+    EXPECT_EQ(field("two\nlines"), "|\"two\nlines\"");
+    EXPECT_EQ(field("carriage\rreturn"), "|\"carriage\rreturn\"");
 }
 
 }  // namespace

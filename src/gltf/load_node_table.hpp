@@ -1,0 +1,23 @@
+// Loading for the commands that need only where the nodes are (inspect): the container
+// is read as for a Document, the JSON goes through scan_node_table, and only what that
+// scanner leaves to the full parser is parsed into a tree, so that every error message
+// is the one load_document gives.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "gltf/document.hpp"
+#include "gltf/node_table.hpp"
+
+namespace shrt {
+
+struct LoadedNodes {
+    ContainerFormat format = ContainerFormat::gltf;
+    NodeTable table;
+};
+
+std::optional<LoadedNodes> load_node_table(const ByteSource& source, const LoadOptions& options, std::string& error);
+
+}  // namespace shrt

@@ -1,0 +1,380 @@
+#include "gltf/scan_node_table.hpp"
+
+#include <charconv>
+#include <cstring>
+
+namespace shrt {
+namespace {
+
+constexpr int kMaxDepth = 512;
+
+// RFC 8259 as nlohmann's parser reads it: any failure throws Defer, and the caller hands
+// the text to that parser.
+struct Defer {};
+
+class Scanner {
+public:
+    explicit Scanner(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
+
+    ScannedNodes document() {
+        ScannedNodes out;
+        space();
+        if (peek() != '{') throw Defer{};
+        object([&](std::string_view key) {
+            if (key == "asset")
+                out.asset = asset();
+            else if (key == "nodes")
+                nodes(out.table);
+            else if (key == "scenes")
+                scenes(out.table);
+            else
+                skip(1);
+        });
+        space();
+        if (p_ != end_) throw Defer{};
+        return out;
+    }
+
+private:
+    char peek() const { return p_ < end_ ? *p_ : '\0'; }
+    void expect(char c) {
+        if (peek() != c) throw Defer{};
+        ++p_;
+    }
+    void space() {
+        while (p_ < end_ && (*p_ == ' ' || *p_ == '\n' || *p_ == '\r' || *p_ == '\t')) ++p_;
+    }
+
+    // `{` key: value, ... `}`, with `member(key)` reading each value (white space before it
+    // skipped). A repeated key is read again: the last one wins, as in nlohmann's tree.
+    template <class Member>
+    void object(Member&& member) {
+        expect('{');
+        space();
+        if (peek() == '}') {
+            ++p_;
+            return;
+        }
+        for (;;) {
+            space();
+            std::string_view key = string(key_);
+            space();
+            expect(':');
+            space();
+            member(key);
+            space();
+            if (peek() == ',') {
+                ++p_;
+                continue;
+            }
+            expect('}');
+            return;
+        }
+    }
+
+    // `[` value, ... `]`, with `element(i)` reading each.
+    template <class Element>
+    size_t array(Element&& element) {
+        expect('[');
+        space();
+        size_t count = 0;
+        if (peek() == ']') {
+            ++p_;
+            return 0;
+        }
+        for (;;) {
+            space();
+            element(count++);
+            space();
+            if (peek() == ',') {
+                ++p_;
+                continue;
+            }
+            expect(']');
+            return count;
+        }
+    }
+
+    AssetVersion asset() {
+        AssetVersion a;
+        if (peek() != '{') {
+            skip(1);
+            return a;
+        }
+        a.is_object = true;
+        object([&](std::string_view key) {
+            if (key != "version") return skip(2);
+            if (peek() == '"')
+                a.version = std::string(string(value_));
+            else
+                a.version.reset(), skip(2);
+        });
+        return a;
+    }
+
+    // An array into one T a element; a value that is not an array leaves `out` empty. For
+    // each element that is an object, opened(t) and then member(t, key) for its members.
+    template <class T, class Opened, class Member>
+    void elements(std::vector<T>& out, Opened&& opened, Member&& member) {
+        out.clear();
+        if (peek() != '[') return skip(1);
+        array([&](size_t) {
+            T& t = out.emplace_back();
+            if (peek() != '{') return skip(2);
+            opened(t);
+            object([&](std::string_view key) { member(t, key); });
+        });
+    }
+
+    void nodes(NodeTable& table) {
+        elements(
+            table.nodes, [](NodeRecord& r) { r.is_object = true; },
+            [&](NodeRecord& r, std::string_view key) {
+                if (key == "name") {
+                    if (peek() == '"')
+                        r.name = std::string(string(value_));
+                    else
+                        r.name.reset(), skip(3);
+                } else if (key == "children") {
+                    r.children = indices(table);
+                } else if (key == "matrix") {
+                    numbers(r.matrix);
+                } else if (key == "translation") {
+                    numbers(r.translation);
+                } else if (key == "rotation") {
+                    numbers(r.rotation);
+                } else if (key == "scale") {
+                    numbers(r.scale);
+                } else {
+                    skip(3);
+                }
+            });
+    }
+
+    void scenes(NodeTable& table) {
+        elements(
+            table.scenes, [](IndexList&) {},
+            [&](IndexList& roots, std::string_view key) {
+                if (key == "nodes")
+                    roots = indices(table);
+                else
+                    skip(3);
+            });
+    }
+
+    IndexList indices(NodeTable& table) {
+        IndexList list;
+        if (peek() != '[') {
+            skip(3);
+            list.shape = IndexList::Shape::not_array;
+            return list;
+        }
+        list.shape = IndexList::Shape::items;
+        list.begin = static_cast<uint32_t>(table.items.size());
+        array([&](size_t) {
+            const char* start = p_;
+            if (!number() || std::memchr(start, '.', p_ - start) || has_exponent(start)) throw Defer{};
+            int64_t v = 0;
+            auto [ptr, ec] = std::from_chars(start, p_, v);
+            if (ec != std::errc() || ptr != p_) throw Defer{};  // past 64 bits
+            table.items.push_back(v);
+        });
+        list.end = static_cast<uint32_t>(table.items.size());
+        return list;
+    }
+
+    template <size_t N>
+    void numbers(NumberMember<N>& member) {
+        member.open(peek() == '[');
+        if (peek() != '[') return skip(3);
+        size_t count = array([&](size_t i) {
+            const char* start = p_;
+            if (!number()) {
+                skip(4);
+                return member.element(i, std::nullopt);
+            }
+            member.element(i, to_double(start, p_));
+        });
+        member.close(count);
+    }
+
+    bool has_exponent(const char* start) const {
+        for (const char* q = start; q < p_; ++q)
+            if (*q == 'e' || *q == 'E') return true;
+        return false;
+    }
+
+    // A number as nlohmann reads it: "-0" is the integer 0, so +0.
+    double to_double(const char* start, const char* stop) const {
+        if (stop - start == 2 && start[0] == '-' && start[1] == '0') return 0.0;
+        double v = 0.0;
+        auto [ptr, ec] = std::from_chars(start, stop, v);
+        if (ec != std::errc() || ptr != stop) throw Defer{};  // out of range: the parser's message
+        return v;
+    }
+
+    // Consumes a number token if one starts here; false (nothing consumed) if none does.
+    bool number() {
+        const char* q = p_;
+        if (q < end_ && *q == '-') ++q;
+        if (q >= end_) return false;
+        if (*q == '0') {
+            ++q;
+        } else if (*q >= '1' && *q <= '9') {
+            while (q < end_ && *q >= '0' && *q <= '9') ++q;
+        } else {
+            if (q != p_) throw Defer{};  // a lone '-'
+            return false;
+        }
+        if (q < end_ && *q == '.') {
+            ++q;
+            if (!digits(q)) throw Defer{};
+        }
+        if (q < end_ && (*q == 'e' || *q == 'E')) {
+            ++q;
+            if (q < end_ && (*q == '+' || *q == '-')) ++q;
+            if (!digits(q)) throw Defer{};
+        }
+        p_ = q;
+        return true;
+    }
+    bool digits(const char*& q) const {
+        const char* start = q;
+        while (q < end_ && *q >= '0' && *q <= '9') ++q;
+        return q > start;
+    }
+
+    // Any value, checked and dropped. `depth` counts the containers around it.
+    void skip(int depth) {
+        if (depth > kMaxDepth) throw Defer{};
+        switch (peek()) {
+            case '{': return object([&](std::string_view) { skip(depth + 1); });
+            case '[': array([&](size_t) { skip(depth + 1); }); return;
+            case '"': string(value_); return;
+            case 't': return literal("true");
+            case 'f': return literal("false");
+            case 'n': return literal("null");
+            default:
+                if (!number()) throw Defer{};
+        }
+    }
+    void literal(std::string_view word) {
+        if (static_cast<size_t>(end_ - p_) < word.size() || std::string_view(p_, word.size()) != word) throw Defer{};
+        p_ += word.size();
+    }
+
+    // A string's content: a view of the text when it has no escapes, else decoded into
+    // `buffer`. UTF-8 is checked as RFC 3629 has it (no overlong forms, no surrogates).
+    std::string_view string(std::string& buffer) {
+        expect('"');
+        const char* start = p_;
+        bool escaped = false;
+        for (;;) {
+            if (p_ >= end_) throw Defer{};
+            auto c = static_cast<unsigned char>(*p_);
+            if (c == '"') break;
+            if (c < 0x20) throw Defer{};
+            if (c == '\\') {
+                if (!escaped) buffer.assign(start, p_);
+                escaped = true;
+                ++p_;
+                escape(buffer);
+                continue;
+            }
+            const char* from = p_;
+            if (c < 0x80)
+                ++p_;
+            else
+                utf8(c);
+            if (escaped) buffer.append(from, p_);
+        }
+        std::string_view out = escaped ? std::string_view(buffer) : std::string_view(start, p_ - start);
+        ++p_;
+        return out;
+    }
+    void utf8(unsigned char lead) {
+        // Second byte's range, then how many continuation bytes (0x80-0xBF) follow it.
+        unsigned char lo = 0x80, hi = 0xBF;
+        int more = 0;
+        if (lead >= 0xC2 && lead <= 0xDF) more = 0;
+        else if (lead == 0xE0) lo = 0xA0, more = 1;
+        else if (lead >= 0xE1 && lead <= 0xEC) more = 1;
+        else if (lead == 0xED) hi = 0x9F, more = 1;
+        else if (lead >= 0xEE && lead <= 0xEF) more = 1;
+        else if (lead == 0xF0) lo = 0x90, more = 2;
+        else if (lead >= 0xF1 && lead <= 0xF3) more = 2;
+        else if (lead == 0xF4) hi = 0x8F, more = 2;
+        else throw Defer{};
+        ++p_;
+        if (p_ >= end_ || static_cast<unsigned char>(*p_) < lo || static_cast<unsigned char>(*p_) > hi) throw Defer{};
+        ++p_;
+        for (int k = 0; k < more; ++k, ++p_)
+            if (p_ >= end_ || (static_cast<unsigned char>(*p_) & 0xC0) != 0x80) throw Defer{};
+    }
+    void escape(std::string& out) {
+        if (p_ >= end_) throw Defer{};
+        char c = *p_++;
+        switch (c) {
+            case '"': out += '"'; return;
+            case '\\': out += '\\'; return;
+            case '/': out += '/'; return;
+            case 'b': out += '\b'; return;
+            case 'f': out += '\f'; return;
+            case 'n': out += '\n'; return;
+            case 'r': out += '\r'; return;
+            case 't': out += '\t'; return;
+            case 'u': break;
+            default: throw Defer{};
+        }
+        uint32_t code = hex4();
+        if (code >= 0xDC00 && code <= 0xDFFF) throw Defer{};  // a low surrogate alone
+        if (code >= 0xD800 && code <= 0xDBFF) {
+            if (end_ - p_ < 2 || p_[0] != '\\' || p_[1] != 'u') throw Defer{};
+            p_ += 2;
+            uint32_t low = hex4();
+            if (low < 0xDC00 || low > 0xDFFF) throw Defer{};
+            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+        }
+        append_utf8(out, code);
+    }
+    uint32_t hex4() {
+        if (end_ - p_ < 4) throw Defer{};
+        uint32_t v = 0;
+        for (int k = 0; k < 4; ++k) {
+            char c = *p_++;
+            int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+            if (d < 0) throw Defer{};
+            v = v * 16 + static_cast<uint32_t>(d);
+        }
+        return v;
+    }
+    static void append_utf8(std::string& out, uint32_t code) {
+        auto byte = [&](uint32_t b) { out += static_cast<char>(b); };
+        if (code < 0x80) {
+            byte(code);
+        } else if (code < 0x800) {
+            byte(0xC0 | (code >> 6)), byte(0x80 | (code & 0x3F));
+        } else if (code < 0x10000) {
+            byte(0xE0 | (code >> 12)), byte(0x80 | ((code >> 6) & 0x3F)), byte(0x80 | (code & 0x3F));
+        } else {
+            byte(0xF0 | (code >> 18)), byte(0x80 | ((code >> 12) & 0x3F)), byte(0x80 | ((code >> 6) & 0x3F)),
+                byte(0x80 | (code & 0x3F));
+        }
+    }
+
+    const char* p_;
+    const char* end_;
+    std::string key_, value_;  // decoded strings with escapes
+};
+
+}  // namespace
+
+std::optional<ScannedNodes> scan_node_table(std::string_view text) {
+    try {
+        return Scanner(text).document();
+    } catch (const Defer&) {
+        return std::nullopt;
+    }
+}
+
+}  // namespace shrt

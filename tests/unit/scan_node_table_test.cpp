@@ -1,0 +1,165 @@
+// The node-table loader (a scanner, with the full parser behind it) against the full
+// loader: the same table, or the same error, for every text.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "gltf/load_node_table.hpp"
+#include "gltf/scan_node_table.hpp"
+#include "io/byte_source.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// A table with its index lists resolved to entry texts: equal exactly when two tables say
+// the same, wherever their entries are stored.
+json resolved(const NodeTable& t) {
+    auto list = [&](const IndexList& l) -> json {
+        if (l.shape == IndexList::Shape::absent) return "absent";
+        if (l.shape == IndexList::Shape::not_array) return "not an array";
+        json items = json::array();
+        for (size_t at = l.begin; at < l.end; ++at) items.push_back(t.item_text(at));
+        return items;
+    };
+    auto numbers = [](const auto& m) -> json {
+        json v = {static_cast<int>(m.shape), m.bad, m.bad_is_number};
+        for (double d : m.values) {  // bit for bit: -0 and 0 differ
+            uint64_t bits;
+            std::memcpy(&bits, &d, 8);
+            v.push_back(bits);
+        }
+        return v;
+    };
+    json out = json::array();
+    for (const NodeRecord& r : t.nodes)
+        out.push_back({r.is_object, r.name ? json(*r.name) : json(nullptr), list(r.children), numbers(r.matrix),
+                       numbers(r.translation), numbers(r.rotation), numbers(r.scale)});
+    json scenes = json::array();
+    for (const IndexList& s : t.scenes) scenes.push_back(list(s));
+    return {{"nodes", out}, {"scenes", scenes}};
+}
+
+// "table: ..." or "error: ..." from either loader.
+std::string through_node_table(const std::string& text) {
+    std::string error;
+    std::optional<LoadedNodes> n = load_node_table(*memory_source(text), LoadOptions{}, error);
+    return n ? "table: " + resolved(n->table).dump() : "error: " + error;
+}
+std::string through_document(const std::string& text) {
+    std::string error;
+    std::optional<Document> d = load_document_from(memory_source(text), "t", ".", LoadOptions{}, error);
+    return d ? "table: " + resolved(node_table_from_json(d->json)).dump() : "error: " + error;
+}
+
+const std::string kAsset = R"("asset": {"version": "2.0"})";
+
+// Valid glTF the scanner reads itself.
+const std::vector<std::string> kScanned = {
+    "{" + kAsset + "}",
+    "{" + kAsset + R"(, "nodes": []})",
+    "\xEF\xBB\xBF{" + kAsset + "}",
+    " \t\r\n{" + kAsset + R"(, "nodes": [{}, 3, null, [], "x"], "scenes": [7, {}, {"nodes": 2}, {"nodes": [1, 0]}]})",
+    "{" + kAsset + R"(, "scenes": [{"nodes": [0, 5, -1]}], "nodes": [{"children": [1, 2, 99, -7]}, {}, {}]})",
+    "{" + kAsset + R"(, "nodes": [{"name": "a\"b\\c\/d\b\f\n\r\t\u00e9\u2603\ud83d\ude00\u0000z"}, {"name": 5},
+        {"name": "\u0041", "name": "last"}, {"name": "é☃😀"}, {"n\u0061me": "escaped key"}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [1, -0, -0.0, 0e5, 1E+2, 2.5e-310, 4e-324, 1.7976931348623157e308,
+        123456789012345678901234567890, -9223372036854775809, 18446744073709551616, 0.1, 1e-7, -1.5E-3, 9e15, 1]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [1, 2]}, {"translation": "x"}, {"rotation": [0, 0, "z", 1]},
+        {"scale": [1, null, [2]]}, {"scale": [1, 1, 1, 1]}, {"translation": [1, 2, 3], "translation": [4, 5, 6]},
+        {"rotation": [0, 0, 0, 1], "rotation": 3}]})",
+    "{" + kAsset + R"(, "extras": {"a": [[[{"b": [true, false, null, -1.5e+10, "\u00ff"]}]]], "": {}},
+        "extensionsUsed": [], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+        "nodes": [{"mesh": 0, "extras": {"matrix": "not this one"}, "extensions": {"x": {"children": "no"}}}]})",
+    R"({"asset": {"generator": "g", "version": "2.1", "extras": [1]}})",
+    R"({"asset": {"version": "1.0"}})",
+    R"({"asset": {"version": 2}})",
+    R"({"asset": {"version": "2.0", "version": null}})",
+    R"({"asset": []})",
+    R"({"nodes": []})",
+    "{" + kAsset + ", " + kAsset + R"(, "nodes": [{}], "nodes": [{}, {}], "scenes": [{}], "scenes": 1})",
+};
+
+// Valid JSON left to the full parser, and texts it rejects.
+const std::vector<std::string> kDeferred = {
+    "\xEF\xBB\xBF\xEF\xBB\xBF{" + kAsset + "}",
+    "{" + kAsset + R"(, "nodes": [{"children": [1.5]}, {"children": ["x"]}, {"children": [9223372036854775808]},
+        {"children": [true, null, {}, [1]]}, {"children": [1e2]}]})",
+    "{" + kAsset + R"(, "scenes": [{"nodes": [0.0, 18446744073709551616]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [1e400]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [-1e-400]}]})",
+    "{" + kAsset + R"(, "extras": )" + std::string(600, '[') + std::string(600, ']') + "}",
+    "",
+    "[]",
+    "{" + kAsset + "} x",
+    "{" + kAsset + ",}",
+    "{" + kAsset + R"(, "nodes": [{},]})",
+    "{" + kAsset + R"(, "nodes": [{"name": "unterminated}]})",
+    "{" + kAsset + R"(, "nodes": [{"name": "bad \x escape"}]})",
+    "{" + kAsset + R"(, "nodes": [{"name": "\ud800 lone high"}]})",
+    "{" + kAsset + R"(, "nodes": [{"name": "\udc00 lone low"}]})",
+    "{" + kAsset + R"(, "nodes": [{"name": "\u12g4"}]})",
+    "{" + kAsset + ", \"nodes\": [{\"name\": \"tab\there\"}]}",
+    "{" + kAsset + ", \"nodes\": [{\"name\": \"\xC0\x80 overlong\"}]}",
+    "{" + kAsset + ", \"nodes\": [{\"name\": \"\xED\xA0\x80 surrogate\"}]}",
+    "{" + kAsset + ", \"nodes\": [{\"name\": \"\xF5\x80\x80\x80 too big\"}]}",
+    "{" + kAsset + ", \"nodes\": [{\"name\": \"\xE2\x98 cut\"}]}",
+    "{" + kAsset + ", \"nodes\": [{\"name\": \"\x80 continuation\"}]}",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [01]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [1.]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [.5]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [-]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [+1]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [1e]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [NaN]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [tru]}]})",
+    "{" + kAsset + R"(, "nodes": [{"matrix": [1 2]}]})",
+    "{" + kAsset + R"(, "nodes" [{}]})",
+    "{" + kAsset + R"(, nodes: []})",
+    std::string("{\"asset\": {\"version\": \"2.0\"}, \"x\": \"nul\0here\"}", 40),
+};
+
+TEST(ScanNodeTable, ReadsValidDocumentsItself) {
+    for (const std::string& text : kScanned) {
+        EXPECT_TRUE(scan_node_table(without_bom(text))) << text;
+        EXPECT_EQ(through_node_table(text), through_document(text)) << text;
+    }
+}
+
+TEST(ScanNodeTable, LeavesTheRestToTheParserAndSaysWhatItSays) {
+    for (const std::string& text : kDeferred) {
+        EXPECT_FALSE(scan_node_table(without_bom(text))) << text;
+        EXPECT_EQ(through_node_table(text), through_document(text)) << text;
+    }
+}
+
+TEST(ScanNodeTable, NumbersAsTheParserReadsThem) {
+    std::optional<ScannedNodes> s = scan_node_table(
+        "{" + kAsset + R"(, "nodes": [{"translation": [-0, -0.0, 2.4703282292062328e-324]}]})");
+    ASSERT_TRUE(s);
+    const auto& t = s->table.nodes[0].translation.values;
+    EXPECT_FALSE(std::signbit(t[0]));  // the integer -0 is 0
+    EXPECT_TRUE(std::signbit(t[1]));
+    EXPECT_EQ(t[2], 5e-324);
+}
+
+// Every text one byte away from a valid document, and some two: both loaders agree.
+TEST(ScanNodeTable, AgreesWithTheParserOnDamagedText) {
+    const std::string base = "{" + kAsset + R"(, "scenes": [{"nodes": [0]}], "nodes": [{"name": "n\u00e9", )"
+                             R"("children": [1], "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1.5, -2e-3, 0, 1]}, )"
+                             R"({"translation": [1, 2, 3], "rotation": [0, 0, 0, 1], "scale": [2, 2, 2], "extras": null}]})";
+    const char replacements[] = {'"', '\\', ',', ':', '[', ']', '{', '}', '-', '.', 'e', '0', '9', ' ', 'u', '\x80'};
+    uint64_t state = 42;
+    auto next = [&state] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 33; };
+    for (size_t at = 0; at < base.size(); ++at)
+        for (char c : replacements) {
+            std::string text = base;
+            text[at] = c;
+            if (next() % 4 == 0) text[next() % text.size()] = replacements[next() % sizeof replacements];
+            ASSERT_EQ(through_node_table(text), through_document(text)) << text;
+        }
+}
+
+}  // namespace
+}  // namespace shrt
