@@ -64,6 +64,7 @@ add_library(shrt_cli STATIC
   cli/diagnostics.cpp
   cli/input_options.cpp
   cli/lint_policy.cpp
+  cli/parallel_files.cpp
   cli/transform_options.cpp
   commands/compose.cpp
   commands/decompose.cpp

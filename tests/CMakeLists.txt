@@ -70,4 +70,7 @@ add_test(NAME data.generated-scenes-current
 add_test(NAME cli.rewrite-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rewrite_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
-set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate PROPERTIES LABELS cli)
+add_test(NAME cli.inspect-jobs-same-bytes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_jobs.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.inspect-jobs-same-bytes
+                     PROPERTIES LABELS cli)

@@ -7,6 +7,7 @@
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
+#include "cli/parallel_files.hpp"
 #include "gltf/load_node_table.hpp"
 #include "report/inspect_output.hpp"
 
@@ -19,38 +20,41 @@ struct InspectArgs {
     int scene = -1;
     std::string format = "text";
     int precision = 6;
+    unsigned jobs = 0;
     ConventionArgs convention;
     InputArgs input;
 };
 
-// Reads one file and reports its problems on stderr; the result says what could be read.
-InspectedFile inspect_one(const std::string& path, const InspectArgs& args, const InspectOptions& options,
-                          int& status) {
+// One file's report and the diagnostics to print before it.
+struct Inspected {
     InspectedFile file;
+    std::vector<std::string> errors, warnings;
+};
+
+// Reads and checks one file; touches nothing shared, so files can be read in parallel.
+// Standard input was read before (`stdin_source`, or `stdin_error`).
+Inspected inspect_one(const std::string& path, const InspectArgs& args, const InspectOptions& options,
+                      std::shared_ptr<ByteSource> stdin_source, std::string stdin_error) {
+    Inspected out;
+    InspectedFile& file = out.file;
     file.file = path;
-    std::string error;
-    std::shared_ptr<ByteSource> source = path == "-" ? read_stdin_source(error) : open_file_source(path, error);
+    std::string error = std::move(stdin_error);
+    std::shared_ptr<ByteSource> source = path == "-" ? std::move(stdin_source) : open_file_source(path, error);
     std::optional<LoadedNodes> doc;
     if (source) doc = load_node_table(*source, resolve_input(args.input), error);
-    if (!doc) {
-        print_error(path, error);
-        file.error = error;
-        status = std::max(status, static_cast<int>(exit_bad_input));
-        return file;
+    if (doc) {
+        file.format = std::string(container_name(doc->format));
+        file.result = inspect_nodes(std::move(doc->table), options, error);
     }
-    file.format = std::string(container_name(doc->format));
-    file.result = inspect_nodes(std::move(doc->table), options, error);
     if (!file.result) {
-        print_error(path, error);
         file.error = error;
-        status = std::max(status, static_cast<int>(exit_bad_input));
-        return file;
+        out.errors.push_back(error);
+        return out;
     }
-    for (const std::string& e : file.result->errors) print_error(path, e);
-    if (!file.result->errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
+    out.errors = file.result->errors;
     for (int i : file.result->matrix_and_trs)
-        print_warning(path, "nodes[" + std::to_string(i) + "]: has both matrix and TRS; the matrix is used");
-    return file;
+        out.warnings.push_back("nodes[" + std::to_string(i) + "]: has both matrix and TRS; the matrix is used");
+    return out;
 }
 
 InspectFormat parse_format(const std::string& name) {
@@ -71,11 +75,31 @@ int run_inspect(const InspectArgs& args) {
     OutputBuffer out(&std::cout);
     InspectReport report(settings, out);
     report.begin();
-    for (const std::string& path : args.files) {
-        InspectedFile file = inspect_one(path, args, options, status);
-        report.add(file);
-        out.flush();  // before the next file's diagnostics, so a terminal shows them in order
+    // Standard input is read here, once: the first '-' gets its bytes, any later one finds
+    // it at its end, whichever thread reads first.
+    std::vector<std::shared_ptr<ByteSource>> stdin_sources(args.files.size());
+    std::string stdin_error;
+    bool stdin_read = false;
+    for (size_t i = 0; i < args.files.size(); ++i) {
+        if (args.files[i] != "-") continue;
+        stdin_sources[i] = stdin_read ? memory_source("") : read_stdin_source(stdin_error);
+        stdin_read = true;
     }
+    std::vector<Inspected> files(args.files.size());
+    run_in_order(
+        files.size(), args.jobs,
+        [&](size_t i) {
+            files[i] = inspect_one(args.files[i], args, options, std::move(stdin_sources[i]),
+                                   args.files[i] == "-" ? stdin_error : std::string());
+        },
+        [&](size_t i) {
+            Inspected done = std::move(files[i]);
+            for (const std::string& e : done.errors) print_error(done.file.file, e);
+            for (const std::string& w : done.warnings) print_warning(done.file.file, w);
+            if (!done.errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
+            report.add(done.file);
+            out.flush();  // before the next file's diagnostics, so a terminal shows them in order
+        });
     report.finish();
     return status;
 }
@@ -95,6 +119,7 @@ Command add_inspect_command(CLI::App& parent) {
         ->check(CLI::IsMember({"text", "json", "jsonl", "csv"}))
         ->capture_default_str();
     add_precision_option(*app, args->precision);
+    add_jobs_option(*app, args->jobs, "files read");
     add_convention_options(*app, args->convention);
     add_input_options(*app, args->input, false);
     return {app, [args] { return run_inspect(*args); }};

@@ -1,16 +1,15 @@
 // shrt lint: transform and vertex-data checks for CI, files checked in parallel and
 // reported in input order.
 #include <algorithm>
-#include <atomic>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
 #include "cli/lint_policy.hpp"
+#include "cli/parallel_files.hpp"
 #include "io/asset_kind.hpp"
 #include "io/find_assets.hpp"
 #include "report/lint_output.hpp"
@@ -76,26 +75,20 @@ int run_lint(const LintArgs& args) {
     const size_t n = found.files.size();
     std::vector<LintedFile> results(n);
     std::vector<char> unreadable(n, 0);
-    std::atomic<size_t> next{0};
-    auto worker = [&] {
-        for (size_t i = next++; i < n; i = next++) {
+    // Every report format needs all files' findings (totals, one document), so done() only
+    // reports the unreadable ones, in order.
+    run_in_order(
+        n, args.jobs,
+        [&](size_t i) {
             bool bad = false;
             results[i] = lint_one(found.files[i], policy->policy, resolve_input(args.input), bad);
             unreadable[i] = bad;
-        }
-    };
-    unsigned jobs = args.jobs ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
-    jobs = static_cast<unsigned>(std::min<size_t>(jobs, std::max<size_t>(n, 1)));
-    std::vector<std::thread> threads;
-    for (unsigned t = 1; t < jobs; ++t) threads.emplace_back(worker);
-    worker();
-    for (std::thread& t : threads) t.join();
-
-    for (size_t i = 0; i < n; ++i) {
-        if (!unreadable[i]) continue;
-        print_error(results[i].file, results[i].findings.front().message);
-        status = exit_bad_input;
-    }
+        },
+        [&](size_t i) {
+            if (!unreadable[i]) return;
+            print_error(results[i].file, results[i].findings.front().message);
+            status = exit_bad_input;
+        });
     LintSummary summary = summarize(results);
     if (args.format == "json") {
         std::cout << dump_json(lint_json(results), 2) << '\n';
@@ -162,9 +155,7 @@ Command add_lint_command(CLI::App& parent) {
     app->add_option("--config", args->policy.config,
                     "JSON file with fail_on, enable, disable, severity, shear_tolerance, order; flags win")
         ->type_name("FILE");
-    app->add_option("-j,--jobs", args->jobs, "files checked in parallel (default: the number of cores)")
-        ->check(CLI::PositiveNumber)
-        ->type_name("N");
+    add_jobs_option(*app, args->jobs, "files checked");
     app->add_flag("--allow-external-uris", args->input.allow_external_uris,
                   "follow buffer URIs outside the asset's folder");
     return {app, [args] { return run_lint(*args); }};

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# `shrt inspect -j N` writes the same bytes, diagnostics and exit status as -j 1, in every
+# format, with an unreadable file among many (its error on stderr, exit 3, the others
+# still reported).
+# usage: inspect_jobs.sh SHRT TESTS_DATA_DIR
+set -euo pipefail
+shrt=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") data=$2
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+cd "$data"
+files=()
+for round in 1 2 3 4; do
+  files+=(scene.gltf embedded.gltf scene.glb cycle.gltf odd-values.gltf two-parents.gltf)
+  [ $round = 2 ] && files+=(missing.gltf)
+done
+failed=0
+for format in text json jsonl csv; do
+  for jobs in 1 2 5; do
+    status=0
+    "$shrt" inspect -j $jobs --world --format $format "${files[@]}" >"$out/$jobs.out" 2>"$out/$jobs.err" || status=$?
+    echo $status >"$out/$jobs.status"
+  done
+  for jobs in 2 5; do
+    for part in out err status; do
+      cmp -s "$out/1.$part" "$out/$jobs.$part" || { echo "$format: -j $jobs std$part differs from -j 1"; failed=1; }
+    done
+  done
+  [ "$(cat "$out/1.status")" = 3 ] || { echo "$format: exit status $(cat "$out/1.status"), expected 3"; failed=1; }
+  grep -qx "shrt: error: missing.gltf: cannot open: No such file or directory" "$out/1.err" ||
+    { echo "$format: no error line for missing.gltf"; failed=1; }
+  [ "$(grep -c "odd-values.gltf" "$out/1.out")" -ge 4 ] || { echo "$format: the other files are not all reported"; failed=1; }
+done
+[ $failed = 0 ] && echo "inspect -j 2 and -j 5 give the bytes of -j 1 in every format"
+exit $failed
