@@ -23,6 +23,7 @@ add_library(shrt_text STATIC
   text/json_writer.cpp
   text/matrix_text.cpp
   text/number_text.cpp
+  text/obj_statement.cpp
   text/table.cpp)
 target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
 
@@ -30,7 +31,8 @@ add_library(shrt_io STATIC
   io/asset_kind.cpp
   io/atomic_file.cpp
   io/byte_source.cpp
-  io/find_assets.cpp)
+  io/find_assets.cpp
+  io/line_scanner.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_io PUBLIC shrt_flags)
 
@@ -38,6 +40,7 @@ add_library(shrt_gltf STATIC
   gltf/accessor.cpp
   gltf/document.cpp
   gltf/glb.cpp
+  gltf/input_kind.cpp
   gltf/node_graph.cpp
   gltf/load_node_table.cpp
   gltf/node_queries.cpp
@@ -54,6 +57,7 @@ add_library(shrt_report STATIC
   report/lint_output.cpp
   report/transform_report.cpp
   ops/inspect_nodes.cpp
+  ops/inspect_obj.cpp
   ops/lint_checks.cpp
   ops/lint_obj.cpp
   ops/rewrite_nodes.cpp)

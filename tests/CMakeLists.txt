@@ -30,6 +30,7 @@ shrt_unit_test(test_gltf
   unit/atomic_file_test.cpp
   unit/document_test.cpp
   unit/glb_test.cpp
+  unit/inspect_obj_test.cpp
   unit/lint_test.cpp
   unit/node_graph_test.cpp
   unit/rewrite_nodes_test.cpp

@@ -2,9 +2,13 @@
 
 namespace shrt {
 
-void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris) {
-    app.add_option("--input-format", args.input_format, "gltf or glb, when the bytes should not decide")
-        ->check(CLI::IsMember({"gltf", "glb"}));
+void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris, bool reads_obj) {
+    if (reads_obj)
+        app.add_option("--input-format", args.input_format, "gltf, glb or obj, when the name and bytes should not decide")
+            ->check(CLI::IsMember({"gltf", "glb", "obj"}));
+    else
+        app.add_option("--input-format", args.input_format, "gltf or glb, when the bytes should not decide")
+            ->check(CLI::IsMember({"gltf", "glb"}));
     if (reads_uris)
         app.add_flag("--allow-external-uris", args.allow_external_uris,
                      "follow buffer and image URIs outside the asset's folder");

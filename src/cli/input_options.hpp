@@ -10,11 +10,12 @@
 namespace shrt {
 
 struct InputArgs {
-    std::string input_format;  // empty: by the bytes
+    std::string input_format;  // empty: by the bytes (and for OBJ, the extension)
     bool allow_external_uris = false;
 };
 
-void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris);
+// `reads_obj`: --input-format also takes obj.
+void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris, bool reads_obj = false);
 LoadOptions resolve_input(const InputArgs& args);
 
 }  // namespace shrt

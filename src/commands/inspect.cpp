@@ -1,4 +1,4 @@
-// shrt inspect: every node's transform in one or more glTF files.
+// shrt inspect: every node's transform in glTF files, every object and group of OBJ files.
 #include <iostream>
 #include <memory>
 
@@ -8,6 +8,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
 #include "cli/parallel_files.hpp"
+#include "gltf/input_kind.hpp"
 #include "gltf/load_node_table.hpp"
 #include "report/inspect_output.hpp"
 
@@ -40,6 +41,18 @@ Inspected inspect_one(const std::string& path, const InspectArgs& args, const In
     file.file = path;
     std::string error = std::move(stdin_error);
     std::shared_ptr<ByteSource> source = path == "-" ? std::move(stdin_source) : open_file_source(path, error);
+    const std::string& forced = args.input.input_format;
+    if (source && (forced == "obj" || (forced.empty() && is_obj_input(path, *source)))) {
+        file.format = "obj";
+        file.obj = inspect_obj(*source, error);
+        if (!file.obj) {
+            file.error = error;
+            out.errors.push_back(error);
+            return out;
+        }
+        out.errors = file.obj->errors;
+        return out;
+    }
     std::optional<LoadedNodes> doc;
     if (source) doc = load_node_table(*source, resolve_input(args.input), error);
     if (doc) {
@@ -97,6 +110,14 @@ int run_inspect(const InspectArgs& args) {
             for (const std::string& e : done.errors) print_error(done.file.file, e);
             for (const std::string& w : done.warnings) print_warning(done.file.file, w);
             if (!done.errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
+            if (!report.fits(done.file)) {
+                print_error(done.file.file, std::string("--format csv: ") +
+                                                (done.file.obj ? "OBJ objects do not fit the table of glTF nodes"
+                                                               : "glTF nodes do not fit the table of OBJ objects") +
+                                                " begun by the first file; inspect it separately");
+                status = std::max(status, static_cast<int>(exit_bad_input));
+                return;
+            }
             report.add(done.file);
             out.flush();  // before the next file's diagnostics, so a terminal shows them in order
         });
@@ -108,9 +129,9 @@ int run_inspect(const InspectArgs& args) {
 
 Command add_inspect_command(CLI::App& parent) {
     auto args = std::make_shared<InspectArgs>();
-    CLI::App* app = parent.add_subcommand("inspect", "Report every node's transform in glTF files");
+    CLI::App* app = parent.add_subcommand("inspect", "Report every node's transform in glTF files (OBJ: objects and groups)");
     app->footer("FILE '-' reads standard input. A file that cannot be read is reported and the others still are.\n");
-    app->add_option("files", args->files, "glTF files (.gltf, .glb)")->required()->type_name("FILE");
+    app->add_option("files", args->files, "glTF or OBJ files (.gltf, .glb, .obj)")->required()->type_name("FILE");
     app->add_flag("--world", args->world, "also report each node's world transform");
     app->add_option("--scene", args->scene, "only the nodes of scene N (default: every node, orphans too)")
         ->check(CLI::NonNegativeNumber)
@@ -121,7 +142,7 @@ Command add_inspect_command(CLI::App& parent) {
     add_precision_option(*app, args->precision);
     add_jobs_option(*app, args->jobs, "files read");
     add_convention_options(*app, args->convention);
-    add_input_options(*app, args->input, false);
+    add_input_options(*app, args->input, false, true);
     return {app, [args] { return run_inspect(*args); }};
 }
 

@@ -10,7 +10,7 @@
 #include "cli/input_options.hpp"
 #include "cli/lint_policy.hpp"
 #include "cli/parallel_files.hpp"
-#include "io/asset_kind.hpp"
+#include "gltf/input_kind.hpp"
 #include "io/find_assets.hpp"
 #include "report/lint_output.hpp"
 #include "text/json_text.hpp"
@@ -26,21 +26,12 @@ struct LintArgs {
     InputArgs input;
 };
 
-// By the extension, else by the first bytes: neither GLB nor a JSON object means OBJ.
-bool looks_like_obj(const std::string& path, const ByteSource& source) {
-    AssetKind kind = kind_from_extension(path);
-    if (kind != AssetKind::unknown) return kind == AssetKind::obj;
-    std::string head, error;
-    source.read(0, std::min<uint64_t>(source.size(), 4096), head, error);
-    return !looks_like_glb(source) && !starts_like_json_object(head);
-}
-
 LintedFile lint_one(const std::string& path, const LintPolicy& policy, const LoadOptions& load, bool& unreadable) {
     LintedFile out;
     out.file = path;
     std::string error;
     std::shared_ptr<ByteSource> source = path == "-" ? read_stdin_source(error) : open_file_source(path, error);
-    if (source && looks_like_obj(path, *source)) {
+    if (source && is_obj_input(path, *source)) {
         out.findings = lint_obj(*source, policy);
         return out;
     }

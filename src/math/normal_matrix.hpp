@@ -5,6 +5,9 @@
 
 namespace shrt {
 
+// A normal is unit length when | |n| − 1 | is at most this (CLI.md, non-unit-normal).
+inline constexpr double kNormalTolerance = 1e-3;
+
 // cof(A) = det(A)·A⁻ᵀ, built from cross products of A's columns: no division, defined
 // for singular A, and cross(A·u, A·v) = cof(A)·cross(u, v) for all u, v.
 mat3 cofactor(const mat3& a);

@@ -8,6 +8,7 @@
 #include "gltf/node_graph.hpp"
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
+#include "math/normal_matrix.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
@@ -16,7 +17,6 @@ namespace {
 using json = nlohmann::ordered_json;
 
 constexpr double kQuaternionTolerance = 5e-6;  // | |q| − 1 |, as glTF-Validator's ROTATION_NON_UNIT
-constexpr double kNormalTolerance = 1e-3;      // | |n| − 1 |, CLI.md
 
 std::string num(double v) { return format_significant(v, 6); }
 

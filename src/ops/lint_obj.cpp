@@ -3,37 +3,24 @@
 #include <cmath>
 #include <map>
 
+#include "io/line_scanner.hpp"
+#include "math/normal_matrix.hpp"
 #include "ops/lint_checks.hpp"
+#include "text/obj_statement.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
 namespace {
 
-constexpr uint64_t kChunk = 1 << 20;
-constexpr size_t kMaxLine = 16 << 20;  // longer lines are reported, not held in memory
 constexpr size_t kMaxFindingsPerCheck = 20;  // then one line says how many more
-
-std::vector<std::string_view> tokens(std::string_view line) {
-    std::vector<std::string_view> out;
-    size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-        size_t start = i;
-        while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-        if (i > start) out.push_back(line.substr(start, i - start));
-    }
-    return out;
-}
 
 class ObjLinter {
 public:
     ObjLinter(const LintPolicy& policy, std::vector<Finding>& out) : policy_(policy), out_(out) {}
 
     void line(std::string_view text, uint64_t number) {
-        if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
-        size_t hash = text.find('#');
-        if (hash != std::string_view::npos) text = text.substr(0, hash);
-        std::vector<std::string_view> t = tokens(text);
+        obj_statement(text, words_);
+        const std::vector<std::string_view>& t = words_;
         if (t.empty()) return;
         std::string_view kind = t[0];
         if (kind == "v" || kind == "vn" || kind == "vt") {
@@ -52,7 +39,7 @@ public:
             }
             if (kind == "vn") {
                 double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-                if (std::fabs(len - 1.0) > 1e-3)
+                if (std::fabs(len - 1.0) > kNormalTolerance)
                     add(number, "non-unit-normal", "normal length " + format_significant(len, 6) + " is off 1 by more than 0.001");
             }
         } else if (kind == "f" || kind == "l" || kind == "p") {
@@ -147,6 +134,7 @@ private:
     uint64_t unlisted_[3] = {0, 0, 0};
     uint64_t vertices_ = 0, texcoords_ = 0, normals_ = 0;
     std::map<std::string, size_t> listed_, overflow_;
+    std::vector<std::string_view> words_;
 };
 
 }  // namespace
@@ -154,39 +142,10 @@ private:
 std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy) {
     std::vector<Finding> findings;
     ObjLinter linter(policy, findings);
-    std::string chunk, carry, error;
-    uint64_t number = 0;
-    bool too_long = false;  // the current line passed kMaxLine: skip to its end
-    auto end_line = [&] {
-        ++number;
-        if (too_long)
-            linter.overlong(number, kMaxLine);
-        else
-            linter.line(carry, number);
-        carry.clear();
-        too_long = false;
-    };
-    auto keep = [&](const std::string& from, size_t start, size_t count) {
-        if (too_long) return;
-        if (carry.size() + count > kMaxLine) {
-            too_long = true;
-            carry.clear();
-            carry.shrink_to_fit();
-            return;
-        }
-        carry.append(from, start, count);
-    };
-    for (uint64_t at = 0; at < source.size(); at += kChunk) {
-        if (!source.read(at, std::min(kChunk, source.size() - at), chunk, error)) break;
-        size_t start = 0;
-        for (size_t nl = chunk.find('\n'); nl != std::string::npos; nl = chunk.find('\n', start)) {
-            keep(chunk, start, nl - start);
-            end_line();
-            start = nl + 1;
-        }
-        keep(chunk, start, chunk.size() - start);
-    }
-    if (!carry.empty() || too_long) end_line();
+    std::string error;
+    scan_lines(
+        source, [&](std::string_view line, uint64_t number) { linter.line(line, number); },
+        [&](uint64_t number) { linter.overlong(number, kMaxLineLength); }, error);
     linter.finish();
     return findings;
 }

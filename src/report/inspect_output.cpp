@@ -97,7 +97,7 @@ void write_node_members(JsonWriter& w, const NodeEntry& e, const InspectOutput& 
     }
 }
 
-void csv_header(std::string& line, const Convention& c, const char* prefix) {
+void csv_columns(std::string& line, const Convention& c, const char* prefix) {
     auto name = [&](std::string_view n) {
         line += ',';
         line += prefix;
@@ -142,26 +142,63 @@ void csv_transform_cells(std::string& line, const TransformReport* r, const Conv
     append_flags(line, r->flags, ";");  // flag names need no CSV quoting
 }
 
+// "errors": [...] when there are any.
+void write_errors(JsonWriter& w, const std::vector<std::string>& errors) {
+    if (errors.empty()) return;
+    w.key("errors").begin_array(true);
+    for (const std::string& e : errors) w.value(e);
+    w.end_array();
+}
+
+void write_point(JsonWriter& w, const vec3& p) {
+    w.begin_array(true);
+    for (int i = 0; i < 3; ++i) w.value(p[i]);
+    w.end_array();
+}
+
 }  // namespace
 
 InspectReport::InspectReport(const InspectOutput& settings, OutputBuffer& out)
     : settings_(settings), out_(out), document_(out.text(), 2) {}
 
 void InspectReport::begin() {
-    if (settings_.format == InspectFormat::json) {
-        document_.begin_object();
-        document_.key("shrt").value(SHRT_VERSION);
-        document_.key("files").begin_array(false);
-    } else if (settings_.format == InspectFormat::csv) {
-        std::string& line = out_.text();
-        line += "file,index,name,parent,source";
-        csv_header(line, settings_.convention, "");
-        if (settings_.world) csv_header(line, settings_.convention, "world_");
-        line += '\n';
+    if (settings_.format != InspectFormat::json) return;
+    document_.begin_object();
+    document_.key("shrt").value(SHRT_VERSION);
+    document_.key("files").begin_array(false);
+}
+
+bool InspectReport::fits(const InspectedFile& file) {
+    if (settings_.format != InspectFormat::csv) return true;
+    const CsvTable table = file.format == "obj" ? CsvTable::obj : CsvTable::nodes;
+    if (csv_table_ == CsvTable::none) {
+        csv_table_ = table;
+        csv_header(table == CsvTable::obj);
     }
+    return table == csv_table_;
+}
+
+void InspectReport::csv_header(bool obj) {
+    std::string& line = out_.text();
+    if (obj) {
+        line += "file,index,statement,name,vertices,normals,faces,non_unit_normals,min_x,min_y,min_z,max_x,max_y,max_z\n";
+        return;
+    }
+    line += "file,index,name,parent,source";
+    csv_columns(line, settings_.convention, "");
+    if (settings_.world) csv_columns(line, settings_.convention, "world_");
+    line += '\n';
 }
 
 void InspectReport::add(const InspectedFile& file) {
+    if (file.obj) {
+        if (settings_.format == InspectFormat::text) add_obj_text(file);
+        if (settings_.format == InspectFormat::json) add_json(file);
+        if (settings_.format == InspectFormat::jsonl) add_jsonl(file);
+        if (settings_.format == InspectFormat::csv) add_obj_csv(file);
+        out_.flush_if_full();
+        return;
+    }
     switch (settings_.format) {
         case InspectFormat::text: add_text(file); break;
         case InspectFormat::json: add_json(file); break;
@@ -211,6 +248,18 @@ void InspectReport::add_json(const InspectedFile& file) {
         w.key("format").null();
     else
         w.key("format").value(file.format);
+    if (file.obj) {
+        write_errors(w, file.obj->errors);
+        w.key("objects").begin_array(false);
+        for (size_t k = 0; k < file.obj->entries.size(); ++k) {
+            w.begin_object();
+            write_obj_entry(w, file.obj->entries[k], k);
+            w.end_object();
+        }
+        w.end_array();
+        w.end_object();
+        return;
+    }
     if (!file.result) {
         w.key("error").value(file.error);
         w.end_object();
@@ -218,11 +267,7 @@ void InspectReport::add_json(const InspectedFile& file) {
     }
     w.key("convention");
     write_convention_json(w, settings_.convention);
-    if (!file.result->errors.empty()) {
-        w.key("errors").begin_array(true);
-        for (const std::string& e : file.result->errors) w.value(e);
-        w.end_array();
-    }
+    write_errors(w, file.result->errors);
     w.key("nodes").begin_array(false);
     for (size_t k = 0; k < file.result->size(); ++k) {
         file.result->entry(k, entry_);
@@ -238,6 +283,17 @@ void InspectReport::add_json(const InspectedFile& file) {
 void InspectReport::add_jsonl(const InspectedFile& file) {
     std::string& text = out_.text();
     JsonWriter w(text);
+    if (file.obj) {
+        for (size_t k = 0; k < file.obj->entries.size(); ++k) {
+            w.begin_object();
+            w.key("file").value(file.file);
+            w.key("format").value(file.format);
+            write_obj_entry(w, file.obj->entries[k], k);
+            w.end_object();
+            text += '\n';
+        }
+        return;
+    }
     if (!file.result) {
         w.begin_object();
         w.key("file").value(file.file);
@@ -284,6 +340,101 @@ void InspectReport::add_csv(const InspectedFile& file) {
         if (settings_.world) csv_transform_cells(line, e.has_world ? &e.world : nullptr, settings_.convention);
         line += '\n';
         out_.flush_if_full();
+    }
+}
+
+void InspectReport::write_obj_entry(JsonWriter& w, const ObjEntry& e, size_t index) {
+    w.key("index").value(index);
+    const bool named = !e.statement.empty();  // else what comes before the first o or g
+    if (named) {
+        w.key("statement").value(e.statement);
+        w.key("name").value(e.name);
+    } else {
+        w.key("statement").null();
+        w.key("name").null();
+    }
+    w.key("vertices").value(static_cast<int64_t>(e.vertices));
+    w.key("normals").value(static_cast<int64_t>(e.normals));
+    w.key("faces").value(static_cast<int64_t>(e.faces));
+    w.key("non_unit_normals").value(static_cast<int64_t>(e.non_unit_normals));
+    w.key("bounds");
+    if (!e.has_bounds) return w.null();
+    w.begin_object();
+    w.key("min");
+    write_point(w, e.min);
+    w.key("max");
+    write_point(w, e.max);
+    w.end_object();
+}
+
+void InspectReport::add_obj_text(const InspectedFile& file) {
+    const ObjInspection& obj = *file.obj;
+    Table t({"entry", "statement", "name", "vertices", "normals", "faces", "non-unit normals", "bounds min",
+             "bounds max"},
+            {true, false, false, true, true, true, true});
+    ObjEntry total;
+    auto point = [&](const vec3& p) {
+        append_joined(t.cell_text(), {p.x, p.y, p.z}, settings_.digits);
+        t.end_cell();
+    };
+    for (size_t k = 0; k < obj.entries.size(); ++k) {
+        const ObjEntry& e = obj.entries[k];
+        append_integer(t.cell_text(), static_cast<int64_t>(k)), t.end_cell();
+        t.cell(e.statement.empty() ? "-" : e.statement);
+        t.cell(e.name.empty() ? "-" : e.name);
+        for (uint64_t count : {e.vertices, e.normals, e.faces, e.non_unit_normals})
+            append_integer(t.cell_text(), static_cast<int64_t>(count)), t.end_cell();
+        if (e.has_bounds)
+            point(e.min), point(e.max);
+        else
+            t.cell("-"), t.cell("-");
+        t.end_row();
+        total.vertices += e.vertices, total.normals += e.normals, total.faces += e.faces;
+        total.non_unit_normals += e.non_unit_normals;
+    }
+    std::string& text = out_.text();
+    if (!first_text_) text += '\n';
+    first_text_ = false;
+    auto count = [&](uint64_t n, const char* one, const char* many) {
+        text += std::to_string(n) + " " + (n == 1 ? one : many);
+    };
+    text += file.file + " (obj): ";
+    count(obj.entries.size(), "object or group", "objects and groups");
+    text += ", ";
+    count(total.vertices, "vertex", "vertices");
+    text += ", ";
+    count(total.normals, "normal", "normals");
+    text += ", ";
+    count(total.faces, "face", "faces");
+    text += ", ";
+    count(total.non_unit_normals, "normal", "normals");
+    text += " not unit length\n";
+    if (!obj.entries.empty()) t.format(text, "  ");
+}
+
+void InspectReport::add_obj_csv(const InspectedFile& file) {
+    std::string& line = out_.text();
+    std::string name;
+    append_csv_field(name, file.file);
+    for (size_t k = 0; k < file.obj->entries.size(); ++k) {
+        const ObjEntry& e = file.obj->entries[k];
+        line += name;
+        line += ',';
+        append_integer(line, static_cast<int64_t>(k));
+        line += ',';
+        line += e.statement;
+        line += ',';
+        append_csv_field(line, e.name);
+        for (uint64_t count : {e.vertices, e.normals, e.faces, e.non_unit_normals}) {
+            line += ',';
+            append_integer(line, static_cast<int64_t>(count));
+        }
+        for (const vec3* p : {&e.min, &e.max})
+            for (int i = 0; i < 3; ++i) {
+                line += ',';
+                if (e.has_bounds) append_shortest(line, (*p)[i]);
+            }
+        line += '\n';
     }
 }
 

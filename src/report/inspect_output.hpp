@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ops/inspect_nodes.hpp"
+#include "ops/inspect_obj.hpp"
 #include "text/json_writer.hpp"
 #include "text/output_buffer.hpp"
 
@@ -14,9 +15,10 @@ namespace shrt {
 
 struct InspectedFile {
     std::string file;
-    std::string format;                  // "gltf", "glb"
-    std::optional<InspectResult> result;  // empty when the file could not be read
-    std::string error;                   // why not
+    std::string format;                   // "gltf", "glb", "obj"; empty when not known
+    std::optional<InspectResult> result;  // glTF; neither this nor `obj` when unreadable
+    std::optional<ObjInspection> obj;
+    std::string error;                    // why not
 };
 
 enum class InspectFormat { text, json, jsonl, csv };
@@ -32,9 +34,13 @@ struct InspectOutput {
 class InspectReport {
 public:
     InspectReport(const InspectOutput& settings, OutputBuffer& out);
-    void begin();  // the CSV header, or the opening of the JSON document
-    // text: a summary line and the node table (nothing for an unreadable file); json: an
-    // entry of "files"; jsonl: one line a node, or one with the error; csv: a row a node.
+    void begin();  // the opening of the JSON document
+    // One CSV table has one set of columns, those of the first file's kind (glTF nodes, or
+    // OBJ objects): false for a file of the other kind, which add() must not be given.
+    bool fits(const InspectedFile& file);
+    // text: a summary line and the table (nothing for an unreadable file); json: an entry
+    // of "files"; jsonl: one line a node or OBJ object, or one with the error; csv: the
+    // header before the first file, then a row a node or object.
     void add(const InspectedFile& file);
     void finish();  // the closing of the JSON document
 
@@ -43,11 +49,16 @@ private:
     void add_json(const InspectedFile& file);
     void add_jsonl(const InspectedFile& file);
     void add_csv(const InspectedFile& file);
+    void add_obj_text(const InspectedFile& file);
+    void write_obj_entry(JsonWriter& w, const ObjEntry& e, size_t index);
+    void add_obj_csv(const InspectedFile& file);
+    void csv_header(bool obj);
 
     const InspectOutput& settings_;
     OutputBuffer& out_;
     JsonWriter document_;  // --format json: open across add() calls
     bool first_text_ = true;
+    enum class CsvTable { none, nodes, obj } csv_table_ = CsvTable::none;
     NodeEntry entry_;  // one for every node written, so that its lists are reused
 };
 

@@ -5,7 +5,8 @@
 // What the scenes hold: a four-deep hierarchy, a mesh shared by a mirrored and a plain
 // node, sheared, singular and identity matrices, an animated TRS node, a skin, a camera,
 // extensions and extras on many objects (null, [], {} and a 64-bit integer among them),
-// an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB.
+// an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB; small
+// files for single cases, and an OBJ (groups.obj).
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -306,6 +307,35 @@ int main(int argc, char** argv) {
          {{"name", 5}, {"matrix", column_major({-0.0, 1, 0, 0, -1, -0.0, 0, 0, 0, 0, 1, 0, 1e-7, -2e-310, 0, 1})}}},
         {0, 1, 2, 3});
     ok = ok && write(dir / "odd-values.gltf", shrt::dump_json(odd, 2, shrt::JsonZero::keep_sign) + "\n");
+    // For inspect's OBJ report: lines before any o or g, an object split into groups (one
+    // of them met twice), an empty group, a name that needs quoting, vertices with w and
+    // colours, a non-unit normal, CRLF, tabs and comments.
+    ok = ok && write(dir / "groups.obj",
+                     "# shrt test scene\n"
+                     "v 0 0 0\n"
+                     "v 1 0 0\n"
+                     "vn 0 0 1\n"
+                     "f 1 2 1\n"
+                     "o Cube\n"
+                     "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1 1\nv 1 -1 1 1 0.5 0.5 0.5\nv 1 1 1\nv -1 1 1\n"
+                     "vt 0 0\nvt 1 0\nvt 1 1\n"
+                     "vn 0 0 -1\nvn 0 0 1\nvn 0 -1 0\nvn 0 1 0\nvn -1 0 0\nvn 2 0 0  # not unit length\n"
+                     "g Cube_bottom\r\n"
+                     "usemtl dark\n"
+                     "f 3/1/1 4/2/1 5/3/1 6/1/1\n"
+                     "g Cube_top\n"
+                     "s off\n"
+                     "f\t7//2\t8//2\t9//2\n"
+                     "f 7//2 9//2 10//2\n"
+                     "g empty\n"
+                     "g Cube_bottom\n"
+                     "f 3 4 8 7\n"
+                     "l 3 4\n"
+                     "o Weird, \"name\"\n"
+                     "v 0.1 -2.5e-3 1e21\n"
+                     "v 1.5 2 -0\n"
+                     "vn 0.6 0.8 0\n"
+                     "f -1 -2 -1\n");
     if (!ok) {
         std::cerr << "make_test_scenes: cannot write to " << dir << "\n";
         return 1;
