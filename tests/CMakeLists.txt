@@ -31,6 +31,7 @@ shrt_unit_test(test_gltf
   unit/document_test.cpp
   unit/glb_test.cpp
   unit/inspect_obj_test.cpp
+  unit/inspect_output_test.cpp
   unit/lint_test.cpp
   unit/node_graph_test.cpp
   unit/rewrite_nodes_test.cpp

@@ -70,6 +70,25 @@ Inspected inspect_one(const std::string& path, const InspectArgs& args, const In
     return out;
 }
 
+// A large file's rows are made on several threads, in blocks, and written in order.
+void write_report(InspectReport& report, const InspectedFile& file, OutputBuffer& out, unsigned jobs) {
+    constexpr size_t kBlock = 1024;  // nodes: about 1 MB of JSON
+    const unsigned threads = job_count(jobs);
+    if (threads < 2 || !report.has_rows(file) || file.result->size() < 2 * kBlock) return report.add(file);
+    const size_t n = file.result->size();
+    std::vector<std::string> blocks((n + kBlock - 1) / kBlock);
+    report.begin_rows(file);
+    run_in_order(
+        blocks.size(), threads,
+        [&](size_t b) { report.rows(file, b * kBlock, std::min(n, (b + 1) * kBlock), blocks[b]); },
+        [&](size_t b) {
+            out.append(blocks[b]);
+            std::string().swap(blocks[b]);
+        },
+        2 * threads);
+    report.end_rows(file);
+}
+
 InspectFormat parse_format(const std::string& name) {
     if (name == "json") return InspectFormat::json;
     if (name == "jsonl") return InspectFormat::jsonl;
@@ -118,7 +137,7 @@ int run_inspect(const InspectArgs& args) {
                 status = std::max(status, static_cast<int>(exit_bad_input));
                 return;
             }
-            report.add(done.file);
+            write_report(report, done.file, out, args.jobs);
             out.flush();  // before the next file's diagnostics, so a terminal shows them in order
         });
     report.finish();

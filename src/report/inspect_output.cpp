@@ -191,21 +191,102 @@ void InspectReport::csv_header(bool obj) {
 }
 
 void InspectReport::add(const InspectedFile& file) {
-    if (file.obj) {
+    if (has_rows(file)) {
+        // The rows in pieces, handed on between them.
+        constexpr size_t kPiece = 256;
+        begin_rows(file);
+        for (size_t first = 0; first < file.result->size(); first += kPiece) {
+            rows(file, first, std::min(first + kPiece, file.result->size()), out_.text());
+            out_.flush_if_full();
+        }
+        end_rows(file);
+    } else if (file.obj) {
         if (settings_.format == InspectFormat::text) add_obj_text(file);
         if (settings_.format == InspectFormat::json) add_json(file);
         if (settings_.format == InspectFormat::jsonl) add_jsonl(file);
         if (settings_.format == InspectFormat::csv) add_obj_csv(file);
-        out_.flush_if_full();
-        return;
-    }
-    switch (settings_.format) {
-        case InspectFormat::text: add_text(file); break;
-        case InspectFormat::json: add_json(file); break;
-        case InspectFormat::jsonl: add_jsonl(file); break;
-        case InspectFormat::csv: add_csv(file); break;
+    } else {
+        switch (settings_.format) {
+            case InspectFormat::text: add_text(file); break;
+            case InspectFormat::json: add_json(file); break;
+            case InspectFormat::jsonl: add_jsonl(file); break;
+            case InspectFormat::csv: break;  // an unreadable file has no rows
+        }
     }
     out_.flush_if_full();
+}
+
+bool InspectReport::has_rows(const InspectedFile& file) const {
+    return file.result && settings_.format != InspectFormat::text;
+}
+
+void InspectReport::begin_rows(const InspectedFile& file) {
+    switch (settings_.format) {
+        case InspectFormat::json: {
+            JsonWriter& w = document_;
+            w.begin_object();
+            w.key("file").value(file.file);
+            w.key("format").value(file.format);
+            w.key("convention");
+            write_convention_json(w, settings_.convention);
+            write_errors(w, file.result->errors);
+            w.key("nodes").begin_array(false);
+            break;
+        }
+        case InspectFormat::jsonl: {  // the same convention on every line: rendered once
+            row_prefix_.clear();
+            JsonWriter c(row_prefix_);
+            write_convention_json(c, settings_.convention);
+            break;
+        }
+        case InspectFormat::csv:
+            row_prefix_.clear();
+            append_csv_field(row_prefix_, file.file);
+            break;
+        case InspectFormat::text: break;
+    }
+}
+
+void InspectReport::rows(const InspectedFile& file, size_t first, size_t last, std::string& text) const {
+    NodeEntry e;
+    JsonWriter json(text, 2, document_.depth(), first);  // json: inside "nodes", `first` written
+    for (size_t k = first; k < last; ++k) {
+        file.result->entry(k, e);
+        if (settings_.format == InspectFormat::json) {
+            json.begin_object();
+            write_node_members(json, e, settings_);
+            json.end_object();
+        } else if (settings_.format == InspectFormat::jsonl) {
+            JsonWriter w(text);
+            w.begin_object();
+            w.key("file").value(file.file);
+            w.key("format").value(file.format);
+            w.key("convention").raw(row_prefix_);
+            write_node_members(w, e, settings_);
+            w.end_object();
+            text += '\n';
+        } else {
+            text += row_prefix_;
+            text += ',';
+            append_integer(text, e.index);
+            text += ',';
+            if (e.name) append_csv_field(text, *e.name);
+            text += ',';
+            if (e.parent >= 0) append_integer(text, e.parent);
+            text += ',';
+            text += transform_source_name(e.source);
+            csv_transform_cells(text, &e.local, settings_.convention);
+            if (settings_.world) csv_transform_cells(text, e.has_world ? &e.world : nullptr, settings_.convention);
+            text += '\n';
+        }
+    }
+}
+
+void InspectReport::end_rows(const InspectedFile& file) {
+    if (settings_.format != InspectFormat::json) return;
+    document_.add_items(file.result->size());
+    document_.end_array();
+    document_.end_object();
 }
 
 void InspectReport::finish() {
@@ -260,23 +341,7 @@ void InspectReport::add_json(const InspectedFile& file) {
         w.end_object();
         return;
     }
-    if (!file.result) {
-        w.key("error").value(file.error);
-        w.end_object();
-        return;
-    }
-    w.key("convention");
-    write_convention_json(w, settings_.convention);
-    write_errors(w, file.result->errors);
-    w.key("nodes").begin_array(false);
-    for (size_t k = 0; k < file.result->size(); ++k) {
-        file.result->entry(k, entry_);
-        w.begin_object();
-        write_node_members(w, entry_, settings_);
-        w.end_object();
-        out_.flush_if_full();
-    }
-    w.end_array();
+    w.key("error").value(file.error);  // not readable: glTF nodes are rows
     w.end_object();
 }
 
@@ -294,53 +359,11 @@ void InspectReport::add_jsonl(const InspectedFile& file) {
         }
         return;
     }
-    if (!file.result) {
-        w.begin_object();
-        w.key("file").value(file.file);
-        w.key("error").value(file.error);
-        w.end_object();
-        text += '\n';
-        return;
-    }
-    // The same convention on every line: rendered once.
-    std::string convention;
-    JsonWriter c(convention);
-    write_convention_json(c, settings_.convention);
-    for (size_t k = 0; k < file.result->size(); ++k) {
-        file.result->entry(k, entry_);
-        w.begin_object();
-        w.key("file").value(file.file);
-        w.key("format").value(file.format);
-        w.key("convention").raw(convention);
-        write_node_members(w, entry_, settings_);
-        w.end_object();
-        text += '\n';
-        out_.flush_if_full();
-    }
-}
-
-void InspectReport::add_csv(const InspectedFile& file) {
-    if (!file.result) return;
-    std::string& line = out_.text();
-    std::string name;
-    append_csv_field(name, file.file);
-    for (size_t k = 0; k < file.result->size(); ++k) {
-        file.result->entry(k, entry_);
-        const NodeEntry& e = entry_;
-        line += name;
-        line += ',';
-        append_integer(line, e.index);
-        line += ',';
-        if (e.name) append_csv_field(line, *e.name);
-        line += ',';
-        if (e.parent >= 0) append_integer(line, e.parent);
-        line += ',';
-        line += transform_source_name(e.source);
-        csv_transform_cells(line, &e.local, settings_.convention);
-        if (settings_.world) csv_transform_cells(line, e.has_world ? &e.world : nullptr, settings_.convention);
-        line += '\n';
-        out_.flush_if_full();
-    }
+    w.begin_object();  // not readable: glTF nodes are rows
+    w.key("file").value(file.file);
+    w.key("error").value(file.error);
+    w.end_object();
+    text += '\n';
 }
 
 void InspectReport::write_obj_entry(JsonWriter& w, const ObjEntry& e, size_t index) {

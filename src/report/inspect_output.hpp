@@ -44,11 +44,20 @@ public:
     void add(const InspectedFile& file);
     void finish();  // the closing of the JSON document
 
+    // add() in parts, for callers that make a large file's rows on several threads: for a
+    // file with has_rows() (glTF nodes in json, jsonl or csv), begin_rows(), then the
+    // text of rows(file, first, last) for consecutive ranges from 0 to the result's size,
+    // each made into a string of its own on any thread and appended to the output in
+    // order, then end_rows().
+    bool has_rows(const InspectedFile& file) const;
+    void begin_rows(const InspectedFile& file);
+    void rows(const InspectedFile& file, size_t first, size_t last, std::string& text) const;
+    void end_rows(const InspectedFile& file);
+
 private:
     void add_text(const InspectedFile& file);
     void add_json(const InspectedFile& file);
     void add_jsonl(const InspectedFile& file);
-    void add_csv(const InspectedFile& file);
     void add_obj_text(const InspectedFile& file);
     void write_obj_entry(JsonWriter& w, const ObjEntry& e, size_t index);
     void add_obj_csv(const InspectedFile& file);
@@ -60,6 +69,7 @@ private:
     bool first_text_ = true;
     enum class CsvTable { none, nodes, obj } csv_table_ = CsvTable::none;
     NodeEntry entry_;  // one for every node written, so that its lists are reused
+    std::string row_prefix_;  // jsonl: the convention; csv: the file field
 };
 
 }  // namespace shrt

@@ -26,6 +26,12 @@ void append_json_string(std::string& out, std::string_view text) {
 
 JsonWriter::JsonWriter(std::string& out, int indent) : out_(out), indent_(indent) { stack_.reserve(8); }
 
+JsonWriter::JsonWriter(std::string& out, int indent, size_t depth, size_t written) : JsonWriter(out, indent) {
+    // Only the innermost level is read before this writer closes it, which it never does.
+    stack_.assign(depth, Level{true, false, 1});
+    if (depth > 0) stack_.back() = Level{false, false, written};
+}
+
 void JsonWriter::newline(size_t depth) {
     out_ += '\n';
     out_.append(static_cast<size_t>(indent_) * depth, ' ');

@@ -16,6 +16,12 @@ class JsonWriter {
 public:
     // indent < 0: one line, no spaces. Otherwise the layout of dump_json(value, indent).
     explicit JsonWriter(std::string& out, int indent = -1);
+    // A writer for items of an array (not flat) that another writer has open at depth
+    // `depth` (its depth() there), `written` items already in it: what it writes continues
+    // that array exactly. The other writer is told with add_items() before it goes on.
+    JsonWriter(std::string& out, int indent, size_t depth, size_t written);
+    size_t depth() const { return stack_.size(); }
+    void add_items(size_t count) { stack_.back().count += count; }
 
     // Inside an object, before its value.
     JsonWriter& key(std::string_view name);

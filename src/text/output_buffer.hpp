@@ -4,6 +4,7 @@
 
 #include <ostream>
 #include <string>
+#include <string_view>
 
 namespace shrt {
 
@@ -15,6 +16,16 @@ public:
     OutputBuffer& operator=(const OutputBuffer&) = delete;
 
     std::string& text() { return text_; }
+    // Appends `more`; a large piece goes to the stream as it is, without a copy.
+    void append(std::string_view more) {
+        if (stream_ && more.size() >= kPiece) {
+            flush();
+            stream_->write(more.data(), static_cast<std::streamsize>(more.size()));
+            return;
+        }
+        text_ += more;
+        flush_if_full();
+    }
     // Call between records; cheap when there is little to hand on.
     void flush_if_full() {
         if (text_.size() >= kPiece) flush();

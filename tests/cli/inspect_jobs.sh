@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `shrt inspect -j N` writes the same bytes, diagnostics and exit status as -j 1, in every
 # format, with an unreadable file among many (its error on stderr, exit 3, the others
-# still reported).
+# still reported), and for one file large enough that its rows are made on several threads.
 # usage: inspect_jobs.sh SHRT TESTS_DATA_DIR
 set -euo pipefail
 shrt=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") data=$2
@@ -30,5 +30,27 @@ for format in text json jsonl csv; do
     { echo "$format: no error line for missing.gltf"; failed=1; }
   [ "$(grep -c "odd-values.gltf" "$out/1.out")" -ge 4 ] || { echo "$format: the other files are not all reported"; failed=1; }
 done
-[ $failed = 0 ] && echo "inspect -j 2 and -j 5 give the bytes of -j 1 in every format"
+# 5000 nodes in a chain, every third a sheared matrix: rows made in blocks of 1024.
+awk 'BEGIN {
+  printf "{\"asset\": {\"version\": \"2.0\"}, \"scenes\": [{\"nodes\": [0]}], \"nodes\": ["
+  for (i = 0; i < 5000; i++) {
+    printf "%s{\"name\": \"n%d\"", (i ? ", " : ""), i
+    if (i < 4999) printf ", \"children\": [%d]", i + 1
+    if (i % 3 == 0) printf ", \"matrix\": [1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, %d, 0, 0, 1]", i
+    else printf ", \"translation\": [0, %d.5, 0]", i
+    printf "}"
+  }
+  print "]}"
+}' >"$out/big.gltf"
+for format in json jsonl csv; do
+  for jobs in 1 2 3; do
+    "$shrt" inspect -j $jobs --world --format $format "$out/big.gltf" >"$out/big.$jobs" 2>&1 ||
+      { echo "big.gltf --format $format -j $jobs failed"; failed=1; }
+  done
+  for jobs in 2 3; do
+    cmp -s "$out/big.1" "$out/big.$jobs" || { echo "big.gltf --format $format: -j $jobs differs from -j 1"; failed=1; }
+  done
+done
+[ "$(wc -l <"$out/big.1")" = 5001 ] || { echo "big.gltf --format csv: not a header and 5000 rows"; failed=1; }
+[ $failed = 0 ] && echo "inspect -j 2 and more give the bytes of -j 1 in every format, also for a large file"
 exit $failed
