@@ -139,7 +139,8 @@ int run_inspect(const InspectArgs& args) {
             }
             write_report(report, done.file, out, args.jobs);
             out.flush();  // before the next file's diagnostics, so a terminal shows them in order
-        });
+        },
+        2 * job_count(args.jobs));  // files read ahead of the one being written: memory stays bounded
     report.finish();
     return status;
 }

@@ -175,7 +175,7 @@ bool InspectReport::fits(const InspectedFile& file) {
         csv_table_ = table;
         csv_header(table == CsvTable::obj);
     }
-    return table == csv_table_;
+    return table == csv_table_ || (!file.result && !file.obj);  // no rows fit anywhere
 }
 
 void InspectReport::csv_header(bool obj) {

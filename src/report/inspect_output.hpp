@@ -36,7 +36,8 @@ public:
     InspectReport(const InspectOutput& settings, OutputBuffer& out);
     void begin();  // the opening of the JSON document
     // One CSV table has one set of columns, those of the first file's kind (glTF nodes, or
-    // OBJ objects): false for a file of the other kind, which add() must not be given.
+    // OBJ objects): false for a readable file of the other kind, which add() must not be
+    // given.
     bool fits(const InspectedFile& file);
     // text: a summary line and the table (nothing for an unreadable file); json: an entry
     // of "files"; jsonl: one line a node or OBJ object, or one with the error; csv: the
