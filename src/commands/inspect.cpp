@@ -160,7 +160,7 @@ Command add_inspect_command(CLI::App& parent) {
         ->check(CLI::IsMember({"text", "json", "jsonl", "csv"}))
         ->capture_default_str();
     add_precision_option(*app, args->precision);
-    add_jobs_option(*app, args->jobs, "files read");
+    add_jobs_option(*app, args->jobs, "files read, and a large file's rows made,");
     add_convention_options(*app, args->convention);
     add_input_options(*app, args->input, false, true);
     return {app, [args] { return run_inspect(*args); }};
