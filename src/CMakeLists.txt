@@ -24,8 +24,10 @@ target_link_libraries(shrt_math PUBLIC shrt_flags glm::glm)
 add_library(shrt_text STATIC
   text/depfile.cpp
   text/json_text.cpp
+  text/json_writer.cpp
   text/matrix_text.cpp
   text/number_text.cpp
+  text/obj_statement.cpp
   text/table.cpp)
 target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
 
@@ -35,6 +37,7 @@ add_library(shrt_io STATIC
   io/byte_source.cpp
   io/byte_stream.cpp
   io/find_assets.cpp
+  io/line_scanner.cpp
   io/parallel_lines.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
@@ -52,12 +55,16 @@ add_library(shrt_gltf STATIC
   gltf/data_references.cpp
   gltf/document.cpp
   gltf/glb.cpp
+  gltf/input_kind.cpp
   gltf/node_graph.cpp
+  gltf/load_node_table.cpp
   gltf/node_queries.cpp
+  gltf/node_table.cpp
   gltf/node_transform.cpp
   gltf/repack_buffers.cpp
   gltf/resources.cpp
   gltf/save_document.cpp
+  gltf/scan_node_table.cpp
   gltf/uri.cpp)
 target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text)
 
@@ -70,6 +77,7 @@ add_library(shrt_report STATIC
   ops/bake_transforms.cpp
   ops/apply_root.cpp
   ops/inspect_nodes.cpp
+  ops/inspect_obj.cpp
   ops/lint_checks.cpp
   ops/lint_obj.cpp
   ops/rewrite_nodes.cpp)
@@ -81,6 +89,7 @@ add_library(shrt_cli STATIC
   cli/input_options.cpp
   cli/lint_policy.cpp
   cli/output_options.cpp
+  cli/parallel_files.cpp
   cli/transform_options.cpp
   commands/bake.cpp
   commands/apply.cpp

@@ -23,6 +23,7 @@ shrt_unit_test(test_math
 
 shrt_unit_test(test_text
   unit/json_text_test.cpp
+  unit/json_writer_test.cpp
   unit/matrix_text_test.cpp
   unit/number_text_test.cpp
   unit/transform_options_test.cpp)
@@ -42,9 +43,12 @@ shrt_unit_test(test_gltf
   unit/bake_oracle_test.cpp
   unit/document_test.cpp
   unit/glb_test.cpp
+  unit/inspect_obj_test.cpp
+  unit/inspect_output_test.cpp
   unit/lint_test.cpp
   unit/node_graph_test.cpp
   unit/rewrite_nodes_test.cpp
+  unit/scan_node_table_test.cpp
   unit/uri_test.cpp)
 target_link_libraries(test_gltf PRIVATE shrt_test_scenes)
 target_compile_definitions(test_gltf PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -95,8 +99,11 @@ add_test(NAME cli.locale-independent
 add_test(NAME cli.apply-outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/apply_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+add_test(NAME cli.inspect-jobs-same-bytes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_jobs.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.man-matches-help
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_matches_help.sh $<TARGET_FILE:shrt> ${CMAKE_SOURCE_DIR}/man/shrt.1)
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
                      cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
+                     cli.inspect-jobs-same-bytes
                      PROPERTIES LABELS cli)

@@ -10,7 +10,7 @@
 namespace shrt {
 
 struct InputArgs {
-    std::string input_format;  // empty: by the bytes
+    std::string input_format;  // empty: by the bytes (and for OBJ, the extension)
     bool allow_external_uris = false;
 };
 

@@ -1,4 +1,4 @@
-// shrt inspect: every node's transform in one or more glTF files.
+// shrt inspect: every node's transform in glTF files, every object and group of OBJ files.
 #include <iostream>
 #include <memory>
 
@@ -7,13 +7,13 @@
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
+#include "cli/parallel_files.hpp"
+#include "gltf/input_kind.hpp"
+#include "gltf/load_node_table.hpp"
 #include "report/inspect_output.hpp"
-#include "text/json_text.hpp"
 
 namespace shrt {
 namespace {
-
-using json = nlohmann::ordered_json;
 
 struct InspectArgs {
     std::vector<std::string> files;
@@ -21,37 +21,79 @@ struct InspectArgs {
     int scene = -1;
     std::string format = "text";
     int precision = 6;
+    unsigned jobs = 0;
     ConventionArgs convention;
     InputArgs input;
 };
 
-// Reads one file and reports its problems on stderr; the result says what could be read.
-InspectedFile inspect_one(const std::string& path, const InspectArgs& args, const InspectOptions& options,
-                          int& status) {
+// One file's report and the diagnostics to print before it.
+struct Inspected {
     InspectedFile file;
+    std::vector<std::string> errors, warnings;
+};
+
+// Reads and checks one file; touches nothing shared, so files can be read in parallel.
+// Standard input was read before (`stdin_source`, or `stdin_error`).
+Inspected inspect_one(const std::string& path, const InspectArgs& args, const InspectOptions& options,
+                      std::shared_ptr<ByteSource> stdin_source, std::string stdin_error) {
+    Inspected out;
+    InspectedFile& file = out.file;
     file.file = path;
-    std::string error;
-    std::optional<Document> doc = load_document(path, resolve_input(args.input), error);
-    if (!doc) {
-        print_error(path, error);
-        file.error = error;
-        status = std::max(status, static_cast<int>(exit_bad_input));
-        return file;
+    std::string error = std::move(stdin_error);
+    std::shared_ptr<ByteSource> source = path == "-" ? std::move(stdin_source) : open_file_source(path, error);
+    const std::string& forced = args.input.input_format;
+    if (source && (forced == "obj" || (forced.empty() && is_obj_input(path, *source)))) {
+        file.format = "obj";
+        file.obj = inspect_obj(*source, error);
+        if (!file.obj) {
+            file.error = error;
+            out.errors.push_back(error);
+            return out;
+        }
+        out.errors = file.obj->errors;
+        return out;
     }
-    file.format = std::string(container_name(doc->format));
-    file.result = inspect_nodes(*doc, options, error);
+    std::optional<LoadedNodes> doc;
+    if (source) doc = load_node_table(*source, resolve_input(args.input), error);
+    if (doc) {
+        file.format = std::string(container_name(doc->format));
+        file.result = inspect_nodes(std::move(doc->table), options, error);
+    }
     if (!file.result) {
-        print_error(path, error);
         file.error = error;
-        status = std::max(status, static_cast<int>(exit_bad_input));
-        return file;
+        out.errors.push_back(error);
+        return out;
     }
-    for (const std::string& e : file.result->errors) print_error(path, e);
-    if (!file.result->errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
-    for (const NodeEntry& e : file.result->nodes)
-        if (e.matrix_and_trs)
-            print_warning(path, "nodes[" + std::to_string(e.index) + "]: has both matrix and TRS; the matrix is used");
-    return file;
+    out.errors = file.result->errors;
+    for (int i : file.result->matrix_and_trs)
+        out.warnings.push_back("nodes[" + std::to_string(i) + "]: has both matrix and TRS; the matrix is used");
+    return out;
+}
+
+// A large file's rows are made on several threads, in blocks, and written in order.
+void write_report(InspectReport& report, const InspectedFile& file, OutputBuffer& out, unsigned jobs) {
+    constexpr size_t kBlock = 1024;  // nodes: about 1 MB of JSON
+    const unsigned threads = job_count(jobs);
+    if (threads < 2 || !report.has_rows(file) || file.result->size() < 2 * kBlock) return report.add(file);
+    const size_t n = file.result->size();
+    std::vector<std::string> blocks((n + kBlock - 1) / kBlock);
+    report.begin_rows(file);
+    run_in_order(
+        blocks.size(), threads,
+        [&](size_t b) { report.rows(file, b * kBlock, std::min(n, (b + 1) * kBlock), blocks[b]); },
+        [&](size_t b) {
+            out.append(blocks[b]);
+            std::string().swap(blocks[b]);
+        },
+        2 * threads);
+    report.end_rows(file);
+}
+
+InspectFormat parse_format(const std::string& name) {
+    if (name == "json") return InspectFormat::json;
+    if (name == "jsonl") return InspectFormat::jsonl;
+    if (name == "csv") return InspectFormat::csv;
+    return InspectFormat::text;
 }
 
 int run_inspect(const InspectArgs& args) {
@@ -59,31 +101,47 @@ int run_inspect(const InspectArgs& args) {
     options.convention = resolve_convention(args.convention);
     options.world = args.world;
     if (args.scene >= 0) options.scene = args.scene;
-    InspectOutput out{options.convention, args.world, args.precision};
+    const InspectOutput settings{options.convention, args.world, args.precision, parse_format(args.format)};
 
     int status = exit_ok;
-    json files = json::array();
-    if (args.format == "csv") std::cout << inspect_csv_header(out);
-    bool first = true;
-    for (const std::string& path : args.files) {
-        InspectedFile file = inspect_one(path, args, options, status);
-        if (args.format == "json") {
-            files.push_back(inspect_file_json(file, out));
-        } else if (args.format == "jsonl") {
-            std::cout << inspect_jsonl(file, out);
-        } else if (args.format == "csv") {
-            std::cout << inspect_csv_rows(file, out);
-        } else if (file.result) {
-            std::cout << (first ? "" : "\n") << inspect_text(file, out);
-            first = false;
-        }
+    OutputBuffer out(&std::cout);
+    InspectReport report(settings, out);
+    report.begin();
+    // Standard input is read here, once: the first '-' gets its bytes, any later one finds
+    // it at its end, whichever thread reads first.
+    std::vector<std::shared_ptr<ByteSource>> stdin_sources(args.files.size());
+    std::string stdin_error;
+    bool stdin_read = false;
+    for (size_t i = 0; i < args.files.size(); ++i) {
+        if (args.files[i] != "-") continue;
+        stdin_sources[i] = stdin_read ? memory_source("") : read_stdin_source(stdin_error);
+        stdin_read = true;
     }
-    if (args.format == "json") {
-        json doc;
-        doc["shrt"] = SHRT_VERSION;
-        doc["files"] = std::move(files);
-        std::cout << dump_json(doc, 2) << '\n';
-    }
+    std::vector<Inspected> files(args.files.size());
+    run_in_order(
+        files.size(), args.jobs,
+        [&](size_t i) {
+            files[i] = inspect_one(args.files[i], args, options, std::move(stdin_sources[i]),
+                                   args.files[i] == "-" ? stdin_error : std::string());
+        },
+        [&](size_t i) {
+            Inspected done = std::move(files[i]);
+            for (const std::string& e : done.errors) print_error(done.file.file, e);
+            for (const std::string& w : done.warnings) print_warning(done.file.file, w);
+            if (!done.errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
+            if (!report.fits(done.file)) {
+                print_error(done.file.file, std::string("--format csv: ") +
+                                                (done.file.obj ? "OBJ objects do not fit the table of glTF nodes"
+                                                               : "glTF nodes do not fit the table of OBJ objects") +
+                                                " begun by the first file; inspect it separately");
+                status = std::max(status, static_cast<int>(exit_bad_input));
+                return;
+            }
+            write_report(report, done.file, out, args.jobs);
+            out.flush();  // before the next file's diagnostics, so a terminal shows them in order
+        },
+        2 * job_count(args.jobs));  // files read ahead of the one being written: memory stays bounded
+    report.finish();
     return status;
 }
 
@@ -91,9 +149,9 @@ int run_inspect(const InspectArgs& args) {
 
 Command add_inspect_command(CLI::App& parent) {
     auto args = std::make_shared<InspectArgs>();
-    CLI::App* app = parent.add_subcommand("inspect", "Report every node's transform in glTF files");
+    CLI::App* app = parent.add_subcommand("inspect", "Report every node's transform in glTF files (OBJ: objects and groups)");
     app->footer("FILE '-' reads standard input. A file that cannot be read is reported and the others still are.\n");
-    app->add_option("files", args->files, "glTF files (.gltf, .glb)")->required()->type_name("FILE");
+    app->add_option("files", args->files, "glTF or OBJ files (.gltf, .glb, .obj)")->required()->type_name("FILE");
     app->add_flag("--world", args->world, "also report each node's world transform");
     app->add_option("--scene", args->scene, "only the nodes of scene N (default: every node, orphans too)")
         ->check(CLI::NonNegativeNumber)
@@ -102,8 +160,9 @@ Command add_inspect_command(CLI::App& parent) {
         ->check(CLI::IsMember({"text", "json", "jsonl", "csv"}))
         ->capture_default_str();
     add_precision_option(*app, args->precision);
+    add_jobs_option(*app, args->jobs, "files read, and a large file's rows made,");
     add_convention_options(*app, args->convention);
-    add_input_options(*app, args->input, false);
+    add_input_options(*app, args->input, false, true);
     return {app, [args] { return run_inspect(*args); }};
 }
 

@@ -1,39 +1,76 @@
-// `shrt inspect` output: text table, JSON document, JSON lines and CSV (CLI.md).
+// `shrt inspect` output: text table, JSON document, JSON lines and CSV (CLI.md), written
+// file after file straight into an OutputBuffer.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "ops/inspect_nodes.hpp"
+#include "ops/inspect_obj.hpp"
+#include "text/json_writer.hpp"
+#include "text/output_buffer.hpp"
 
 namespace shrt {
 
 struct InspectedFile {
     std::string file;
-    std::string format;                  // "gltf", "glb"
-    std::optional<InspectResult> result;  // empty when the file could not be read
-    std::string error;                   // why not
+    std::string format;                   // "gltf", "glb", "obj"; empty when not known
+    std::optional<InspectResult> result;  // glTF; neither this nor `obj` when unreadable
+    std::optional<ObjInspection> obj;
+    std::string error;                    // why not
 };
+
+enum class InspectFormat { text, json, jsonl, csv };
 
 struct InspectOutput {
     Convention convention;
     bool world = false;
     int digits = 6;  // text only
+    InspectFormat format = InspectFormat::text;
 };
 
-// Summary line, then one aligned row per node (and a world table with --world).
-std::string inspect_text(const InspectedFile& file, const InspectOutput& out);
+// begin(), add() for each file in order, finish().
+class InspectReport {
+public:
+    InspectReport(const InspectOutput& settings, OutputBuffer& out);
+    void begin();  // the opening of the JSON document
+    // One CSV table has one set of columns, those of the first file's kind (glTF nodes, or
+    // OBJ objects): false for a readable file of the other kind, which add() must not be
+    // given.
+    bool fits(const InspectedFile& file);
+    // text: a summary line and the table (nothing for an unreadable file); json: an entry
+    // of "files"; jsonl: one line a node or OBJ object, or one with the error; csv: the
+    // header before the first file, then a row a node or object.
+    void add(const InspectedFile& file);
+    void finish();  // the closing of the JSON document
 
-// One entry of the "files" array.
-nlohmann::ordered_json inspect_file_json(const InspectedFile& file, const InspectOutput& out);
+    // add() in parts, for callers that make a large file's rows on several threads: for a
+    // file with has_rows() (glTF nodes in json, jsonl or csv), begin_rows(), then the
+    // text of rows(file, first, last) for consecutive ranges from 0 to the result's size,
+    // each made into a string of its own on any thread and appended to the output in
+    // order, then end_rows().
+    bool has_rows(const InspectedFile& file) const;
+    void begin_rows(const InspectedFile& file);
+    void rows(const InspectedFile& file, size_t first, size_t last, std::string& text) const;
+    void end_rows(const InspectedFile& file);
 
-// One line per node: {"file", "format", "convention", "index", ...}.
-std::string inspect_jsonl(const InspectedFile& file, const InspectOutput& out);
+private:
+    void add_text(const InspectedFile& file);
+    void add_json(const InspectedFile& file);
+    void add_jsonl(const InspectedFile& file);
+    void add_obj_text(const InspectedFile& file);
+    void write_obj_entry(JsonWriter& w, const ObjEntry& e, size_t index);
+    void add_obj_csv(const InspectedFile& file);
+    void csv_header(bool obj);
 
-std::string inspect_csv_header(const InspectOutput& out);
-std::string inspect_csv_rows(const InspectedFile& file, const InspectOutput& out);
+    const InspectOutput& settings_;
+    OutputBuffer& out_;
+    JsonWriter document_;  // --format json: open across add() calls
+    bool first_text_ = true;
+    enum class CsvTable { none, nodes, obj } csv_table_ = CsvTable::none;
+    NodeEntry entry_;  // one for every node written, so that its lists are reused
+    std::string row_prefix_;  // jsonl: the convention; csv: the file field
+};
 
 }  // namespace shrt

@@ -11,6 +11,7 @@
 #include "math/decompose.hpp"
 #include "math/euler.hpp"
 #include "math/transform_flags.hpp"
+#include "text/json_writer.hpp"
 
 namespace shrt {
 
@@ -27,7 +28,7 @@ struct TransformReport {
     Decomposition decomposition;
     double reconstruction_error = 0.0;  // NaN when not affine
     std::vector<EulerAngles> euler;  // one per Convention::orders
-    std::vector<std::string> flags;
+    FlagSet flags;
 };
 
 TransformReport report_transform(const mat4& m, const Convention& convention);
@@ -36,11 +37,20 @@ TransformReport report_transform(const mat4& m, const Convention& convention);
 // error is the one given.
 TransformReport report_parts(const Decomposition& parts, double reconstruction_error, const Convention& convention);
 
+// The same into a report made before, so that its angle list is reused.
+void report_transform(const mat4& m, const Convention& convention, TransformReport& out);
+void report_parts(const Decomposition& parts, double reconstruction_error, const Convention& convention,
+                  TransformReport& out);
+
 // {"order": [...], "frame": ..., "unit": "deg"|"rad", "reflection": ...}
+void write_convention_json(JsonWriter& writer, const Convention& convention);
 nlohmann::ordered_json convention_json(const Convention& convention);
 
-// translation, rotation {quaternion, euler}, scale, shear, determinant,
-// reconstruction_error, flags (CLI.md); a non-affine matrix has "bottom_row" and nulls.
+// The members translation, rotation {quaternion, euler}, scale, shear, determinant,
+// reconstruction_error, flags (CLI.md), into the object being written; a non-affine
+// matrix has "bottom_row" and nulls. Zeros are written unsigned.
+void write_transform_json(JsonWriter& writer, const TransformReport& report, const Convention& convention);
+// The same as an object.
 nlohmann::ordered_json transform_json(const TransformReport& report, const Convention& convention);
 
 // Aligned "label  values" lines, numbers to `digits` significant digits.

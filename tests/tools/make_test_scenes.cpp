@@ -5,8 +5,9 @@
 // What the scenes hold: a four-deep hierarchy, a mesh shared by a mirrored and a plain
 // node, sheared, singular and identity matrices, an animated TRS node, a skin, a camera,
 // extensions and extras on many objects (null, [], {} and a 64-bit integer among them),
-// an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB; and
-// bake.gltf, the cases of shrt bake (tools/bake_scene.hpp).
+// an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB; small
+// files for single cases, an OBJ (groups.obj), and bake.gltf, the cases of shrt bake
+// (tools/bake_scene.hpp).
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -300,6 +301,47 @@ int main(int argc, char** argv) {
     shrt::test::BuiltScene bake = shrt::test::build_bake_scene();
     bake.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + shrt::encode_base64(bake.bin);
     ok = ok && write(dir / "bake.gltf", shrt::dump_json(bake.json, 2) + "\n");
+    // For the report formats: names that need escaping or quoting, -0, the largest and
+    // smallest doubles, a non-affine matrix, a name that is not a string.
+    json odd = graph_doc(
+        {{{"name", "comma, \"quote\"\nline\ttab \\ \u00e9 \u2603 \u0001"},
+          {"translation", {-0.0, 1.7976931348623157e308, 5e-324}},
+          {"rotation", {0.0, 0.0, -0.0, 1.0}},
+          {"scale", {1e-300, -0.0, 2.5}}},
+         {{"name", ""}, {"matrix", column_major({1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1, 0, -0.0, 0.1, 1e21, 1})}},
+         {{"name", "non-affine"}, {"matrix", column_major({1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})}},
+         {{"name", 5}, {"matrix", column_major({-0.0, 1, 0, 0, -1, -0.0, 0, 0, 0, 0, 1, 0, 1e-7, -2e-310, 0, 1})}}},
+        {0, 1, 2, 3});
+    ok = ok && write(dir / "odd-values.gltf", shrt::dump_json(odd, 2, shrt::JsonZero::keep_sign) + "\n");
+    // For inspect's OBJ report: lines before any o or g, an object split into groups (one
+    // of them met twice), an empty group, a name that needs quoting, vertices with w and
+    // colours, a non-unit normal, CRLF, tabs and comments.
+    ok = ok && write(dir / "groups.obj",
+                     "# shrt test scene\n"
+                     "v 0 0 0\n"
+                     "v 1 0 0\n"
+                     "vn 0 0 1\n"
+                     "f 1 2 1\n"
+                     "o Cube\n"
+                     "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1 1\nv 1 -1 1 1 0.5 0.5 0.5\nv 1 1 1\nv -1 1 1\n"
+                     "vt 0 0\nvt 1 0\nvt 1 1\n"
+                     "vn 0 0 -1\nvn 0 0 1\nvn 0 -1 0\nvn 0 1 0\nvn -1 0 0\nvn 2 0 0  # not unit length\n"
+                     "g Cube_bottom\r\n"
+                     "usemtl dark\n"
+                     "f 3/1/1 4/2/1 5/3/1 6/1/1\n"
+                     "g Cube_top\n"
+                     "s off\n"
+                     "f\t7//2\t8//2\t9//2\n"
+                     "f 7//2 9//2 10//2\n"
+                     "g empty\n"
+                     "g Cube_bottom\n"
+                     "f 3 4 8 7\n"
+                     "l 3 4\n"
+                     "o Weird, \"name\"\n"
+                     "v 0.1 -2.5e-3 1e21\n"
+                     "v 1.5 2 -0\n"
+                     "vn 0.6 0.8 0\n"
+                     "f -1 -2 -1\n");
     if (!ok) {
         std::cerr << "make_test_scenes: cannot write to " << dir << "\n";
         return 1;
