@@ -194,9 +194,11 @@ inline bool plain_norm(double n2) { return n2 > 1e-300 && n2 < 1e300; }
 
     const double smax = std::max({f.u00, f.u11, f.u22});
     const double zero_below = kZeroScaleRatio * smax;
-    // Non-short-circuit: one predictable branch for the caller.
-    return plain_norm(d00) & plain_norm(e11) & plain_norm(e22) & (f.u00 > zero_below) & (f.u11 > zero_below) &
-           (f.u22 > zero_below);
+    // Non-short-circuit: one predictable branch for the caller (as integers, which clang's
+    // -Wbitwise-instead-of-logical accepts).
+    auto bit = [](bool b) { return static_cast<unsigned>(b); };
+    return (bit(plain_norm(d00)) & bit(plain_norm(e11)) & bit(plain_norm(e22)) & bit(f.u00 > zero_below) &
+            bit(f.u11 > zero_below) & bit(f.u22 > zero_below)) != 0;
 }
 
 inline Shear fast_shear(const FastQr& f) { return Shear{f.u01 / f.u11, f.u02 / f.u22, f.u12 / f.u22}; }
