@@ -13,14 +13,15 @@ using json = nlohmann::ordered_json;
 bool is_container(const json& v) { return v.is_object() || v.is_array(); }
 
 // Most keys and strings need no escaping; those are copied as they are, the rest go
-// through nlohmann's escaper (which also checks UTF-8).
+// through nlohmann's escaper. Bytes that are not UTF-8 (in a file name, or quoted from an
+// OBJ line in a message) become U+FFFD: the output stays valid JSON.
 void write_string(std::string& out, const std::string& s) {
     bool plain = std::none_of(s.begin(), s.end(), [](char c) {
         auto u = static_cast<unsigned char>(c);
         return u < 0x20 || u == '"' || u == '\\' || u >= 0x80;
     });
     if (!plain) {
-        out += json(s).dump();
+        out += json(s).dump(-1, ' ', false, json::error_handler_t::replace);
         return;
     }
     out += '"';

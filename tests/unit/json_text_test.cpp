@@ -27,6 +27,14 @@ TEST(JsonText, IntegersStringsAndLiterals) {
     EXPECT_EQ(dump_json(v), R"({"i":-3,"u":18446744073709551615,"s":"a\"b\n)" "\u00e9" R"(","t":true,"n":null})");
 }
 
+// A message that quotes bytes from a file (an OBJ token, a file name) may not be UTF-8:
+// written as U+FFFD, where nlohmann's escaper would throw (and lint --format json abort).
+TEST(JsonText, BytesThatAreNotUtf8BecomeReplacementCharacters) {
+    EXPECT_EQ(dump_json(json("'\xC5" "0' is not a number")), "\"'\xEF\xBF\xBD" "0' is not a number\"");
+    EXPECT_EQ(dump_json(json::object({{"file\xFF", "ok"}})), "{\"file\xEF\xBF\xBD\":\"ok\"}");
+    EXPECT_EQ(dump_json(json("caf\xC3\xA9")), "\"caf\xC3\xA9\"");  // valid UTF-8 is kept
+}
+
 TEST(JsonText, IndentedKeepsFlatArraysOnOneLine) {
     json v;
     v["translation"] = {1.0, 2.5, -3.0};
