@@ -42,8 +42,9 @@ LintedFile lint_one(const std::string& path, const LintPolicy& policy, const Loa
     std::string error;
     std::shared_ptr<ByteSource> source = path == "-" ? read_stdin_source(error) : open_file_source(path, error);
     if (source && looks_like_obj(path, *source)) {
-        out.findings = lint_obj(*source, policy);
-        return out;
+        out.findings = lint_obj(*source, policy, error);
+        if (error.empty()) return out;
+        source.reset();
     }
     std::optional<Document> doc;
     if (source) {

@@ -15,4 +15,10 @@ AssetKind kind_from_extension(std::string_view path) {
     return AssetKind::unknown;
 }
 
+std::string_view utf16_byte_order_mark(std::string_view bytes) {
+    if (bytes.substr(0, 2) == "\xFF\xFE") return "FF FE";
+    if (bytes.substr(0, 2) == "\xFE\xFF") return "FE FF";
+    return {};
+}
+
 }  // namespace shrt

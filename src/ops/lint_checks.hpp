@@ -57,6 +57,8 @@ namespace shrt {
 // Wavefront OBJ: non-finite, non-unit-normal, index-out-of-range (a face referring to a
 // vertex, texture coordinate or normal that does not exist, or index 0) and malformed-line
 // (a v, vt, vn or f statement that does not parse). Streams the file; memory stays flat.
-std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy);
+// Bytes that are not OBJ text (UTF-16, a NUL byte) or that cannot be read set `error`
+// (e.g. "line 2: NUL byte: binary data, not OBJ text"): the file is unreadable then.
+std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy, std::string& error);
 
 }  // namespace shrt

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "io/asset_kind.hpp"
 #include "ops/lint_checks.hpp"
 #include "text/number_text.hpp"
 
@@ -151,10 +152,10 @@ private:
 
 }  // namespace
 
-std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy) {
+std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy, std::string& error) {
     std::vector<Finding> findings;
     ObjLinter linter(policy, findings);
-    std::string chunk, carry, error;
+    std::string chunk, carry;
     uint64_t number = 0;
     bool too_long = false;  // the current line passed kMaxLine: skip to its end
     auto end_line = [&] {
@@ -176,14 +177,30 @@ std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy
         }
         carry.append(from, start, count);
     };
+    // A NUL byte in the part of a line about to be kept: binary data, or UTF-16 text
+    // without a byte-order mark.
+    auto has_nul = [&](const std::string& from, size_t start, size_t count) {
+        if (from.find('\0', start) >= start + count) return false;
+        error = "line " + std::to_string(number + 1) + ": NUL byte: binary data, not OBJ text";
+        return true;
+    };
     for (uint64_t at = 0; at < source.size(); at += kChunk) {
-        if (!source.read(at, std::min(kChunk, source.size() - at), chunk, error)) break;
+        if (!source.read(at, std::min(kChunk, source.size() - at), chunk, error)) return {};
         size_t start = 0;
-        for (size_t nl = chunk.find('\n'); nl != std::string::npos; nl = chunk.find('\n', start)) {
+        if (at == 0) {
+            if (std::string_view bom = utf16_byte_order_mark(chunk); !bom.empty()) {
+                error = "UTF-16 text (byte-order mark " + std::string(bom) + "); OBJ must be ASCII or UTF-8";
+                return {};
+            }
+            if (chunk.rfind("\xEF\xBB\xBF", 0) == 0) start = 3;  // a UTF-8 byte-order mark is not a statement
+        }
+        for (size_t nl = chunk.find('\n', start); nl != std::string::npos; nl = chunk.find('\n', start)) {
+            if (has_nul(chunk, start, nl - start)) return {};
             keep(chunk, start, nl - start);
             end_line();
             start = nl + 1;
         }
+        if (has_nul(chunk, start, chunk.size() - start)) return {};
         keep(chunk, start, chunk.size() - start);
     }
     if (!carry.empty() || too_long) end_line();

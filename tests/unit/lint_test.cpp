@@ -159,10 +159,17 @@ TEST(Lint, PolicyDisablesAndRetunes) {
     EXPECT_TRUE(lint_json(asset({{{"matrix", matrix({1, 0, 0, 0, 2e-5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})}}}), loose).empty());
 }
 
+std::vector<Finding> lint_obj_text(const std::string& text) {
+    std::string error;
+    std::vector<Finding> f = lint_obj(*memory_source(text), LintPolicy(), error);
+    EXPECT_EQ(error, "");
+    return f;
+}
+
 TEST(Lint, ObjChecks) {
     std::string obj = "# comment\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 2\nvt 0 0\n"
                       "f 1/1/1 2/1/1 3/1/2\nf -1 -2 -3\nf 1 2 9\nf 0 1 2\nf 1//3 2//1 3//1\nv 1 nan 0\nf 1 2\nv a b c\n";
-    std::vector<Finding> f = lint_obj(*memory_source(obj), LintPolicy());
+    std::vector<Finding> f = lint_obj_text(obj);
     std::vector<std::string> lines;
     for (const Finding& x : f) lines.push_back(x.location + " " + x.id + ": " + x.message);
     EXPECT_EQ(lines, (std::vector<std::string>{
@@ -177,22 +184,43 @@ TEST(Lint, ObjChecks) {
 }
 
 TEST(Lint, ObjBadVertexStillCountsAndManyForwardReferencesAreSummed) {
-    std::vector<Finding> f = lint_obj(*memory_source("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), LintPolicy());
+    std::vector<Finding> f = lint_obj_text("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
     ASSERT_EQ(f.size(), 1u);
     EXPECT_EQ(f[0].id, "non-finite");  // and no index-out-of-range for index 3
     std::string many = "v 0 0 0\n";
     for (int i = 0; i < 30; ++i) many += "f 1 1 " + std::to_string(100 + i) + "\n";
-    std::vector<Finding> g = lint_obj(*memory_source(many), LintPolicy());
+    std::vector<Finding> g = lint_obj_text(many);
     ASSERT_EQ(g.size(), 21u);
     EXPECT_EQ(g.back().message, "up to 10 more vertex references past the end (largest index 129, 1 in the file)");
 }
 
 TEST(Lint, ObjLineLongerThan16MiBIsReportedNotKept) {
     std::string obj = "v 0 0 0\n# " + std::string(17 << 20, 'x') + "\nv 1 0 0\n";
-    std::vector<Finding> f = lint_obj(*memory_source(obj), LintPolicy());
+    std::vector<Finding> f = lint_obj_text(obj);
     ASSERT_EQ(f.size(), 1u);
     EXPECT_EQ(f[0].location, "line 2");
     EXPECT_EQ(f[0].message, "line: longer than 16 MiB");
+}
+
+// Text that is not OBJ is unreadable, not a clean file: UTF-16 would otherwise lint clean
+// (no statement is recognised), and a NUL byte would end up inside a message.
+TEST(Lint, ObjThatIsNotTextIsUnreadable) {
+    using namespace std::string_literals;
+    std::string error;
+    EXPECT_TRUE(lint_obj(*memory_source("\xFF\xFEv\0 \0001\0"s), LintPolicy(), error).empty());
+    EXPECT_EQ(error, "UTF-16 text (byte-order mark FF FE); OBJ must be ASCII or UTF-8");
+    error.clear();
+    EXPECT_TRUE(lint_obj(*memory_source("v 0 0 0\nv 1 0\0 0\nf 1 2 x\n"s), LintPolicy(), error).empty());
+    EXPECT_EQ(error, "line 2: NUL byte: binary data, not OBJ text");
+    error.clear();
+    std::string far = "v 0 0 0\n" + std::string((1 << 20) + 5, '#') + "\n\n" + std::string(1, '\0');
+    EXPECT_TRUE(lint_obj(*memory_source(far), LintPolicy(), error).empty());
+    EXPECT_EQ(error, "line 4: NUL byte: binary data, not OBJ text");  // found in the second chunk read
+}
+
+// The UTF-8 byte-order mark is not part of the first statement, whose vertex still counts.
+TEST(Lint, ObjWithUtf8ByteOrderMark) {
+    EXPECT_TRUE(lint_obj_text("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").empty());
 }
 
 TEST(LintOutput, SarifHasTheRequiredMembers) {
