@@ -1,5 +1,7 @@
 #include "gltf/document.hpp"
 
+#include "io/asset_kind.hpp"
+
 namespace shrt {
 namespace {
 
@@ -10,9 +12,46 @@ std::string json_error_text(const std::exception& e) {
     return end != std::string::npos && what.front() == '[' ? what.substr(end + 2) : what;
 }
 
+// Arrays and objects nested deeper than this are refused before parsing: every later walk
+// of the document (writing it, copying it) takes one level of the stack per level.
+constexpr int kMaxJsonDepth = 512;
+
+bool check_depth(std::string_view text, std::string& error) {
+    int depth = 0;
+    bool in_string = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth) {
+                error = "JSON: byte " + std::to_string(i + 1) + ": arrays and objects nested deeper than " +
+                        std::to_string(kMaxJsonDepth) + " levels";
+                return false;
+            }
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return true;
+}
+
+// glTF JSON is UTF-8 (glTF 2.0 §3.1); UTF-16 would otherwise be reported as a syntax error.
+bool refuse_utf16(std::string_view text, std::string& error) {
+    std::string_view bom = utf16_byte_order_mark(text);
+    if (bom.empty()) return false;
+    error = "JSON: UTF-16 text (byte-order mark " + std::string(bom) + "); glTF JSON must be UTF-8";
+    return true;
+}
+
 bool parse_json(const std::string& text, nlohmann::ordered_json& out, std::string& error) {
+    if (refuse_utf16(text, error)) return false;
     std::string_view view(text);
     if (view.substr(0, 3) == "\xEF\xBB\xBF") view.remove_prefix(3);  // a BOM is tolerated
+    if (!check_depth(view, error)) return false;
     try {
         out = nlohmann::ordered_json::parse(view.begin(), view.end());
     } catch (const nlohmann::ordered_json::exception& e) {
@@ -73,6 +112,9 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
     } else if (!source->read(0, source->size(), text, error)) {
         return std::nullopt;
     } else if (!options.format && !starts_like_json_object(text)) {
+        if (refuse_utf16(text, error)) return std::nullopt;
+        // A file named .glb is held to the container, so its message says what is wrong with it.
+        if (kind_from_extension(doc.name) == AssetKind::glb && !read_glb_layout(*source, error)) return std::nullopt;
         error = "not glTF: neither JSON ('{') nor GLB ('glTF' magic)";
         return std::nullopt;
     }

@@ -14,6 +14,7 @@
 #include "gltf/save_document.hpp"
 #include "io/asset_kind.hpp"
 #include "io/byte_source.hpp"
+#include "text/json_text.hpp"
 
 namespace shrt {
 namespace {
@@ -181,11 +182,41 @@ TEST(Document, TellsGltfJsonAndExtensions) {
     EXPECT_EQ(format_from_extension("out.obj"), std::nullopt);
 }
 
+// Writing a document (rewrite, bake) walks it recursively: 100000 levels overflowed the
+// stack there. Refused when read, at the first bracket past 512 levels; brackets in
+// strings do not count.
 TEST(Document, DeepNestingIsAnErrorNotACrash) {
-    std::string deep = R"({"asset": {"version": "2.0"}, "extras": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
+    const std::string head = R"({"asset": {"version": "2.0"}, "extras": )";
+    auto nested = [&](size_t levels) {
+        return head + std::string(levels, '[') + R"("[[[{{{\"")" + std::string(levels, ']') + "}";
+    };
     std::string error;
-    std::optional<Document> doc = load_document_from(memory_source(deep), "mem", ".", LoadOptions{}, error);
-    SUCCEED() << (doc ? "parsed" : error);  // either way, no stack overflow
+    EXPECT_FALSE(load_document_from(memory_source(nested(100000)), "mem", ".", LoadOptions{}, error));
+    EXPECT_EQ(error, "JSON: byte " + std::to_string(head.size() + 512) +
+                         ": arrays and objects nested deeper than 512 levels");
+    EXPECT_FALSE(load_document_from(memory_source(nested(512)), "mem", ".", LoadOptions{}, error));
+    std::optional<Document> doc = load_document_from(memory_source(nested(511)), "mem", ".", LoadOptions{}, error);
+    ASSERT_TRUE(doc) << error;  // 511 arrays in the top-level object: 512 levels
+    EXPECT_EQ(dump_json(doc->json).size(), nested(511).size() - 4);  // written back without the 4 spaces
+}
+
+// UTF-16 is named as such, and a file named .glb gets the GLB check's message.
+TEST(Document, Utf16AndBadGlbMagicSayWhatIsWrong) {
+    std::string error;
+    const std::string utf16("\xFF\xFE{\0}\0", 6);
+    EXPECT_FALSE(load_document_from(memory_source(utf16), "a.gltf", ".", LoadOptions{}, error));
+    EXPECT_EQ(error, "JSON: UTF-16 text (byte-order mark FF FE); glTF JSON must be UTF-8");
+    LoadOptions as_gltf;
+    as_gltf.format = ContainerFormat::gltf;
+    EXPECT_FALSE(load_document_from(memory_source(std::string("\xFE\xFF\0{\0}", 6)), "-", ".", as_gltf, error));
+    EXPECT_EQ(error, "JSON: UTF-16 text (byte-order mark FE FF); glTF JSON must be UTF-8");
+    EXPECT_FALSE(load_document_from(memory_source(std::string("glTf\2\0\0\0", 8)), "x.GLB", ".", LoadOptions{}, error));
+    EXPECT_EQ(error, "GLB: file of 8 bytes is shorter than the 12-byte header");
+    EXPECT_FALSE(load_document_from(memory_source(std::string("glTf\2\0\0\0\x0c\0\0\0", 12)), "x.glb", ".",
+                                    LoadOptions{}, error));
+    EXPECT_EQ(error, "GLB: bad magic 0x66546C67");
+    EXPECT_FALSE(load_document_from(memory_source("glTf"), "x.gltf", ".", LoadOptions{}, error));
+    EXPECT_EQ(error, "not glTF: neither JSON ('{') nor GLB ('glTF' magic)");
 }
 
 }  // namespace
