@@ -168,22 +168,26 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         document = dump_json(out, 2, JsonZero::keep_sign) + "\n";
     }
 
-    for (const PendingFile& f : files) {
-        fs::create_directories(f.path.parent_path(), ec);
-        if (!write_file_atomically(f.path.string(), f.bytes, r.error)) {
-            r.ok = false;
-            r.write_failed = true;
-            r.error = f.path.string() + ": " + r.error;
-            return r;
-        }
-        r.written.push_back(f.path.string());
-    }
-    if (!write_file_atomically(output, document, r.error)) {
+    // Every file goes to its temporary file first; they are renamed into place only when
+    // all are written, the document last, so that a failure leaves none of them behind.
+    auto failed = [&r](const std::string& name) {
         r.ok = false;
         r.write_failed = true;
-        r.error = (to_stdout ? std::string("standard output") : output) + ": " + r.error;
+        r.error = name + ": " + r.error;
         return r;
+    };
+    AtomicFile document_file;
+    if (!document_file.prepare(output, document, r.error)) return failed(to_stdout ? "standard output" : output);
+    std::vector<AtomicFile> prepared(files.size());
+    for (size_t i = 0; i < files.size(); ++i) {
+        fs::create_directories(files[i].path.parent_path(), ec);
+        if (!prepared[i].prepare(files[i].path.string(), files[i].bytes, r.error)) return failed(files[i].path.string());
     }
+    for (size_t i = 0; i < files.size(); ++i) {
+        if (!prepared[i].commit(r.error)) return failed(files[i].path.string());
+        r.written.push_back(files[i].path.string());
+    }
+    if (!document_file.commit(r.error)) return failed(output);
     r.written.push_back(output);
     return r;
 }

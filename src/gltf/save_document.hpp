@@ -6,7 +6,8 @@
 //   writing to standard output); so does a buffer 0 held in memory without a uri.
 // - External files are referenced where they are when the output goes to the input's
 //   folder, and copied beside the output (same relative path) otherwise.
-// Every file is written atomically; the document itself last.
+// Every file is written to a temporary file first, and all are renamed into place only once
+// every one is written, the document last (io/atomic_file.hpp).
 #pragma once
 
 #include <string>

@@ -1,21 +1,34 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 
 namespace shrt {
 namespace {
 
-bool write_all(int fd, std::string_view bytes, std::string& error) {
+constexpr size_t kWriteChunk = size_t{1} << 20;
+std::atomic<AtomicWriteHook> write_hook{nullptr};
+
+bool write_all(int fd, std::string_view bytes, const char* temp, std::string& error) {
     size_t done = 0;
     while (done < bytes.size()) {
-        ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        AtomicWriteHook hook = write_hook.load();
+        if (temp && hook && !hook(temp, done)) {
+            error = std::string("write failed: ") + std::strerror(ENOSPC);
+            return false;
+        }
+        ssize_t n = ::write(fd, bytes.data() + done, std::min(bytes.size() - done, kWriteChunk));
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) {
             error = std::string("write failed: ") + std::strerror(errno);
@@ -26,10 +39,98 @@ bool write_all(int fd, std::string_view bytes, std::string& error) {
     return true;
 }
 
+// Temporary files in progress, for the signal handler: a fixed table, so that the handler
+// only reads memory that is always there, and calls nothing but unlink (async-signal-safe).
+// A slot is filled and emptied with the signals blocked in the writing thread; shrt writes
+// its outputs from one thread.
+constexpr int kSlots = 64;
+struct Slot {
+    std::atomic<bool> live{false};
+    char path[PATH_MAX];
+};
+Slot slots[kSlots];
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void remove_temporaries_and_reraise(int sig) {
+    for (Slot& s : slots)
+        if (s.live.load()) ::unlink(s.path);
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+void install_handlers() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        for (int sig : kSignals) {
+            struct sigaction old {};
+            if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;  // nohup keeps it ignored
+            struct sigaction sa {};
+            sa.sa_handler = remove_temporaries_and_reraise;
+            sigemptyset(&sa.sa_mask);
+            for (int other : kSignals) sigaddset(&sa.sa_mask, other);
+            ::sigaction(sig, &sa, nullptr);
+        }
+    });
+}
+
+class SignalsBlocked {
+public:
+    SignalsBlocked() {
+        sigset_t set;
+        sigemptyset(&set);
+        for (int sig : kSignals) sigaddset(&set, sig);
+        ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+    }
+    ~SignalsBlocked() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
+private:
+    sigset_t old_;
+};
+
+// mkstemp and the slot together, so that no signal falls between them. -1 when every
+// slot is taken or the file cannot be made (errno says which).
+int create_temporary(std::string& pattern, int& slot) {
+    SignalsBlocked blocked;
+    slot = -1;
+    for (int i = 0; i < kSlots && pattern.size() < PATH_MAX; ++i)
+        if (!slots[i].live.load()) {
+            slot = i;
+            break;
+        }
+    if (slot < 0) {
+        errno = pattern.size() < PATH_MAX ? EMFILE : ENAMETOOLONG;
+        return -1;
+    }
+    int fd = ::mkstemp(pattern.data());
+    if (fd < 0) {
+        slot = -1;
+        return -1;
+    }
+    std::memcpy(slots[slot].path, pattern.c_str(), pattern.size() + 1);
+    slots[slot].live.store(true);
+    return fd;
+}
+
+// Renames (or, with `to` null, removes) the temporary file and empties its slot.
+int finish_temporary(const std::string& temp, const char* to, int& slot) {
+    SignalsBlocked blocked;
+    int rc = to ? ::rename(temp.c_str(), to) : ::unlink(temp.c_str());
+    int saved = errno;
+    if (slot >= 0) slots[slot].live.store(false);
+    slot = -1;
+    errno = saved;
+    return rc;
+}
+
 }  // namespace
 
-bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error) {
-    if (target == "-") return write_all(STDOUT_FILENO, bytes, error);
+AtomicFile::~AtomicFile() {
+    if (!temp_.empty()) finish_temporary(temp_, nullptr, slot_);
+}
+
+bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std::string& error) {
+    target_ = target;
+    if (target == "-") return write_all(STDOUT_FILENO, bytes, nullptr, error);
 
     // A device, FIFO or socket (/dev/stdout, /dev/null, a pipe) is written to, never
     // replaced: renaming over it would put a regular file where the device was.
@@ -44,7 +145,7 @@ bool write_file_atomically(const std::string& target, std::string_view bytes, st
             error = std::string("cannot open: ") + std::strerror(errno);
             return false;
         }
-        bool ok = write_all(fd, bytes, error);
+        bool ok = write_all(fd, bytes, nullptr, error);
         if (::close(fd) != 0 && ok) {
             error = std::string("close failed: ") + std::strerror(errno);
             ok = false;
@@ -52,14 +153,16 @@ bool write_file_atomically(const std::string& target, std::string_view bytes, st
         return ok;
     }
 
+    install_handlers();
     std::filesystem::path path(target);
     std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
     std::string pattern = (dir / ("." + path.filename().string() + ".shrt-XXXXXX")).string();
-    int fd = ::mkstemp(pattern.data());
+    int fd = create_temporary(pattern, slot_);
     if (fd < 0) {
         error = std::string("cannot create a file in ") + dir.string() + ": " + std::strerror(errno);
         return false;
     }
+    temp_ = pattern;
     // Keep the permissions an existing target had; new files get the usual 0666 & ~umask.
     struct stat st {};
     mode_t mode;
@@ -71,7 +174,7 @@ bool write_file_atomically(const std::string& target, std::string_view bytes, st
         mode = 0666 & ~mask;
     }
     (void)::fchmod(fd, mode);  // a failed chmod is not worth losing the output
-    bool ok = write_all(fd, bytes, error);
+    bool ok = write_all(fd, bytes, temp_.c_str(), error);
     if (ok && ::fsync(fd) != 0) {
         error = std::string("sync failed: ") + std::strerror(errno);
         ok = false;
@@ -80,17 +183,34 @@ bool write_file_atomically(const std::string& target, std::string_view bytes, st
         error = std::string("close failed: ") + std::strerror(errno);
         ok = false;
     }
-    if (ok && ::rename(pattern.c_str(), target.c_str()) != 0) {
-        error = std::string("cannot rename into place: ") + std::strerror(errno);
-        ok = false;
+    if (!ok) {
+        finish_temporary(temp_, nullptr, slot_);
+        temp_.clear();
     }
-    if (!ok) ::unlink(pattern.c_str());
     return ok;
+}
+
+bool AtomicFile::commit(std::string& error) {
+    if (temp_.empty()) return true;
+    bool ok = finish_temporary(temp_, target_.c_str(), slot_) == 0;
+    if (!ok) {
+        error = std::string("cannot rename into place: ") + std::strerror(errno);
+        finish_temporary(temp_, nullptr, slot_);
+    }
+    temp_.clear();
+    return ok;
+}
+
+bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error) {
+    AtomicFile file;
+    return file.prepare(target, bytes, error) && file.commit(error);
 }
 
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code ec;
     return std::filesystem::equivalent(a, b, ec) && !ec;
 }
+
+void set_atomic_write_hook(AtomicWriteHook hook) { write_hook.store(hook); }
 
 }  // namespace shrt

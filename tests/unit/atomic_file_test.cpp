@@ -1,11 +1,16 @@
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
+#include "gltf/document.hpp"
+#include "gltf/save_document.hpp"
 #include "io/atomic_file.hpp"
 
 namespace shrt {
@@ -46,6 +51,100 @@ TEST(AtomicFile, WritesIntoDevicesInsteadOfReplacingThem) {
         ASSERT_EQ(::stat("/dev/full", &st), 0);
         EXPECT_TRUE(S_ISCHR(st.st_mode));
     }
+}
+
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / ("shrt-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+size_t entries(const fs::path& dir) {
+    return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+// The hooks below run in the writing process; they talk to the test through these.
+int hook_pipe = -1;
+std::string hook_fail_when;  // a write into a temporary file whose name contains this fails
+
+bool announce_and_wait(const char* temp, size_t written) {
+    if (written == 0) {
+        (void)::write(hook_pipe, temp, std::strlen(temp) + 1);
+        for (;;) ::pause();  // until the signal ends the process
+    }
+    return true;
+}
+
+bool fail_some(const char* temp, size_t) { return std::strstr(temp, hook_fail_when.c_str()) == nullptr; }
+
+// A process stopped by SIGINT or SIGTERM in the middle of a write leaves no temporary file
+// and the target as it was, and still dies of the signal.
+TEST(AtomicFile, SignalDuringWriteRemovesTheTemporaryFile) {
+    for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
+        fs::path dir = fresh_dir("atomic-signal");
+        std::string target = (dir / "out.gltf").string();
+        std::string error;
+        ASSERT_TRUE(write_file_atomically(target, "old", error)) << error;
+        int fds[2];
+        ASSERT_EQ(::pipe(fds), 0);
+        pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            ::close(fds[0]);
+            hook_pipe = fds[1];
+            set_atomic_write_hook(announce_and_wait);
+            write_file_atomically(target, std::string(3 << 20, 'x'), error);
+            ::_exit(0);  // not reached: the hook waits for the signal
+        }
+        ::close(fds[1]);
+        char temp[4096] = {};
+        ssize_t n = ::read(fds[0], temp, sizeof temp - 1);
+        ::close(fds[0]);
+        ASSERT_GT(n, 0);
+        EXPECT_TRUE(fs::exists(temp)) << temp;
+        EXPECT_EQ(entries(dir), 2u);
+        ASSERT_EQ(::kill(child, sig), 0);
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status;
+        EXPECT_FALSE(fs::exists(temp)) << temp;
+        EXPECT_EQ(entries(dir), 1u);
+        EXPECT_EQ(read_all(target), "old");
+        fs::remove_all(dir);
+    }
+}
+
+// A GLB written as .gltf into another folder is three files, OUT.bin, its image (copied)
+// and OUT.gltf: when one cannot be written, none appears or changes, and no temporary file
+// is left.
+TEST(AtomicFile, SaveDocumentWritesAllFilesOrNone) {
+    std::string error;
+    std::optional<Document> doc = load_document(SHRT_TEST_DATA_DIR "/scene.glb", {}, error);
+    ASSERT_TRUE(doc) << error;
+    for (const char* failing : {".out.bin.shrt-", ".out.gltf.shrt-"}) {
+        fs::path dir = fresh_dir("atomic-save");
+        const std::string out = (dir / "out.gltf").string();
+        ASSERT_TRUE(write_file_atomically(out, "old document", error)) << error;
+        ASSERT_TRUE(write_file_atomically((dir / "out.bin").string(), "old buffer", error)) << error;
+        hook_fail_when = failing;
+        set_atomic_write_hook(fail_some);
+        SaveResult saved = save_document(*doc, out, ContainerFormat::gltf);
+        set_atomic_write_hook(nullptr);
+        EXPECT_FALSE(saved.ok);
+        EXPECT_TRUE(saved.write_failed);
+        EXPECT_NE(saved.error.find("write failed: No space left on device"), std::string::npos) << saved.error;
+        EXPECT_EQ(read_all(out), "old document") << failing;
+        EXPECT_EQ(read_all(dir / "out.bin"), "old buffer") << failing;
+        EXPECT_EQ(entries(dir), 2u) << failing;
+        fs::remove_all(dir);
+    }
+    fs::path dir = fresh_dir("atomic-save");
+    SaveResult saved = save_document(*doc, (dir / "out.gltf").string(), ContainerFormat::gltf);
+    EXPECT_TRUE(saved.ok) << saved.error;
+    EXPECT_EQ(saved.written, (std::vector<std::string>{(dir / "out.bin").string(), (dir / "checker tex.png").string(),
+                                                        (dir / "out.gltf").string()}));
+    fs::remove_all(dir);
 }
 
 }  // namespace
