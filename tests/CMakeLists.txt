@@ -79,8 +79,10 @@ add_test(NAME cli.rewrite-outputs-validate
 add_test(NAME cli.bake-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+add_test(NAME cli.malformed-inputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed_inputs.sh $<TARGET_FILE:shrt>)
 add_test(NAME cli.write-failures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_failures.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
-                     cli.write-failures PROPERTIES LABELS cli)
+                     cli.malformed-inputs cli.write-failures PROPERTIES LABELS cli)

@@ -78,6 +78,13 @@ const unsigned char* view_bytes(const Document& doc, BufferCache& buffers, uint6
         error = vwhere + ": buffer and byteLength are required";
         return nullptr;
     }
+    auto list = doc.json.find("buffers");
+    const size_t buffer_count = list != doc.json.end() && list->is_array() ? list->size() : 0;
+    if (buffer >= buffer_count) {
+        error = vwhere + ".buffer: " + std::to_string(buffer) + " is not a buffer index (the document has " +
+                std::to_string(buffer_count) + ")";
+        return nullptr;
+    }
     const std::string* bytes = buffers.get(buffer, error);
     if (!bytes) return nullptr;
     if (offset > bytes->size() || length > bytes->size() - offset) {
@@ -87,6 +94,12 @@ const unsigned char* view_bytes(const Document& doc, BufferCache& buffers, uint6
     }
     view_length = length;
     return reinterpret_cast<const unsigned char*>(bytes->data()) + offset;
+}
+
+// "count 4 × stride 12", after "byteOffset 8 + " when there is an offset.
+std::string extent_text(uint64_t offset, uint64_t count, uint64_t stride) {
+    std::string text = offset ? "byteOffset " + std::to_string(offset) + " + " : std::string();
+    return text + "count " + std::to_string(count) + " × stride " + std::to_string(stride);
 }
 
 // Reads `count` elements of `components` × `type` from a view, overflow-safe.
@@ -102,8 +115,8 @@ bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uin
     // offset + (count − 1) × stride + element <= length, without overflow.
     if (offset > length || element > length - offset ||
         (count - 1) > (length - offset - element) / stride) {
-        error = where + ": count " + std::to_string(count) + " × stride " + std::to_string(stride) + " exceeds bufferView " +
-                std::to_string(view) + " (" + std::to_string(length) + " bytes)";
+        error = where + ": " + extent_text(offset, count, stride) + " exceeds bufferView " + std::to_string(view) + " (" +
+                std::to_string(length) + " bytes)";
         return false;
     }
     const int size = component_size(type);
@@ -187,8 +200,8 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
         uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
         uint64_t step = stride ? stride : element;
         if (count > 0 && (count - 1 > length / step || offset > length)) {
-            error = where + ": count " + std::to_string(count) + " × stride " + std::to_string(step) +
-                    " exceeds bufferView " + std::to_string(view) + " (" + std::to_string(length) + " bytes)";
+            error = where + ": " + extent_text(offset, count, step) + " exceeds bufferView " + std::to_string(view) +
+                    " (" + std::to_string(length) + " bytes)";
             return std::nullopt;
         }
     }
@@ -217,8 +230,17 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
         !member_uint(sv, "bufferView", UINT64_MAX, vview, swhere + ".values", error) ||
         !member_uint(sv, "byteOffset", 0, voffset, swhere + ".values", error))
         return std::nullopt;
-    if (scount == UINT64_MAX || scount > count || (itype != 5121 && itype != 5123 && itype != 5125)) {
-        error = swhere + ": count must be at most " + std::to_string(count) + " and indices unsigned integers";
+    if (scount == UINT64_MAX) {
+        error = swhere + ".count: missing";
+        return std::nullopt;
+    }
+    if (scount > count) {
+        error = swhere + ".count: " + std::to_string(scount) + " exceeds the accessor's count " + std::to_string(count);
+        return std::nullopt;
+    }
+    if (itype != 5121 && itype != 5123 && itype != 5125) {
+        error = swhere + ".indices.componentType: " + std::to_string(itype) +
+                " is not an unsigned integer type (5121, 5123 or 5125)";
         return std::nullopt;
     }
     std::vector<double> raw(static_cast<size_t>(scount));

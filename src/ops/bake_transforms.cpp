@@ -160,6 +160,14 @@ private:
                  " components, " + role_name(role) + " needs " + std::to_string(expected_components(role)));
             return std::nullopt;
         }
+        // NaN or infinity cannot be transformed into anything meaningful, nor bounded by
+        // min/max: the input is refused, as lint's non-finite check reports it.
+        for (size_t i = 0; i < data->values.size(); ++i)
+            if (!std::isfinite(data->values[i])) {
+                fail(where + ": " + accessor_label(source) + " element " + std::to_string(i / data->components) +
+                     " holds NaN or infinity, which cannot be baked");
+                return std::nullopt;
+            }
         size_t skipped = 0;
         switch (role) {
             case Role::position: transform_positions(t, data->values); break;
