@@ -182,6 +182,10 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
         error = where + ": count, a known type and a known componentType are required";
         return std::nullopt;
     }
+    if (auto n = a.find("normalized"); n != a.end() && !n->is_boolean()) {
+        error = where + ".normalized: not a boolean";
+        return std::nullopt;
+    }
     out.normalized = a.value("normalized", false);
     // Refuse before allocating: the data must fit in its view, or (no view, sparse only)
     // the count must not exceed what a document of this size could describe.

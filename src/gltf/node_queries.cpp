@@ -13,7 +13,7 @@ std::set<int> animated_nodes(const json& doc) {
         for (const json& c : a["channels"]) {
             if (!c.is_object() || !c.contains("target") || !c["target"].is_object()) continue;
             const json& t = c["target"];
-            if (t.contains("node") && t["node"].is_number_integer() && t.value("path", "") != "weights")
+            if (t.contains("node") && t["node"].is_number_integer() && !(t.contains("path") && t["path"] == "weights"))
                 out.insert(static_cast<int>(t["node"].get<int64_t>()));
         }
     }

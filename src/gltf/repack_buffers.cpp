@@ -69,6 +69,10 @@ bool repack_buffers(Document& doc, std::string& error) {
                 loaded[b] = load_buffer(doc, b, error);
                 if (!loaded[b]) return false;
             }
+            if (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()) {
+                error = where + ".byteOffset: not a non-negative integer";
+                return false;
+            }
             const uint64_t offset = view.value("byteOffset", uint64_t{0});
             const uint64_t length = view["byteLength"].get<uint64_t>();
             if (offset > loaded[b]->size() || length > loaded[b]->size() - offset) {

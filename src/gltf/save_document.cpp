@@ -43,6 +43,10 @@ bool merge_buffers(const Document& doc, json& out, std::string& bin, std::string
                 error = where + ".buffer: not a buffer index";
                 return false;
             }
+            if (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()) {
+                error = where + ".byteOffset: not a non-negative integer";
+                return false;
+            }
             uint64_t offset = view.value("byteOffset", uint64_t{0});
             offset += base[view["buffer"].get<uint64_t>()];
             view["buffer"] = 0;

@@ -245,7 +245,11 @@ private:
 
     // Under a negative determinant every face turns inside out: reverse it in the data.
     bool reverse_faces(json& prim, std::optional<size_t> position, const std::string& where) {
-        const int mode = prim.value("mode", kModeTriangles);
+        auto mode_it = prim.find("mode");
+        if (mode_it != prim.end() && !mode_it->is_number_integer()) return fail(where + ".mode: not an integer");
+        const int mode = mode_it == prim.end()
+                             ? kModeTriangles
+                             : static_cast<int>(std::clamp<int64_t>(mode_it->get<int64_t>(), -1, 1 << 20));
         if (!is_triangle_mode(mode)) return true;
         std::vector<uint32_t> order;
         std::optional<size_t> indices;

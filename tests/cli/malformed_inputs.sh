@@ -80,6 +80,10 @@ gltf view-missing.gltf "$mesh,\"accessors\":[{\"bufferView\":7,\"componentType\"
 gltf buffer-missing.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],$view36"
 gltf sparse-index-past-count.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":1,\"componentType\":5121},\"values\":{\"bufferView\":0}}}],\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":14,\"byteLength\":1}],\"buffers\":[{\"byteLength\":36,\"uri\":\"$positions\"}]"
 gltf sparse-count-past-count.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"sparse\":{\"count\":4,\"indices\":{\"bufferView\":0,\"componentType\":5121},\"values\":{\"bufferView\":0}}}],$view36,\"buffers\":[{\"byteLength\":36,\"uri\":\"$positions\"}]"
+gltf normalized-number.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"normalized\":3}],$view36,\"buffers\":[{\"byteLength\":36,\"uri\":\"$positions\"}]"
+gltf mode-string.gltf "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0,\"scale\":[-1,1,1]}],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"mode\":\"triangles\"}]}],\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],$view36,\"buffers\":[{\"byteLength\":36,\"uri\":\"$positions\"}]"
+gltf offset-string.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":\"4\",\"byteLength\":4}],\"buffers\":[{\"byteLength\":36,\"uri\":\"$positions\"}]"
+gltf path-number.gltf '"nodes":[{"translation":[1,0,0]}],"animations":[{"channels":[{"sampler":0,"target":{"node":0,"path":5}}],"samplers":[{"input":0,"output":0}]}]'
 gltf uri-escapes.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],$view36,\"buffers\":[{\"byteLength\":36,\"uri\":\"../outside.bin\"}]"
 gltf uri-absolute.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],$view36,\"buffers\":[{\"byteLength\":36,\"uri\":\"/etc/passwd\"}]"
 gltf uri-missing-file.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],$view36,\"buffers\":[{\"byteLength\":36,\"uri\":\"missing.bin\"}]"
@@ -176,6 +180,13 @@ expect 3 "$e buffer-missing.gltf: bufferViews[0].buffer: 0 is not a buffer index
 expect 3 "$e sparse-index-past-count.gltf: accessors[0].sparse.indices[0]: 128 is past the accessor's count 3" bake sparse-index-past-count.gltf -o out.glb
 expect 3 "$e sparse-count-past-count.gltf: accessors[0].sparse.count: 4 exceeds the accessor's count 3" bake sparse-count-past-count.gltf -o out.glb
 expect 3 "$e nan-position.gltf: node 0: meshes[0].primitives[0].attributes.POSITION: accessors[0] element 0 holds NaN or infinity, which cannot be baked" bake nan-position.gltf -o out.glb
+
+# Members of the wrong type where the code used to take a default (an uncaught exception).
+expect 3 "$e normalized-number.gltf: accessors[0].normalized: not a boolean" bake normalized-number.gltf -o out.glb
+expect 3 "$e mode-string.gltf: node 0: meshes[0].primitives[0].mode: not an integer" bake mode-string.gltf -o out.glb
+expect 3 "$e offset-string.gltf: bufferViews[1].byteOffset: not a non-negative integer" rewrite offset-string.gltf -o out.glb
+expect 3 "$e offset-string.gltf: bufferViews[0].byteOffset: not a non-negative integer" bake offset-string.gltf -o out.glb
+expect 0 "" rewrite path-number.gltf -o out.gltf
 
 # URIs.
 expect 3 "$e uri-escapes.gltf: buffers[0]: URI '../outside.bin' leaves the asset's folder (use --allow-external-uris to follow it)" bake uri-escapes.gltf -o out.glb
