@@ -12,6 +12,7 @@ option(SHRT_WERROR "Treat compiler warnings as errors" OFF)
 option(SHRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHRT_BUILD_TESTS "Build the test suite" ON)
 option(SHRT_BUILD_BENCH "Build the benchmarks" ON)
+option(SHRT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -34,12 +35,26 @@ if(SHRT_SANITIZE)
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(shrt_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(SHRT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SHRT_FUZZ needs clang (libFuzzer): configure with the preset 'fuzz' "
+                        "or -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Everything instrumented for coverage and the sanitizers; only the fuzz targets link
+  # libFuzzer's main (tests/fuzz).
+  target_compile_options(shrt_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(shrt_flags INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src)
 
 if(SHRT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SHRT_BUILD_TESTS OR SHRT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SHRT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,0 +1,79 @@
+// Fuzz target: the fuzzed asset through inspect, lint, rewrite and bake as the commands run
+// them, outputs rendered as the commands print them, and the rewritten and baked documents
+// saved (.glb and .gltf) into the scratch folder. The asset's size picks the options, so
+// that every option set is reached without a header that would spoil the seeds.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_support.hpp"
+#include "gltf/save_document.hpp"
+#include "ops/bake_transforms.hpp"
+#include "ops/lint_checks.hpp"
+#include "ops/rewrite_nodes.hpp"
+#include "report/bake_report.hpp"
+#include "report/inspect_output.hpp"
+#include "report/lint_output.hpp"
+#include "text/json_text.hpp"
+
+namespace {
+
+using namespace shrt;
+
+void save_both(const Document& doc, const char* stem) {
+    for (ContainerFormat format : {ContainerFormat::glb, ContainerFormat::gltf}) {
+        std::string out = (fuzz::scratch_dir() / (std::string(stem) + "." + std::string(container_name(format)))).string();
+        SaveResult saved = save_document(doc, out, format);
+        if (!saved.ok && saved.error.empty()) fuzz::invariant_failed("a failed save without an error");
+        if (saved.write_failed) fuzz::invariant_failed(("cannot write into the scratch folder: " + saved.error).c_str());
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    std::string error;
+    std::optional<Document> loaded =
+        load_document_from(memory_source(fuzz::bytes_of(data, size)), "fuzz", fuzz::kNoSuchDir, LoadOptions{}, error);
+    if (!loaded) return 0;
+    const unsigned pick = static_cast<unsigned>(size);
+
+    // inspect --world, every output format
+    InspectOptions inspect;
+    inspect.world = true;
+    if (pick & 1) inspect.scene = 0;
+    InspectedFile file{"fuzz", std::string(container_name(loaded->format)), inspect_nodes(*loaded, inspect, error), error};
+    InspectOutput out{inspect.convention, true, 6};
+    (void)dump_json(inspect_file_json(file, out), 2);
+    (void)inspect_jsonl(file, out);
+    (void)inspect_csv_rows(file, out);
+    if (file.result) (void)inspect_text(file, out);
+
+    // lint, every check on
+    LintPolicy policy;
+    policy.enabled.assign(policy.enabled.size(), true);
+    std::vector<LintedFile> linted{{"fuzz", lint_document(*loaded, policy)}};
+    (void)lint_text(linted[0]);
+    (void)dump_json(lint_sarif(linted), 2);
+
+    // rewrite
+    {
+        Document doc = *loaded;
+        RewriteOptions options;
+        options.to = pick & 2 ? RewriteTarget::matrix : RewriteTarget::trs;
+        options.shear = static_cast<ShearPolicy>((pick >> 2) & 3);
+        options.extras = pick & 16;
+        RewriteResult r = rewrite_nodes(doc.json, options);
+        if (r.ok) save_both(doc, "rewritten");
+    }
+
+    // bake
+    {
+        Document doc = *loaded;
+        BakeOptions options;
+        options.all_scenes = pick & 32;
+        BakeResult r = bake_transforms(doc, options);
+        (void)dump_json(bake_file_json("fuzz", "baked.glb", r), 2);
+        if (r.ok) save_both(doc, "baked");
+    }
+    return 0;
+}
