@@ -1,7 +1,6 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
-#include <limits.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -39,21 +38,18 @@ bool write_all(int fd, std::string_view bytes, const char* temp, std::string& er
     return true;
 }
 
-// Temporary files in progress, for the signal handler: a fixed table, so that the handler
-// only reads memory that is always there, and calls nothing but unlink (async-signal-safe).
-// A slot is filled and emptied with the signals blocked in the writing thread; shrt writes
-// its outputs from one thread.
-constexpr int kSlots = 64;
-struct Slot {
-    std::atomic<bool> live{false};
-    char path[PATH_MAX];
-};
-Slot slots[kSlots];
+// Temporary files in progress, for the signal handler: a fixed table of pointers to their
+// paths, so that the handler only reads memory that is always there, and calls nothing
+// but unlink (async-signal-safe). A slot is filled and emptied with the signals blocked in
+// the writing thread; shrt writes its outputs from one thread. An output with many files
+// (a document and the images copied beside it) holds one slot per file until it commits.
+constexpr int kSlots = 1 << 14;
+std::atomic<char*> slots[kSlots];
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 extern "C" void remove_temporaries_and_reraise(int sig) {
-    for (Slot& s : slots)
-        if (s.live.load()) ::unlink(s.path);
+    for (std::atomic<char*>& s : slots)
+        if (char* path = s.load()) ::unlink(path);
     ::signal(sig, SIG_DFL);
     ::raise(sig);
 }
@@ -90,24 +86,25 @@ private:
 // mkstemp and the slot together, so that no signal falls between them. -1 when every
 // slot is taken or the file cannot be made (errno says which).
 int create_temporary(std::string& pattern, int& slot) {
+    char* path = ::strdup(pattern.c_str());
+    if (!path) return -1;
     SignalsBlocked blocked;
     slot = -1;
-    for (int i = 0; i < kSlots && pattern.size() < PATH_MAX; ++i)
-        if (!slots[i].live.load()) {
+    for (int i = 0; i < kSlots; ++i)
+        if (!slots[i].load()) {
             slot = i;
             break;
         }
-    if (slot < 0) {
-        errno = pattern.size() < PATH_MAX ? EMFILE : ENAMETOOLONG;
-        return -1;
-    }
-    int fd = ::mkstemp(pattern.data());
+    int fd = slot < 0 ? (errno = EMFILE, -1) : ::mkstemp(path);
     if (fd < 0) {
+        int saved = errno;
+        std::free(path);
         slot = -1;
+        errno = saved;
         return -1;
     }
-    std::memcpy(slots[slot].path, pattern.c_str(), pattern.size() + 1);
-    slots[slot].live.store(true);
+    pattern = path;
+    slots[slot].store(path);
     return fd;
 }
 
@@ -116,7 +113,7 @@ int finish_temporary(const std::string& temp, const char* to, int& slot) {
     SignalsBlocked blocked;
     int rc = to ? ::rename(temp.c_str(), to) : ::unlink(temp.c_str());
     int saved = errno;
-    if (slot >= 0) slots[slot].live.store(false);
+    if (slot >= 0) std::free(slots[slot].exchange(nullptr));
     slot = -1;
     errno = saved;
     return rc;

@@ -115,6 +115,21 @@ TEST(AtomicFile, SignalDuringWriteRemovesTheTemporaryFile) {
     }
 }
 
+// An output keeps every file prepared until all are written: hundreds of them (a document
+// and the images copied beside it) at once.
+TEST(AtomicFile, ManyFilesPreparedAtOnce) {
+    fs::path dir = fresh_dir("atomic-many");
+    std::vector<AtomicFile> files(500);
+    std::string error;
+    for (size_t i = 0; i < files.size(); ++i)
+        ASSERT_TRUE(files[i].prepare((dir / (std::to_string(i) + ".png")).string(), "x", error)) << i << ": " << error;
+    EXPECT_EQ(entries(dir), 500u);  // temporary files only
+    for (AtomicFile& f : files) ASSERT_TRUE(f.commit(error)) << error;
+    EXPECT_EQ(entries(dir), 500u);
+    EXPECT_EQ(read_all(dir / "499.png"), "x");
+    fs::remove_all(dir);
+}
+
 // A GLB written as .gltf into another folder is three files, OUT.bin, its image (copied)
 // and OUT.gltf: when one cannot be written, none appears or changes, and no temporary file
 // is left.
