@@ -54,7 +54,7 @@ Inspected inspect_one(const std::string& path, const InspectArgs& args, const In
         return out;
     }
     std::optional<LoadedNodes> doc;
-    if (source) doc = load_node_table(*source, resolve_input(args.input), error);
+    if (source) doc = load_node_table(*source, path, resolve_input(args.input), error);
     if (doc) {
         file.format = std::string(container_name(doc->format));
         file.result = inspect_nodes(std::move(doc->table), options, error);

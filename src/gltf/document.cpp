@@ -1,5 +1,7 @@
 #include "gltf/document.hpp"
 
+#include "io/asset_kind.hpp"
+
 namespace shrt {
 namespace {
 
@@ -10,7 +12,43 @@ std::string json_error_text(const std::exception& e) {
     return end != std::string::npos && what.front() == '[' ? what.substr(end + 2) : what;
 }
 
+// Arrays and objects nested deeper than this are refused before parsing: every later walk
+// of the document (writing it, copying it) takes one level of the stack per level.
+constexpr int kMaxJsonDepth = 512;
+
+bool check_depth(std::string_view text, std::string& error) {
+    int depth = 0;
+    bool in_string = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth) {
+                error = "JSON: byte " + std::to_string(i + 1) + ": arrays and objects nested deeper than " +
+                        std::to_string(kMaxJsonDepth) + " levels";
+                return false;
+            }
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return true;
+}
+
+// glTF JSON is UTF-8 (glTF 2.0 §3.1); UTF-16 would otherwise be reported as a syntax error.
+bool refuse_utf16(std::string_view text, std::string& error) {
+    std::string_view bom = utf16_byte_order_mark(text);
+    if (bom.empty()) return false;
+    error = "JSON: UTF-16 text (byte-order mark " + std::string(bom) + "); glTF JSON must be UTF-8";
+    return true;
+}
+
 bool parse_json(std::string_view view, nlohmann::ordered_json& out, std::string& error) {
+    if (refuse_utf16(view, error) || !check_depth(view, error)) return false;
     try {
         out = nlohmann::ordered_json::parse(view.begin(), view.end());
     } catch (const nlohmann::ordered_json::exception& e) {
@@ -61,8 +99,8 @@ bool parse_gltf_json(std::string_view text, nlohmann::ordered_json& out, std::st
     return parse_json(without_bom(text), out, error) && check_asset_version(asset_version_of(out), error);
 }
 
-bool read_json_text(const ByteSource& source, const LoadOptions& options, ContainerFormat& format,
-                    std::optional<ByteRange>& bin, std::string& text, std::string& error) {
+bool read_json_text(const ByteSource& source, std::string_view name, const LoadOptions& options,
+                    ContainerFormat& format, std::optional<ByteRange>& bin, std::string& text, std::string& error) {
     format = options.format.value_or(looks_like_glb(source) ? ContainerFormat::glb : ContainerFormat::gltf);
     if (format == ContainerFormat::glb) {
         std::optional<GlbLayout> layout = read_glb_layout(source, error);
@@ -72,6 +110,9 @@ bool read_json_text(const ByteSource& source, const LoadOptions& options, Contai
     }
     if (!source.read(0, source.size(), text, error)) return false;
     if (!options.format && !starts_like_json_object(text)) {
+        if (refuse_utf16(text, error)) return false;
+        // A file named .glb is held to the container, so its message says what is wrong with it.
+        if (kind_from_extension(name) == AssetKind::glb && !read_glb_layout(source, error)) return false;
         error = "not glTF: neither JSON ('{') nor GLB ('glTF' magic)";
         return false;
     }
@@ -99,7 +140,8 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
     doc.base_dir = std::move(base_dir);
     doc.allow_external_uris = options.allow_external_uris;
     std::string text;
-    if (!read_json_text(*source, options, doc.format, doc.bin, text, error) || !parse_gltf_json(text, doc.json, error))
+    if (!read_json_text(*source, doc.name, options, doc.format, doc.bin, text, error) ||
+        !parse_gltf_json(text, doc.json, error))
         return std::nullopt;
     doc.source = std::move(source);
     return doc;

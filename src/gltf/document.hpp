@@ -50,9 +50,10 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
 std::string_view container_name(ContainerFormat format);
 
 // The steps of loading, for loaders that need less than a Document (load_node_table).
-// The JSON text: the file, or a GLB's JSON chunk (`bin` then names its BIN chunk).
-bool read_json_text(const ByteSource& source, const LoadOptions& options, ContainerFormat& format,
-                    std::optional<ByteRange>& bin, std::string& text, std::string& error);
+// The JSON text: the file, or a GLB's JSON chunk (`bin` then names its BIN chunk). `name`
+// (as given) only shapes the message for a file that is neither.
+bool read_json_text(const ByteSource& source, std::string_view name, const LoadOptions& options,
+                    ContainerFormat& format, std::optional<ByteRange>& bin, std::string& text, std::string& error);
 // Parses it (a leading byte-order mark is tolerated) and checks asset.version.
 bool parse_gltf_json(std::string_view text, nlohmann::ordered_json& out, std::string& error);
 std::string_view without_bom(std::string_view text);

@@ -18,6 +18,7 @@ struct LoadedNodes {
     NodeTable table;
 };
 
-std::optional<LoadedNodes> load_node_table(const ByteSource& source, const LoadOptions& options, std::string& error);
+std::optional<LoadedNodes> load_node_table(const ByteSource& source, std::string_view name, const LoadOptions& options,
+                                           std::string& error);
 
 }  // namespace shrt

@@ -66,6 +66,10 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
             const size_t b = view["buffer"].get<size_t>();
             const std::string* bytes = cache.get(b, error);
             if (!bytes) return false;
+            if (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()) {
+                error = where + ".byteOffset: not a non-negative integer";
+                return false;
+            }
             const uint64_t offset = view.value("byteOffset", uint64_t{0});
             const uint64_t length = view["byteLength"].get<uint64_t>();
             if (offset > bytes->size() || length > bytes->size() - offset) {

@@ -1,23 +1,35 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 
 namespace shrt {
 namespace {
 
 std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
 
-bool write_all(int fd, std::string_view bytes, std::string& error) {
+constexpr size_t kWriteChunk = size_t{1} << 20;
+std::atomic<AtomicWriteHook> write_hook{nullptr};
+
+bool write_all(int fd, std::string_view bytes, const char* temp, uint64_t before, std::string& error) {
     size_t done = 0;
     while (done < bytes.size()) {
-        ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        AtomicWriteHook hook = write_hook.load();
+        if (temp && hook && !hook(temp, before + done)) {
+            error = std::string("write failed: ") + std::strerror(ENOSPC);
+            return false;
+        }
+        ssize_t n = ::write(fd, bytes.data() + done, std::min(bytes.size() - done, kWriteChunk));
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) {
             error = errno_text("write failed");
@@ -31,6 +43,89 @@ bool write_all(int fd, std::string_view bytes, std::string& error) {
 // A large output handed to the disk as it grows, so that the final fsync does not wait
 // for all of it at once and dirty pages do not pile up.
 constexpr uint64_t kEarlyFlushBytes = 8 << 20;
+
+// Temporary files in progress, for the signal handler: a fixed table of pointers to their
+// paths, so that the handler only reads memory that is always there, and calls nothing
+// but unlink (async-signal-safe). A slot is filled and emptied with the signals blocked in
+// the calling thread. An output with many files (a document and the images copied beside
+// it) holds one slot per file until it commits.
+constexpr int kSlots = 1 << 14;
+std::atomic<char*> slots[kSlots];
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void remove_temporaries_and_reraise(int sig) {
+    for (std::atomic<char*>& s : slots)
+        if (char* path = s.load()) ::unlink(path);
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+void install_handlers() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        for (int sig : kSignals) {
+            struct sigaction old {};
+            if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;  // nohup keeps it ignored
+            struct sigaction sa {};
+            sa.sa_handler = remove_temporaries_and_reraise;
+            sigemptyset(&sa.sa_mask);
+            for (int other : kSignals) sigaddset(&sa.sa_mask, other);
+            ::sigaction(sig, &sa, nullptr);
+        }
+    });
+}
+
+class SignalsBlocked {
+public:
+    SignalsBlocked() {
+        sigset_t set;
+        sigemptyset(&set);
+        for (int sig : kSignals) sigaddset(&set, sig);
+        ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+    }
+    ~SignalsBlocked() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+    SignalsBlocked(const SignalsBlocked&) = delete;
+    SignalsBlocked& operator=(const SignalsBlocked&) = delete;
+
+private:
+    sigset_t old_;
+};
+
+// mkstemp and the slot together, so that no signal falls between them. -1 when every
+// slot is taken or the file cannot be made (errno says which).
+int create_temporary(std::string& pattern, int& slot) {
+    char* path = ::strdup(pattern.c_str());
+    if (!path) return -1;
+    SignalsBlocked blocked;
+    slot = -1;
+    for (int i = 0; i < kSlots; ++i)
+        if (!slots[i].load()) {
+            slot = i;
+            break;
+        }
+    int fd = slot < 0 ? (errno = EMFILE, -1) : ::mkstemp(path);
+    if (fd < 0) {
+        int saved = errno;
+        std::free(path);
+        slot = -1;
+        errno = saved;
+        return -1;
+    }
+    pattern = path;
+    slots[slot].store(path);
+    return fd;
+}
+
+// Renames (or, with `to` null, removes) the temporary file and empties its slot.
+int finish_temporary(const std::string& temp, const char* to, int& slot) {
+    SignalsBlocked blocked;
+    int rc = to ? ::rename(temp.c_str(), to) : ::unlink(temp.c_str());
+    int saved = errno;
+    if (slot >= 0) std::free(slots[slot].exchange(nullptr));
+    slot = -1;
+    errno = saved;
+    return rc;
+}
 
 }  // namespace
 
@@ -63,10 +158,11 @@ bool AtomicFileWriter::open(const std::string& target, std::string& error) {
         return true;
     }
 
+    install_handlers();
     std::filesystem::path path(target);
     std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
     std::string pattern = (dir / ("." + path.filename().string() + ".shrt-XXXXXX")).string();
-    fd_ = ::mkstemp(pattern.data());
+    fd_ = create_temporary(pattern, slot_);
     if (fd_ < 0) {
         error = "cannot create a file in " + dir.string() + ": " + std::strerror(errno);
         return false;
@@ -91,10 +187,10 @@ bool AtomicFileWriter::write(std::string_view bytes, std::string& error) {
         error = "write failed: not open";
         return false;
     }
-    if (!write_all(fd_, bytes, error)) return false;
+    if (!write_all(fd_, bytes, temporary_.empty() ? nullptr : temporary_.c_str(), written_, error)) return false;
     written_ += bytes.size();
     if (!temporary_.empty() && written_ - flushed_ >= kEarlyFlushBytes) {
-        // Only a hint: the fsync of commit() is what guarantees the bytes.
+        // Only a hint: the fsync of finish() is what guarantees the bytes.
         (void)::sync_file_range(fd_, static_cast<off_t>(flushed_), static_cast<off_t>(written_ - flushed_),
                                 SYNC_FILE_RANGE_WRITE);
         flushed_ = written_;
@@ -102,7 +198,7 @@ bool AtomicFileWriter::write(std::string_view bytes, std::string& error) {
     return true;
 }
 
-bool AtomicFileWriter::commit(std::string& error) {
+bool AtomicFileWriter::finish(std::string& error) {
     if (fd_ < 0) {
         error = "write failed: not open";
         return false;
@@ -117,30 +213,44 @@ bool AtomicFileWriter::commit(std::string& error) {
         ok = false;
     }
     fd_ = -1;
-    if (ok && !temporary_.empty() && ::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    if (!ok) abort();
+    return ok;
+}
+
+bool AtomicFileWriter::rename(std::string& error) {
+    if (temporary_.empty()) return true;  // written directly, or already in place
+    bool ok = finish_temporary(temporary_, target_.c_str(), slot_) == 0;
+    if (!ok) {
         error = errno_text("cannot rename into place");
-        ok = false;
+        finish_temporary(temporary_, nullptr, slot_);
     }
-    if (!ok && !temporary_.empty()) ::unlink(temporary_.c_str());
     temporary_.clear();
     return ok;
 }
 
+bool AtomicFileWriter::commit(std::string& error) { return finish(error) && rename(error); }
+
 void AtomicFileWriter::abort() {
     if (fd_ >= 0 && owns_fd_) ::close(fd_);
     fd_ = -1;
-    if (!temporary_.empty()) ::unlink(temporary_.c_str());
+    if (!temporary_.empty()) finish_temporary(temporary_, nullptr, slot_);
     temporary_.clear();
 }
 
+bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std::string& error) {
+    return writer_.open(target, error) && writer_.write(bytes, error) && writer_.finish(error);
+}
+
 bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error) {
-    AtomicFileWriter out;
-    return out.open(target, error) && out.write(bytes, error) && out.commit(error);
+    AtomicFile file;
+    return file.prepare(target, bytes, error) && file.commit(error);
 }
 
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code ec;
     return std::filesystem::equivalent(a, b, ec) && !ec;
 }
+
+void set_atomic_write_hook(AtomicWriteHook hook) { write_hook.store(hook); }
 
 }  // namespace shrt

@@ -26,16 +26,35 @@ public:
     bool open(const std::string& target, std::string& error);
     bool write(std::string_view bytes, std::string& error) override;
     // Flushes to disk and renames into place; on failure the temporary file is removed and
-    // the target left as it was.
+    // the target left as it was. finish() then rename() do the same in two steps, so that
+    // several files can be written before any of them appears.
     bool commit(std::string& error);
+    bool finish(std::string& error);
+    bool rename(std::string& error);
     void abort();
 
 private:
     std::string target_;
     std::string temporary_;  // empty when writing directly
+    int slot_ = -1;          // the temporary file's place among those a signal removes
     int fd_ = -1;
     bool owns_fd_ = false;
     uint64_t written_ = 0, flushed_ = 0;  // bytes written, and handed to the disk early
+};
+
+// An output in two steps, for bytes already whole: prepare() writes them to a temporary
+// file beside the target (synced and closed), commit() renames it into place.
+//
+// Every temporary file is removed when its writer goes uncommitted, and also when SIGINT,
+// SIGTERM or SIGHUP arrives while it exists (the handler then lets the signal end the
+// process as it would have).
+class AtomicFile {
+public:
+    bool prepare(const std::string& target, std::string_view bytes, std::string& error);
+    bool commit(std::string& error) { return writer_.rename(error); }
+
+private:
+    AtomicFileWriter writer_;
 };
 
 // The same, for bytes already whole.
@@ -43,5 +62,11 @@ bool write_file_atomically(const std::string& target, std::string_view bytes, st
 
 // True when both paths name the same existing file (after links).
 bool same_file(const std::string& a, const std::string& b);
+
+// For tests only: called before each write into a temporary file with its path and the
+// bytes written so far; returning false fails that write as a full disk would. Null (the
+// default) for none.
+using AtomicWriteHook = bool (*)(const char* temp_path, size_t written);
+void set_atomic_write_hook(AtomicWriteHook hook);
 
 }  // namespace shrt

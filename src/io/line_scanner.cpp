@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "io/asset_kind.hpp"
+
 namespace shrt {
 
 bool scan_lines(const ByteSource& source, const std::function<void(std::string_view, uint64_t)>& line,
@@ -30,11 +32,25 @@ bool scan_lines(const ByteSource& source, const std::function<void(std::string_v
         }
         carry.append(part);
     };
+    // A NUL byte in a line: binary data, or UTF-16 text without a byte-order mark.
+    auto has_nul = [&](std::string_view part) {
+        if (part.find('\0') == std::string_view::npos) return false;
+        error = "line " + std::to_string(number + 1) + ": NUL byte: binary data, not OBJ text";
+        return true;
+    };
     for (uint64_t at = 0; at < source.size(); at += kChunk) {
         if (!source.read(at, std::min(kChunk, source.size() - at), chunk, error)) return false;
         std::string_view view(chunk);
         size_t start = 0;
-        for (size_t nl = view.find('\n'); nl != std::string_view::npos; nl = view.find('\n', start)) {
+        if (at == 0) {
+            if (std::string_view bom = utf16_byte_order_mark(view); !bom.empty()) {
+                error = "UTF-16 text (byte-order mark " + std::string(bom) + "); OBJ must be ASCII or UTF-8";
+                return false;
+            }
+            if (view.substr(0, 3) == "\xEF\xBB\xBF") start = 3;  // a UTF-8 byte-order mark is not a statement
+        }
+        for (size_t nl = view.find('\n', start); nl != std::string_view::npos; nl = view.find('\n', start)) {
+            if (has_nul(view.substr(start, nl - start))) return false;
             // Most lines lie within one chunk: handed on without a copy.
             if (carry.empty() && !too_long && nl - start <= max_length) {
                 ++number;
@@ -45,6 +61,7 @@ bool scan_lines(const ByteSource& source, const std::function<void(std::string_v
             }
             start = nl + 1;
         }
+        if (has_nul(view.substr(start))) return false;
         keep(view.substr(start));
     }
     if (!carry.empty() || too_long) end_line();

@@ -161,6 +161,14 @@ private:
                  " components, " + role_name(role) + " needs " + std::to_string(expected_components(role)));
             return std::nullopt;
         }
+        // NaN or infinity cannot be transformed into anything meaningful, nor bounded by
+        // min/max: the input is refused, as lint's non-finite check reports it.
+        for (size_t i = 0; i < data->values.size(); ++i)
+            if (!std::isfinite(data->values[i])) {
+                fail(where + ": " + accessor_label(source) + " element " + std::to_string(i / data->components) +
+                     " holds NaN or infinity, which cannot be baked");
+                return std::nullopt;
+            }
         size_t skipped = 0;
         switch (role) {
             case Role::position: transform_positions(t, data->values); break;
@@ -238,7 +246,11 @@ private:
 
     // Under a negative determinant every face turns inside out: reverse it in the data.
     bool reverse_faces(json& prim, std::optional<size_t> position, const std::string& where) {
-        const int mode = prim.value("mode", kModeTriangles);
+        auto mode_it = prim.find("mode");
+        if (mode_it != prim.end() && !mode_it->is_number_integer()) return fail(where + ".mode: not an integer");
+        const int mode = mode_it == prim.end()
+                             ? kModeTriangles
+                             : static_cast<int>(std::clamp<int64_t>(mode_it->get<int64_t>(), -1, 1 << 20));
         if (!is_triangle_mode(mode)) return true;
         std::vector<uint32_t> order;
         std::optional<size_t> indices;

@@ -139,13 +139,13 @@ private:
 
 }  // namespace
 
-std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy) {
+std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy, std::string& error) {
     std::vector<Finding> findings;
     ObjLinter linter(policy, findings);
-    std::string error;
-    scan_lines(
-        source, [&](std::string_view line, uint64_t number) { linter.line(line, number); },
-        [&](uint64_t number) { linter.overlong(number, kMaxLineLength); }, error);
+    if (!scan_lines(
+            source, [&](std::string_view line, uint64_t number) { linter.line(line, number); },
+            [&](uint64_t number) { linter.overlong(number, kMaxLineLength); }, error))
+        return {};
     linter.finish();
     return findings;
 }

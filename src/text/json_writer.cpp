@@ -15,8 +15,10 @@ void append_json_string(std::string& out, std::string_view text) {
         auto u = static_cast<unsigned char>(c);
         return u < 0x20 || u == '"' || u == '\\' || u >= 0x80;
     });
-    if (!plain) {  // nlohmann's escaper, which also checks UTF-8
-        out += nlohmann::ordered_json(std::string(text)).dump();
+    if (!plain) {
+        // nlohmann's escaper; bytes that are not UTF-8 (in a file name, or quoted from an
+        // OBJ line in a message) become U+FFFD, so the output stays valid JSON.
+        out += nlohmann::ordered_json(std::string(text)).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
         return;
     }
     out += '"';

@@ -44,7 +44,7 @@ json resolved(const NodeTable& t) {
 // "table: ..." or "error: ..." from either loader.
 std::string through_node_table(const std::string& text) {
     std::string error;
-    std::optional<LoadedNodes> n = load_node_table(*memory_source(text), LoadOptions{}, error);
+    std::optional<LoadedNodes> n = load_node_table(*memory_source(text), "mem", LoadOptions{}, error);
     return n ? "table: " + resolved(n->table).dump() : "error: " + error;
 }
 std::string through_document(const std::string& text) {
