@@ -3,18 +3,19 @@
 #   matrix_text  matrix text parser (decompose's input), round trip and decomposition
 #   lint_obj     the OBJ scanner of lint
 #   commands     inspect, lint, rewrite and bake on one asset, outputs saved to a scratch folder
-# The streaming OBJ rewriter (src/obj/) gets its target here as obj_rewrite.cpp, with seeds
-# in seeds/obj_rewrite/ and a line in `shrt_fuzz_targets` below; tests/fuzz/run picks it up.
+#   obj_rewrite  the streamed OBJ rewriter of apply, chunked on two threads against whole
+# A new target: NAME.cpp, seeds in seeds/NAME/ and a word in `shrt_fuzz_targets` below;
+# tests/fuzz/run and .ci/run pick it up.
 #
 # With SHRT_FUZZ (clang only; preset `fuzz`) each target is a libFuzzer binary fuzz_NAME.
 # In every other build each is linked with replay_main.cpp as fuzz_replay_NAME, and ctest
 # runs it over the seeds and the regression corpus (regressions/NAME/: every input that
 # once crashed, hung or leaked).
-set(shrt_fuzz_targets gltf_load matrix_text lint_obj commands)
+set(shrt_fuzz_targets gltf_load matrix_text lint_obj commands obj_rewrite)
 
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(shrt_fuzz_support STATIC fuzz_support.cpp)
-target_link_libraries(shrt_fuzz_support PUBLIC shrt_report)
+target_link_libraries(shrt_fuzz_support PUBLIC shrt_report shrt_obj)
 
 foreach(target IN LISTS shrt_fuzz_targets)
   if(SHRT_FUZZ)

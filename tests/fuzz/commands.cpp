@@ -46,7 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                        inspect_nodes(node_table_from_json(loaded->json), inspect, error), std::nullopt, error};
     for (InspectFormat format : {InspectFormat::text, InspectFormat::json, InspectFormat::jsonl, InspectFormat::csv}) {
         OutputBuffer text;  // held in memory, not written anywhere
-        InspectReport report(InspectOutput{inspect.convention, true, 6, format}, text);
+        const InspectOutput settings{inspect.convention, true, 6, format};  // the report keeps a reference
+        InspectReport report(settings, text);
         report.begin();
         if (report.fits(file)) report.add(file);
         report.finish();
