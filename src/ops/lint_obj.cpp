@@ -177,12 +177,10 @@ std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy
         }
         carry.append(from, start, count);
     };
-    // A NUL byte in the part of a line about to be kept: binary data, or UTF-16 text
-    // without a byte-order mark.
-    auto has_nul = [&](const std::string& from, size_t start, size_t count) {
-        if (from.find('\0', start) >= start + count) return false;
+    // A NUL byte: binary data, or UTF-16 text without a byte-order mark.
+    auto not_text = [&] {
         error = "line " + std::to_string(number + 1) + ": NUL byte: binary data, not OBJ text";
-        return true;
+        return std::vector<Finding>{};
     };
     for (uint64_t at = 0; at < source.size(); at += kChunk) {
         if (!source.read(at, std::min(kChunk, source.size() - at), chunk, error)) return {};
@@ -194,13 +192,15 @@ std::vector<Finding> lint_obj(const ByteSource& source, const LintPolicy& policy
             }
             if (chunk.rfind("\xEF\xBB\xBF", 0) == 0) start = 3;  // a UTF-8 byte-order mark is not a statement
         }
+        // The chunk's first NUL, if any, lies in the line being read once a line ends after it.
+        const size_t nul = chunk.find('\0', start);
         for (size_t nl = chunk.find('\n', start); nl != std::string::npos; nl = chunk.find('\n', start)) {
-            if (has_nul(chunk, start, nl - start)) return {};
+            if (nul < nl) return not_text();
             keep(chunk, start, nl - start);
             end_line();
             start = nl + 1;
         }
-        if (has_nul(chunk, start, chunk.size() - start)) return {};
+        if (nul != std::string::npos) return not_text();
         keep(chunk, start, chunk.size() - start);
     }
     if (!carry.empty() || too_long) end_line();

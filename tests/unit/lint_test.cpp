@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <ctime>
 
 #include "gltf/uri.hpp"
 #include "ops/lint_checks.hpp"
@@ -216,6 +217,18 @@ TEST(Lint, ObjThatIsNotTextIsUnreadable) {
     std::string far = "v 0 0 0\n" + std::string((1 << 20) + 5, '#') + "\n\n" + std::string(1, '\0');
     EXPECT_TRUE(lint_obj(*memory_source(far), LintPolicy(), error).empty());
     EXPECT_EQ(error, "line 4: NUL byte: binary data, not OBJ text");  // found in the second chunk read
+}
+
+// The search for NUL bytes is once per chunk read, not once per line to the chunk's end:
+// 32 MiB of short lines took 24 s of CPU that way, and takes well under 1 s (a few under
+// the sanitizers).
+TEST(Lint, ObjNulSearchIsLinear) {
+    std::string obj;
+    obj.reserve(32u << 20);
+    while (obj.size() < (32u << 20)) obj += "v 0 0 0\n";
+    const std::clock_t start = std::clock();
+    EXPECT_TRUE(lint_obj_text(obj).empty());
+    EXPECT_LT(double(std::clock() - start) / CLOCKS_PER_SEC, 10.0);
 }
 
 // The UTF-8 byte-order mark is not part of the first statement, whose vertex still counts.
