@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <mutex>
 
 namespace shrt {
 namespace {
@@ -47,26 +46,34 @@ constexpr int kSlots = 1 << 14;
 std::atomic<char*> slots[kSlots];
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
+// What each signal did before shrt's handler took it over (SIG_DFL for the command line;
+// a fuzzer's or an embedding program's own handler otherwise): after the temporary files
+// are gone, that disposition is restored and the signal raised again, so it does what it
+// would have done (the default ends the process by that signal).
+struct sigaction previous[NSIG];
+
 extern "C" void remove_temporaries_and_reraise(int sig) {
     for (std::atomic<char*>& s : slots)
         if (char* path = s.load()) ::unlink(path);
-    ::signal(sig, SIG_DFL);
-    ::raise(sig);
+    ::sigaction(sig, &previous[sig], nullptr);
+    ::raise(sig);  // delivered when this handler returns (the signal is blocked until then)
 }
 
+// Called before each temporary file is made, with the signals blocked: takes over each
+// signal unless it is ignored (as under nohup) or already ours.
 void install_handlers() {
-    static std::once_flag once;
-    std::call_once(once, [] {
-        for (int sig : kSignals) {
-            struct sigaction old {};
-            if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;  // nohup keeps it ignored
-            struct sigaction sa {};
-            sa.sa_handler = remove_temporaries_and_reraise;
-            sigemptyset(&sa.sa_mask);
-            for (int other : kSignals) sigaddset(&sa.sa_mask, other);
-            ::sigaction(sig, &sa, nullptr);
-        }
-    });
+    for (int sig : kSignals) {
+        struct sigaction current {};
+        if (::sigaction(sig, nullptr, &current) != 0 || current.sa_handler == SIG_IGN ||
+            current.sa_handler == remove_temporaries_and_reraise)
+            continue;
+        previous[sig] = current;
+        struct sigaction sa {};
+        sa.sa_handler = remove_temporaries_and_reraise;
+        sigemptyset(&sa.sa_mask);
+        for (int other : kSignals) sigaddset(&sa.sa_mask, other);
+        ::sigaction(sig, &sa, nullptr);
+    }
 }
 
 class SignalsBlocked {
@@ -89,6 +96,7 @@ int create_temporary(std::string& pattern, int& slot) {
     char* path = ::strdup(pattern.c_str());
     if (!path) return -1;
     SignalsBlocked blocked;
+    install_handlers();
     slot = -1;
     for (int i = 0; i < kSlots; ++i)
         if (!slots[i].load()) {
@@ -150,7 +158,6 @@ bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std:
         return ok;
     }
 
-    install_handlers();
     std::filesystem::path path(target);
     std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
     std::string pattern = (dir / ("." + path.filename().string() + ".shrt-XXXXXX")).string();

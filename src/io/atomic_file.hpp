@@ -11,7 +11,8 @@ namespace shrt {
 // appears: prepare() writes the bytes to a temporary file beside the target (synced and
 // closed), commit() renames it into place. An uncommitted temporary file is removed when
 // the object goes, and also when SIGINT, SIGTERM or SIGHUP arrives while it exists (the
-// handler then lets the signal end the process as it would have).
+// handler then lets the signal do what it did before: end the process, by default, or
+// run the handler the program had installed).
 //
 // "-" is standard output, and a target that exists and is not a regular file (a device,
 // a FIFO) is written to directly, in prepare(): neither can be replaced.

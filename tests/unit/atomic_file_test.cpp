@@ -130,6 +130,37 @@ TEST(AtomicFile, ManyFilesPreparedAtOnce) {
     fs::remove_all(dir);
 }
 
+// A handler the program had for the signal still runs, after the temporary file is gone.
+extern "C" void exit_42(int) { ::_exit(42); }
+
+TEST(AtomicFile, SignalReachesTheProgramsOwnHandler) {
+    fs::path dir = fresh_dir("atomic-chain");
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        ::close(fds[0]);
+        ::signal(SIGTERM, exit_42);
+        hook_pipe = fds[1];
+        set_atomic_write_hook(announce_and_wait);
+        std::string error;
+        write_file_atomically((dir / "out.txt").string(), "bytes", error);
+        ::_exit(0);
+    }
+    ::close(fds[1]);
+    char temp[4096] = {};
+    ASSERT_GT(::read(fds[0], temp, sizeof temp - 1), 0);
+    ::close(fds[0]);
+    ASSERT_EQ(::kill(child, SIGTERM), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 42) << "status " << status;
+    EXPECT_FALSE(fs::exists(temp)) << temp;
+    EXPECT_EQ(entries(dir), 0u);
+    fs::remove_all(dir);
+}
+
 // A GLB written as .gltf into another folder is three files, OUT.bin, its image (copied)
 // and OUT.gltf: when one cannot be written, none appears or changes, and no temporary file
 // is left.
