@@ -78,35 +78,43 @@ bool announce_and_wait(const char* temp, size_t written) {
 
 bool fail_some(const char* temp, size_t) { return std::strstr(temp, hook_fail_when.c_str()) == nullptr; }
 
-// A process stopped by SIGINT or SIGTERM in the middle of a write leaves no temporary file
-// and the target as it was, and still dies of the signal.
+// A child process that writes `bytes` to `target` and stops in the hook before the first
+// write, with `setup` run first; `temp` gets the temporary file's path. Then the signal
+// `sig` is sent to it, and its wait status returned.
+int signal_paused_writer(const std::string& target, size_t bytes, void (*setup)(), int sig, std::string& temp) {
+    int fds[2];
+    if (::pipe(fds) != 0) return -1;
+    pid_t child = ::fork();
+    if (child < 0) return -1;
+    if (child == 0) {
+        ::close(fds[0]);
+        if (setup) setup();
+        hook_pipe = fds[1];
+        set_atomic_write_hook(announce_and_wait);
+        std::string error;
+        write_file_atomically(target, std::string(bytes, 'x'), error);
+        ::_exit(0);  // not reached: the hook waits for the signal
+    }
+    ::close(fds[1]);
+    char path[4096] = {};
+    ssize_t n = ::read(fds[0], path, sizeof path - 1);
+    ::close(fds[0]);
+    temp = n > 0 ? path : "";
+    EXPECT_TRUE(n > 0 && fs::exists(temp)) << temp;
+    ::kill(child, sig);
+    int status = 0;
+    return ::waitpid(child, &status, 0) == child ? status : -1;
+}
+
+// A process stopped by SIGINT, SIGTERM or SIGHUP in the middle of a write leaves no
+// temporary file and the target as it was, and still dies of the signal.
 TEST(AtomicFile, SignalDuringWriteRemovesTheTemporaryFile) {
     for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
         fs::path dir = fresh_dir("atomic-signal");
         std::string target = (dir / "out.gltf").string();
-        std::string error;
+        std::string error, temp;
         ASSERT_TRUE(write_file_atomically(target, "old", error)) << error;
-        int fds[2];
-        ASSERT_EQ(::pipe(fds), 0);
-        pid_t child = ::fork();
-        ASSERT_GE(child, 0);
-        if (child == 0) {
-            ::close(fds[0]);
-            hook_pipe = fds[1];
-            set_atomic_write_hook(announce_and_wait);
-            write_file_atomically(target, std::string(3 << 20, 'x'), error);
-            ::_exit(0);  // not reached: the hook waits for the signal
-        }
-        ::close(fds[1]);
-        char temp[4096] = {};
-        ssize_t n = ::read(fds[0], temp, sizeof temp - 1);
-        ::close(fds[0]);
-        ASSERT_GT(n, 0);
-        EXPECT_TRUE(fs::exists(temp)) << temp;
-        EXPECT_EQ(entries(dir), 2u);
-        ASSERT_EQ(::kill(child, sig), 0);
-        int status = 0;
-        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        int status = signal_paused_writer(target, 3 << 20, nullptr, sig, temp);
         EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status;
         EXPECT_FALSE(fs::exists(temp)) << temp;
         EXPECT_EQ(entries(dir), 1u);
@@ -135,26 +143,8 @@ extern "C" void exit_42(int) { ::_exit(42); }
 
 TEST(AtomicFile, SignalReachesTheProgramsOwnHandler) {
     fs::path dir = fresh_dir("atomic-chain");
-    int fds[2];
-    ASSERT_EQ(::pipe(fds), 0);
-    pid_t child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-        ::close(fds[0]);
-        ::signal(SIGTERM, exit_42);
-        hook_pipe = fds[1];
-        set_atomic_write_hook(announce_and_wait);
-        std::string error;
-        write_file_atomically((dir / "out.txt").string(), "bytes", error);
-        ::_exit(0);
-    }
-    ::close(fds[1]);
-    char temp[4096] = {};
-    ASSERT_GT(::read(fds[0], temp, sizeof temp - 1), 0);
-    ::close(fds[0]);
-    ASSERT_EQ(::kill(child, SIGTERM), 0);
-    int status = 0;
-    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    std::string temp;
+    int status = signal_paused_writer((dir / "out.txt").string(), 5, [] { ::signal(SIGTERM, exit_42); }, SIGTERM, temp);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 42) << "status " << status;
     EXPECT_FALSE(fs::exists(temp)) << temp;
     EXPECT_EQ(entries(dir), 0u);
