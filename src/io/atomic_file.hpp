@@ -46,8 +46,8 @@ private:
 // file beside the target (synced and closed), commit() renames it into place.
 //
 // Every temporary file is removed when its writer goes uncommitted, and also when SIGINT,
-// SIGTERM or SIGHUP arrives while it exists (the handler then lets the signal end the
-// process as it would have).
+// SIGTERM or SIGHUP arrives while it exists (the handler then lets the signal do what it
+// did before: end the process, by default, or run the handler the program had installed).
 class AtomicFile {
 public:
     bool prepare(const std::string& target, std::string_view bytes, std::string& error);

@@ -218,6 +218,7 @@ TEST(Lint, ObjThatIsNotTextIsUnreadable) {
     EXPECT_EQ(error, "line 4: NUL byte: binary data, not OBJ text");  // found in the second chunk read
 }
 
+
 // The UTF-8 byte-order mark is not part of the first statement, whose vertex still counts.
 TEST(Lint, ObjWithUtf8ByteOrderMark) {
     EXPECT_TRUE(lint_obj_text("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").empty());
