@@ -1,5 +1,7 @@
 #include "cli/output_options.hpp"
 
+#include <algorithm>
+
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "gltf/resources.hpp"
@@ -76,6 +78,12 @@ int OutputWriter::write(const Document& doc, const std::string& input, std::vect
 
 void OutputWriter::record(const std::string& output, std::vector<std::string> inputs) {
     rules_.push_back({output, std::move(inputs)});
+}
+
+int OutputWriter::for_each(const std::vector<std::string>& inputs, const std::function<int(const std::string&)>& one) {
+    int status = exit_ok;
+    for (const std::string& input : inputs) status = std::max(status, one(input));
+    return finish(status);
 }
 
 int OutputWriter::finish(int status) {

@@ -3,6 +3,7 @@
 // of everything the outputs were made from.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ public:
     // Writes the depfile when one was asked for and `status` is success; returns the
     // status, raised to exit_write_failed if the depfile cannot be written.
     int finish(int status);
+    // one(input) for every input, then finish() with the highest status met.
+    int for_each(const std::vector<std::string>& inputs, const std::function<int(const std::string&)>& one);
 
 private:
     const OutputArgs& args_;

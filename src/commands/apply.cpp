@@ -186,9 +186,7 @@ int run_apply(const ApplyArgs& args) {
     // Each worker holds chunks in memory: their number bounds the memory used.
     plan.obj.chunks.threads = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
     OutputWriter outputs(args.out);
-    int status = exit_ok;
-    for (const std::string& file : args.files) status = std::max(status, apply_one(file, args, plan, outputs));
-    return outputs.finish(status);
+    return outputs.for_each(args.files, [&](const std::string& file) { return apply_one(file, args, plan, outputs); });
 }
 
 }  // namespace

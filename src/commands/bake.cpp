@@ -62,16 +62,16 @@ int run_bake(const BakeArgs& args) {
         options.scene = std::stoi(args.scene);  // checked by the option's validator
     }
     OutputWriter outputs(args.output);
-    int status = exit_ok;
     json report = json::array();
-    for (const std::string& file : args.files) status = std::max(status, bake_one(file, args, options, report, outputs));
+    const int status =
+        outputs.for_each(args.files, [&](const std::string& file) { return bake_one(file, args, options, report, outputs); });
     if (!args.report.empty()) {
         json doc;
         doc["shrt"] = SHRT_VERSION;
         doc["files"] = std::move(report);
         std::cout << dump_json(doc, 2) << '\n';
     }
-    return outputs.finish(status);
+    return status;
 }
 
 }  // namespace

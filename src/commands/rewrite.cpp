@@ -56,9 +56,7 @@ int run_rewrite(const RewriteArgs& args) {
     options.convention = resolve_convention(args.convention);
 
     OutputWriter outputs(args.output);
-    int status = exit_ok;
-    for (const std::string& file : args.files) status = std::max(status, rewrite_one(file, args, options, outputs));
-    return outputs.finish(status);
+    return outputs.for_each(args.files, [&](const std::string& file) { return rewrite_one(file, args, options, outputs); });
 }
 
 }  // namespace
