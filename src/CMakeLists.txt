@@ -55,6 +55,7 @@ add_library(shrt_gltf STATIC
   gltf/data_references.cpp
   gltf/document.cpp
   gltf/glb.cpp
+  gltf/held_buffer.cpp
   gltf/input_kind.cpp
   gltf/node_graph.cpp
   gltf/load_node_table.cpp

@@ -11,6 +11,14 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+// doc[key] without copying it (json::value() would, on every accessor read): an empty
+// array when absent.
+const json& member_array(const json& doc, const char* key) {
+    static const json empty = json::array();
+    auto it = doc.find(key);
+    return it == doc.end() ? empty : *it;
+}
+
 // Reads a non-negative integer member; `fallback` when absent.
 bool member_uint(const json& obj, const char* key, uint64_t fallback, uint64_t& out, const std::string& where,
                  std::string& error) {
@@ -61,7 +69,7 @@ double decode(const unsigned char* p, int type, bool normalized) {
 // The bytes [offset, offset + length) of bufferView `view`, or an error.
 const unsigned char* view_bytes(const Document& doc, BufferCache& buffers, uint64_t view, uint64_t& stride,
                                 uint64_t& view_length, const std::string& where, std::string& error) {
-    const json& views = doc.json.value("bufferViews", json::array());
+    const json& views = member_array(doc.json, "bufferViews");
     if (!views.is_array() || view >= views.size() || !views[view].is_object()) {
         error = where + ": bufferView " + std::to_string(view) + " does not exist";
         return nullptr;
@@ -85,7 +93,7 @@ const unsigned char* view_bytes(const Document& doc, BufferCache& buffers, uint6
                 std::to_string(buffer_count) + ")";
         return nullptr;
     }
-    const std::string* bytes = buffers.get(buffer, error);
+    const std::optional<std::string_view> bytes = buffers.get(buffer, error);
     if (!bytes) return nullptr;
     if (offset > bytes->size() || length > bytes->size() - offset) {
         error = vwhere + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
@@ -130,16 +138,38 @@ bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uin
 
 }  // namespace
 
-const std::string* BufferCache::get(size_t index, std::string& error) {
+std::optional<std::string_view> BufferCache::get(size_t index, std::string& error) {
     // Bytes an operation holds are used where they are; checked like any other buffer.
-    if (doc_.held_buffers.count(index)) return held_buffer(doc_, index, error);
+    if (doc_.held_buffers.count(index)) {
+        const HeldBuffer* held = held_buffer(doc_, index, error);
+        if (!held) return std::nullopt;
+        return held->bytes();
+    }
     if (index >= buffers_.size()) buffers_.resize(index + 1);
     if (!buffers_[index]) {
         std::optional<std::string> bytes = load_buffer(doc_, index, error);
-        if (!bytes) return nullptr;
-        buffers_[index] = std::move(*bytes);
+        if (!bytes) return std::nullopt;
+        buffers_[index] = std::make_shared<const std::string>(std::move(*bytes));
     }
-    return &*buffers_[index];
+    return std::string_view(*buffers_[index]);
+}
+
+std::optional<uint64_t> BufferCache::size(size_t index, std::string& error) {
+    if (doc_.held_buffers.count(index)) {
+        const HeldBuffer* held = held_buffer(doc_, index, error);
+        if (!held) return std::nullopt;
+        return held->size();
+    }
+    const std::optional<std::string_view> bytes = get(index, error);
+    if (!bytes) return std::nullopt;
+    return bytes->size();
+}
+
+void BufferCache::share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out) const {
+    if (auto held = doc_.held_buffers.find(index); held != doc_.held_buffers.end())
+        out.append(held->second, offset, length);
+    else
+        out.append(std::string_view(*buffers_[index]).substr(offset, length), buffers_[index]);
 }
 
 int component_count(const std::string& type) {
@@ -166,7 +196,7 @@ int component_size(int component_type) {
 
 std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buffers, size_t index, std::string& error) {
     const std::string where = "accessors[" + std::to_string(index) + "]";
-    const json& list = doc.json.value("accessors", json::array());
+    const json& list = member_array(doc.json, "accessors");
     if (!list.is_array() || index >= list.size() || !list[index].is_object()) {
         error = where + ": does not exist";
         return std::nullopt;

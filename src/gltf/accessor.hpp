@@ -2,8 +2,10 @@
 // offset and stride checked against the real buffer sizes before anything is read.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gltf/document.hpp"
@@ -14,11 +16,16 @@ namespace shrt {
 class BufferCache {
 public:
     explicit BufferCache(const Document& doc) : doc_(doc) {}
-    const std::string* get(size_t index, std::string& error);
+    std::optional<std::string_view> get(size_t index, std::string& error);
+    // Appends bytes [offset, offset + length) of buffers[index], which get() returned and
+    // the caller checked the range against, to `out` without copying them.
+    // Its size, without joining a held buffer's pieces.
+    std::optional<uint64_t> size(size_t index, std::string& error);
+    void share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out) const;
 
 private:
     const Document& doc_;
-    std::vector<std::optional<std::string>> buffers_;
+    std::vector<std::shared_ptr<const std::string>> buffers_;
 };
 
 struct AccessorData {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf/glb.hpp"
+#include "gltf/held_buffer.hpp"
 #include "io/asset_kind.hpp"
 #include "io/byte_source.hpp"
 
@@ -32,9 +33,9 @@ struct Document {
     std::shared_ptr<ByteSource> source;  // the input, for a GLB's BIN chunk
     std::optional<ByteRange> bin;        // the BIN chunk in `source`, not read until needed
     bool allow_external_uris = false;
-    // Buffers an operation rebuilt in memory, by index: they replace what the source or the
-    // URI holds. One without a `uri` is written beside a .gltf output as OUTPUT_STEM.bin.
-    std::map<size_t, std::string> held_buffers;
+    // Buffers an operation rebuilt in memory, by index, as pieces of the memory they came
+    // from: they replace what the source or the URI holds. One without a `uri` is written beside a .gltf output as OUTPUT_STEM.bin.
+    std::map<size_t, HeldBuffer> held_buffers;
 };
 
 // Reads and parses the JSON (for a GLB, only its JSON chunk). Errors name what is wrong,

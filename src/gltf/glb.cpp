@@ -97,12 +97,12 @@ std::optional<GlbLayout> read_glb_layout(const ByteSource& source, std::string& 
     return layout;
 }
 
-std::string write_glb(std::string_view json, const std::string* bin) {
-    const size_t json_padded = (json.size() + 3) & ~size_t{3};
-    const size_t bin_padded = bin ? (bin->size() + 3) & ~size_t{3} : 0;
-    const size_t total = 12 + 8 + json_padded + (bin ? 8 + bin_padded : 0);
+std::string glb_head(std::string_view json, const uint64_t* bin_size) {
+    const uint64_t json_padded = (json.size() + 3) & ~uint64_t{3};
+    const uint64_t bin_padded = bin_size ? (*bin_size + 3) & ~uint64_t{3} : 0;
+    const uint64_t total = 12 + 8 + json_padded + (bin_size ? 8 + bin_padded : 0);
     std::string out;
-    out.reserve(total);
+    out.reserve(28 + json_padded);
     put32(out, kGlbMagic);
     put32(out, 2);
     put32(out, static_cast<uint32_t>(total));
@@ -110,12 +110,21 @@ std::string write_glb(std::string_view json, const std::string* bin) {
     put32(out, kChunkJson);
     out.append(json);
     out.append(json_padded - json.size(), ' ');
-    if (bin) {
+    if (bin_size) {
         put32(out, static_cast<uint32_t>(bin_padded));
         put32(out, kChunkBin);
-        out.append(*bin);
-        out.append(bin_padded - bin->size(), '\0');
     }
+    return out;
+}
+
+std::string_view glb_tail(uint64_t bin_size) { return std::string_view("\0\0\0", 3).substr(0, (4 - bin_size % 4) % 4); }
+
+std::string write_glb(std::string_view json, const std::string* bin) {
+    if (!bin) return glb_head(json, nullptr);
+    const uint64_t size = bin->size();
+    std::string out = glb_head(json, &size);
+    out += *bin;
+    out += glb_tail(size);
     return out;
 }
 

@@ -11,10 +11,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-void pad_to_4(std::string& bytes) {
-    while (bytes.size() % 4) bytes.push_back('\0');
-}
-
 json& array_member(json& doc, const char* key) {
     if (!doc.contains(key) || !doc[key].is_array()) doc[key] = json::array();
     return doc[key];
@@ -24,22 +20,22 @@ json& array_member(json& doc, const char* key) {
 
 NewBufferViews::NewBufferViews(Document& doc) : doc_(doc), buffer_(array_member(doc.json, "buffers").size()) {}
 
-size_t NewBufferViews::add(std::string_view bytes, int target, uint64_t stride) {
-    pad_to_4(bytes_);
+size_t NewBufferViews::add(std::string bytes, int target, uint64_t stride) {
+    bytes_.pad_to(4);
     json view = {{"buffer", buffer_}, {"byteOffset", bytes_.size()}, {"byteLength", bytes.size()}};
     if (stride) view["byteStride"] = stride;
     view["target"] = static_cast<uint64_t>(target);
-    bytes_ += bytes;
+    bytes_.append(std::move(bytes));
     json& views = array_member(doc_.json, "bufferViews");
     views.push_back(std::move(view));
     return views.size() - 1;
 }
 
 void NewBufferViews::finish() {
-    if (bytes_.empty()) return;
+    if (empty()) return;
     array_member(doc_.json, "buffers").push_back({{"byteLength", bytes_.size()}});
     doc_.held_buffers[buffer_] = std::move(bytes_);
-    bytes_.clear();
+    bytes_ = HeldBuffer();
 }
 
 bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
@@ -52,7 +48,7 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
         // Buffers added by the operation itself do not decide how the output stores data.
         if (!data && !doc.held_buffers.count(i)) all_data_uris = false;
     }
-    std::string packed;
+    HeldBuffer packed;
     if (doc.json.contains("bufferViews") && doc.json["bufferViews"].is_array()) {
         size_t k = 0;
         for (json& view : doc.json["bufferViews"]) {
@@ -64,36 +60,36 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
                 return false;
             }
             const size_t b = view["buffer"].get<size_t>();
-            const std::string* bytes = cache.get(b, error);
-            if (!bytes) return false;
+            const std::optional<uint64_t> size = cache.size(b, error);
+            if (!size) return false;
             if (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()) {
                 error = where + ".byteOffset: not a non-negative integer";
                 return false;
             }
             const uint64_t offset = view.value("byteOffset", uint64_t{0});
             const uint64_t length = view["byteLength"].get<uint64_t>();
-            if (offset > bytes->size() || length > bytes->size() - offset) {
+            if (offset > *size || length > *size - offset) {
                 error = where + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
-                        std::to_string(b) + " (" + std::to_string(bytes->size()) + " bytes)";
+                        std::to_string(b) + " (" + std::to_string(*size) + " bytes)";
                 return false;
             }
-            pad_to_4(packed);
+            packed.pad_to(4);
             view["buffer"] = uint64_t{0};
             if (packed.size() || view.contains("byteOffset")) view["byteOffset"] = packed.size();
-            packed.append(*bytes, offset, length);
+            cache.share(b, offset, length, packed);
         }
     }
     json first = buffers.empty() || !buffers[0].is_object() ? json::object() : buffers[0];
     first.erase("uri");
     first["byteLength"] = packed.size();
     doc.held_buffers.clear();
-    if (packed.empty()) {
+    if (packed.size() == 0) {
         doc.json.erase("buffers");
         return true;
     }
     if (all_data_uris) {
         json out = json::object();
-        out["uri"] = "data:application/octet-stream;base64," + encode_base64(packed);
+        out["uri"] = "data:application/octet-stream;base64," + encode_base64(packed.bytes());
         for (auto it = first.begin(); it != first.end(); ++it) out[it.key()] = it.value();
         buffers = json::array({out});
     } else {

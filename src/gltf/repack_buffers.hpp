@@ -19,19 +19,20 @@ class NewBufferViews {
 public:
     explicit NewBufferViews(Document& doc);
     // A bufferView holding `bytes`, 4-byte aligned; `stride` 0 leaves byteStride out.
-    size_t add(std::string_view bytes, int target, uint64_t stride = 0);
-    bool empty() const { return bytes_.empty(); }
+    size_t add(std::string bytes, int target, uint64_t stride = 0);
+    bool empty() const { return bytes_.size() == 0; }
     // Appends the buffer behind the new views (held in memory).
     void finish();
 
 private:
     Document& doc_;
     size_t buffer_;
-    std::string bytes_;
+    HeldBuffer bytes_;
 };
 
 // Every bufferView copied into buffer 0, 4-byte aligned, in view order; other buffers
-// are gone. The new buffer is held in memory, or is a data URI when every buffer was one.
+// are gone. The new buffer is held as pieces of the buffers it came from (nothing is
+// copied until it is written), or is a data URI when every buffer was one.
 // Errors name the view or buffer that could not be read. `buffers` (of this document)
 // must not be used afterwards: the buffers it holds are replaced.
 bool repack_buffers(Document& doc, BufferCache& buffers, std::string& error);

@@ -25,7 +25,7 @@ std::vector<std::filesystem::path> external_files(const Document& doc) {
     return out;
 }
 
-const std::string* held_buffer(const Document& doc, size_t index, std::string& error) {
+const HeldBuffer* held_buffer(const Document& doc, size_t index, std::string& error) {
     auto held = doc.held_buffers.find(index);
     if (held == doc.held_buffers.end()) {
         error = "buffers[" + std::to_string(index) + "]: not held in memory";
@@ -61,7 +61,7 @@ std::optional<std::string> load_buffer(const Document& doc, size_t index, std::s
                     std::to_string(held->second.size()) + " bytes held";
             return std::nullopt;
         }
-        return held->second.substr(0, length);
+        return std::string(held->second.bytes().substr(0, length));
     }
 
     std::string bytes, source;

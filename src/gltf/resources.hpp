@@ -19,7 +19,7 @@ std::optional<std::string> load_buffer(const Document& doc, size_t index, std::s
 // copy; null with `error` set when it is not held or shorter than its byteLength. A held
 // buffer longer than its byteLength is cut to it by load_buffer, not here: callers use
 // the byteLength.
-const std::string* held_buffer(const Document& doc, size_t index, std::string& error);
+const HeldBuffer* held_buffer(const Document& doc, size_t index, std::string& error);
 
 // Every file the document's buffers and images name by URI (not data URIs), in the order
 // they appear, where the sandbox allows it: what an output depends on besides the asset.

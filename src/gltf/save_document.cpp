@@ -19,8 +19,22 @@ bool same_folder(const fs::path& a, const fs::path& b) {
     return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
 }
 
+// buffers[index]'s byteLength bytes, appended to `out` (held ones without a copy).
+bool append_buffer(const Document& doc, size_t index, HeldBuffer& out, std::string& error) {
+    if (doc.held_buffers.count(index)) {
+        const HeldBuffer* held = held_buffer(doc, index, error);
+        if (!held) return false;
+        out.append(*held, 0, doc.json["buffers"][index]["byteLength"].get<uint64_t>());
+        return true;
+    }
+    std::optional<std::string> loaded = load_buffer(doc, index, error);
+    if (!loaded) return false;
+    out.append(std::move(*loaded));
+    return true;
+}
+
 // Every buffer in one, each starting 4-byte aligned; bufferViews follow.
-bool merge_buffers(const Document& doc, json& out, std::string& bin, std::string& error) {
+bool merge_buffers(const Document& doc, json& out, HeldBuffer& bin, std::string& error) {
     auto buffers = out.find("buffers");
     if (buffers == out.end() || !buffers->is_array() || buffers->empty()) {
         out.erase("buffers");
@@ -28,16 +42,9 @@ bool merge_buffers(const Document& doc, json& out, std::string& bin, std::string
     }
     std::vector<uint64_t> base;
     for (size_t i = 0; i < buffers->size(); ++i) {
-        std::optional<std::string> loaded;
-        const std::string* bytes = doc.held_buffers.count(i) ? held_buffer(doc, i, error) : nullptr;
-        if (!bytes && !doc.held_buffers.count(i) && (loaded = load_buffer(doc, i, error))) bytes = &*loaded;
-        if (!bytes) return false;
-        while (bin.size() % 4) bin.push_back('\0');
+        bin.pad_to(4);
         base.push_back(bin.size());
-        if (buffers->size() == 1)
-            bin = *bytes;  // one buffer: no offsets move
-        else
-            bin += *bytes;
+        if (!append_buffer(doc, i, bin, error)) return false;
     }
     if (out.contains("bufferViews") && out["bufferViews"].is_array()) {
         size_t k = 0;
@@ -67,7 +74,7 @@ bool merge_buffers(const Document& doc, json& out, std::string& bin, std::string
 
 struct PendingFile {
     fs::path path;
-    std::string bytes;
+    HeldBuffer bytes;
 };
 
 // External files of the input's buffers (unless merged into a GLB) and images, copied so
@@ -103,7 +110,7 @@ bool copy_external_files(const Document& doc, bool buffers_too, const fs::path& 
                 error = where + ": '" + uri + "': " + error;
                 return false;
             }
-            files.push_back({out_dir / relative, std::move(bytes)});
+            files.push_back({out_dir / relative, HeldBuffer(std::move(bytes))});
         }
     }
     return true;
@@ -136,8 +143,9 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
 
     json out = doc.json;
     std::vector<PendingFile> files;
-    std::string bin;
-    std::string document;
+    HeldBuffer bin;
+    std::vector<std::string_view> document;
+    std::string text;
 
     if (format == ContainerFormat::glb) {
         if (!merge_buffers(doc, out, bin, r.error)) {
@@ -147,17 +155,17 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     } else if ((doc.format == ContainerFormat::glb || doc.held_buffers.count(0)) && out.contains("buffers") &&
                out["buffers"].is_array() && !out["buffers"].empty() && out["buffers"][0].is_object() &&
                !out["buffers"][0].contains("uri")) {
-        std::optional<std::string> bytes = load_buffer(doc, 0, r.error);
-        if (!bytes) {
+        HeldBuffer bytes;
+        if (!append_buffer(doc, 0, bytes, r.error)) {
             r.ok = false;
             return r;
         }
         if (to_stdout) {
-            out["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(*bytes);
+            out["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(bytes.bytes());
         } else {
             std::string name = out_path.stem().string() + ".bin";
             out["buffers"][0]["uri"] = name;
-            files.push_back({out_dir / name, std::move(*bytes)});
+            files.push_back({out_dir / name, std::move(bytes)});
         }
     }
     if (moved && !copy_external_files(doc, format == ContainerFormat::gltf, out_dir, files, r.error)) {
@@ -165,16 +173,25 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         return r;
     }
 
+    std::string head;
     if (format == ContainerFormat::glb) {
-        std::string text = dump_json(out, -1, JsonZero::keep_sign);
+        text = dump_json(out, -1, JsonZero::keep_sign);
         if (20 + text.size() + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
             r.ok = false;
             r.error = "GLB output would exceed 4 GiB";
             return r;
         }
-        document = write_glb(text, bin.empty() && !out.contains("buffers") ? nullptr : &bin);
+        const uint64_t bin_size = bin.size();
+        const bool has_bin = bin_size > 0 || out.contains("buffers");
+        head = glb_head(text, has_bin ? &bin_size : nullptr);
+        document.push_back(head);
+        if (has_bin) {
+            document.insert(document.end(), bin.pieces().begin(), bin.pieces().end());
+            document.push_back(glb_tail(bin_size));
+        }
     } else {
-        document = dump_json(out, 2, JsonZero::keep_sign) + "\n";
+        text = dump_json(out, 2, JsonZero::keep_sign) + "\n";
+        document.push_back(text);
     }
 
     // Every file goes to its temporary file first; they are renamed into place only when
@@ -190,7 +207,8 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     std::vector<AtomicFile> prepared(files.size());
     for (size_t i = 0; i < files.size(); ++i) {
         fs::create_directories(files[i].path.parent_path(), ec);
-        if (!prepared[i].prepare(files[i].path.string(), files[i].bytes, r.error)) return failed(files[i].path.string());
+        if (!prepared[i].prepare(files[i].path.string(), files[i].bytes.pieces(), r.error))
+            return failed(files[i].path.string());
     }
     for (size_t i = 0; i < files.size(); ++i) {
         if (!prepared[i].commit(r.error)) return failed(files[i].path.string());

@@ -248,6 +248,25 @@ bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std:
     return writer_.open(target, error) && writer_.write(bytes, error) && writer_.finish(error);
 }
 
+bool AtomicFile::prepare(const std::string& target, const std::vector<std::string_view>& pieces, std::string& error) {
+    if (!writer_.open(target, error)) return false;
+    // Small pieces (padding, small views) are gathered so that each costs no system call.
+    constexpr size_t kGather = 1 << 18;
+    std::string gathered;
+    for (std::string_view piece : pieces) {
+        if (gathered.size() + piece.size() > kGather && !gathered.empty()) {
+            if (!writer_.write(gathered, error)) return false;
+            gathered.clear();
+        }
+        if (piece.size() >= kGather) {
+            if (!writer_.write(piece, error)) return false;
+        } else {
+            gathered += piece;
+        }
+    }
+    return (gathered.empty() || writer_.write(gathered, error)) && writer_.finish(error);
+}
+
 bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error) {
     AtomicFile file;
     return file.prepare(target, bytes, error) && file.commit(error);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/byte_stream.hpp"
 
@@ -51,6 +52,8 @@ private:
 class AtomicFile {
 public:
     bool prepare(const std::string& target, std::string_view bytes, std::string& error);
+    // The same for bytes in pieces, written in order.
+    bool prepare(const std::string& target, const std::vector<std::string_view>& pieces, std::string& error);
     bool commit(std::string& error) { return writer_.rename(error); }
 
 private:

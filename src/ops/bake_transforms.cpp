@@ -221,7 +221,7 @@ private:
             for (size_t i = 0; i < data.count; ++i) padded.replace(i * stride, element, packed, i * element, element);
             packed = std::move(padded);
         }
-        a["bufferView"] = views_.add(packed, kArrayBuffer, stride != element ? stride : 0);
+        a["bufferView"] = views_.add(std::move(packed), kArrayBuffer, stride != element ? stride : 0);
         a["componentType"] = static_cast<uint64_t>(type);
         a["count"] = data.count;
         if (bounds && data.count > 0) {

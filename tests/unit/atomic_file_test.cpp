@@ -201,6 +201,22 @@ TEST(AtomicFile, SignalReachesTheProgramsOwnHandler) {
     fs::remove_all(dir);
 }
 
+// Pieces are written in order, small ones gathered and large ones written as they are.
+TEST(AtomicFile, PreparedPiecesAreWrittenInOrder) {
+    fs::path dir = fresh_dir("atomic-pieces");
+    const std::string big(300000, 'B'), small = "s";
+    std::vector<std::string_view> pieces = {small, big, small, small, big};
+    std::string expected;
+    for (std::string_view p : pieces) expected += p;
+    AtomicFile file;
+    std::string error;
+    const std::string target = (dir / "out.bin").string();
+    ASSERT_TRUE(file.prepare(target, pieces, error)) << error;
+    ASSERT_TRUE(file.commit(error)) << error;
+    EXPECT_EQ(read_all(target), expected);
+    fs::remove_all(dir);
+}
+
 // A GLB written as .gltf into another folder is three files, OUT.bin, its image (copied)
 // and OUT.gltf: when one cannot be written, none appears or changes, and no temporary file
 // is left.

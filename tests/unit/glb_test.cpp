@@ -93,5 +93,16 @@ TEST(Glb, ChunkChecks) {
     EXPECT_EQ(error_of(ignored), "");
 }
 
+// A streamed GLB (head, BIN pieces, tail) is byte for byte the joined one.
+TEST(Glb, HeadAndTailFrameTheBinLikeWriteGlb) {
+    for (size_t n = 0; n <= 9; ++n) {
+        const std::string bin(n, 'b');
+        const uint64_t size = n;
+        EXPECT_EQ(glb_head(kJson, &size) + bin + std::string(glb_tail(size)), write_glb(kJson, &bin)) << n;
+        EXPECT_EQ((n + glb_tail(size).size()) % 4, 0u) << n;
+    }
+    EXPECT_EQ(glb_head(kJson, nullptr), write_glb(kJson, nullptr));
+}
+
 }  // namespace
 }  // namespace shrt

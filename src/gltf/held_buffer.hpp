@@ -1,0 +1,39 @@
+// The bytes of a buffer an operation rebuilt, kept as a list of pieces of memory it holds
+// alive (the input's buffers, newly encoded views, zero padding) and written out piece by
+// piece: a file-sized buffer is never joined into one string just to be written.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shrt {
+
+class HeldBuffer {
+public:
+    HeldBuffer() = default;
+    explicit HeldBuffer(std::string bytes);
+
+    // `piece` lies in memory that `owner` keeps alive (null for static memory).
+    void append(std::string_view piece, std::shared_ptr<const void> owner);
+    void append(std::string bytes);
+    // Bytes [offset, offset + length) of `from`, which must hold them.
+    void append(const HeldBuffer& from, uint64_t offset, uint64_t length);
+    // Zero bytes up to the next multiple of `alignment` (at most 8).
+    void pad_to(uint64_t alignment);
+
+    uint64_t size() const { return size_; }
+    const std::vector<std::string_view>& pieces() const { return pieces_; }
+    // All of it in one piece; joined (once) when it has several.
+    std::string_view bytes() const;
+
+private:
+    std::vector<std::string_view> pieces_;
+    std::vector<std::shared_ptr<const void>> owners_;
+    uint64_t size_ = 0;
+    mutable std::shared_ptr<const std::string> joined_;
+};
+
+}  // namespace shrt
