@@ -66,42 +66,47 @@ double decode(const unsigned char* p, int type, bool normalized) {
     }
 }
 
-// The bytes [offset, offset + length) of bufferView `view`, or an error.
-const unsigned char* view_bytes(const Document& doc, BufferCache& buffers, uint64_t view, uint64_t& stride,
-                                uint64_t& view_length, const std::string& where, std::string& error) {
+// Where bufferView `view` lies, checked against its buffer's size.
+struct ViewExtent {
+    size_t buffer = 0;
+    uint64_t offset = 0, length = 0, stride = 0;
+};
+
+bool view_extent(const Document& doc, BufferCache& buffers, uint64_t view, ViewExtent& out, const std::string& where,
+                 std::string& error) {
     const json& views = member_array(doc.json, "bufferViews");
     if (!views.is_array() || view >= views.size() || !views[view].is_object()) {
         error = where + ": bufferView " + std::to_string(view) + " does not exist";
-        return nullptr;
+        return false;
     }
     const json& v = views[view];
     const std::string vwhere = "bufferViews[" + std::to_string(view) + "]";
-    uint64_t buffer = 0, offset = 0, length = 0;
+    uint64_t buffer = 0;
     if (!member_uint(v, "buffer", UINT64_MAX, buffer, vwhere, error) ||
-        !member_uint(v, "byteOffset", 0, offset, vwhere, error) ||
-        !member_uint(v, "byteLength", UINT64_MAX, length, vwhere, error) ||
-        !member_uint(v, "byteStride", 0, stride, vwhere, error))
-        return nullptr;
-    if (buffer == UINT64_MAX || length == UINT64_MAX) {
+        !member_uint(v, "byteOffset", 0, out.offset, vwhere, error) ||
+        !member_uint(v, "byteLength", UINT64_MAX, out.length, vwhere, error) ||
+        !member_uint(v, "byteStride", 0, out.stride, vwhere, error))
+        return false;
+    if (buffer == UINT64_MAX || out.length == UINT64_MAX) {
         error = vwhere + ": buffer and byteLength are required";
-        return nullptr;
+        return false;
     }
     auto list = doc.json.find("buffers");
     const size_t buffer_count = list != doc.json.end() && list->is_array() ? list->size() : 0;
     if (buffer >= buffer_count) {
         error = vwhere + ".buffer: " + std::to_string(buffer) + " is not a buffer index (the document has " +
                 std::to_string(buffer_count) + ")";
-        return nullptr;
+        return false;
     }
-    const std::optional<std::string_view> bytes = buffers.get(buffer, error);
-    if (!bytes) return nullptr;
-    if (offset > bytes->size() || length > bytes->size() - offset) {
-        error = vwhere + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
-                std::to_string(buffer) + " (" + std::to_string(bytes->size()) + " bytes)";
-        return nullptr;
+    out.buffer = static_cast<size_t>(buffer);
+    const std::optional<uint64_t> size = buffers.size(out.buffer, error);
+    if (!size) return false;
+    if (out.offset > *size || out.length > *size - out.offset) {
+        error = vwhere + ": bytes " + std::to_string(out.offset) + " + " + std::to_string(out.length) +
+                " exceed buffer " + std::to_string(buffer) + " (" + std::to_string(*size) + " bytes)";
+        return false;
     }
-    view_length = length;
-    return reinterpret_cast<const unsigned char*>(bytes->data()) + offset;
+    return true;
 }
 
 // "count 4 × stride 12", after "byteOffset 8 + " when there is an offset.
@@ -114,11 +119,11 @@ std::string extent_text(uint64_t offset, uint64_t count, uint64_t stride) {
 bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uint64_t offset, uint64_t count,
                    int components, int type, bool normalized, std::vector<double>& out, size_t out_stride,
                    const std::vector<uint64_t>* targets, const std::string& where, std::string& error) {
-    uint64_t stride = 0, length = 0;
-    const unsigned char* base = view_bytes(doc, buffers, view, stride, length, where, error);
-    if (!base) return false;
+    ViewExtent extent;
+    if (!view_extent(doc, buffers, view, extent, where, error)) return false;
     const uint64_t element = static_cast<uint64_t>(component_size(type)) * components;
-    if (stride == 0) stride = element;
+    const uint64_t stride = extent.stride ? extent.stride : element;
+    const uint64_t length = extent.length;
     if (count == 0) return true;
     // offset + (count − 1) × stride + element <= length, without overflow.
     if (offset > length || element > length - offset ||
@@ -127,9 +132,14 @@ bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uin
                 std::to_string(length) + " bytes)";
         return false;
     }
+    std::string scratch;
+    const std::optional<std::string_view> bytes =
+        buffers.range(extent.buffer, extent.offset + offset, (count - 1) * stride + element, scratch, error);
+    if (!bytes) return false;
+    const auto* base = reinterpret_cast<const unsigned char*>(bytes->data());
     const int size = component_size(type);
     for (uint64_t i = 0; i < count; ++i) {
-        const unsigned char* p = base + offset + i * stride;
+        const unsigned char* p = base + i * stride;
         size_t row = static_cast<size_t>(targets ? (*targets)[i] : i);
         for (int c = 0; c < components; ++c) out[row * out_stride + c] = decode(p + c * size, type, normalized);
     }
@@ -138,38 +148,62 @@ bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uin
 
 }  // namespace
 
-std::optional<std::string_view> BufferCache::get(size_t index, std::string& error) {
-    // Bytes an operation holds are used where they are; checked like any other buffer.
-    if (doc_.held_buffers.count(index)) {
-        const HeldBuffer* held = held_buffer(doc_, index, error);
-        if (!held) return std::nullopt;
-        return held->bytes();
+const BufferCache::Entry* BufferCache::entry(size_t index, std::string& error) {
+    if (index >= entries_.size()) entries_.resize(index + 1);
+    Entry& e = entries_[index];
+    if (!e.located) {
+        std::optional<BufferLocation> at = locate_buffer(doc_, index, error);
+        if (!at) return nullptr;
+        e.file = std::move(at->file);
+        e.offset = at->offset;
+        e.length = at->length;
+        if (!e.file) e.bytes = std::make_shared<const std::string>(std::move(at->bytes));
+        e.located = true;
     }
-    if (index >= buffers_.size()) buffers_.resize(index + 1);
-    if (!buffers_[index]) {
-        std::optional<std::string> bytes = load_buffer(doc_, index, error);
-        if (!bytes) return std::nullopt;
-        buffers_[index] = std::make_shared<const std::string>(std::move(*bytes));
-    }
-    return std::string_view(*buffers_[index]);
+    return &e;
 }
 
 std::optional<uint64_t> BufferCache::size(size_t index, std::string& error) {
+    // Bytes an operation holds are used where they are; checked like any other buffer.
     if (doc_.held_buffers.count(index)) {
         const HeldBuffer* held = held_buffer(doc_, index, error);
         if (!held) return std::nullopt;
         return held->size();
     }
-    const std::optional<std::string_view> bytes = get(index, error);
-    if (!bytes) return std::nullopt;
-    return bytes->size();
+    const Entry* e = entry(index, error);
+    if (!e) return std::nullopt;
+    return e->length;
 }
 
-void BufferCache::share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out) const {
+std::optional<std::string_view> BufferCache::range(size_t index, uint64_t offset, uint64_t length,
+                                                   std::string& scratch, std::string& error) {
     if (auto held = doc_.held_buffers.find(index); held != doc_.held_buffers.end())
+        return held->second.bytes().substr(offset, length);
+    const Entry* e = entry(index, error);
+    if (!e) return std::nullopt;
+    if (e->bytes) return std::string_view(*e->bytes).substr(offset, length);
+    if (!e->file->read(e->offset + offset, length, scratch, error)) {
+        error = "buffers[" + std::to_string(index) + "]: " + error;
+        return std::nullopt;
+    }
+    return std::string_view(scratch);
+}
+
+bool BufferCache::share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out, std::string& error) {
+    if (auto held = doc_.held_buffers.find(index); held != doc_.held_buffers.end()) {
         out.append(held->second, offset, length);
-    else
-        out.append(std::string_view(*buffers_[index]).substr(offset, length), buffers_[index]);
+        return true;
+    }
+    const Entry* e = entry(index, error);
+    if (!e) return false;
+    if (e->bytes) {
+        out.append(std::string_view(*e->bytes).substr(offset, length), e->bytes);
+        return true;
+    }
+    std::string bytes;
+    if (!range(index, offset, length, bytes, error)) return false;
+    out.append(std::move(bytes));
+    return true;
 }
 
 int component_count(const std::string& type) {
@@ -231,10 +265,11 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
         return std::nullopt;
     }
     if (view != UINT64_MAX) {
-        uint64_t stride = 0, length = 0;
-        if (!view_bytes(doc, buffers, view, stride, length, where, error)) return std::nullopt;
+        ViewExtent extent;
+        if (!view_extent(doc, buffers, view, extent, where, error)) return std::nullopt;
+        const uint64_t length = extent.length;
         uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
-        uint64_t step = stride ? stride : element;
+        uint64_t step = extent.stride ? extent.stride : element;
         if (count > 0 && (count - 1 > length / step || offset > length)) {
             error = where + ": " + extent_text(offset, count, step) + " exceeds bufferView " + std::to_string(view) +
                     " (" + std::to_string(length) + " bytes)";

@@ -12,20 +12,33 @@
 
 namespace shrt {
 
-// Buffers of a document, each loaded the first time an accessor needs it.
+// The buffers of a document, read as accessors need them. A buffer in a file (a GLB's BIN
+// chunk, a .bin beside the asset) is read range by range, so that the bytes an operation
+// replaces are read once and never held whole; a data URI is decoded once and kept.
 class BufferCache {
 public:
     explicit BufferCache(const Document& doc) : doc_(doc) {}
-    std::optional<std::string_view> get(size_t index, std::string& error);
-    // Appends bytes [offset, offset + length) of buffers[index], which get() returned and
-    // the caller checked the range against, to `out` without copying them.
-    // Its size, without joining a held buffer's pieces.
+    // How many bytes buffers[index] has (a held buffer: all it holds), checked against
+    // what holds them.
     std::optional<uint64_t> size(size_t index, std::string& error);
-    void share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out) const;
+    // Bytes [offset, offset + length) of buffers[index], which the caller checked against
+    // size(): where they are held, or read into `scratch`.
+    std::optional<std::string_view> range(size_t index, uint64_t offset, uint64_t length, std::string& scratch,
+                                          std::string& error);
+    // The same bytes appended to `out`: shared where they are held, else read.
+    bool share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out, std::string& error);
 
 private:
+    struct Entry {
+        bool located = false;
+        std::shared_ptr<ByteSource> file;  // with `offset`; else `bytes`
+        uint64_t offset = 0, length = 0;
+        std::shared_ptr<const std::string> bytes;
+    };
+    const Entry* entry(size_t index, std::string& error);
+
     const Document& doc_;
-    std::vector<std::shared_ptr<const std::string>> buffers_;
+    std::vector<Entry> entries_;
 };
 
 struct AccessorData {

@@ -76,7 +76,7 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
             packed.pad_to(4);
             view["buffer"] = uint64_t{0};
             if (packed.size() || view.contains("byteOffset")) view["byteOffset"] = packed.size();
-            cache.share(b, offset, length, packed);
+            if (!cache.share(b, offset, length, packed, error)) return false;
         }
     }
     json first = buffers.empty() || !buffers[0].is_object() ? json::object() : buffers[0];

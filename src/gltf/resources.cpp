@@ -41,7 +41,7 @@ const HeldBuffer* held_buffer(const Document& doc, size_t index, std::string& er
     return &held->second;
 }
 
-std::optional<std::string> load_buffer(const Document& doc, size_t index, std::string& error) {
+std::optional<BufferLocation> locate_buffer(const Document& doc, size_t index, std::string& error) {
     const std::string where = "buffers[" + std::to_string(index) + "]";
     const auto& buffers = doc.json.find("buffers");
     if (buffers == doc.json.end() || !buffers->is_array() || index >= buffers->size() || !(*buffers)[index].is_object()) {
@@ -54,30 +54,22 @@ std::optional<std::string> load_buffer(const Document& doc, size_t index, std::s
         error = where + ".byteLength: missing or not a non-negative integer";
         return std::nullopt;
     }
-    const uint64_t length = length_it->get<uint64_t>();
-    if (auto held = doc.held_buffers.find(index); held != doc.held_buffers.end()) {
-        if (length > held->second.size()) {
-            error = where + ": byteLength " + std::to_string(length) + " exceeds the " +
-                    std::to_string(held->second.size()) + " bytes held";
-            return std::nullopt;
-        }
-        return std::string(held->second.bytes().substr(0, length));
-    }
-
-    std::string bytes, source;
+    BufferLocation at;
+    at.length = length_it->get<uint64_t>();
     auto uri = buffer.find("uri");
     if (uri == buffer.end()) {
         if (index != 0 || !doc.bin) {
             error = where + ": no uri, and not a GLB's BIN chunk";
             return std::nullopt;
         }
-        if (length > doc.bin->length) {
-            error = where + ": byteLength " + std::to_string(length) + " exceeds the BIN chunk (" +
+        if (at.length > doc.bin->length) {
+            error = where + ": byteLength " + std::to_string(at.length) + " exceeds the BIN chunk (" +
                     std::to_string(doc.bin->length) + " bytes)";
             return std::nullopt;
         }
-        if (!doc.source->read(doc.bin->offset, length, bytes, error)) return std::nullopt;
-        return bytes;
+        at.file = doc.source;
+        at.offset = doc.bin->offset;
+        return at;
     }
     if (!uri->is_string()) {
         error = where + ".uri: not a string";
@@ -90,33 +82,44 @@ std::optional<std::string> load_buffer(const Document& doc, size_t index, std::s
             error = where + ".uri: " + error;
             return std::nullopt;
         }
-        bytes = std::move(data->bytes);
-        source = "its data URI";
-    } else {
-        std::optional<std::filesystem::path> path = resource_path(doc, text, error);
-        if (!path) {
-            error = where + ": " + error;
+        if (at.length > data->bytes.size()) {
+            error = where + ": byteLength " + std::to_string(at.length) + " exceeds the " +
+                    std::to_string(data->bytes.size()) + " bytes of its data URI";
             return std::nullopt;
         }
-        std::shared_ptr<ByteSource> file = open_file_source(path->string(), error);
-        if (!file) {
-            error = where + ": '" + text + "': " + error;
-            return std::nullopt;
-        }
-        if (length > file->size()) {
-            error = where + ": byteLength " + std::to_string(length) + " exceeds the " + std::to_string(file->size()) +
-                    " bytes of '" + text + "'";
-            return std::nullopt;
-        }
-        if (!file->read(0, length, bytes, error)) return std::nullopt;
-        return bytes;
+        data->bytes.resize(at.length);
+        at.bytes = std::move(data->bytes);
+        return at;
     }
-    if (length > bytes.size()) {
-        error = where + ": byteLength " + std::to_string(length) + " exceeds the " + std::to_string(bytes.size()) +
-                " bytes of " + source;
+    std::optional<std::filesystem::path> path = resource_path(doc, text, error);
+    if (!path) {
+        error = where + ": " + error;
         return std::nullopt;
     }
-    bytes.resize(length);
+    at.file = open_file_source(path->string(), error);
+    if (!at.file) {
+        error = where + ": '" + text + "': " + error;
+        return std::nullopt;
+    }
+    if (at.length > at.file->size()) {
+        error = where + ": byteLength " + std::to_string(at.length) + " exceeds the " + std::to_string(at.file->size()) +
+                " bytes of '" + text + "'";
+        return std::nullopt;
+    }
+    return at;
+}
+
+std::optional<std::string> load_buffer(const Document& doc, size_t index, std::string& error) {
+    if (auto held = doc.held_buffers.find(index); held != doc.held_buffers.end()) {
+        const HeldBuffer* bytes = held_buffer(doc, index, error);
+        if (!bytes) return std::nullopt;
+        return std::string(bytes->bytes().substr(0, doc.json["buffers"][index]["byteLength"].get<uint64_t>()));
+    }
+    std::optional<BufferLocation> at = locate_buffer(doc, index, error);
+    if (!at) return std::nullopt;
+    if (!at->file) return std::move(at->bytes);
+    std::string bytes;
+    if (!at->file->read(at->offset, at->length, bytes, error)) return std::nullopt;
     return bytes;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,17 @@ namespace shrt {
 // Exactly buffers[index].byteLength bytes. Errors name the buffer and the source, e.g.
 // "buffers[1]: byteLength 1000 exceeds the 800 bytes of 'a.bin'".
 std::optional<std::string> load_buffer(const Document& doc, size_t index, std::string& error);
+
+// Where buffers[index] (not a held one) lies: `length` (its byteLength) bytes at `offset`
+// of `file` (a GLB's BIN chunk, or a file beside the asset), read on demand, or the bytes
+// of its data URI. Checked as load_buffer checks, without reading the file.
+struct BufferLocation {
+    std::shared_ptr<ByteSource> file;  // null for a data URI
+    uint64_t offset = 0;
+    uint64_t length = 0;
+    std::string bytes;  // a data URI's, cut to `length`
+};
+std::optional<BufferLocation> locate_buffer(const Document& doc, size_t index, std::string& error);
 
 // The bytes of a buffer the document holds in memory (Document::held_buffers), without a
 // copy; null with `error` set when it is not held or shorter than its byteLength. A held

@@ -1,6 +1,7 @@
 // A rebuilt buffer is kept as pieces of the memory it came from: these tests check that
 // ranges are shared, not copied, that the memory outlives the buffers it came from, and
-// that repacking a document's views points into the loaded input instead of copying it.
+// that repacking a document's views reads each kept view from the file once and nothing
+// else.
 #include <gtest/gtest.h>
 
 #include "gltf/accessor.hpp"
@@ -10,10 +11,6 @@
 
 namespace shrt {
 namespace {
-
-bool inside(std::string_view piece, std::string_view whole) {
-    return piece.data() >= whole.data() && piece.data() + piece.size() <= whole.data() + whole.size();
-}
 
 TEST(HeldBuffer, PaddingAndJoinedBytes) {
     HeldBuffer b(std::string("abc"));
@@ -53,28 +50,48 @@ TEST(HeldBuffer, RangesAcrossPiecesShareTheMemory) {
     EXPECT_EQ(out.bytes(), "cdefh");
 }
 
-TEST(RepackBuffers, KeptViewsPointIntoTheLoadedInput) {
+// Counts the bytes read through it.
+class CountingSource final : public ByteSource {
+public:
+    explicit CountingSource(std::shared_ptr<ByteSource> inner) : inner_(std::move(inner)) {}
+    uint64_t size() const override { return inner_->size(); }
+    bool read(uint64_t offset, uint64_t length, std::string& out, std::string& error) const override {
+        read_ += length;
+        return inner_->read(offset, length, out, error);
+    }
+    uint64_t bytes_read() const { return read_; }
+
+private:
+    std::shared_ptr<ByteSource> inner_;
+    mutable uint64_t read_ = 0;
+};
+
+// Repacking reads each kept view's bytes once from the file, never the whole BIN chunk:
+// here the last view is dropped first, and its bytes are never read.
+TEST(RepackBuffers, ReadsOnlyTheViewsItKeepsOnce) {
     std::string error;
     std::optional<Document> doc = load_document(SHRT_TEST_DATA_DIR "/scene.glb", {}, error);
     ASSERT_TRUE(doc) << error;
+    auto counting = std::make_shared<CountingSource>(doc->source);
+    doc->source = counting;
+    nlohmann::ordered_json& views = doc->json["bufferViews"];
+    ASSERT_GE(views.size(), 2u);
+    const uint64_t dropped = views.back()["byteLength"].get<uint64_t>();
+    ASSERT_GT(dropped, 0u);
+    views.erase(views.size() - 1);
+    uint64_t kept = 0;
+    for (const auto& v : views) kept += v["byteLength"].get<uint64_t>();
     BufferCache cache(*doc);
-    const std::optional<std::string_view> input = cache.get(0, error);
-    ASSERT_TRUE(input) << error;
-    const size_t views_before = doc->json["bufferViews"].size();
-    NewBufferViews views(*doc);
-    const size_t added = views.add(std::string("0123456789"), kArrayBuffer);
-    views.finish();
+    NewBufferViews added(*doc);
+    const size_t view = added.add(std::string("0123456789"), kArrayBuffer);
+    added.finish();
     ASSERT_TRUE(repack_buffers(*doc, cache, error)) << error;
+    EXPECT_EQ(counting->bytes_read(), kept);
     ASSERT_EQ(doc->held_buffers.size(), 1u);
     const HeldBuffer& packed = doc->held_buffers.at(0);
     EXPECT_EQ(doc->json["buffers"].size(), 1u);
     EXPECT_EQ(doc->json["buffers"][0]["byteLength"].get<uint64_t>(), packed.size());
-    size_t from_input = 0;
-    for (std::string_view piece : packed.pieces()) from_input += inside(piece, *input) ? piece.size() : 0;
-    uint64_t kept = 0;
-    for (size_t v = 0; v < views_before; ++v) kept += doc->json["bufferViews"][v]["byteLength"].get<uint64_t>();
-    EXPECT_EQ(from_input, kept);
-    const uint64_t at = doc->json["bufferViews"][added]["byteOffset"].get<uint64_t>();
+    const uint64_t at = doc->json["bufferViews"][view]["byteOffset"].get<uint64_t>();
     EXPECT_EQ(packed.bytes().substr(at, 10), "0123456789");
 }
 
