@@ -1,5 +1,7 @@
 #include "gltf/held_buffer.hpp"
 
+#include <algorithm>
+
 namespace shrt {
 
 HeldBuffer::HeldBuffer(std::string bytes) { append(std::move(bytes)); }
@@ -7,7 +9,8 @@ HeldBuffer::HeldBuffer(std::string bytes) { append(std::move(bytes)); }
 void HeldBuffer::append(std::string_view piece, std::shared_ptr<const void> owner) {
     if (piece.empty()) return;
     pieces_.push_back(piece);
-    if (owner && (owners_.empty() || owners_.back() != owner)) owners_.push_back(std::move(owner));
+    owners_.push_back(std::move(owner));
+    starts_.push_back(size_);
     size_ += piece.size();
     joined_.reset();
 }
@@ -18,22 +21,17 @@ void HeldBuffer::append(std::string bytes) {
 }
 
 void HeldBuffer::append(const HeldBuffer& from, uint64_t offset, uint64_t length) {
-    for (std::string_view piece : from.pieces_) {
-        if (length == 0) break;
-        if (offset >= piece.size()) {
-            offset -= piece.size();
-            continue;
-        }
-        const std::string_view part = piece.substr(offset, length);
+    if (length == 0) return;
+    // The last piece starting at or before `offset`.
+    size_t i = static_cast<size_t>(std::upper_bound(from.starts_.begin(), from.starts_.end(), offset) -
+                                   from.starts_.begin()) - 1;
+    offset -= from.starts_[i];
+    for (; i < from.pieces_.size() && length > 0; ++i) {
+        const std::string_view part = from.pieces_[i].substr(offset, length);
         offset = 0;
         length -= part.size();
-        pieces_.push_back(part);
-        size_ += part.size();
+        append(part, from.owners_[i]);
     }
-    // Which owner holds which piece is not recorded: keeping all of `from`'s owners alive
-    // is enough, and they are few.
-    owners_.insert(owners_.end(), from.owners_.begin(), from.owners_.end());
-    joined_.reset();
 }
 
 void HeldBuffer::pad_to(uint64_t alignment) {

@@ -19,7 +19,8 @@ public:
     // `piece` lies in memory that `owner` keeps alive (null for static memory).
     void append(std::string_view piece, std::shared_ptr<const void> owner);
     void append(std::string bytes);
-    // Bytes [offset, offset + length) of `from`, which must hold them.
+    // Bytes [offset, offset + length) of `from`, which must hold them (found by binary
+    // search: a buffer of many small views is repacked in n log n).
     void append(const HeldBuffer& from, uint64_t offset, uint64_t length);
     // Zero bytes up to the next multiple of `alignment` (at most 8).
     void pad_to(uint64_t alignment);
@@ -31,7 +32,8 @@ public:
 
 private:
     std::vector<std::string_view> pieces_;
-    std::vector<std::shared_ptr<const void>> owners_;
+    std::vector<std::shared_ptr<const void>> owners_;  // of each piece
+    std::vector<uint64_t> starts_;                     // each piece's offset
     uint64_t size_ = 0;
     mutable std::shared_ptr<const std::string> joined_;
 };

@@ -1,6 +1,7 @@
 #include "ops/bake_transforms.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -49,6 +50,17 @@ bool role_of(const std::string& semantic, bool target, Role& role) {
 
 std::string accessor_label(size_t index) { return "accessors[" + std::to_string(index) + "]"; }
 
+// A transform as a map key: its 16 elements, -0 made +0 so that the key agrees with ==
+// (the plan refuses non-finite transforms, so NaN never reaches here). Grouping a mesh's
+// users by key keeps a 100,000-node file linear where comparing each with each is not.
+using MatrixKey = std::array<double, 16>;
+MatrixKey key_of(const mat4& m) {
+    MatrixKey k;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) k[static_cast<size_t>(c * 4 + r)] = m[c][r] + 0.0;
+    return k;
+}
+
 class Baker {
 public:
     Baker(Document& doc, BakeResult& result) : doc_(doc), r_(result), buffers_(doc), views_(doc) {}
@@ -68,11 +80,9 @@ public:
     }
 
     size_t group_of(const mat4& m) {
-        for (size_t g = 0; g < matrices_.size(); ++g)
-            if (matrices_[g] == m) return g;
-        matrices_.push_back(m);
-        transforms_.push_back(vertex_transform(m));
-        return matrices_.size() - 1;
+        auto [it, added] = groups_.emplace(key_of(m), transforms_.size());
+        if (added) transforms_.push_back(vertex_transform(m));
+        return it->second;
     }
 
     void finish() { views_.finish(); }
@@ -297,7 +307,7 @@ private:
     BakeResult& r_;
     BufferCache buffers_;
     NewBufferViews views_;
-    std::vector<mat4> matrices_;
+    std::map<MatrixKey, size_t> groups_;
     std::vector<VertexTransform> transforms_;
     std::map<std::string, size_t> made_, made_indices_;
 };
@@ -390,13 +400,20 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
         };
         std::vector<Work> work;
         for (size_t m = 0; m < mesh_count; ++m) {
-            std::vector<std::optional<mat4>> distinct;
-            for (const auto& use : uses[m])
-                if (std::find(distinct.begin(), distinct.end(), use.second) == distinct.end()) distinct.push_back(use.second);
-            const bool original_stays = std::find(distinct.begin(), distinct.end(), std::nullopt) != distinct.end();
-            bool original_taken = original_stays;
-            for (const std::optional<mat4>& m4 : distinct) {
-                if (!m4) continue;
+            // The users of each distinct transform, in order of first use.
+            std::map<MatrixKey, size_t> seen;
+            std::vector<std::pair<mat4, std::vector<size_t>>> distinct;
+            bool original_taken = false;  // by a user that leaves the mesh as it is
+            for (const auto& [node, transform] : uses[m]) {
+                if (!transform) {
+                    original_taken = true;
+                    continue;
+                }
+                auto [it, added] = seen.emplace(key_of(*transform), distinct.size());
+                if (added) distinct.push_back({*transform, {}});
+                distinct[it->second].second.push_back(node);
+            }
+            for (const auto& [m4, users] : distinct) {
                 size_t target = m;
                 if (original_taken) {
                     j["meshes"].push_back(j["meshes"][m]);
@@ -404,14 +421,9 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
                     ++r.meshes_added;
                 }
                 original_taken = true;
-                std::string user;
-                for (const auto& use : uses[m])
-                    if (use.second == m4) {
-                        j["nodes"][use.first]["mesh"] = target;
-                        if (user.empty())
-                            user = node_label(static_cast<int>(use.first), j["nodes"][use.first], LabelStyle::prose);
-                    }
-                work.push_back({target, m, baker.group_of(*m4), user});
+                for (size_t node : users) j["nodes"][node]["mesh"] = target;
+                const std::string user = node_label(static_cast<int>(users[0]), j["nodes"][users[0]], LabelStyle::prose);
+                work.push_back({target, m, baker.group_of(m4), user});
             }
         }
         for (const Work& w : work)

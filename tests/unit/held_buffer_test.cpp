@@ -50,6 +50,21 @@ TEST(HeldBuffer, RangesAcrossPiecesShareTheMemory) {
     EXPECT_EQ(out.bytes(), "cdefh");
 }
 
+// A range keeps alive only the memory of the pieces it takes: a buffer of many views
+// repacked view by view must not gather every owner into every piece.
+TEST(HeldBuffer, RangesKeepOnlyTheirOwnPiecesAlive) {
+    auto one = std::make_shared<const std::string>("abcd");
+    auto two = std::make_shared<const std::string>("efgh");
+    HeldBuffer from;
+    from.append(*one, one);
+    from.append(*two, two);
+    HeldBuffer out;
+    out.append(from, 5, 2);
+    EXPECT_EQ(one.use_count(), 2);  // `one` and `from`
+    EXPECT_EQ(two.use_count(), 3);  // and `out`
+    EXPECT_EQ(out.bytes(), "fg");
+}
+
 // Counts the bytes read through it.
 class CountingSource final : public ByteSource {
 public:
