@@ -16,3 +16,7 @@ target_link_libraries(make_big_scene PRIVATE shrt_gltf shrt_text)
 # A large OBJ file of v/vt/vn/f lines for bench/obj_apply: make_big_obj --mb M OUT
 add_executable(make_big_obj make_big_obj.cpp)
 target_link_libraries(make_big_obj PRIVATE shrt_flags glm::glm)
+
+# bench/compare at SCALE=smoke without peers: a row for every scenario (ctest -L bench)
+add_test(NAME bench.compare-smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_smoke.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(bench.compare-smoke PROPERTIES LABELS bench TIMEOUT 120)
