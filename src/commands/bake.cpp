@@ -1,4 +1,6 @@
 // shrt bake: node transforms written into vertex data, nodes left with identity.
+#include <malloc.h>
+
 #include <iostream>
 #include <memory>
 
@@ -51,6 +53,13 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
 
 int run_bake(const BakeArgs& args) {
     if (int usage = check_output_args(args.output, args.files, "bake")) return usage;
+    // A bake allocates and frees accessor-sized arrays one after another. By default glibc
+    // serves large ones from fresh mappings and hands the freed top of the heap back to
+    // the kernel, so that every page is faulted in and zeroed again: a 1,000,000-vertex
+    // bake took 27,100 page faults, 17,500 with the heap kept (up to 256 MiB, for this
+    // short-lived process), at the same peak memory.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     if (!args.report.empty() && args.output.output == "-") {
         print_error("", "--report json and -o - would both write to standard output");
         return exit_usage;

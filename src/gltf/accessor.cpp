@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <type_traits>
 
 #include "gltf/resources.hpp"
 
@@ -35,34 +37,44 @@ bool member_uint(const json& obj, const char* key, uint64_t fallback, uint64_t& 
     return true;
 }
 
-double decode(const unsigned char* p, int type, bool normalized) {
-    switch (type) {
-        case 5120: {
-            int8_t v;
-            std::memcpy(&v, p, 1);
-            return normalized ? std::max(v / 127.0, -1.0) : v;
-        }
-        case 5121: return normalized ? p[0] / 255.0 : p[0];
-        case 5122: {
-            int16_t v;
-            std::memcpy(&v, p, 2);
-            return normalized ? std::max(v / 32767.0, -1.0) : v;
-        }
-        case 5123: {
-            uint16_t v;
-            std::memcpy(&v, p, 2);
-            return normalized ? v / 65535.0 : v;
-        }
-        case 5125: {
-            uint32_t v;
-            std::memcpy(&v, p, 4);
-            return v;
-        }
-        default: {
-            float v;
-            std::memcpy(&v, p, 4);
-            return v;
-        }
+// One component as a double (§3.11 for normalized integers: max(c / (2^(n-1) - 1), -1);
+// there is no normalized 32-bit integer).
+template <typename T>
+double decode(const unsigned char* p, bool normalized) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    if constexpr (std::is_floating_point_v<T> || sizeof(T) == 4) {
+        return v;
+    } else {
+        if (!normalized) return v;
+        constexpr double scale = static_cast<double>(std::numeric_limits<T>::max());
+        return std::is_signed_v<T> ? std::max(v / scale, -1.0) : v / scale;
+    }
+}
+
+// Decodes `count` elements `stride` bytes apart into rows of `out` (the switch on the
+// component type is outside the loop: this is the inner loop of every bake).
+// N > 0: that many components, known to the compiler (vertex attributes); 0: `components`.
+template <typename T, int N>
+void decode_elements(const unsigned char* base, uint64_t count, uint64_t stride, int components, bool normalized,
+                     std::vector<double>& out, size_t out_stride, const std::vector<uint64_t>* targets) {
+    const int n = N > 0 ? N : components;
+    for (uint64_t i = 0; i < count; ++i) {
+        const unsigned char* p = base + i * stride;
+        double* row = out.data() + static_cast<size_t>(targets ? (*targets)[i] : i) * out_stride;
+        for (int c = 0; c < n; ++c) row[c] = decode<T>(p + c * sizeof(T), normalized);
+    }
+}
+
+template <typename T>
+void decode_elements(const unsigned char* base, uint64_t count, uint64_t stride, int components, bool normalized,
+                     std::vector<double>& out, size_t out_stride, const std::vector<uint64_t>* targets) {
+    switch (components) {
+        case 1: return decode_elements<T, 1>(base, count, stride, 1, normalized, out, out_stride, targets);
+        case 2: return decode_elements<T, 2>(base, count, stride, 2, normalized, out, out_stride, targets);
+        case 3: return decode_elements<T, 3>(base, count, stride, 3, normalized, out, out_stride, targets);
+        case 4: return decode_elements<T, 4>(base, count, stride, 4, normalized, out, out_stride, targets);
+        default: return decode_elements<T, 0>(base, count, stride, components, normalized, out, out_stride, targets);
     }
 }
 
@@ -137,11 +149,16 @@ bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uin
         buffers.range(extent.buffer, extent.offset + offset, (count - 1) * stride + element, scratch, error);
     if (!bytes) return false;
     const auto* base = reinterpret_cast<const unsigned char*>(bytes->data());
-    const int size = component_size(type);
-    for (uint64_t i = 0; i < count; ++i) {
-        const unsigned char* p = base + i * stride;
-        size_t row = static_cast<size_t>(targets ? (*targets)[i] : i);
-        for (int c = 0; c < components; ++c) out[row * out_stride + c] = decode(p + c * size, type, normalized);
+    auto decode_all = [&](auto zero) {
+        decode_elements<decltype(zero)>(base, count, stride, components, normalized, out, out_stride, targets);
+    };
+    switch (type) {
+        case 5120: decode_all(int8_t{}); break;
+        case 5121: decode_all(uint8_t{}); break;
+        case 5122: decode_all(int16_t{}); break;
+        case 5123: decode_all(uint16_t{}); break;
+        case 5125: decode_all(uint32_t{}); break;
+        default: decode_all(float{}); break;
     }
     return true;
 }

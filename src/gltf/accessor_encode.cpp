@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "gltf/accessor.hpp"
 
@@ -50,45 +51,36 @@ double buffer_value(double value, int component_type, bool normalized) {
     return to_integer(value, range_of(component_type), normalized);
 }
 
+namespace {
+
+// The switch on the component type is outside the loop: this is the inner loop of every
+// bake.
+template <typename T>
+void encode_all(const std::vector<double>& values, const Range& r, bool normalized, char* p) {
+    for (double v : values) {
+        T c;
+        if constexpr (std::is_floating_point_v<T>)
+            c = static_cast<T>(v);
+        else
+            c = static_cast<T>(to_integer(v, r, normalized));
+        std::memcpy(p, &c, sizeof c);
+        p += sizeof c;
+    }
+}
+
+}  // namespace
+
 std::string encode_values(const std::vector<double>& values, int component_type, bool normalized) {
-    const int size = component_size(component_type);
-    std::string out(values.size() * size, '\0');
+    std::string out(values.size() * component_size(component_type), '\0');
     const Range r = range_of(component_type);
     char* p = out.data();
-    for (double v : values) {
-        switch (component_type) {
-            case 5120: {
-                int8_t c = static_cast<int8_t>(to_integer(v, r, normalized));
-                std::memcpy(p, &c, 1);
-                break;
-            }
-            case 5121: {
-                uint8_t c = static_cast<uint8_t>(to_integer(v, r, normalized));
-                std::memcpy(p, &c, 1);
-                break;
-            }
-            case 5122: {
-                int16_t c = static_cast<int16_t>(to_integer(v, r, normalized));
-                std::memcpy(p, &c, 2);
-                break;
-            }
-            case 5123: {
-                uint16_t c = static_cast<uint16_t>(to_integer(v, r, normalized));
-                std::memcpy(p, &c, 2);
-                break;
-            }
-            case 5125: {
-                uint32_t c = static_cast<uint32_t>(to_integer(v, r, normalized));
-                std::memcpy(p, &c, 4);
-                break;
-            }
-            default: {
-                float c = static_cast<float>(v);
-                std::memcpy(p, &c, 4);
-                break;
-            }
-        }
-        p += size;
+    switch (component_type) {
+        case 5120: encode_all<int8_t>(values, r, normalized, p); break;
+        case 5121: encode_all<uint8_t>(values, r, normalized, p); break;
+        case 5122: encode_all<int16_t>(values, r, normalized, p); break;
+        case 5123: encode_all<uint16_t>(values, r, normalized, p); break;
+        case 5125: encode_all<uint32_t>(values, r, normalized, p); break;
+        default: encode_all<float>(values, r, normalized, p); break;
     }
     return out;
 }
