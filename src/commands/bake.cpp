@@ -9,6 +9,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
 #include "cli/output_options.hpp"
+#include "cli/parallel_files.hpp"
 #include "ops/bake_transforms.hpp"
 #include "report/bake_report.hpp"
 #include "text/json_text.hpp"
@@ -24,6 +25,7 @@ struct BakeArgs {
     std::string scene;  // N, "all", or empty for the default scene
     std::string report;
     bool quiet = false;
+    unsigned jobs = 0;
     InputArgs input;
 };
 
@@ -65,6 +67,7 @@ int run_bake(const BakeArgs& args) {
         return exit_usage;
     }
     BakeOptions options;
+    options.jobs = args.jobs;
     if (args.scene == "all") {
         options.all_scenes = true;
     } else if (!args.scene.empty()) {
@@ -108,6 +111,7 @@ Command add_bake_command(CLI::App& parent) {
         ->check(CLI::IsMember({"json"}))
         ->type_name("FORMAT");
     app->add_flag("-q,--quiet", args->quiet, "no notes or warnings on standard error");
+    add_jobs_option(*app, args->jobs, "a file's new vertex data made");
     add_input_options(*app, args->input, true);
     return {app, [args] { return run_bake(*args); }};
 }

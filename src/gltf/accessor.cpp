@@ -166,8 +166,10 @@ bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uin
 }  // namespace
 
 const BufferCache::Entry* BufferCache::entry(size_t index, std::string& error) {
+    std::lock_guard<std::mutex> lock(mutex_);
     if (index >= entries_.size()) entries_.resize(index + 1);
-    Entry& e = entries_[index];
+    if (!entries_[index]) entries_[index] = std::make_unique<Entry>();
+    Entry& e = *entries_[index];
     if (!e.located) {
         std::optional<BufferLocation> at = locate_buffer(doc_, index, error);
         if (!at) return nullptr;
@@ -195,7 +197,7 @@ std::optional<uint64_t> BufferCache::size(size_t index, std::string& error) {
 std::optional<std::string_view> BufferCache::range(size_t index, uint64_t offset, uint64_t length,
                                                    std::string& scratch, std::string& error) {
     if (auto held = doc_.held_buffers.find(index); held != doc_.held_buffers.end())
-        return held->second.bytes().substr(offset, length);
+        return held_bytes(held->second, offset, length);
     const Entry* e = entry(index, error);
     if (!e) return std::nullopt;
     if (e->bytes) return std::string_view(*e->bytes).substr(offset, length);
@@ -204,6 +206,11 @@ std::optional<std::string_view> BufferCache::range(size_t index, uint64_t offset
         return std::nullopt;
     }
     return std::string_view(scratch);
+}
+
+std::string_view BufferCache::held_bytes(const HeldBuffer& held, uint64_t offset, uint64_t length) {
+    std::lock_guard<std::mutex> lock(mutex_);  // bytes() joins the pieces the first time
+    return held.bytes().substr(offset, length);
 }
 
 bool BufferCache::share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out, std::string& error) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,6 +16,7 @@ namespace shrt {
 // The buffers of a document, read as accessors need them. A buffer in a file (a GLB's BIN
 // chunk, a .bin beside the asset) is read range by range, so that the bytes an operation
 // replaces are read once and never held whole; a data URI is decoded once and kept.
+// Safe to use from several threads at once (a bake reads accessors on several).
 class BufferCache {
 public:
     explicit BufferCache(const Document& doc) : doc_(doc) {}
@@ -36,9 +38,11 @@ private:
         std::shared_ptr<const std::string> bytes;
     };
     const Entry* entry(size_t index, std::string& error);
+    std::string_view held_bytes(const HeldBuffer& held, uint64_t offset, uint64_t length);
 
     const Document& doc_;
-    std::vector<Entry> entries_;
+    std::mutex mutex_;  // guards entries_ while they are located, and joins of held buffers
+    std::vector<std::unique_ptr<Entry>> entries_;
 };
 
 struct AccessorData {

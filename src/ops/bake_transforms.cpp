@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <utility>
 
 #include "gltf/accessor.hpp"
 #include "gltf/accessor_encode.hpp"
@@ -17,6 +18,7 @@
 #include "math/triangle_winding.hpp"
 #include "math/vertex_transform.hpp"
 #include "ops/bake_plan.hpp"
+#include "ops/run_in_order.hpp"
 
 namespace shrt {
 namespace {
@@ -61,22 +63,65 @@ MatrixKey key_of(const mat4& m) {
     return k;
 }
 
+// An accessor the bake makes: what it is made from (decided while walking the meshes),
+// then its bytes and members (made on a worker thread), written into the document in
+// order.
+struct Made {
+    size_t accessor = 0;  // its index, reserved while walking
+    std::string where;    // for messages
+    // Vertex attributes: `source` transformed for `role` under `group`; `base`, for a
+    // normal or tangent delta, the accessor of its base values (-1 for none).
+    bool indices = false;
+    size_t source = 0;
+    Role role = Role::position;
+    int64_t base = -1;
+    size_t group = 0;
+    // Reversed faces: of accessor `source` when `indexed`, else of `count` vertices.
+    bool indexed = false;
+    size_t count = 0;
+    int mode = kModeTriangles;
+    // The result.
+    std::string error;
+    std::vector<std::string> warnings;
+    std::string bytes;
+    uint64_t stride = 0;
+    int type = 5126;
+    bool promoted = false;
+    size_t elements = 0;
+    json min, max;
+};
+
 class Baker {
 public:
     Baker(Document& doc, BakeResult& result) : doc_(doc), r_(result), buffers_(doc), views_(doc) {}
 
-    // Rewrites every primitive of meshes[mesh] (a copy of meshes[original] or that mesh
-    // itself) for transform group `group`; messages name the input's mesh and a node
-    // that draws it.
-    bool bake_mesh(size_t mesh, size_t original, const std::string& user, size_t group) {
+    // Walks every primitive of meshes[mesh] (a copy of meshes[original] or that mesh
+    // itself) for transform group `group`, pointing it at the accessors it will have;
+    // messages name the input's mesh and a node that draws it.
+    bool plan_mesh(size_t mesh, size_t original, const std::string& user, size_t group) {
         json& primitives = doc_.json["meshes"][mesh]["primitives"];
-        const VertexTransform& t = transforms_[group];
         for (size_t p = 0; p < primitives.size(); ++p) {
             const std::string where =
                 user + ": meshes[" + std::to_string(original) + "].primitives[" + std::to_string(p) + "]";
-            if (!bake_primitive(primitives[p], group, t, where)) return false;
+            if (!plan_primitive(primitives[p], group, where)) return false;
         }
         return true;
+    }
+
+    // Makes every planned accessor on up to `jobs` threads, writing each into the
+    // document in plan order as soon as it and those before it are ready.
+    bool make_all(unsigned jobs) {
+        bool ok = true;
+        run_in_order(
+            made_.size(), jobs, [this](size_t i) { make(made_[i]); },
+            [this, &ok](size_t i) {
+                Made& m = made_[i];
+                if (ok && !m.error.empty()) ok = fail(m.error);
+                if (ok) write(m);
+                m = Made();  // its bytes are in the views now
+            },
+            2 * job_count(jobs));
+        return ok;
     }
 
     size_t group_of(const mat4& m) {
@@ -104,14 +149,7 @@ private:
         return v.get<size_t>();
     }
 
-    std::optional<AccessorData> read(size_t index) {
-        std::string error;
-        std::optional<AccessorData> data = read_accessor(doc_, buffers_, index, error);
-        if (!data) fail(error);
-        return data;
-    }
-
-    bool bake_primitive(json& prim, size_t group, const VertexTransform& t, const std::string& where) {
+    bool plan_primitive(json& prim, size_t group, const std::string& where) {
         if (!prim.is_object() || !prim.contains("attributes") || !prim["attributes"].is_object())
             return fail(where + ": attributes are required");
         if (prim.contains("extensions") && prim["extensions"].is_object() &&
@@ -139,119 +177,43 @@ private:
                     if (!index) return false;
                     const std::optional<size_t>& base_of = role == Role::normal_delta ? base_normal : base_tangent;
                     const int64_t base = role != Role::position_delta && base_of ? static_cast<int64_t>(*base_of) : -1;
-                    std::optional<size_t> out = transformed(*index, role, base, group, t, twhere + "." + it.key());
-                    if (!out) return false;
-                    it.value() = *out;
+                    it.value() = transformed(*index, role, base, group, twhere + "." + it.key());
                 }
             }
         }
         for (auto it = attributes.begin(); it != attributes.end(); ++it) {
             Role role;
             if (!role_of(it.key(), false, role)) continue;
-            std::optional<size_t> out = transformed(it.value().get<size_t>(), role, -1, group, t,
-                                                    where + ".attributes." + it.key());
-            if (!out) return false;
-            it.value() = *out;
+            it.value() = transformed(it.value().get<size_t>(), role, -1, group, where + ".attributes." + it.key());
         }
-        return t.det < 0.0 ? reverse_faces(prim, position, where) : true;
+        return transforms_[group].det < 0.0 ? reverse_faces(prim, position, where) : true;
     }
 
-    // The accessor holding `source` transformed for `role` under group `group`; made once
-    // per (source, role, base, group) and shared by every primitive that asks for it.
-    // `base` is the accessor of the base normals or tangents of a delta, -1 for none.
-    std::optional<size_t> transformed(size_t source, Role role, int64_t base, size_t group,
-                                      const VertexTransform& t, const std::string& where) {
+    // A new accessor, like `like` (name, extras, extensions) but for its data members,
+    // at the end of the accessors; its index.
+    size_t reserve_accessor(json like) {
+        for (const char* k : {"bufferView", "byteOffset", "sparse", "min", "max"}) like.erase(k);
+        json& accessors = doc_.json["accessors"];
+        accessors.push_back(std::move(like));
+        return accessors.size() - 1;
+    }
+
+    // The accessor that will hold `source` transformed for `role` under group `group`;
+    // planned once per (source, role, base, group) and shared by every primitive that asks
+    // for it.
+    size_t transformed(size_t source, Role role, int64_t base, size_t group, const std::string& where) {
         const std::string key = std::to_string(source) + ":" + std::to_string(static_cast<int>(role)) + ":" +
                                 std::to_string(base) + ":" + std::to_string(group);
-        if (auto it = made_.find(key); it != made_.end()) return it->second;
-        std::optional<AccessorData> data = read(source);
-        if (!data) return std::nullopt;
-        if (data->components != expected_components(role)) {
-            fail(where + ": " + accessor_label(source) + " has " + std::to_string(data->components) +
-                 " components, " + role_name(role) + " needs " + std::to_string(expected_components(role)));
-            return std::nullopt;
-        }
-        // NaN or infinity cannot be transformed into anything meaningful, nor bounded by
-        // min/max: the input is refused, as lint's non-finite check reports it.
-        for (size_t i = 0; i < data->values.size(); ++i)
-            if (!std::isfinite(data->values[i])) {
-                fail(where + ": " + accessor_label(source) + " element " + std::to_string(i / data->components) +
-                     " holds NaN or infinity, which cannot be baked");
-                return std::nullopt;
-            }
-        size_t skipped = 0;
-        switch (role) {
-            case Role::position: transform_positions(t, data->values); break;
-            case Role::position_delta: transform_position_deltas(t, data->values); break;
-            case Role::normal: skipped = transform_normals(t, data->values); break;
-            case Role::tangent: skipped = transform_tangents(t, data->values); break;
-            case Role::normal_delta:
-            case Role::tangent_delta: {
-                std::optional<AccessorData> b;
-                if (base >= 0 && !(b = read(static_cast<size_t>(base)))) return std::nullopt;
-                const std::vector<double> none;
-                skipped = role == Role::normal_delta ? transform_normal_deltas(t, b ? b->values : none, data->values)
-                                                     : transform_tangent_deltas(t, b ? b->values : none, data->values);
-                if (b && b->count < data->count) {
-                    fail(where + ": " + accessor_label(source) + " has more deltas than the primitive has vertices");
-                    return std::nullopt;
-                }
-                break;
-            }
-        }
-        if (skipped)
-            r_.warnings.push_back(where + ": " + std::to_string(skipped) + " of " + std::to_string(data->count) + " " +
-                                  role_name(role) + " values map to zero length and were left as they were");
-        const size_t out = write_accessor(source, *data, role == Role::position || role == Role::position_delta, where);
-        made_[key] = out;
-        return out;
-    }
-
-    // A new accessor like `source` (name, extras, extensions) holding `data`.
-    size_t write_accessor(size_t source, const AccessorData& data, bool bounds, const std::string& where) {
-        json a = doc_.json["accessors"][source];
-        bounds = bounds || a.contains("min") || a.contains("max");
-        for (const char* k : {"bufferView", "byteOffset", "sparse", "min", "max"}) a.erase(k);
-        int type = data.component_type;
-        bool normalized = data.normalized;
-        if (!values_fit(data.values, type, normalized)) {
-            r_.warnings.push_back(where + ": " + accessor_label(source) + "'s values no longer fit component type " +
-                                  std::to_string(type) + (normalized ? " (normalized)" : "") + "; written as float");
-            ++r_.accessors_promoted;
-            type = 5126;
-            normalized = false;
-            a.erase("normalized");
-        }
-        const size_t size = static_cast<size_t>(component_size(type));
-        const size_t element = size * data.components;
-        const size_t stride = (element + 3) / 4 * 4;  // vertex attributes are 4-byte aligned (§3.6.2.4)
-        std::string packed = encode_values(data.values, type, normalized);
-        if (stride != element) {
-            std::string padded(stride * data.count, '\0');
-            for (size_t i = 0; i < data.count; ++i) padded.replace(i * stride, element, packed, i * element, element);
-            packed = std::move(padded);
-        }
-        a["bufferView"] = views_.add(std::move(packed), kArrayBuffer, stride != element ? stride : 0);
-        a["componentType"] = static_cast<uint64_t>(type);
-        a["count"] = data.count;
-        if (bounds && data.count > 0) {
-            json lo = json::array(), hi = json::array();
-            for (int c = 0; c < data.components; ++c) {
-                double mn = std::numeric_limits<double>::infinity(), mx = -mn;
-                for (size_t i = 0; i < data.count; ++i) {
-                    const double v = buffer_value(data.values[i * data.components + c], type, normalized);
-                    mn = std::min(mn, v);
-                    mx = std::max(mx, v);
-                }
-                lo.push_back(mn + 0.0);
-                hi.push_back(mx + 0.0);
-            }
-            a["min"] = std::move(lo);
-            a["max"] = std::move(hi);
-        }
-        json& accessors = doc_.json["accessors"];
-        accessors.push_back(std::move(a));
-        return accessors.size() - 1;
+        if (auto it = planned_.find(key); it != planned_.end()) return it->second;
+        Made m;
+        m.accessor = reserve_accessor(doc_.json["accessors"][source]);
+        m.where = where;
+        m.source = source;
+        m.role = role;
+        m.base = base;
+        m.group = group;
+        made_.push_back(std::move(m));
+        return planned_[key] = made_.back().accessor;
     }
 
     // Under a negative determinant every face turns inside out: reverse it in the data.
@@ -262,45 +224,174 @@ private:
                              ? kModeTriangles
                              : static_cast<int>(std::clamp<int64_t>(mode_it->get<int64_t>(), -1, 1 << 20));
         if (!is_triangle_mode(mode)) return true;
-        std::vector<uint32_t> order;
-        std::optional<size_t> indices;
-        int type = 0;
+        Made m;
+        m.indices = true;
+        m.mode = mode;
+        m.where = where;
         if (prim.contains("indices")) {
-            indices = index_member(prim, "indices", where);
+            std::optional<size_t> indices = index_member(prim, "indices", where);
             if (!indices) return false;
-            std::optional<AccessorData> data = read(*indices);
-            if (!data) return false;
-            if (data->components != 1) return fail(where + ".indices: " + accessor_label(*indices) + " is not SCALAR");
-            type = data->component_type;
-            order.assign(data->values.begin(), data->values.end());
+            m.indexed = true;
+            m.source = *indices;
         } else {
             if (!position) return fail(where + ": a primitive without indices needs POSITION");
-            const size_t count = doc_.json["accessors"][*position].value("count", size_t{0});
-            order.resize(count);
-            std::iota(order.begin(), order.end(), 0u);
-            // 65535 is the primitive restart value of 16-bit indices.
-            type = count < 65535 ? 5123 : 5125;
+            m.count = doc_.json["accessors"][*position].value("count", size_t{0});
         }
-        const std::string key = (indices ? std::to_string(*indices) : "n" + std::to_string(order.size())) + ":" +
+        const std::string key = (m.indexed ? std::to_string(m.source) : "n" + std::to_string(m.count)) + ":" +
                                 std::to_string(mode);
-        auto it = made_indices_.find(key);
-        if (it == made_indices_.end()) {
-            std::vector<uint32_t> faces = reversed_triangle_list(mode, order);
-            json a = indices ? doc_.json["accessors"][*indices] : json::object();
-            for (const char* k : {"bufferView", "byteOffset", "sparse", "min", "max"}) a.erase(k);
-            std::vector<double> values(faces.begin(), faces.end());
-            a["bufferView"] = views_.add(encode_values(values, type, false), kElementArrayBuffer);
-            a["componentType"] = static_cast<uint64_t>(type);
-            a["count"] = faces.size();
-            a["type"] = "SCALAR";
-            json& accessors = doc_.json["accessors"];
-            accessors.push_back(std::move(a));
-            it = made_indices_.emplace(key, accessors.size() - 1).first;
+        auto it = planned_indices_.find(key);
+        if (it == planned_indices_.end()) {
+            m.accessor = reserve_accessor(m.indexed ? doc_.json["accessors"][m.source] : json::object());
+            it = planned_indices_.emplace(key, m.accessor).first;
+            made_.push_back(std::move(m));
         }
         prim["indices"] = it->second;
         if (prim.contains("mode")) prim["mode"] = static_cast<uint64_t>(kModeTriangles);
         ++r_.primitives_reversed;
         return true;
+    }
+
+    // Worker side: reads only the document's input accessors and buffers, writes only `m`.
+    void make(Made& m) {
+        if (m.indices)
+            make_indices(m);
+        else
+            make_attribute(m);
+    }
+
+    std::optional<AccessorData> read(size_t index, Made& m) { return read_accessor(doc_, buffers_, index, m.error); }
+
+    void make_attribute(Made& m) {
+        const VertexTransform& t = transforms_[m.group];
+        std::optional<AccessorData> data = read(m.source, m);
+        if (!data) return;
+        if (data->components != expected_components(m.role)) {
+            m.error = m.where + ": " + accessor_label(m.source) + " has " + std::to_string(data->components) +
+                      " components, " + role_name(m.role) + " needs " + std::to_string(expected_components(m.role));
+            return;
+        }
+        // NaN or infinity cannot be transformed into anything meaningful, nor bounded by
+        // min/max: the input is refused, as lint's non-finite check reports it.
+        for (size_t i = 0; i < data->values.size(); ++i)
+            if (!std::isfinite(data->values[i])) {
+                m.error = m.where + ": " + accessor_label(m.source) + " element " +
+                          std::to_string(i / data->components) + " holds NaN or infinity, which cannot be baked";
+                return;
+            }
+        size_t skipped = 0;
+        switch (m.role) {
+            case Role::position: transform_positions(t, data->values); break;
+            case Role::position_delta: transform_position_deltas(t, data->values); break;
+            case Role::normal: skipped = transform_normals(t, data->values); break;
+            case Role::tangent: skipped = transform_tangents(t, data->values); break;
+            case Role::normal_delta:
+            case Role::tangent_delta: {
+                std::optional<AccessorData> b;
+                if (m.base >= 0 && !(b = read(static_cast<size_t>(m.base), m))) return;
+                const std::vector<double> none;
+                skipped = m.role == Role::normal_delta
+                              ? transform_normal_deltas(t, b ? b->values : none, data->values)
+                              : transform_tangent_deltas(t, b ? b->values : none, data->values);
+                if (b && b->count < data->count) {
+                    m.error = m.where + ": " + accessor_label(m.source) +
+                              " has more deltas than the primitive has vertices";
+                    return;
+                }
+                break;
+            }
+        }
+        if (skipped)
+            m.warnings.push_back(m.where + ": " + std::to_string(skipped) + " of " + std::to_string(data->count) + " " +
+                                 role_name(m.role) + " values map to zero length and were left as they were");
+        const json& source = std::as_const(doc_.json)["accessors"][m.source];
+        encode(m, *data, m.role == Role::position || m.role == Role::position_delta || source.contains("min") ||
+                             source.contains("max"));
+    }
+
+    // The bytes of `data`, in its own component type while the values fit it, else as
+    // float; with min/max when `bounds`.
+    void encode(Made& m, const AccessorData& data, bool bounds) {
+        m.type = data.component_type;
+        bool normalized = data.normalized;
+        if (!values_fit(data.values, m.type, normalized)) {
+            m.warnings.push_back(m.where + ": " + accessor_label(m.source) +
+                                 "'s values no longer fit component type " + std::to_string(m.type) +
+                                 (normalized ? " (normalized)" : "") + "; written as float");
+            m.promoted = true;
+            m.type = 5126;
+            normalized = false;
+        }
+        const size_t size = static_cast<size_t>(component_size(m.type));
+        const size_t element = size * data.components;
+        const size_t stride = (element + 3) / 4 * 4;  // vertex attributes are 4-byte aligned (§3.6.2.4)
+        m.bytes = encode_values(data.values, m.type, normalized);
+        if (stride != element) {
+            std::string padded(stride * data.count, '\0');
+            for (size_t i = 0; i < data.count; ++i) padded.replace(i * stride, element, m.bytes, i * element, element);
+            m.bytes = std::move(padded);
+            m.stride = stride;
+        }
+        m.elements = data.count;
+        if (bounds && data.count > 0) {
+            m.min = json::array();
+            m.max = json::array();
+            for (int c = 0; c < data.components; ++c) {
+                double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+                for (size_t i = 0; i < data.count; ++i) {
+                    const double v = buffer_value(data.values[i * data.components + c], m.type, normalized);
+                    mn = std::min(mn, v);
+                    mx = std::max(mx, v);
+                }
+                m.min.push_back(mn + 0.0);
+                m.max.push_back(mx + 0.0);
+            }
+        }
+    }
+
+    void make_indices(Made& m) {
+        std::vector<uint32_t> order;
+        if (m.indexed) {
+            std::optional<AccessorData> data = read(m.source, m);
+            if (!data) return;
+            if (data->components != 1) {
+                m.error = m.where + ".indices: " + accessor_label(m.source) + " is not SCALAR";
+                return;
+            }
+            m.type = data->component_type;
+            order.assign(data->values.begin(), data->values.end());
+        } else {
+            order.resize(m.count);
+            std::iota(order.begin(), order.end(), 0u);
+            // 65535 is the primitive restart value of 16-bit indices.
+            m.type = m.count < 65535 ? 5123 : 5125;
+        }
+        const std::vector<uint32_t> faces = reversed_triangle_list(m.mode, order);
+        m.bytes = encode_values(std::vector<double>(faces.begin(), faces.end()), m.type, false);
+        m.elements = faces.size();
+    }
+
+    // Back on the calling thread: the accessor's view and members.
+    void write(Made& m) {
+        r_.warnings.insert(r_.warnings.end(), m.warnings.begin(), m.warnings.end());
+        json& a = doc_.json["accessors"][m.accessor];
+        if (m.indices) {
+            a["bufferView"] = views_.add(std::move(m.bytes), kElementArrayBuffer);
+            a["componentType"] = static_cast<uint64_t>(m.type);
+            a["count"] = m.elements;
+            a["type"] = "SCALAR";
+            return;
+        }
+        if (m.promoted) {
+            ++r_.accessors_promoted;
+            a.erase("normalized");
+        }
+        a["bufferView"] = views_.add(std::move(m.bytes), kArrayBuffer, m.stride);
+        a["componentType"] = static_cast<uint64_t>(m.type);
+        a["count"] = m.elements;
+        if (!m.min.is_null()) {
+            a["min"] = std::move(m.min);
+            a["max"] = std::move(m.max);
+        }
     }
 
     Document& doc_;
@@ -309,7 +400,8 @@ private:
     NewBufferViews views_;
     std::map<MatrixKey, size_t> groups_;
     std::vector<VertexTransform> transforms_;
-    std::map<std::string, size_t> made_, made_indices_;
+    std::vector<Made> made_;
+    std::map<std::string, size_t> planned_, planned_indices_;
 };
 
 std::vector<int> scenes_to_bake(const json& doc, const BakeOptions& options, std::string& error) {
@@ -427,10 +519,14 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
             }
         }
         for (const Work& w : work)
-            if (!baker.bake_mesh(w.mesh, w.original, w.user, w.group)) {
+            if (!baker.plan_mesh(w.mesh, w.original, w.user, w.group)) {
                 r.ok = false;
                 return r;
             }
+        if (!baker.make_all(options.jobs)) {
+            r.ok = false;
+            return r;
+        }
         r.meshes_baked = work.size();
         baker.finish();
         std::string why_not;

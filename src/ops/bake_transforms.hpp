@@ -18,6 +18,8 @@ namespace shrt {
 struct BakeOptions {
     std::optional<int> scene;  // one scene; else `all_scenes`, else the default scene (or all)
     bool all_scenes = false;
+    unsigned jobs = 0;  // threads making the new accessors (0: one per core); the output
+                        // is the same for every count
 };
 
 struct KeptTransform {

@@ -385,6 +385,29 @@ TEST(Bake, SkinsCamerasAndExtensionsKeepTheirPlace) {
     EXPECT_EQ(kept, (std::vector<int>{0, 4, 7, 8}));
 }
 
+// The new accessors are made on several threads and written in plan order: the document,
+// its bytes and the messages are the same for every thread count.
+TEST(Bake, EveryThreadCountGivesTheSameDocument) {
+    Document one = bake_scene_document();
+    BakeOptions options;
+    options.jobs = 1;
+    const BakeResult r1 = bake_transforms(one, options);
+    ASSERT_TRUE(r1.ok);
+    // The scene's buffer is a data URI, and so is the baked one: the dump holds the bytes.
+    ASSERT_TRUE(one.held_buffers.empty());
+    ASSERT_EQ(one.json["buffers"][0]["uri"].get<std::string>().rfind("data:", 0), 0u);
+    for (unsigned jobs : {2u, 3u, 8u}) {
+        Document many = bake_scene_document();
+        options.jobs = jobs;
+        const BakeResult r = bake_transforms(many, options);
+        ASSERT_TRUE(r.ok) << jobs;
+        EXPECT_EQ(many.json.dump(), one.json.dump()) << jobs;
+        EXPECT_EQ(r.warnings, r1.warnings) << jobs;
+        EXPECT_EQ(r.accessors_promoted, r1.accessors_promoted) << jobs;
+    }
+    EXPECT_FALSE(r1.warnings.empty());  // the scene has data that warns (zero scale, promotion)
+}
+
 TEST(Bake, SceneOptionBakesOnlyThatScene) {
     Document doc = bake_scene_document();
     BakeOptions options;
