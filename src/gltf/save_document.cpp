@@ -141,7 +141,16 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         return r;
     }
 
-    json out = doc.json;
+    // Only the members a container changes are copied; the rest of a large document is
+    // written from where it is.
+    json out = json::object();
+    for (const char* key : {"buffers", "bufferViews"})
+        if (auto it = doc.json.find(key); it != doc.json.end()) out[key] = *it;
+    auto replaced = [&out] {
+        JsonReplacements r;
+        for (const char* key : {"buffers", "bufferViews"}) r.push_back({key, out.contains(key) ? &out[key] : nullptr});
+        return r;
+    };
     std::vector<PendingFile> files;
     HeldBuffer bin;
     std::vector<std::string_view> document;
@@ -175,7 +184,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
 
     std::string head;
     if (format == ContainerFormat::glb) {
-        text = dump_json(out, -1, JsonZero::keep_sign);
+        text = dump_json(doc.json, replaced(), -1, JsonZero::keep_sign);
         if (20 + text.size() + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
             r.ok = false;
             r.error = "GLB output would exceed 4 GiB";
@@ -190,7 +199,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             document.push_back(glb_tail(bin_size));
         }
     } else {
-        text = dump_json(out, 2, JsonZero::keep_sign) + "\n";
+        text = dump_json(doc.json, replaced(), 2, JsonZero::keep_sign) + "\n";
         document.push_back(text);
     }
 

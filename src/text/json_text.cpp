@@ -60,19 +60,42 @@ void write_array(std::string& out, const json& v, const Style& style, int depth)
     out += ']';
 }
 
-void write_object(std::string& out, const json& v, const Style& style, int depth) {
+const json* replacement(const JsonReplacements* replaced, const std::string& key, bool& found) {
+    found = false;
+    if (!replaced) return nullptr;
+    for (const auto& [name, value] : *replaced)
+        if (name == key) {
+            found = true;
+            return value;
+        }
+    return nullptr;
+}
+
+void write_object(std::string& out, const json& v, const Style& style, int depth,
+                  const JsonReplacements* replaced = nullptr) {
     const int indent = style.indent;
     out += '{';
     bool first = true;
-    for (auto it = v.begin(); it != v.end(); ++it) {
+    auto member = [&](const std::string& key, const json& value) {
         if (!first) out += ',';
         if (indent >= 0) newline(out, indent, depth + 1);
-        append_json_string(out, it.key());
+        append_json_string(out, key);
         out += indent >= 0 ? ": " : ":";
-        write(out, it.value(), style, depth + 1);
+        write(out, value, style, depth + 1);
         first = false;
+    };
+    for (auto it = v.begin(); it != v.end(); ++it) {
+        bool found;
+        const json* instead = replacement(replaced, it.key(), found);
+        if (!found)
+            member(it.key(), it.value());
+        else if (instead)
+            member(it.key(), *instead);
     }
-    if (indent >= 0 && !v.empty()) newline(out, indent, depth);
+    if (replaced)
+        for (const auto& [name, value] : *replaced)
+            if (value && !v.contains(name)) member(name, *value);
+    if (indent >= 0 && !first) newline(out, indent, depth);
     out += '}';
 }
 
@@ -90,6 +113,12 @@ void write(std::string& out, const json& v, const Style& style, int depth) {
 std::string dump_json(const json& value, int indent, JsonZero zero) {
     std::string out;
     write(out, value, Style{indent, zero}, 0);
+    return out;
+}
+
+std::string dump_json(const json& object, const JsonReplacements& replaced, int indent, JsonZero zero) {
+    std::string out;
+    write_object(out, object, Style{indent, zero}, 0, &replaced);
     return out;
 }
 

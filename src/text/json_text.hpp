@@ -6,6 +6,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,5 +20,12 @@ enum class JsonZero { unsigned_zero, keep_sign };
 // and arrays of plain values stay on one line: "translation": [1, 2, 3].
 // Non-finite numbers are written as null.
 std::string dump_json(const nlohmann::ordered_json& value, int indent = -1, JsonZero zero = JsonZero::unsigned_zero);
+
+// The same for an object with some of its members replaced: each member named in
+// `replaced` is written as the value given there (left out for null; added at the end
+// when the object lacks it). A writer changes a few members of a large document this
+// way without copying it.
+using JsonReplacements = std::vector<std::pair<std::string, const nlohmann::ordered_json*>>;
+std::string dump_json(const nlohmann::ordered_json& object, const JsonReplacements& replaced, int indent, JsonZero zero);
 
 }  // namespace shrt

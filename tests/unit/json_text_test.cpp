@@ -59,5 +59,25 @@ TEST(JsonText, RoundTripsThroughAParser) {
     for (int indent : {-1, 2}) EXPECT_EQ(json::parse(dump_json(v, indent)), v) << indent;
 }
 
+// Replacing members writes what copying the document, changing them and dumping it would.
+TEST(JsonText, ReplacedMembersAreWrittenInPlaceLeftOutOrAdded) {
+    const json doc = json::parse(R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":4}],"nodes":[{"mesh":0}],
+                                     "bufferViews":[{"buffer":0}]})");
+    const json buffers = json::parse(R"([{"byteLength":8,"uri":"a.bin"}])");
+    const json images = json::parse(R"([{"uri":"b.png"}])");
+    json expected = doc;
+    expected["buffers"] = buffers;
+    expected.erase("bufferViews");
+    expected["images"] = images;
+    const JsonReplacements replaced = {{"buffers", &buffers}, {"bufferViews", nullptr}, {"images", &images},
+                                       {"absent", nullptr}};
+    for (int indent : {-1, 2})
+        EXPECT_EQ(dump_json(doc, replaced, indent, JsonZero::keep_sign), dump_json(expected, indent, JsonZero::keep_sign))
+            << indent;
+    const JsonReplacements everything = {{"asset", nullptr}, {"buffers", nullptr}, {"nodes", nullptr},
+                                         {"bufferViews", nullptr}};
+    EXPECT_EQ(dump_json(doc, everything, 2, JsonZero::keep_sign), "{}");
+}
+
 }  // namespace
 }  // namespace shrt
