@@ -108,20 +108,41 @@ public:
         return true;
     }
 
-    // Makes every planned accessor on up to `jobs` threads, writing each into the
-    // document in plan order as soon as it and those before it are ready.
+    // Makes every planned accessor on up to `jobs` threads, then writes them into the
+    // document in plan order. The workers read the document while they run, so nothing
+    // is written into it until all have finished (their bytes are moved into the views,
+    // not copied, so holding them costs nothing more). Small ones go in batches: a
+    // 100,000-node file of one-triangle meshes would otherwise spend its time handing
+    // single triangles between threads.
     bool make_all(unsigned jobs) {
-        bool ok = true;
+        constexpr size_t kBatchElements = 1 << 15;
+        std::vector<size_t> starts;  // of each batch in made_
+        size_t elements = kBatchElements;
+        for (size_t i = 0; i < made_.size(); ++i) {
+            if (elements >= kBatchElements) {
+                starts.push_back(i);
+                elements = 0;
+            }
+            const Made& m = made_[i];
+            // Only an estimate of the work: the accessor is checked when it is read.
+            const json& a = std::as_const(doc_.json)["accessors"][m.source];
+            auto count = a.is_object() ? a.find("count") : a.end();
+            const bool known = count != a.end() && count->is_number_unsigned();
+            elements += 1 + (m.indices && !m.indexed ? m.count : known ? count->get<size_t>() : 0);
+        }
+        starts.push_back(made_.size());
         run_in_order(
-            made_.size(), jobs, [this](size_t i) { make(made_[i]); },
-            [this, &ok](size_t i) {
-                Made& m = made_[i];
-                if (ok && !m.error.empty()) ok = fail(m.error);
-                if (ok) write(m);
-                m = Made();  // its bytes are in the views now
+            starts.size() - 1, jobs,
+            [&](size_t b) {
+                for (size_t i = starts[b]; i < starts[b + 1]; ++i) make(made_[i]);
             },
-            2 * job_count(jobs));
-        return ok;
+            [](size_t) {});
+        for (Made& m : made_) {
+            if (!m.error.empty()) return fail(m.error);
+            write(m);
+            m = Made();  // its bytes are in the views now
+        }
+        return true;
     }
 
     size_t group_of(const mat4& m) {
