@@ -410,26 +410,31 @@ TEST(Bake, EveryThreadCountGivesTheSameDocument) {
     EXPECT_FALSE(r1.warnings.empty());  // the scene has data that warns (zero scale, promotion)
 }
 
-// Many small meshes, each under its own transform (a mirror every third node): thousands
-// of accessors made at once. While they are made, nothing may be written into the
-// document they are read from (AddressSanitizer sees a write that moves the accessors
-// or bufferViews arrays under a reader).
-Document many_meshes_document(size_t n) {
-    std::string bin(3 * 12 + 3 * 12, '\0');
+// One small mesh drawn by many nodes, each under its own transform (a mirror every third
+// node): thousands of accessors made at once from the same two, while the bufferViews
+// grow from one to thousands. While they are made, nothing may be written into the
+// document they are read from: a write that moves the bufferViews under a reader is a
+// use of freed memory that the sanitizer builds report, and in a release build such a
+// race made the bake fail with "bufferView 0 does not exist".
+Document one_mesh_many_nodes(size_t n) {
+    std::string bin(72, '\0');
     const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, normals[9] = {0, 0, 1, 0, 0, 1, 0, 0, 1};
     std::memcpy(bin.data(), positions, sizeof positions);
     std::memcpy(bin.data() + 36, normals, sizeof normals);
-    json doc = {{"asset", {{"version", "2.0"}}}, {"scene", 0u}, {"scenes", json::array({{{"nodes", json::array()}}})}};
+    json doc = {{"asset", {{"version", "2.0"}}},
+                {"scene", 0u},
+                {"scenes", json::array({{{"nodes", json::array()}}})},
+                {"buffers", json::array({{{"byteLength", 72u},
+                                          {"uri", "data:application/octet-stream;base64," + encode_base64(bin)}}})},
+                {"bufferViews", json::array({{{"buffer", 0u}, {"byteLength", 72u}}})},
+                {"accessors", json::array({{{"bufferView", 0u}, {"componentType", 5126u}, {"count", 3u}, {"type", "VEC3"},
+                                            {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+                                           {{"bufferView", 0u}, {"byteOffset", 36u}, {"componentType", 5126u},
+                                            {"count", 3u}, {"type", "VEC3"}}})},
+                {"meshes", json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0u}, {"NORMAL", 1u}}}}})}}})}};
     for (size_t i = 0; i < n; ++i) {
-        doc["buffers"].push_back({{"byteLength", bin.size()},
-                                  {"uri", "data:application/octet-stream;base64," + encode_base64(bin)}});
-        doc["bufferViews"].push_back({{"buffer", i}, {"byteLength", 72u}});
-        doc["accessors"].push_back(
-            {{"bufferView", i}, {"componentType", 5126u}, {"count", 3u}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}});
-        doc["accessors"].push_back({{"bufferView", i}, {"byteOffset", 36u}, {"componentType", 5126u}, {"count", 3u}, {"type", "VEC3"}});
-        doc["meshes"].push_back({{"primitives", json::array({{{"attributes", {{"POSITION", 2 * i}, {"NORMAL", 2 * i + 1}}}}})}});
         const double x = static_cast<double>(i);
-        doc["nodes"].push_back({{"mesh", i}, {"translation", {x, 0.5, -x}}, {"scale", {i % 3 ? 1.0 : -1.0, 2.0, 1.0}}});
+        doc["nodes"].push_back({{"mesh", 0u}, {"translation", {x, 0.5, -x}}, {"scale", {i % 3 ? 1.0 : -1.0, 2.0, 1.0}}});
         doc["scenes"][0]["nodes"].push_back(i);
     }
     Document d;
@@ -440,19 +445,22 @@ Document many_meshes_document(size_t n) {
     return d;
 }
 
-TEST(Bake, ManySmallMeshesOnManyThreadsGiveTheSameDocument) {
-    Document one = many_meshes_document(3000);
+TEST(Bake, OneMeshUnderManyTransformsOnManyThreadsGivesTheSameDocument) {
+    Document one = one_mesh_many_nodes(5000);
     BakeOptions options;
     options.jobs = 1;
     ASSERT_TRUE(bake_transforms(one, options).ok);
-    // Replaced ones are gone; the 1,000 mirrored triangles share one reversed index list.
-    EXPECT_EQ(one.json["accessors"].size(), 2 * 3000u + 1);
-    Document many = many_meshes_document(3000);
-    options.jobs = 8;
-    const BakeResult r = bake_transforms(many, options);
-    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
-    EXPECT_EQ(r.primitives_reversed, 1000u);
-    EXPECT_EQ(many.json.dump(), one.json.dump());
+    // The originals are gone; the mirrored triangles share one reversed index list.
+    EXPECT_EQ(one.json["accessors"].size(), 2 * 5000u + 1);
+    EXPECT_EQ(one.json["meshes"].size(), 5000u);
+    for (int run = 0; run < 3; ++run) {
+        Document many = one_mesh_many_nodes(5000);
+        options.jobs = 8;
+        const BakeResult r = bake_transforms(many, options);
+        ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
+        EXPECT_EQ(r.primitives_reversed, 1667u);
+        EXPECT_EQ(many.json.dump(), one.json.dump());
+    }
 }
 
 TEST(Bake, SceneOptionBakesOnlyThatScene) {
