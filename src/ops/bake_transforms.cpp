@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <tuple>
 #include <utility>
 
 #include "gltf/accessor.hpp"
@@ -223,8 +224,7 @@ private:
     // planned once per (source, role, base, group) and shared by every primitive that asks
     // for it.
     size_t transformed(size_t source, Role role, int64_t base, size_t group, const std::string& where) {
-        const std::string key = std::to_string(source) + ":" + std::to_string(static_cast<int>(role)) + ":" +
-                                std::to_string(base) + ":" + std::to_string(group);
+        const PlannedKey key{source, static_cast<int>(role), base, group};
         if (auto it = planned_.find(key); it != planned_.end()) return it->second;
         Made m;
         m.accessor = reserve_accessor(doc_.json["accessors"][source]);
@@ -258,8 +258,8 @@ private:
             if (!position) return fail(where + ": a primitive without indices needs POSITION");
             m.count = doc_.json["accessors"][*position].value("count", size_t{0});
         }
-        const std::string key = (m.indexed ? std::to_string(m.source) : "n" + std::to_string(m.count)) + ":" +
-                                std::to_string(mode);
+        // An indexed primitive by its indices accessor, a non-indexed one by its count.
+        const PlannedKey key{m.indexed ? m.source : m.count, m.indexed ? mode : -mode, 0, 0};
         auto it = planned_indices_.find(key);
         if (it == planned_indices_.end()) {
             m.accessor = reserve_accessor(m.indexed ? doc_.json["accessors"][m.source] : json::object());
@@ -422,7 +422,9 @@ private:
     std::map<MatrixKey, size_t> groups_;
     std::vector<VertexTransform> transforms_;
     std::vector<Made> made_;
-    std::map<std::string, size_t> planned_, planned_indices_;
+    // (source or count, role or mode, base, group) → the accessor planned for it.
+    using PlannedKey = std::tuple<size_t, int, int64_t, size_t>;
+    std::map<PlannedKey, size_t> planned_, planned_indices_;
 };
 
 std::vector<int> scenes_to_bake(const json& doc, const BakeOptions& options, std::string& error) {
