@@ -23,6 +23,8 @@ target_link_libraries(shrt_math PUBLIC shrt_flags glm::glm)
 
 add_library(shrt_text STATIC
   text/depfile.cpp
+  text/json_parse.cpp
+  text/json_string.cpp
   text/json_text.cpp
   text/json_writer.cpp
   text/matrix_text.cpp

@@ -22,11 +22,13 @@ shrt_unit_test(test_math
   unit/vertex_transform_test.cpp)
 
 shrt_unit_test(test_text
+  unit/json_parse_test.cpp
   unit/json_text_test.cpp
   unit/json_writer_test.cpp
   unit/matrix_text_test.cpp
   unit/number_text_test.cpp
   unit/transform_options_test.cpp)
+target_compile_definitions(test_text PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 shrt_unit_test(test_obj
   unit/apply_obj_test.cpp

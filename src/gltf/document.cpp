@@ -1,6 +1,7 @@
 #include "gltf/document.hpp"
 
 #include "io/asset_kind.hpp"
+#include "text/json_parse.hpp"
 
 namespace shrt {
 namespace {
@@ -48,12 +49,20 @@ bool refuse_utf16(std::string_view text, std::string& error) {
 }
 
 bool parse_json(std::string_view view, nlohmann::ordered_json& out, std::string& error) {
-    if (refuse_utf16(view, error) || !check_depth(view, error)) return false;
-    try {
-        out = nlohmann::ordered_json::parse(view.begin(), view.end());
-    } catch (const nlohmann::ordered_json::exception& e) {
-        error = "JSON: " + json_error_text(e);
-        return false;
+    if (refuse_utf16(view, error)) return false;
+    // The quick parser declines what is nested too deep, and nlohmann decides, and words
+    // the message, wherever it declines.
+    static_assert(kQuickParseMaxDepth == kMaxJsonDepth);
+    if (std::optional<nlohmann::ordered_json> quick = parse_json_quickly(view)) {
+        out = std::move(*quick);
+    } else {
+        if (!check_depth(view, error)) return false;
+        try {
+            out = nlohmann::ordered_json::parse(view.begin(), view.end());
+        } catch (const nlohmann::ordered_json::exception& e) {
+            error = "JSON: " + json_error_text(e);
+            return false;
+        }
     }
     if (!out.is_object()) {
         error = "JSON: the document is not an object";

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstring>
 
+#include "text/json_string.hpp"
+
 namespace shrt {
 namespace {
 
@@ -292,74 +294,13 @@ private:
         ++p_;
         return out;
     }
-    void utf8(unsigned char lead) {
-        // Second byte's range, then how many continuation bytes (0x80-0xBF) follow it.
-        unsigned char lo = 0x80, hi = 0xBF;
-        int more = 0;
-        if (lead >= 0xC2 && lead <= 0xDF) more = 0;
-        else if (lead == 0xE0) lo = 0xA0, more = 1;
-        else if (lead >= 0xE1 && lead <= 0xEC) more = 1;
-        else if (lead == 0xED) hi = 0x9F, more = 1;
-        else if (lead >= 0xEE && lead <= 0xEF) more = 1;
-        else if (lead == 0xF0) lo = 0x90, more = 2;
-        else if (lead >= 0xF1 && lead <= 0xF3) more = 2;
-        else if (lead == 0xF4) hi = 0x8F, more = 2;
-        else throw Defer{};
-        ++p_;
-        if (p_ >= end_ || static_cast<unsigned char>(*p_) < lo || static_cast<unsigned char>(*p_) > hi) throw Defer{};
-        ++p_;
-        for (int k = 0; k < more; ++k, ++p_)
-            if (p_ >= end_ || (static_cast<unsigned char>(*p_) & 0xC0) != 0x80) throw Defer{};
+    void utf8(unsigned char) {
+        const size_t n = utf8_sequence_length(p_, end_);
+        if (n == 0) throw Defer{};
+        p_ += n;
     }
     void escape(std::string& out) {
-        if (p_ >= end_) throw Defer{};
-        char c = *p_++;
-        switch (c) {
-            case '"': out += '"'; return;
-            case '\\': out += '\\'; return;
-            case '/': out += '/'; return;
-            case 'b': out += '\b'; return;
-            case 'f': out += '\f'; return;
-            case 'n': out += '\n'; return;
-            case 'r': out += '\r'; return;
-            case 't': out += '\t'; return;
-            case 'u': break;
-            default: throw Defer{};
-        }
-        uint32_t code = hex4();
-        if (code >= 0xDC00 && code <= 0xDFFF) throw Defer{};  // a low surrogate alone
-        if (code >= 0xD800 && code <= 0xDBFF) {
-            if (end_ - p_ < 2 || p_[0] != '\\' || p_[1] != 'u') throw Defer{};
-            p_ += 2;
-            uint32_t low = hex4();
-            if (low < 0xDC00 || low > 0xDFFF) throw Defer{};
-            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
-        }
-        append_utf8(out, code);
-    }
-    uint32_t hex4() {
-        if (end_ - p_ < 4) throw Defer{};
-        uint32_t v = 0;
-        for (int k = 0; k < 4; ++k) {
-            char c = *p_++;
-            int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
-            if (d < 0) throw Defer{};
-            v = v * 16 + static_cast<uint32_t>(d);
-        }
-        return v;
-    }
-    static void append_utf8(std::string& out, uint32_t code) {
-        auto byte = [&](uint32_t b) { out += static_cast<char>(b); };
-        if (code < 0x80) {
-            byte(code);
-        } else if (code < 0x800) {
-            byte(0xC0 | (code >> 6)), byte(0x80 | (code & 0x3F));
-        } else if (code < 0x10000) {
-            byte(0xE0 | (code >> 12)), byte(0x80 | ((code >> 6) & 0x3F)), byte(0x80 | (code & 0x3F));
-        } else {
-            byte(0xF0 | (code >> 18)), byte(0x80 | ((code >> 12) & 0x3F)), byte(0x80 | ((code >> 6) & 0x3F)),
-                byte(0x80 | (code & 0x3F));
-        }
+        if (!append_json_escape(p_, end_, out)) throw Defer{};
     }
 
     const char* p_;
