@@ -4,6 +4,7 @@
 #   lint_obj     the OBJ scanner of lint
 #   commands     inspect, lint, rewrite and bake on one asset, outputs saved to a scratch folder
 #   obj_rewrite  the streamed OBJ rewriter of apply, chunked on two threads against whole
+#   json_parse   the quick JSON parser against nlohmann's: the same value or declined
 # A new target: NAME.cpp, seeds in seeds/NAME/ and a word in `shrt_fuzz_targets` below;
 # tests/fuzz/run and .ci/run pick it up.
 #
@@ -11,7 +12,7 @@
 # In every other build each is linked with replay_main.cpp as fuzz_replay_NAME, and ctest
 # runs it over the seeds and the regression corpus (regressions/NAME/: every input that
 # once crashed, hung or leaked).
-set(shrt_fuzz_targets gltf_load matrix_text lint_obj commands obj_rewrite)
+set(shrt_fuzz_targets gltf_load matrix_text lint_obj commands obj_rewrite json_parse)
 
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(shrt_fuzz_support STATIC fuzz_support.cpp)
