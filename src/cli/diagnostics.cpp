@@ -27,4 +27,13 @@ void print_warning(std::string_view where, std::string_view message) { print("wa
 
 void print_note(std::string_view where, std::string_view message) { print("note", where, message); }
 
+void print_outcome(std::string_view where, const std::vector<std::string>& notes,
+                   const std::vector<std::string>& warnings, const std::vector<std::string>& errors, bool quiet) {
+    if (!quiet) {
+        for (const std::string& n : notes) print_note(where, n);
+        for (const std::string& w : warnings) print_warning(where, w);
+    }
+    for (const std::string& e : errors) print_error(where, e);
+}
+
 }  // namespace shrt

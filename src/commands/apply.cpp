@@ -75,9 +75,7 @@ int apply_gltf(Document& doc, const std::string& input, const ApplyArgs& args, c
                OutputWriter& outputs) {
     std::vector<std::string> inputs = inputs_of(doc, input);
     ApplyRootResult r = apply_root(doc.json, plan.m, plan.root);
-    if (!args.quiet)
-        for (const std::string& w : r.warnings) print_warning(input, w);
-    for (const std::string& e : r.errors) print_error(input, e);
+    print_outcome(input, {}, r.warnings, r.errors, args.quiet);
     if (!r.ok) return exit_bad_input;
     if (args.bake) {
         // The roots apply_root made carry M; baking writes it, with every other node
@@ -85,11 +83,7 @@ int apply_gltf(Document& doc, const std::string& input, const ApplyArgs& args, c
         BakeOptions options;
         options.all_scenes = true;
         BakeResult b = bake_transforms(doc, options);
-        if (!args.quiet) {
-            for (const KeptTransform& k : b.kept) print_note(input, kept_transform_text(k));
-            for (const std::string& w : b.warnings) print_warning(input, w);
-        }
-        for (const std::string& e : b.errors) print_error(input, e);
+        print_outcome(input, kept_transform_notes(b.kept), b.warnings, b.errors, args.quiet);
         if (!b.ok) return exit_bad_input;
     }
     return outputs.write(doc, input, std::move(inputs));

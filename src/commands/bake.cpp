@@ -44,11 +44,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     std::vector<std::string> inputs = inputs_of(*doc, input);
     BakeResult r = bake_transforms(*doc, options);
     report.push_back(bake_file_json(input, output_for(args.output, input), r));
-    if (!args.quiet) {
-        for (const KeptTransform& k : r.kept) print_note(input, kept_transform_text(k));
-        for (const std::string& w : r.warnings) print_warning(input, w);
-    }
-    for (const std::string& e : r.errors) print_error(input, e);
+    print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);
     if (!r.ok) return exit_bad_input;
     return outputs.write(*doc, input, std::move(inputs));
 }

@@ -40,9 +40,7 @@ int rewrite_one(const std::string& input, const RewriteArgs& args, const Rewrite
     }
     std::vector<std::string> inputs = inputs_of(*doc, input);
     RewriteResult r = rewrite_nodes(doc->json, options);
-    if (!args.quiet)
-        for (const std::string& w : r.warnings) print_warning(input, w);
-    for (const std::string& e : r.errors) print_error(input, e);
+    print_outcome(input, {}, r.warnings, r.errors, args.quiet);
     if (!r.ok) return exit_bad_input;
     return outputs.write(*doc, input, std::move(inputs));
 }

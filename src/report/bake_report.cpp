@@ -29,4 +29,10 @@ std::string kept_transform_text(const KeptTransform& kept) {
     return text;
 }
 
+std::vector<std::string> kept_transform_notes(const std::vector<KeptTransform>& kept) {
+    std::vector<std::string> notes;
+    for (const KeptTransform& k : kept) notes.push_back(kept_transform_text(k));
+    return notes;
+}
+
 }  // namespace shrt

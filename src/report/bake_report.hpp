@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,5 +15,7 @@ nlohmann::ordered_json bake_file_json(const std::string& file, const std::string
 
 // "node 3 \"Camera\" keeps its transform: camera, skin joint"
 std::string kept_transform_text(const KeptTransform& kept);
+// The same for each, as notes to print.
+std::vector<std::string> kept_transform_notes(const std::vector<KeptTransform>& kept);
 
 }  // namespace shrt
