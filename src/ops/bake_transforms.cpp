@@ -54,8 +54,8 @@ bool role_of(const std::string& semantic, bool target, Role& role) {
 std::string accessor_label(size_t index) { return "accessors[" + std::to_string(index) + "]"; }
 
 // A transform as a map key: its 16 elements, -0 made +0 so that the key agrees with ==
-// (the plan refuses non-finite transforms, so NaN never reaches here). Grouping a mesh's
-// users by key keeps a 100,000-node file linear where comparing each with each is not.
+// (the plan refuses non-finite transforms, so NaN never reaches here). Grouping users by
+// key keeps a 100,000-node file linear where comparing each with each is not.
 using MatrixKey = std::array<double, 16>;
 MatrixKey key_of(const mat4& m) {
     MatrixKey k;
@@ -515,20 +515,21 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
         };
         std::vector<Work> work;
         for (size_t m = 0; m < mesh_count; ++m) {
-            // The users of each distinct transform, in order of first use.
-            std::map<MatrixKey, size_t> seen;
-            std::vector<std::pair<mat4, std::vector<size_t>>> distinct;
+            // The users of each distinct transform (a transform group), in order of first use.
+            std::map<size_t, size_t> slot;  // group → place in `distinct`
+            std::vector<std::pair<size_t, std::vector<size_t>>> distinct;
             bool original_taken = false;  // by a user that leaves the mesh as it is
             for (const auto& [node, transform] : uses[m]) {
                 if (!transform) {
                     original_taken = true;
                     continue;
                 }
-                auto [it, added] = seen.emplace(key_of(*transform), distinct.size());
-                if (added) distinct.push_back({*transform, {}});
+                const size_t group = baker.group_of(*transform);
+                auto [it, added] = slot.emplace(group, distinct.size());
+                if (added) distinct.push_back({group, {}});
                 distinct[it->second].second.push_back(node);
             }
-            for (const auto& [m4, users] : distinct) {
+            for (const auto& [group, users] : distinct) {
                 size_t target = m;
                 if (original_taken) {
                     j["meshes"].push_back(j["meshes"][m]);
@@ -538,7 +539,7 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
                 original_taken = true;
                 for (size_t node : users) j["nodes"][node]["mesh"] = target;
                 const std::string user = node_label(static_cast<int>(users[0]), j["nodes"][users[0]], LabelStyle::prose);
-                work.push_back({target, m, baker.group_of(m4), user});
+                work.push_back({target, m, group, user});
             }
         }
         for (const Work& w : work)
