@@ -127,23 +127,31 @@ std::string extent_text(uint64_t offset, uint64_t count, uint64_t stride) {
     return text + "count " + std::to_string(count) + " × stride " + std::to_string(stride);
 }
 
-// Reads `count` elements of `components` × `type` from a view, overflow-safe.
-bool read_elements(const Document& doc, BufferCache& buffers, uint64_t view, uint64_t offset, uint64_t count,
-                   int components, int type, bool normalized, std::vector<double>& out, size_t out_stride,
-                   const std::vector<uint64_t>* targets, const std::string& where, std::string& error) {
-    ViewExtent extent;
+// Where `count` elements of `element` bytes lie in bufferView `view` from `offset`:
+// checked, overflow-safe, to fit in it, with the stride they are read at.
+bool element_extent(const Document& doc, BufferCache& buffers, uint64_t view, uint64_t offset, uint64_t count,
+                    uint64_t element, ViewExtent& extent, const std::string& where, std::string& error) {
     if (!view_extent(doc, buffers, view, extent, where, error)) return false;
-    const uint64_t element = static_cast<uint64_t>(component_size(type)) * components;
-    const uint64_t stride = extent.stride ? extent.stride : element;
+    if (extent.stride == 0) extent.stride = element;
     const uint64_t length = extent.length;
-    if (count == 0) return true;
-    // offset + (count − 1) × stride + element <= length, without overflow.
-    if (offset > length || element > length - offset ||
-        (count - 1) > (length - offset - element) / stride) {
-        error = where + ": " + extent_text(offset, count, stride) + " exceeds bufferView " + std::to_string(view) + " (" +
-                std::to_string(length) + " bytes)";
+    // offset + (count − 1) × stride + element <= length.
+    if (count > 0 && (offset > length || element > length - offset ||
+                      (count - 1) > (length - offset - element) / extent.stride)) {
+        error = where + ": " + extent_text(offset, count, extent.stride) + " exceeds bufferView " +
+                std::to_string(view) + " (" + std::to_string(length) + " bytes)";
         return false;
     }
+    return true;
+}
+
+// Reads `count` elements of `components` × `type` at `offset` of a view whose extent
+// element_extent checked.
+bool read_elements(BufferCache& buffers, const ViewExtent& extent, uint64_t offset, uint64_t count, int components,
+                   int type, bool normalized, std::vector<double>& out, size_t out_stride,
+                   const std::vector<uint64_t>* targets, std::string& error) {
+    if (count == 0) return true;
+    const uint64_t element = static_cast<uint64_t>(component_size(type)) * components;
+    const uint64_t stride = extent.stride;
     std::string scratch;
     const std::optional<std::string_view> bytes =
         buffers.range(extent.buffer, extent.offset + offset, (count - 1) * stride + element, scratch, error);
@@ -288,23 +296,14 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
                 std::to_string(doc.source->size()) + " bytes";
         return std::nullopt;
     }
-    if (view != UINT64_MAX) {
-        ViewExtent extent;
-        if (!view_extent(doc, buffers, view, extent, where, error)) return std::nullopt;
-        const uint64_t length = extent.length;
-        uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
-        uint64_t step = extent.stride ? extent.stride : element;
-        if (count > 0 && (count - 1 > length / step || offset > length)) {
-            error = where + ": " + extent_text(offset, count, step) + " exceeds bufferView " + std::to_string(view) +
-                    " (" + std::to_string(length) + " bytes)";
-            return std::nullopt;
-        }
-    }
+    const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
+    ViewExtent extent;
+    if (view != UINT64_MAX && !element_extent(doc, buffers, view, offset, count, element, extent, where, error))
+        return std::nullopt;
     out.count = static_cast<size_t>(count);
     out.values.assign(out.count * out.components, 0.0);
-    if (view != UINT64_MAX &&
-        !read_elements(doc, buffers, view, offset, count, out.components, out.component_type, out.normalized, out.values,
-                       out.components, nullptr, where, error))
+    if (view != UINT64_MAX && !read_elements(buffers, extent, offset, count, out.components, out.component_type,
+                                             out.normalized, out.values, out.components, nullptr, error))
         return std::nullopt;
 
     auto sparse = a.find("sparse");
@@ -339,8 +338,10 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
         return std::nullopt;
     }
     std::vector<double> raw(static_cast<size_t>(scount));
-    if (!read_elements(doc, buffers, iview, ioffset, scount, 1, static_cast<int>(itype), false, raw, 1, nullptr,
-                       swhere + ".indices", error))
+    ViewExtent iextent;
+    if (!element_extent(doc, buffers, iview, ioffset, scount, static_cast<uint64_t>(component_size(static_cast<int>(itype))),
+                        iextent, swhere + ".indices", error) ||
+        !read_elements(buffers, iextent, ioffset, scount, 1, static_cast<int>(itype), false, raw, 1, nullptr, error))
         return std::nullopt;
     std::vector<uint64_t> targets(raw.size());
     for (size_t i = 0; i < raw.size(); ++i) {
@@ -351,8 +352,10 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
         }
         targets[i] = static_cast<uint64_t>(raw[i]);
     }
-    if (!read_elements(doc, buffers, vview, voffset, scount, out.components, out.component_type, out.normalized,
-                       out.values, out.components, &targets, swhere + ".values", error))
+    ViewExtent vextent;
+    if (!element_extent(doc, buffers, vview, voffset, scount, element, vextent, swhere + ".values", error) ||
+        !read_elements(buffers, vextent, voffset, scount, out.components, out.component_type, out.normalized,
+                       out.values, out.components, &targets, error))
         return std::nullopt;
     return out;
 }
