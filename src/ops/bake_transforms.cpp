@@ -124,12 +124,7 @@ public:
                 starts.push_back(i);
                 elements = 0;
             }
-            const Made& m = made_[i];
-            // Only an estimate of the work: the accessor is checked when it is read.
-            const json& a = std::as_const(doc_.json)["accessors"][m.source];
-            auto count = a.is_object() ? a.find("count") : a.end();
-            const bool known = count != a.end() && count->is_number_unsigned();
-            elements += 1 + (m.indices && !m.indexed ? m.count : known ? count->get<size_t>() : 0);
+            elements += 1 + work_of(made_[i]);
         }
         starts.push_back(made_.size());
         run_in_order(
@@ -144,6 +139,15 @@ public:
             m = Made();  // its bytes are in the views now
         }
         return true;
+    }
+
+    // Elements `m` is made of, an estimate of its work: its source accessor is checked
+    // only when it is read.
+    size_t work_of(const Made& m) const {
+        if (m.indices && !m.indexed) return m.count;
+        const json& a = std::as_const(doc_.json)["accessors"][m.source];
+        auto count = a.is_object() ? a.find("count") : a.end();
+        return count != a.end() && count->is_number_unsigned() ? count->get<size_t>() : 0;
     }
 
     size_t group_of(const mat4& m) {
