@@ -90,6 +90,7 @@ target_link_libraries(shrt_report PUBLIC shrt_text shrt_gltf)
 add_library(shrt_cli STATIC
   cli/convention_options.cpp
   cli/diagnostics.cpp
+  cli/free_later.cpp
   cli/input_options.cpp
   cli/lint_policy.cpp
   cli/output_options.cpp

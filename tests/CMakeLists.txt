@@ -22,6 +22,7 @@ shrt_unit_test(test_math
   unit/vertex_transform_test.cpp)
 
 shrt_unit_test(test_text
+  unit/free_later_test.cpp
   unit/json_parse_test.cpp
   unit/json_text_test.cpp
   unit/json_writer_test.cpp

@@ -8,6 +8,7 @@
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/free_later.hpp"
 
 namespace {
 
@@ -70,6 +71,10 @@ int main(int argc, char** argv) {
     int status = shrt::exit_usage;
     for (const shrt::Command& command : commands)
         if (command.app->parsed()) status = command.run();
+#if defined(__SANITIZE_ADDRESS__)
+    // The leak checker runs at exit: it should see every block freed or at rest.
+    shrt::free_all_now();
+#endif
 
     // A full disk or a closed pipe must not pass for success.
     errno = 0;

@@ -8,6 +8,7 @@
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/free_later.hpp"
 #include "cli/input_options.hpp"
 #include "cli/output_options.hpp"
 #include "cli/transform_options.hpp"
@@ -154,7 +155,9 @@ int apply_one(const std::string& input, const ApplyArgs& args, const ApplyPlan& 
         print_error(input, error);
         return exit_bad_input;
     }
-    return apply_gltf(*doc, input, args, plan, outputs);
+    int status = apply_gltf(*doc, input, args, plan, outputs);
+    free_later_value(std::move(*doc));
+    return status;
 }
 
 int run_apply(const ApplyArgs& args) {

@@ -7,6 +7,7 @@
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/free_later.hpp"
 #include "cli/input_options.hpp"
 #include "cli/output_options.hpp"
 #include "cli/parallel_files.hpp"
@@ -46,7 +47,9 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     report.push_back(bake_file_json(input, output_for(args.output, input), r));
     print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);
     if (!r.ok) return exit_bad_input;
-    return outputs.write(*doc, input, std::move(inputs));
+    int status = outputs.write(*doc, input, std::move(inputs));
+    free_later_value(std::move(*doc));
+    return status;
 }
 
 int run_bake(const BakeArgs& args) {

@@ -5,6 +5,7 @@
 #include "cli/convention_options.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/free_later.hpp"
 #include "cli/input_options.hpp"
 #include "cli/output_options.hpp"
 #include "ops/rewrite_nodes.hpp"
@@ -42,7 +43,9 @@ int rewrite_one(const std::string& input, const RewriteArgs& args, const Rewrite
     RewriteResult r = rewrite_nodes(doc->json, options);
     print_outcome(input, {}, r.warnings, r.errors, args.quiet);
     if (!r.ok) return exit_bad_input;
-    return outputs.write(*doc, input, std::move(inputs));
+    int status = outputs.write(*doc, input, std::move(inputs));
+    free_later_value(std::move(*doc));
+    return status;
 }
 
 int run_rewrite(const RewriteArgs& args) {
