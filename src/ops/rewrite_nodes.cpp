@@ -7,18 +7,15 @@
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
 #include "math/compose.hpp"
+#include "math/decompose.hpp"
 #include "math/quaternion.hpp"
+#include "ops/trs_from_matrix.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-std::string shear_text(const Shear& h) {
-    return "shear xy=" + format_significant(h.xy, 6) + " xz=" + format_significant(h.xz, 6) +
-           " yz=" + format_significant(h.yz, 6);
-}
 
 // What --shear split moves to the new child: everything the node draws or carries.
 void move_payload(json& from, json& to) {
@@ -82,8 +79,12 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
         // Only matrices, TRS turned into matrices, and --extras need the decomposition.
         const bool changes = opt.to == RewriteTarget::trs ? t->has_matrix : t->has_trs;
         if (!changes && !opt.extras) continue;
-        TransformReport report = report_transform(t->matrix, c);
-        const Decomposition& d = report.decomposition;
+        // The full report (Euler angles and all) only for --extras.
+        std::optional<TransformReport> report;
+        auto full_report = [&]() -> const TransformReport& {
+            if (!report) report = report_transform(t->matrix, c);
+            return *report;
+        };
 
         if (opt.to == RewriteTarget::matrix) {
             if (t->has_matrix && t->has_trs) {
@@ -94,7 +95,7 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
             } else if (t->source == TransformSource::trs) {
                 if (animated.count(index)) {
                     result.warnings.push_back(label + ": animated, keeps TRS");
-                } else if (d.singular) {
+                } else if (decompose(t->matrix, c.reflection).singular) {
                     result.warnings.push_back(label + ": zero scale, keeps TRS (a singular matrix is not valid glTF)");
                 } else {
                     node = with_transform(node, json{{"matrix", matrix_json(t->matrix)}});
@@ -102,31 +103,15 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
                 }
             }
         } else if (t->has_matrix) {
-            if (t->has_trs) result.warnings.push_back(label + ": had both matrix and TRS; the matrix is used");
-            if (!d.affine) {
-                result.errors.push_back(label + ".matrix: bottom row is not 0 0 0 1");
-                result.ok = false;
-                continue;
-            }
-            // Representable as TRS: no shear, and a zero scale that loses nothing.
-            double trs_error = error_without_shear(t->matrix, d);
-            bool sheared = has_shear(d.shear, c.tolerances.shear) || trs_error > c.tolerances.shear;
-            if (!sheared) {
-                node = with_transform(node, trs_members(d.translation, d.quaternion, d.scale));
-                ++result.changed;
-            } else if (opt.shear == ShearPolicy::error) {
-                result.errors.push_back(label + ": " + shear_text(d.shear) + " cannot be TRS (--shear error)");
-                result.ok = false;
-            } else if (opt.shear == ShearPolicy::drop) {
-                node = with_transform(node, trs_members(d.translation, d.quaternion, d.scale));
-                result.warnings.push_back(label + ": " + shear_text(d.shear) + " dropped, error " +
-                                          format_significant(trs_error, 3));
-                ++result.changed;
-            } else if (opt.shear == ShearPolicy::split && (joints.count(index) || animated.count(index))) {
-                result.warnings.push_back(label + ": " + shear_text(d.shear) + " kept as matrix: " +
+            TrsFromMatrix trs = trs_from_matrix(*t, label, opt, result);
+            if (trs.outcome == TrsOutcome::invalid) continue;
+            if (trs.outcome == TrsOutcome::replace) {
+                node = with_transform(node, trs.members);
+            } else if (trs.outcome == TrsOutcome::split && (joints.count(index) || animated.count(index))) {
+                result.warnings.push_back(label + ": " + shear_text(trs.decomposition.shear) + " kept as matrix: " +
                                           (joints.count(index) ? "a skin joint" : "animated") +
                                           " cannot be split without moving it");
-            } else if (opt.shear == ShearPolicy::split) {
+            } else if (trs.outcome == TrsOutcome::split) {
                 // T·A = T·R(U)·S(Σ) · R(Vᵀ): the node keeps T·R(U)·S(Σ), a new child gets R(Vᵀ)
                 // and everything the node carried, so every world matrix is unchanged.
                 ShearSplit parts = split_shear(t->matrix);
@@ -137,17 +122,14 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
                 move_payload(node, child);
                 node = with_transform(node, parts.outer);
                 node["children"] = json::array({static_cast<int64_t>(nodes.size())});
-                if (opt.extras) record_extras(node, report, c, result.warnings, label);
+                if (opt.extras) record_extras(node, full_report(), c, result.warnings, label);
                 nodes.push_back(std::move(child));  // invalidates `node`
                 ++result.changed;
                 ++result.added;
                 continue;
-            } else {
-                result.warnings.push_back(label + ": " + shear_text(d.shear) +
-                                          " kept as matrix (--shear split makes it exact TRS)");
             }
         }
-        if (opt.extras) record_extras(node, report, c, result.warnings, label);
+        if (opt.extras) record_extras(node, full_report(), c, result.warnings, label);
     }
     return result;
 }

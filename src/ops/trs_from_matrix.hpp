@@ -1,0 +1,37 @@
+// What `rewrite --to trs` makes of one node's matrix, whichever way the document is held
+// (a tree in rewrite_nodes, text in rewrite_nodes_in_text), so that both decide and word
+// their messages alike.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "gltf/node_transform.hpp"
+#include "ops/rewrite_nodes.hpp"
+
+namespace shrt {
+
+enum class TrsOutcome {
+    replace,  // write `members` in place of the transform members
+    keep,     // sheared, kept as a matrix (a warning says so)
+    refuse,   // sheared under --shear error (an error says so)
+    invalid,  // not affine (an error says so): nothing more to do with the node
+    split,    // sheared under --shear split: the caller splits the node or says why not
+};
+
+struct TrsFromMatrix {
+    TrsOutcome outcome = TrsOutcome::keep;
+    Decomposition decomposition;
+    nlohmann::ordered_json members;  // for replace: trs_members of the decomposition
+};
+
+// For a node with a matrix (t.has_matrix). Warnings and errors go to `result` (errors
+// also clear result.ok); result.changed counts a replacement.
+TrsFromMatrix trs_from_matrix(const NodeTransform& t, const std::string& label, const RewriteOptions& options,
+                              RewriteResult& result);
+
+// "shear xy=0.5 xz=0 yz=0", as the messages about a kept or dropped shear say it.
+std::string shear_text(const Shear& h);
+
+}  // namespace shrt
