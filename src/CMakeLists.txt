@@ -84,6 +84,7 @@ add_library(shrt_report STATIC
   ops/lint_checks.cpp
   ops/lint_obj.cpp
   ops/rewrite_nodes.cpp
+  ops/rewrite_nodes_in_text.cpp
   ops/run_in_order.cpp
   ops/trs_from_matrix.cpp)
 target_link_libraries(shrt_report PUBLIC shrt_text shrt_gltf)

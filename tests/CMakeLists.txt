@@ -52,6 +52,7 @@ shrt_unit_test(test_gltf
   unit/inspect_output_test.cpp
   unit/lint_test.cpp
   unit/node_graph_test.cpp
+  unit/rewrite_nodes_in_text_test.cpp
   unit/rewrite_nodes_test.cpp
   unit/scan_node_table_test.cpp
   unit/uri_test.cpp)

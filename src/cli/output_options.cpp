@@ -59,15 +59,26 @@ std::vector<std::string> inputs_of(const Document& doc, const std::string& input
     return out;
 }
 
+ContainerFormat OutputWriter::format_for(const Document& doc, const std::string& input) const {
+    if (!args_.output_format.empty()) return args_.output_format == "glb" ? ContainerFormat::glb : ContainerFormat::gltf;
+    if (std::optional<ContainerFormat> by_name = format_from_extension(output_for(args_, input))) return *by_name;
+    return doc.format;
+}
+
 int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs) {
-    const OutputArgs& args = args_;
-    const std::string& output = output_for(args, input);
-    ContainerFormat format = doc.format;
-    if (!args.output_format.empty())
-        format = args.output_format == "glb" ? ContainerFormat::glb : ContainerFormat::gltf;
-    else if (std::optional<ContainerFormat> by_name = format_from_extension(output))
-        format = *by_name;
-    SaveResult saved = save_document(doc, output, format);
+    return write(doc, input, std::move(inputs), nullptr);
+}
+
+int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
+                        const std::string& json_text) {
+    return write(doc, input, std::move(inputs), &json_text);
+}
+
+int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
+                        const std::string* json_text) {
+    const std::string& output = output_for(args_, input);
+    const ContainerFormat format = format_for(doc, input);
+    SaveResult saved = json_text ? save_document(doc, output, format, *json_text) : save_document(doc, output, format);
     if (!saved.ok) {
         print_error(saved.write_failed ? "" : input, saved.error);
         return saved.write_failed ? exit_write_failed : exit_bad_input;

@@ -43,6 +43,11 @@ public:
     // Saves `doc` for `input` (format by --output-format, else -o's extension, else the
     // input's); prints any error and returns the exit status.
     int write(const Document& doc, const std::string& input, std::vector<std::string> inputs);
+    // The same with the document's JSON given as text (save_document's second form).
+    int write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
+              const std::string& json_text);
+    // The container `input`'s output is written in.
+    ContainerFormat format_for(const Document& doc, const std::string& input) const;
     // Records an output written some other way.
     void record(const std::string& output, std::vector<std::string> inputs);
     // Writes the depfile when one was asked for and `status` is success; returns the
@@ -52,6 +57,9 @@ public:
     int for_each(const std::vector<std::string>& inputs, const std::function<int(const std::string&)>& one);
 
 private:
+    int write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
+              const std::string* json_text);
+
     const OutputArgs& args_;
     std::vector<DepRule> rules_;
 };

@@ -141,27 +141,51 @@ AssetKind kind_from_bytes(std::string_view head) {
 
 std::string_view container_name(ContainerFormat format) { return format == ContainerFormat::glb ? "glb" : "gltf"; }
 
-std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, std::string name,
-                                           std::filesystem::path base_dir, const LoadOptions& options,
-                                           std::string& error) {
-    Document doc;
+namespace {
+
+std::optional<UnparsedDocument> load_unparsed_from(std::shared_ptr<ByteSource> source, std::string name,
+                                                   std::filesystem::path base_dir, const LoadOptions& options,
+                                                   std::string& error) {
+    UnparsedDocument out;
+    Document& doc = out.doc;
     doc.name = std::move(name);
     doc.base_dir = std::move(base_dir);
     doc.allow_external_uris = options.allow_external_uris;
-    std::string text;
-    if (!read_json_text(*source, doc.name, options, doc.format, doc.bin, text, error) ||
-        !parse_gltf_json(text, doc.json, error))
-        return std::nullopt;
+    if (!read_json_text(*source, doc.name, options, doc.format, doc.bin, out.text, error)) return std::nullopt;
     doc.source = std::move(source);
-    return doc;
+    return out;
+}
+
+std::shared_ptr<ByteSource> open_input(const std::string& path, std::filesystem::path& dir, std::string& error) {
+    dir = path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
+    if (dir.empty()) dir = ".";
+    return path == "-" ? read_stdin_source(error) : open_file_source(path, error);
+}
+
+}  // namespace
+
+std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, std::string name,
+                                           std::filesystem::path base_dir, const LoadOptions& options,
+                                           std::string& error) {
+    std::optional<UnparsedDocument> loaded =
+        load_unparsed_from(std::move(source), std::move(name), std::move(base_dir), options, error);
+    if (!loaded || !parse_gltf_json(loaded->text, loaded->doc.json, error)) return std::nullopt;
+    return std::move(loaded->doc);
 }
 
 std::optional<Document> load_document(const std::string& path, const LoadOptions& options, std::string& error) {
-    std::shared_ptr<ByteSource> source = path == "-" ? read_stdin_source(error) : open_file_source(path, error);
+    std::filesystem::path dir;
+    std::shared_ptr<ByteSource> source = open_input(path, dir, error);
     if (!source) return std::nullopt;
-    std::filesystem::path dir = path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
-    if (dir.empty()) dir = ".";
     return load_document_from(std::move(source), path, dir, options, error);
+}
+
+std::optional<UnparsedDocument> load_unparsed_document(const std::string& path, const LoadOptions& options,
+                                                       std::string& error) {
+    std::filesystem::path dir;
+    std::shared_ptr<ByteSource> source = open_input(path, dir, error);
+    if (!source) return std::nullopt;
+    return load_unparsed_from(std::move(source), path, dir, options, error);
 }
 
 }  // namespace shrt

@@ -48,6 +48,16 @@ std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, s
                                            std::filesystem::path base_dir, const LoadOptions& options,
                                            std::string& error);
 
+// The same, with the JSON read but not parsed: doc.json is empty and `text` holds it (for
+// a GLB, its JSON chunk), for commands that can work on the text (rewrite). Parsing it
+// afterwards (parse_gltf_json into doc.json) gives load_document's Document.
+struct UnparsedDocument {
+    Document doc;
+    std::string text;
+};
+std::optional<UnparsedDocument> load_unparsed_document(const std::string& path, const LoadOptions& options,
+                                                       std::string& error);
+
 std::string_view container_name(ContainerFormat format);
 
 // The steps of loading, for loaders that need less than a Document (load_node_table).

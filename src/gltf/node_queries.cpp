@@ -36,9 +36,14 @@ std::set<int> joint_nodes(const json& doc) {
 }
 
 std::string node_label(int index, const json& node, LabelStyle style) {
+    auto name = node.is_object() ? node.find("name") : node.end();
+    if (name == node.end() || !name->is_string()) return node_label(index, std::nullopt, style);
+    return node_label(index, std::optional<std::string>(name->get<std::string>()), style);
+}
+
+std::string node_label(int index, const std::optional<std::string>& name, LabelStyle style) {
     std::string label = style == LabelStyle::array ? "nodes[" + std::to_string(index) + "]" : "node " + std::to_string(index);
-    if (node.is_object() && node.contains("name") && node["name"].is_string())
-        label += " \"" + node["name"].get<std::string>() + "\"";
+    if (name) label += " \"" + *name + "\"";
     return label;
 }
 

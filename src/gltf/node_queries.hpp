@@ -23,6 +23,7 @@ std::set<int> joint_nodes(const nlohmann::ordered_json& doc);
 // "nodes[3] \"Wheel.L\"" (style: array), or "node 3 \"Wheel.L\"" (style: prose).
 enum class LabelStyle { array, prose };
 std::string node_label(int index, const nlohmann::ordered_json& node, LabelStyle style);
+std::string node_label(int index, const std::optional<std::string>& name, LabelStyle style);
 
 // World matrices, parent × local, for the nodes the graph can order and whose local
 // matrix (and every ancestor's) is known; nullopt elsewhere.

@@ -116,6 +116,8 @@ bool copy_external_files(const Document& doc, bool buffers_too, const fs::path& 
     return true;
 }
 
+SaveResult save(const Document& doc, const std::string& output, ContainerFormat format, const std::string* json_text);
+
 }  // namespace
 
 std::optional<ContainerFormat> format_from_extension(const std::string& path) {
@@ -126,7 +128,39 @@ std::optional<ContainerFormat> format_from_extension(const std::string& path) {
     }
 }
 
+bool container_keeps_json(const Document& doc, ContainerFormat format) {
+    auto buffers = doc.json.find("buffers");
+    if (buffers == doc.json.end()) return true;
+    if (!buffers->is_array() || buffers->empty() || !(*buffers)[0].is_object()) return false;
+    const json& first = (*buffers)[0];
+    if (format == ContainerFormat::gltf)
+        return first.contains("uri") || (doc.format != ContainerFormat::glb && !doc.held_buffers.count(0));
+    // GLB: merge_buffers leaves one buffer without a uri, and views of it, as they are.
+    if (buffers->size() != 1 || first.contains("uri") || !first.contains("byteLength") ||
+        !first["byteLength"].is_number_unsigned())
+        return false;
+    auto views = doc.json.find("bufferViews");
+    if (views == doc.json.end() || !views->is_array()) return true;
+    for (const json& view : *views) {
+        if (!view.is_object() || !view.contains("buffer") || !view["buffer"].is_number_unsigned() ||
+            view["buffer"].get<uint64_t>() != 0 || (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()))
+            return false;
+    }
+    return true;
+}
+
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format) {
+    return save(doc, output, format, nullptr);
+}
+
+SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
+                         const std::string& json_text) {
+    return save(doc, output, format, &json_text);
+}
+
+namespace {
+
+SaveResult save(const Document& doc, const std::string& output, ContainerFormat format, const std::string* json_text) {
     SaveResult r;
     const bool to_stdout = output == "-";
     fs::path out_path(output);
@@ -182,9 +216,20 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         return r;
     }
 
+    if (json_text) {
+        for (const char* key : {"buffers", "bufferViews"}) {
+            auto before = doc.json.find(key);
+            auto after = out.find(key);
+            if ((before == doc.json.end()) != (after == out.end()) || (after != out.end() && *after != *before)) {
+                r.ok = false;
+                r.error = std::string("internal: the container changes ") + key + " of a document given as text";
+                return r;
+            }
+        }
+    }
     std::string head;
     if (format == ContainerFormat::glb) {
-        text = dump_json(doc.json, replaced(), -1, JsonZero::keep_sign);
+        text = json_text ? *json_text : dump_json(doc.json, replaced(), -1, JsonZero::keep_sign);
         if (20 + text.size() + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
             r.ok = false;
             r.error = "GLB output would exceed 4 GiB";
@@ -199,8 +244,10 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             document.push_back(glb_tail(bin_size));
         }
     } else {
-        text = dump_json(doc.json, replaced(), 2, JsonZero::keep_sign) + "\n";
-        document.push_back(text);
+        if (json_text)
+            document.push_back(*json_text);
+        else
+            document.push_back(text = dump_json(doc.json, replaced(), 2, JsonZero::keep_sign) + "\n");
     }
 
     // Every file goes to its temporary file first; they are renamed into place only when
@@ -227,5 +274,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     r.written.push_back(output);
     return r;
 }
+
+}  // namespace
 
 }  // namespace shrt

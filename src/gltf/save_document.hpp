@@ -26,6 +26,16 @@ struct SaveResult {
 
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format);
 
+// The same with the document's JSON given as text (an edited input, whose members other
+// than buffers, bufferViews and images doc.json need not hold), written as it is. Only
+// for a container that keeps the JSON as it is (container_keeps_json); any other fails.
+SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
+                         const std::string& json_text);
+
+// True when writing `doc` as `format` leaves its JSON as it is: no buffers merged into a
+// GLB's BIN chunk, and no BIN chunk moved to a .bin file beside a .gltf.
+bool container_keeps_json(const Document& doc, ContainerFormat format);
+
 // The format a file name asks for: .glb → glb, .gltf → gltf, anything else nothing.
 std::optional<ContainerFormat> format_from_extension(const std::string& path);
 

@@ -1,8 +1,10 @@
 #include "gltf/scan_node_table.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 
+#include "text/json_parse.hpp"
 #include "text/json_string.hpp"
 
 namespace shrt {
@@ -16,13 +18,14 @@ struct Defer {};
 
 class Scanner {
 public:
-    explicit Scanner(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
+    Scanner(std::string_view text, NodeSpans* spans)
+        : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()), spans_(spans) {}
 
     ScannedNodes document() {
         ScannedNodes out;
         space();
         if (peek() != '{') throw Defer{};
-        object([&](std::string_view key) {
+        object(spans_ ? &spans_->top_level : nullptr, [&](std::string_view key) {
             if (key == "asset")
                 out.asset = asset();
             else if (key == "nodes")
@@ -34,6 +37,7 @@ public:
         });
         space();
         if (p_ != end_) throw Defer{};
+        if (spans_) check_plain(spans_->top_level, 0);
         return out;
     }
 
@@ -51,6 +55,11 @@ private:
     // skipped). A repeated key is read again: the last one wins, as in nlohmann's tree.
     template <class Member>
     void object(Member&& member) {
+        object(nullptr, member);
+    }
+    // The same, recording each member's key and span in `record` when given.
+    template <class Member>
+    void object(std::vector<MemberSpan>* record, Member&& member) {
         expect('{');
         space();
         if (peek() == '}') {
@@ -59,11 +68,17 @@ private:
         }
         for (;;) {
             space();
+            const char* key_begin = p_;
             std::string_view key = string(key_);
             space();
             expect(':');
             space();
+            const char* value_begin = p_;
             member(key);
+            if (record) {
+                if (key.data() < begin_ || key.data() >= end_) spans_->plain = false;  // decoded: had escapes
+                record->push_back({key, {offset(key_begin), offset(p_)}, {offset(value_begin), offset(p_)}});
+            }
             space();
             if (peek() == ',') {
                 ++p_;
@@ -116,19 +131,44 @@ private:
 
     // An array into one T a element; a value that is not an array leaves `out` empty. For
     // each element that is an object, opened(t) and then member(t, key) for its members.
+    // `record`: each element's span and its members' go to spans_ (nodes, members).
     template <class T, class Opened, class Member>
-    void elements(std::vector<T>& out, Opened&& opened, Member&& member) {
+    void elements(std::vector<T>& out, Opened&& opened, Member&& member, bool record = false) {
         out.clear();
         if (peek() != '[') return skip(1);
         array([&](size_t) {
             T& t = out.emplace_back();
-            if (peek() != '{') return skip(2);
-            opened(t);
-            object([&](std::string_view key) { member(t, key); });
+            const char* start = p_;
+            if (peek() != '{') {
+                skip(2);
+            } else {
+                opened(t);
+                const size_t from = record ? spans_->members.size() : 0;
+                object(record ? &spans_->members : nullptr, [&](std::string_view key) { member(t, key); });
+                if (record) check_plain(spans_->members, from);
+            }
+            if (record) {
+                spans_->nodes.push_back({offset(start), offset(p_)});
+                spans_->first_member.push_back(static_cast<uint32_t>(spans_->members.size()));
+            }
         });
     }
 
+    size_t offset(const char* at) const { return static_cast<size_t>(at - begin_); }
+
+    // Clears `plain` when a key among record[from, end) repeats.
+    void check_plain(const std::vector<MemberSpan>& record, size_t from) {
+        for (size_t i = from; i < record.size(); ++i)
+            for (size_t j = from; j < i; ++j)
+                if (record[i].key == record[j].key) spans_->plain = false;
+    }
+
     void nodes(NodeTable& table) {
+        if (spans_) {
+            spans_->nodes.clear();
+            spans_->first_member.assign(1, 0);
+            spans_->members.clear();
+        }
         elements(
             table.nodes, [](NodeRecord& r) { r.is_object = true; },
             [&](NodeRecord& r, std::string_view key) {
@@ -150,7 +190,8 @@ private:
                 } else {
                     skip(3);
                 }
-            });
+            },
+            spans_ != nullptr);
     }
 
     void scenes(NodeTable& table) {
@@ -303,8 +344,10 @@ private:
         if (!append_json_escape(p_, end_, out)) throw Defer{};
     }
 
+    const char* begin_;
     const char* p_;
     const char* end_;
+    NodeSpans* spans_;  // null: nothing recorded
     std::string key_, value_;  // decoded strings with escapes
 };
 
@@ -312,10 +355,34 @@ private:
 
 std::optional<ScannedNodes> scan_node_table(std::string_view text) {
     try {
-        return Scanner(text).document();
+        return Scanner(text, nullptr).document();
     } catch (const Defer&) {
         return std::nullopt;
     }
+}
+
+std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans) {
+    spans = NodeSpans{};
+    spans.first_member.assign(1, 0);
+    try {
+        return Scanner(text, &spans).document();
+    } catch (const Defer&) {
+        return std::nullopt;
+    }
+}
+
+bool parse_top_level_members(std::string_view text, const NodeSpans& spans, std::initializer_list<std::string_view> keys,
+                             nlohmann::ordered_json& out) {
+    out = nlohmann::ordered_json::object();
+    for (const MemberSpan& m : spans.top_level) {
+        if (std::find(keys.begin(), keys.end(), m.key) == keys.end()) continue;
+        std::string_view value = text.substr(m.value.begin, m.value.end - m.value.begin);
+        std::optional<nlohmann::ordered_json> parsed = parse_json_quickly(value);
+        if (!parsed) parsed = nlohmann::ordered_json::parse(value, nullptr, false);
+        if (parsed->is_discarded()) return false;
+        out[std::string(m.key)] = std::move(*parsed);
+    }
+    return true;
 }
 
 }  // namespace shrt

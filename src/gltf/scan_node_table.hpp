@@ -3,8 +3,10 @@
 // translation, rotation and scale, and checks but skips everything else.
 #pragma once
 
+#include <initializer_list>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "gltf/document.hpp"
 #include "gltf/node_table.hpp"
@@ -16,10 +18,40 @@ struct ScannedNodes {
     NodeTable table;
 };
 
+// Where things are in the text scanned, as byte offsets, for rewriting nodes in place.
+struct TextSpan {
+    size_t begin = 0, end = 0;
+    friend bool operator==(const TextSpan&, const TextSpan&) = default;
+};
+struct MemberSpan {
+    std::string_view key;  // a view of the text
+    TextSpan member;       // the key's opening quote to the value's end
+    TextSpan value;
+};
+struct NodeSpans {
+    std::vector<MemberSpan> top_level;    // the document's members, in order
+    std::vector<TextSpan> nodes;          // each element of "nodes"
+    std::vector<uint32_t> first_member;   // node i's members: members[first_member[i], first_member[i + 1])
+    std::vector<MemberSpan> members;      // of the nodes that are objects, in order
+    // False when a key of the top level or of a node repeats or has an escape: the text
+    // then says something a tree of it would not keep (only the last of a repeated key),
+    // and must not be edited in place.
+    bool plain = true;
+};
+
 // The same table as node_table_from_json of the parsed text, or nullopt when the text
 // must go to the full parser: it is not valid JSON or not an object (the parser says
 // what is wrong), or it holds a form this scanner leaves to the parser (an index that is
 // not a 64-bit integer, a number out of double range, nesting deeper than 512).
 std::optional<ScannedNodes> scan_node_table(std::string_view text);
+
+// The same, recording where the document's members, the nodes and their members are.
+std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans);
+
+// The document's members named in `keys`, parsed from the text scanned into `out` (an
+// object), for what needs a few of them as a tree (saving needs buffers, bufferViews and
+// images). False if one cannot be parsed.
+bool parse_top_level_members(std::string_view text, const NodeSpans& spans, std::initializer_list<std::string_view> keys,
+                             nlohmann::ordered_json& out);
 
 }  // namespace shrt

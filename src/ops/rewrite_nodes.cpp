@@ -69,13 +69,8 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
         json& node = nodes[i];
         const int index = static_cast<int>(i);
         const std::string label = node_label(index, node, LabelStyle::array);
-        std::string why;
-        std::optional<NodeTransform> t = read_node_transform(node, why);
-        if (!t) {
-            result.errors.push_back("nodes[" + std::to_string(i) + "]." + why);
-            result.ok = false;
-            continue;
-        }
+        std::optional<NodeTransform> t = rewritable_transform(node, i, result);
+        if (!t) continue;
         // Only matrices, TRS turned into matrices, and --extras need the decomposition.
         const bool changes = opt.to == RewriteTarget::trs ? t->has_matrix : t->has_trs;
         if (!changes && !opt.extras) continue;

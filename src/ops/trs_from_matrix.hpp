@@ -3,6 +3,7 @@
 // their messages alike.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -25,6 +26,19 @@ struct TrsFromMatrix {
     Decomposition decomposition;
     nlohmann::ordered_json members;  // for replace: trs_members of the decomposition
 };
+
+// Node `index`'s transform (a tree's node or a NodeRecord), or nullopt with the error in
+// `result` ("nodes[3].matrix: expected 16 numbers, got 12").
+template <class Node>
+std::optional<NodeTransform> rewritable_transform(const Node& node, size_t index, RewriteResult& result) {
+    std::string why;
+    std::optional<NodeTransform> t = read_node_transform(node, why);
+    if (!t) {
+        result.errors.push_back("nodes[" + std::to_string(index) + "]." + why);
+        result.ok = false;
+    }
+    return t;
+}
 
 // For a node with a matrix (t.has_matrix). Warnings and errors go to `result` (errors
 // also clear result.ok); result.changed counts a replacement.

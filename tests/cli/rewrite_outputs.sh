@@ -8,14 +8,18 @@ shrt=$1 data=$2 validator=$3
 . "$(dirname "$0")/output_checks.sh"
 validate_variants rewrite "--to trs" "--to trs --shear split" "--to trs --shear drop" "--to matrix" "--extras --order zxz"
 
-# A file with no matrices comes out with the same JSON document (keys, order, values).
+# A file with no matrices comes out with the same bytes, and one with matrices with every
+# line the same but those of the nodes rewritten.
 "$shrt" rewrite "$data/scene.gltf" -o "$out/split.gltf" --shear split
 "$shrt" rewrite "$out/split.gltf" -o "$out/again.gltf"
-node -e '
-  const fs = require("fs");
-  const [a, b] = process.argv.slice(1).map((f) => JSON.stringify(JSON.parse(fs.readFileSync(f, "utf8"))));
-  if (a !== b) { console.log("a document without matrices changed"); process.exit(1); }
-' "$out/split.gltf" "$out/again.gltf" || failed=1
+cmp -s "$out/split.gltf" "$out/again.gltf" || { echo "a document without matrices changed"; failed=1; }
+"$shrt" rewrite "$data/scene.gltf" -o "$out/trs.gltf" -q
+changed=$(diff "$data/scene.gltf" "$out/trs.gltf" | grep -c '^>' || true)
+matrices=$(grep -c '"matrix"' "$data/scene.gltf" || true)
+kept=$(grep -c '"matrix"' "$out/trs.gltf" || true)
+if [ "$changed" -gt $((3 * (matrices - kept))) ]; then
+  echo "rewrite changed $changed lines for $((matrices - kept)) matrices"; failed=1
+fi
 
 # --in-place replaces the file atomically and leaves its external files alone; -o naming
 # the same file through a symlink is refused.

@@ -1,16 +1,19 @@
 // Fuzz target: the fuzzed asset through inspect, lint, rewrite and bake as the commands run
 // them, outputs rendered as the commands print them, and the rewritten and baked documents
-// saved (.glb and .gltf) into the scratch folder. The asset's size picks the options, so
-// that every option set is reached without a header that would spoil the seeds.
+// saved (.glb and .gltf) into the scratch folder; rewrite on the text agrees with rewrite
+// on the tree. The asset's size picks the options, so that every option set is reached
+// without a header that would spoil the seeds.
 #include <cstddef>
 #include <cstdint>
 
 #include "fuzz_support.hpp"
 #include "gltf/node_table.hpp"
 #include "gltf/save_document.hpp"
+#include "gltf/scan_node_table.hpp"
 #include "ops/bake_transforms.hpp"
 #include "ops/lint_checks.hpp"
 #include "ops/rewrite_nodes.hpp"
+#include "ops/rewrite_nodes_in_text.hpp"
 #include "report/bake_report.hpp"
 #include "report/inspect_output.hpp"
 #include "report/lint_output.hpp"
@@ -27,6 +30,27 @@ void save_both(const Document& doc, const char* stem) {
         if (!saved.ok && saved.error.empty()) fuzz::invariant_failed("a failed save without an error");
         if (saved.write_failed) fuzz::invariant_failed(("cannot write into the scratch folder: " + saved.error).c_str());
     }
+}
+
+// The text path of rewrite (ops/rewrite_nodes_in_text) says and makes what the tree path did.
+void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& options, const RewriteResult& tree,
+                   const nlohmann::ordered_json& rewritten) {
+    ContainerFormat format;
+    std::optional<ByteRange> bin;
+    std::string text, error;
+    if (!read_json_text(*memory_source(fuzz::bytes_of(data, size)), "fuzz", LoadOptions{}, format, bin, text, error))
+        fuzz::invariant_failed("the JSON text of a loaded document cannot be read again");
+    const std::string_view body = without_bom(text);
+    NodeSpans spans;
+    std::optional<ScannedNodes> scanned = scan_node_table(body, spans);
+    if (!scanned) return;
+    std::optional<TextRewrite> t = rewrite_nodes_in_text(body, scanned->table, spans, options, -1);
+    if (!t) return;
+    if (t->result.ok != tree.ok || t->result.warnings != tree.warnings || t->result.errors != tree.errors ||
+        t->result.changed != tree.changed)
+        fuzz::invariant_failed("the text rewrite says something else than the tree rewrite");
+    if (tree.ok && nlohmann::ordered_json::parse(t->text, nullptr, false) != rewritten)
+        fuzz::invariant_failed("the text rewrite makes another document than the tree rewrite");
 }
 
 }  // namespace
@@ -69,6 +93,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         options.extras = pick & 16;
         RewriteResult r = rewrite_nodes(doc.json, options);
         if (r.ok) save_both(doc, "rewritten");
+        if (rewrites_in_text(options)) agree_in_text(data, size, options, r, doc.json);
     }
 
     // bake

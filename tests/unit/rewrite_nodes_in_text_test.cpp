@@ -1,0 +1,211 @@
+// rewrite --to trs on the JSON text against the same rewrite on a tree (rewrite_nodes):
+// the same messages and counts, a text that parses to the tree's result, every byte of
+// what it leaves alone kept, and on text as dump_json writes it, the very bytes dump_json
+// writes of the tree's result.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gltf/scan_node_table.hpp"
+#include "math/compose.hpp"
+#include "ops/rewrite_nodes.hpp"
+#include "ops/rewrite_nodes_in_text.hpp"
+#include "test_support.hpp"
+#include "text/json_text.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+RewriteOptions options(ShearPolicy shear = ShearPolicy::keep) {
+    RewriteOptions o;
+    o.shear = shear;
+    return o;
+}
+
+std::optional<TextRewrite> in_text(const std::string& text, const RewriteOptions& o, int indent = -1) {
+    NodeSpans spans;
+    std::optional<ScannedNodes> scanned = scan_node_table(text, spans);
+    if (!scanned) return std::nullopt;
+    return rewrite_nodes_in_text(text, scanned->table, spans, o, indent);
+}
+
+// Both ways agree; returns the tree's result document.
+json expect_same(const std::string& text, const RewriteOptions& o, int indent = -1) {
+    json tree = json::parse(text);
+    RewriteResult expected = rewrite_nodes(tree, o);
+    std::optional<TextRewrite> got = in_text(text, o, indent);
+    EXPECT_TRUE(got) << text;
+    if (!got) return tree;
+    EXPECT_EQ(got->result.ok, expected.ok) << text;
+    EXPECT_EQ(got->result.warnings, expected.warnings) << text;
+    EXPECT_EQ(got->result.errors, expected.errors) << text;
+    EXPECT_EQ(got->result.changed, expected.changed) << text;
+    if (expected.ok) {
+        EXPECT_EQ(json::parse(got->text), tree) << text << "\nbecame\n" << got->text;
+    } else {
+        EXPECT_EQ(got->text, "");
+    }
+    return tree;
+}
+
+const std::string kAsset = R"("asset": {"version": "2.0"})";
+
+TEST(RewriteNodesInText, AgreesWithTheTreeOnHandWrittenNodes) {
+    const std::vector<std::string> texts = {
+        "{" + kAsset + "}",
+        "{" + kAsset + R"(, "nodes": []})",
+        "{" + kAsset + R"(, "nodes": [{"name": "a", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0.000005,0,0,1], "mesh": 0},
+            {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]},
+            {"mesh": 1, "matrix": [0,2,0,0, -2,0,0,0, 0,0,2,0, 1,2,3,1]},
+            {"matrix": [-1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "name": "mirror", "extras": {"k": 1.50}},
+            {"matrix": [1,0,0,0, 0.5,1,0,0, 0,0,1,0, 0,0,0,1], "name": "sheared"},
+            {"matrix": [1,0,0,0, 0,0,0,0, 0,0,1,0, 0,0,0,1], "name": "zero scale"},
+            {"translation": [1, 2, 3], "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 4,5,6,1], "scale": [2, 2, 2]},
+            {"translation": [1.50, 2.0e0, 3], "rotation": [0, 0, 0, 1]},
+            {"name": "t\u00e9st \"q\"", "matrix": [2,0,0,0, 0,2,0,0, 0,0,2,0, 0,0,0,1]},
+            {}, {"children": [1, 2]}]})",
+        "{" + kAsset + R"(, "nodes": [{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,2]}]})",
+        "{" + kAsset + R"(, "nodes": [{"matrix": [1,0,0]}, {"matrix": "x"}, {"scale": [1, null, 1]}, 7]})",
+        "{" + kAsset + R"(, "nodes": [{"children": [1]}, {"children": [0]}]})",
+        "{" + kAsset + R"(, "nodes": [{"children": [5]}]})",
+        "{" + kAsset + R"(, "nodes": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 1,0,0,1]}})",
+        "\n{\n  \"nodes\" : [ { \"matrix\" :\t[ 1 , 0 , 0 , 0 , 0 , 1 , 0 , 0 , 0 , 0 , 1 , 0 , 7 , 8 , 9 , 1 ] } ] ,\n  " +
+            kAsset + "\n}\n",
+    };
+    for (const std::string& text : texts)
+        for (ShearPolicy shear : {ShearPolicy::keep, ShearPolicy::drop, ShearPolicy::error}) expect_same(text, options(shear));
+}
+
+// A node of random members in random order; its matrix from random TRS, some sheared,
+// mirrored, flattened or not affine.
+json random_node(test::Random& rng, int index, int count) {
+    std::vector<std::pair<std::string, json>> members;
+    if (rng.coin()) members.push_back({"name", "n" + std::to_string(index)});
+    if (rng.integer(0, 3) == 0) members.push_back({"mesh", rng.integer(0, 3)});
+    if (index + 1 < count && rng.coin()) members.push_back({"children", json::array({index + 1})});
+    const int kind = rng.integer(0, 9);
+    if (kind < 7) {
+        vec3 s(rng.uniform(0.5, 2), rng.uniform(0.5, 2), rng.uniform(0.5, 2));
+        if (kind == 1) s.y = -s.y;
+        if (kind == 2) s.z = 0;
+        Shear h;
+        if (kind == 3) h.xy = rng.uniform(-0.5, 0.5);
+        mat4 m = compose(vec3(rng.uniform(-9, 9), rng.uniform(-9, 9), rng.uniform(-9, 9)), rng.rotation_matrix(), h, s);
+        if (kind == 4) m = mat4(1.0);
+        json a = json::array();
+        for (int i = 0; i < 16; ++i) a.push_back(m[i / 4][i % 4]);
+        if (kind == 5) a[3] = 0.25;  // not affine
+        members.push_back({"matrix", a});
+        if (kind == 6) members.push_back({"translation", json::array({1, 2, 3})});  // both
+    } else if (kind == 7) {
+        members.push_back({"translation", json::array({rng.uniform(-1, 1), 0.5, 2})});
+        members.push_back({"rotation", json::array({0, 0, 0, 1})});
+    }
+    if (rng.coin()) members.push_back({"extras", json{{"note", "x"}, {"v", json::array({1.5, -0.0})}}});
+    for (size_t i = members.size(); i > 1; --i) std::swap(members[i - 1], members[rng.integer(0, static_cast<int>(i) - 1)]);
+    json node = json::object();
+    for (auto& [key, value] : members) node[key] = value;
+    return node;
+}
+
+json random_document(test::Random& rng) {
+    json doc = {{"asset", {{"version", "2.0"}}}};
+    const int count = rng.integer(0, 12);
+    json nodes = json::array();
+    for (int i = 0; i < count; ++i) nodes.push_back(random_node(rng, i, count));
+    doc["nodes"] = nodes;
+    doc["scenes"] = json::array({json{{"nodes", json::array({0})}}});
+    if (rng.coin()) doc["buffers"] = json::array({json{{"byteLength", 4}}});
+    return doc;
+}
+
+TEST(RewriteNodesInText, AgreesWithTheTreeOnRandomDocumentsInEveryLayout) {
+    const uint64_t seed = 7;
+    SCOPED_TRACE(test::seed_note(seed));
+    test::Random rng(seed);
+    for (int k = 0; k < 400; ++k) {
+        const json doc = random_document(rng);
+        const ShearPolicy shear = std::array{ShearPolicy::keep, ShearPolicy::drop, ShearPolicy::error}[k % 3];
+        // One line and indented as shrt writes them: the text path writes the same bytes.
+        for (int indent : {-1, 2}) {
+            std::string text = dump_json(doc, indent, JsonZero::keep_sign) + (indent < 0 ? "" : "\n");
+            json after = expect_same(text, options(shear), indent);
+            std::optional<TextRewrite> got = in_text(text, options(shear), indent);
+            ASSERT_TRUE(got);
+            if (!got->result.ok) continue;
+            // A node left with no member is "{}" in a tree; the text keeps the lines around it.
+            bool emptied = false;
+            for (const json& node : after["nodes"]) emptied = emptied || node.empty();
+            if (!emptied) {
+                EXPECT_EQ(got->text, dump_json(after, indent, JsonZero::keep_sign) + (indent < 0 ? "" : "\n"))
+                    << "document " << k;
+            }
+        }
+        // As other tools write them: nlohmann's own layouts.
+        expect_same(doc.dump(), options(shear));
+        expect_same(doc.dump(4), options(shear), 2);
+    }
+}
+
+TEST(RewriteNodesInText, KeepsEveryByteItDoesNotRewrite) {
+    const std::string head = "{\n  " + kAsset + R"(,
+  "nodes": [
+    {"translation": [1.50, 2.0e0, 3], "extras": {"why": "kept as written"}},
+    { "name" : "m",  "matrix" : [1,0,0,0, 0,1,0,0, 0,0,1,0, 1.0,2.0,3.0,1],  "mesh" : 0 },
+    {"matrix": [1,0,0,0, 0.5,1,0,0, 0,0,1,0, 0,0,0,1]}
+  ]
+}
+)";
+    std::optional<TextRewrite> got = in_text(head, options(), 2);
+    ASSERT_TRUE(got);
+    ASSERT_TRUE(got->result.ok);
+    EXPECT_EQ(got->result.changed, 1u);
+    // Only the second node changed; its other members and separators are as they were.
+    const std::string expected = "{\n  " + kAsset + R"(,
+  "nodes": [
+    {"translation": [1.50, 2.0e0, 3], "extras": {"why": "kept as written"}},
+    { "name" : "m",  "translation" : [1, 2, 3],  "mesh" : 0 },
+    {"matrix": [1,0,0,0, 0.5,1,0,0, 0,0,1,0, 0,0,0,1]}
+  ]
+}
+)";
+    EXPECT_EQ(got->text, expected);
+}
+
+TEST(RewriteNodesInText, LeavesToTheTreeWhatItCannotEditInPlace) {
+    const std::string m = R"([1,0,0,0, 0,1,0,0, 0,0,1,0, 1,0,0,1])";
+    // Repeated or escaped keys: a tree keeps one of a repeated key, text editing would not.
+    for (const std::string& text : {"{" + kAsset + R"(, "nodes": [{"matrix": )" + m + R"(, "matrix": )" + m + "}]}",
+                                    "{" + kAsset + R"(, "nodes": [{"m\u0061trix": )" + m + "}]}",
+                                    "{" + kAsset + R"(, "nodes": [{"mesh": 0, "mesh": 1}]})",
+                                    "{" + kAsset + ", " + kAsset + R"(, "nodes": []})"})
+        EXPECT_FALSE(in_text(text, options())) << text;
+    // Options that change more than transform members.
+    const std::string plain = "{" + kAsset + R"(, "nodes": [{"matrix": )" + m + "}]}";
+    EXPECT_TRUE(in_text(plain, options()));
+    RewriteOptions split = options(ShearPolicy::split), extras = options(), to_matrix = options();
+    extras.extras = true;
+    to_matrix.to = RewriteTarget::matrix;
+    for (const RewriteOptions& o : {split, extras, to_matrix}) EXPECT_FALSE(in_text(plain, o));
+}
+
+TEST(RewriteNodesInText, AgreesWithTheTreeOnEveryTestScene) {
+    size_t scenes = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(SHRT_TEST_DATA_DIR)) {
+        if (entry.path().extension() != ".gltf") continue;
+        std::ifstream in(entry.path(), std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        SCOPED_TRACE(entry.path().string());
+        expect_same(text.str(), options(), 2);
+        ++scenes;
+    }
+    EXPECT_GE(scenes, 8u);
+}
+
+}  // namespace
+}  // namespace shrt
