@@ -1,5 +1,10 @@
 #include "cli/input_options.hpp"
 
+#include <algorithm>
+
+#include "cli/diagnostics.hpp"
+#include "cli/exit_code.hpp"
+
 namespace shrt {
 
 void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris, bool reads_obj) {
@@ -20,6 +25,13 @@ LoadOptions resolve_input(const InputArgs& args) {
     if (args.input_format == "gltf") o.format = ContainerFormat::gltf;
     if (args.input_format == "glb") o.format = ContainerFormat::glb;
     return o;
+}
+
+int check_stdin_once(const std::vector<std::string>& files, const std::string& command) {
+    if (std::count(files.begin(), files.end(), "-") < 2) return exit_ok;
+    print_error("", "'-' (standard input) is named more than once; it can be read only once (see 'shrt " + command +
+                        " --help')");
+    return exit_usage;
 }
 
 }  // namespace shrt

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,5 +18,9 @@ struct InputArgs {
 // --input-format takes gltf and glb, and obj too with `reads_obj`.
 void add_input_options(CLI::App& app, InputArgs& args, bool reads_uris, bool reads_obj = false);
 LoadOptions resolve_input(const InputArgs& args);
+
+// Standard input can be read once: a second '-' among `files` is a usage error (printed;
+// exit_usage returned), else exit_ok.
+int check_stdin_once(const std::vector<std::string>& files, const std::string& command);
 
 }  // namespace shrt

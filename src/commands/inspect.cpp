@@ -97,6 +97,7 @@ InspectFormat parse_format(const std::string& name) {
 }
 
 int run_inspect(const InspectArgs& args) {
+    if (int usage = check_stdin_once(args.files, "inspect")) return usage;
     InspectOptions options;
     options.convention = resolve_convention(args.convention);
     options.world = args.world;
@@ -107,16 +108,11 @@ int run_inspect(const InspectArgs& args) {
     OutputBuffer out(&std::cout);
     InspectReport report(settings, out);
     report.begin();
-    // Standard input is read here, once: the first '-' gets its bytes, any later one finds
-    // it at its end, whichever thread reads first.
+    // Standard input (named once at most) is read here, not on a worker thread.
     std::vector<std::shared_ptr<ByteSource>> stdin_sources(args.files.size());
     std::string stdin_error;
-    bool stdin_read = false;
-    for (size_t i = 0; i < args.files.size(); ++i) {
-        if (args.files[i] != "-") continue;
-        stdin_sources[i] = stdin_read ? memory_source("") : read_stdin_source(stdin_error);
-        stdin_read = true;
-    }
+    for (size_t i = 0; i < args.files.size(); ++i)
+        if (args.files[i] == "-") stdin_sources[i] = read_stdin_source(stdin_error);
     std::vector<Inspected> files(args.files.size());
     run_in_order(
         files.size(), args.jobs,

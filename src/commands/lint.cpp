@@ -51,6 +51,7 @@ LintedFile lint_one(const std::string& path, const LintPolicy& policy, const Loa
 }
 
 int run_lint(const LintArgs& args) {
+    if (int usage = check_stdin_once(args.paths, "lint")) return usage;
     std::string error;
     std::optional<ResolvedLintPolicy> policy = resolve_lint_policy(args.policy, error);
     if (!policy) {
