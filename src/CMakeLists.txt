@@ -30,6 +30,7 @@ add_library(shrt_text STATIC
   text/matrix_text.cpp
   text/number_text.cpp
   text/obj_statement.cpp
+  text/printable.cpp
   text/table.cpp)
 target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
 

@@ -1,5 +1,7 @@
 #include "gltf/node_queries.hpp"
 
+#include "text/printable.hpp"
+
 namespace shrt {
 
 using json = nlohmann::ordered_json;
@@ -43,7 +45,7 @@ std::string node_label(int index, const json& node, LabelStyle style) {
 
 std::string node_label(int index, const std::optional<std::string>& name, LabelStyle style) {
     std::string label = style == LabelStyle::array ? "nodes[" + std::to_string(index) + "]" : "node " + std::to_string(index);
-    if (name) label += " \"" + *name + "\"";
+    if (name) label += " \"" + printable(*name) + "\"";
     return label;
 }
 

@@ -1,6 +1,7 @@
 #include "report/inspect_output.hpp"
 
 #include "text/number_text.hpp"
+#include "text/printable.hpp"
 #include "text/table.hpp"
 
 namespace shrt {
@@ -62,7 +63,7 @@ Table node_table(const Convention& c) {
 
 void node_row(Table& t, const NodeEntry& e, const TransformReport& r, const InspectOutput& out) {
     append_integer(t.cell_text(), e.index), t.end_cell();
-    t.cell(e.name ? *e.name : "-");
+    t.cell(e.name ? printable(*e.name) : "-");
     if (e.parent >= 0)
         append_integer(t.cell_text(), e.parent), t.end_cell();
     else
@@ -404,7 +405,7 @@ void InspectReport::add_obj_text(const InspectedFile& file) {
         const ObjEntry& e = obj.entries[k];
         append_integer(t.cell_text(), static_cast<int64_t>(k)), t.end_cell();
         t.cell(e.statement.empty() ? "-" : e.statement);
-        t.cell(e.name.empty() ? "-" : e.name);
+        t.cell(e.name.empty() ? "-" : printable(e.name));
         for (uint64_t count : {e.vertices, e.normals, e.faces, e.non_unit_normals})
             append_integer(t.cell_text(), static_cast<int64_t>(count)), t.end_cell();
         if (e.has_bounds)
