@@ -70,15 +70,17 @@ private:
             space();
             const char* key_begin = p_;
             std::string_view key = string(key_);
+            // A decoded key (it had escapes) lives in key_, which the value may reuse: such
+            // a text is not edited in place, so the key is not recorded.
+            const bool decoded = key.data() < begin_ || key.data() >= end_;
+            if (record && decoded) spans_->plain = false;
             space();
             expect(':');
             space();
             const char* value_begin = p_;
             member(key);
-            if (record) {
-                if (key.data() < begin_ || key.data() >= end_) spans_->plain = false;  // decoded: had escapes
+            if (record && !decoded)
                 record->push_back({key, {offset(key_begin), offset(p_)}, {offset(value_begin), offset(p_)}});
-            }
             space();
             if (peek() == ',') {
                 ++p_;
@@ -156,11 +158,21 @@ private:
 
     size_t offset(const char* at) const { return static_cast<size_t>(at - begin_); }
 
-    // Clears `plain` when a key among record[from, end) repeats.
+    // Clears `plain` when a key among record[from, end) repeats: pairwise for the few members
+    // a node has, sorted for many (a hostile object of 100,000 members must not take n²).
     void check_plain(const std::vector<MemberSpan>& record, size_t from) {
-        for (size_t i = from; i < record.size(); ++i)
-            for (size_t j = from; j < i; ++j)
-                if (record[i].key == record[j].key) spans_->plain = false;
+        const size_t n = record.size() - from;
+        if (n <= 16) {
+            for (size_t i = from; i < record.size(); ++i)
+                for (size_t j = from; j < i; ++j)
+                    if (record[i].key == record[j].key) spans_->plain = false;
+            return;
+        }
+        std::vector<std::string_view> keys;
+        keys.reserve(n);
+        for (size_t i = from; i < record.size(); ++i) keys.push_back(record[i].key);
+        std::sort(keys.begin(), keys.end());
+        if (std::adjacent_find(keys.begin(), keys.end()) != keys.end()) spans_->plain = false;
     }
 
     void nodes(NodeTable& table) {
@@ -241,11 +253,7 @@ private:
         member.close(count);
     }
 
-    bool has_exponent(const char* start) const {
-        for (const char* q = start; q < p_; ++q)
-            if (*q == 'e' || *q == 'E') return true;
-        return false;
-    }
+    bool has_exponent(const char* start) const { return has_exponent_in(start, p_); }
 
     // A number as nlohmann reads it: "-0" is the integer 0, so +0.
     double to_double(const char* start, const char* stop) const {
@@ -287,9 +295,10 @@ private:
         return q > start;
     }
 
-    // Any value, checked and dropped. `depth` counts the containers around it.
+    // Any value, checked and dropped. `depth` counts the containers around it: one that is
+    // a container itself at kMaxDepth would be the one too deep.
     void skip(int depth) {
-        if (depth > kMaxDepth) throw Defer{};
+        if (depth >= kMaxDepth && (peek() == '{' || peek() == '[')) throw Defer{};
         switch (peek()) {
             case '{': return object([&](std::string_view) { skip(depth + 1); });
             case '[': array([&](size_t) { skip(depth + 1); }); return;
@@ -297,9 +306,25 @@ private:
             case 't': return literal("true");
             case 'f': return literal("false");
             case 'n': return literal("null");
-            default:
+            default: {
+                const char* start = p_;
                 if (!number()) throw Defer{};
+                in_range(start, p_);
+            }
         }
+    }
+
+    // A number past double range (1e400; underflow too, to be sure) is the parser's to
+    // decide and word. Only one with an exponent or hundreds of digits can be.
+    void in_range(const char* start, const char* stop) const {
+        if (stop - start < 300 && !has_exponent_in(start, stop)) return;
+        double v = 0.0;
+        if (std::from_chars(start, stop, v).ec != std::errc()) throw Defer{};
+    }
+    static bool has_exponent_in(const char* start, const char* stop) {
+        for (const char* q = start; q < stop; ++q)
+            if (*q == 'e' || *q == 'E') return true;
+        return false;
     }
     void literal(std::string_view word) {
         if (static_cast<size_t>(end_ - p_) < word.size() || std::string_view(p_, word.size()) != word) throw Defer{};

@@ -79,6 +79,9 @@ const std::vector<std::string> kScanned = {
     R"({"asset": []})",
     R"({"nodes": []})",
     "{" + kAsset + ", " + kAsset + R"(, "nodes": [{}], "nodes": [{}, {}], "scenes": [{}], "scenes": 1})",
+    // 512 levels (the document and 511 arrays) is as deep as the parser goes.
+    "{" + kAsset + R"(, "extras": )" + std::string(511, '[') + std::string(511, ']') + "}",
+    "{" + kAsset + R"(, "extras": [1e308, -1.7976931348623157E+308, 1)" + std::string(299, '0') + "]}",
 };
 
 // Valid JSON left to the full parser, and texts it rejects.
@@ -90,6 +93,13 @@ const std::vector<std::string> kDeferred = {
     "{" + kAsset + R"(, "nodes": [{"matrix": [1e400]}]})",
     "{" + kAsset + R"(, "nodes": [{"matrix": [-1e-400]}]})",
     "{" + kAsset + R"(, "extras": )" + std::string(600, '[') + std::string(600, ']') + "}",
+    "{" + kAsset + R"(, "extras": )" + std::string(512, '[') + std::string(512, ']') + "}",
+    "{" + kAsset + R"(, "extras": )" + std::string(511, '[') + "{}" + std::string(511, ']') + "}",
+    // Past double range where the scanner skips: the parser's error (or, for underflow, value).
+    "{" + kAsset + R"(, "extras": {"x": 1e400}})",
+    "{" + kAsset + R"(, "meshes": [{"weights": [-1E+999]}], "nodes": [{"mesh": 0}]})",
+    "{" + kAsset + R"(, "extras": [1)" + std::string(320, '0') + "]}",
+    "{" + kAsset + R"(, "extras": [1e-400]})",
     "",
     "[]",
     "{" + kAsset + "} x",
@@ -132,6 +142,39 @@ TEST(ScanNodeTable, LeavesTheRestToTheParserAndSaysWhatItSays) {
         EXPECT_FALSE(scan_node_table(without_bom(text))) << text;
         EXPECT_EQ(through_node_table(text), through_document(text)) << text;
     }
+}
+
+TEST(ScanNodeTable, RecordsWhereMembersAreAndNoKeyItDecoded) {
+    const std::string text = "{" + kAsset + R"(, "nodes": [{"name": "a", "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}, 5, {}]})";
+    NodeSpans spans;
+    ASSERT_TRUE(scan_node_table(text, spans));
+    EXPECT_TRUE(spans.plain);
+    ASSERT_EQ(spans.top_level.size(), 2u);
+    EXPECT_EQ(spans.top_level[1].key, "nodes");
+    ASSERT_EQ(spans.nodes.size(), 3u);
+    auto at = [&](TextSpan s) { return text.substr(s.begin, s.end - s.begin); };
+    EXPECT_EQ(at(spans.nodes[1]), "5");
+    EXPECT_EQ(at(spans.nodes[2]), "{}");
+    EXPECT_EQ(spans.first_member, (std::vector<uint32_t>{0, 2, 2, 2}));
+    EXPECT_EQ(at(spans.members[0].member), R"("name": "a")");
+    EXPECT_EQ(at(spans.members[1].value), "[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]");
+    // A decoded key lives in a buffer the value after it reuses (a longer escaped key there
+    // moves it): it is not recorded, and the text is not plain.
+    const std::string escaped = "{" + kAsset + R"(, "aaaaaaaaaaaaaaaaaaa\u0061": {"bbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbb)"
+                                R"(bbbbbbbbbbbbbbbbbbb\u0062": 0}, "cccccccccccccccccccc": 0, "nodes": [{"n\u0061me": 1}]})";
+    ASSERT_TRUE(scan_node_table(escaped, spans));
+    EXPECT_FALSE(spans.plain);
+    EXPECT_EQ(spans.top_level.size(), 3u);
+    EXPECT_TRUE(spans.members.empty());
+    // Repeated keys, among few members and among many.
+    ASSERT_TRUE(scan_node_table("{" + kAsset + R"(, "nodes": [{"a": 1, "b": 2, "a": 3}]})", spans));
+    EXPECT_FALSE(spans.plain);
+    std::string many = "{" + kAsset + R"(, "nodes": [{)";
+    for (int i = 0; i < 40; ++i) many += "\"k" + std::to_string(i) + "\": 0, ";
+    ASSERT_TRUE(scan_node_table(many + R"("k0": 1}]})", spans));
+    EXPECT_FALSE(spans.plain);
+    ASSERT_TRUE(scan_node_table(many + R"("k40": 1}]})", spans));
+    EXPECT_TRUE(spans.plain);
 }
 
 TEST(ScanNodeTable, NumbersAsTheParserReadsThem) {
