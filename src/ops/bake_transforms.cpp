@@ -165,11 +165,17 @@ private:
         return false;
     }
 
+    // obj[key] as the index of an accessor that is an object (a planned accessor copies it).
     std::optional<size_t> index_member(const json& obj, const std::string& key, const std::string& where) {
         const json& v = obj[key];
-        const size_t n = doc_.json["accessors"].size();
-        if (!v.is_number_unsigned() || v.get<uint64_t>() >= n) {
+        auto accessors = std::as_const(doc_.json).find("accessors");
+        if (!v.is_number_unsigned() || accessors == doc_.json.cend() || !accessors->is_array() ||
+            v.get<uint64_t>() >= accessors->size()) {
             fail(where + "." + key + ": not an accessor index");
+            return std::nullopt;
+        }
+        if (!(*accessors)[v.get<size_t>()].is_object()) {
+            fail(accessor_label(v.get<size_t>()) + ": not an object");
             return std::nullopt;
         }
         return v.get<size_t>();
@@ -260,7 +266,9 @@ private:
             m.source = *indices;
         } else {
             if (!position) return fail(where + ": a primitive without indices needs POSITION");
-            m.count = doc_.json["accessors"][*position].value("count", size_t{0});
+            const json& a = std::as_const(doc_.json)["accessors"][*position];
+            auto count = a.find("count");  // checked when the positions are read
+            m.count = count != a.end() && count->is_number_unsigned() ? count->get<size_t>() : 0;
         }
         // An indexed primitive by its indices accessor, a non-indexed one by its count.
         const PlannedKey key{m.indexed ? m.source : m.count, m.indexed ? mode : -mode, 0, 0};
