@@ -84,10 +84,10 @@ add_library(shrt_report STATIC
   ops/inspect_obj.cpp
   ops/lint_checks.cpp
   ops/lint_obj.cpp
+  ops/node_rewrite.cpp
   ops/rewrite_nodes.cpp
   ops/rewrite_nodes_in_text.cpp
-  ops/run_in_order.cpp
-  ops/trs_from_matrix.cpp)
+  ops/run_in_order.cpp)
 target_link_libraries(shrt_report PUBLIC shrt_text shrt_gltf)
 
 add_library(shrt_cli STATIC

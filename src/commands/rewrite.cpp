@@ -51,9 +51,10 @@ std::optional<int> rewrite_text(UnparsedDocument& loaded, const std::string& inp
     }
     const ContainerFormat format = outputs.format_for(doc, input);
     std::optional<TextRewrite> r;
-    if (parse_top_level_members(text, spans, {"buffers", "bufferViews", "images"}, doc.json) &&
+    if (parse_top_level_members(text, spans, {"buffers", "bufferViews", "images", "animations"}, doc.json) &&
         container_keeps_json(doc, format))
-        r = rewrite_nodes_in_text(text, scanned->table, spans, options, format == ContainerFormat::glb ? -1 : 2);
+        r = rewrite_nodes_in_text(text, scanned->table, spans, doc.json, options,
+                                  format == ContainerFormat::glb ? -1 : 2);
     if (!r) {
         doc.json = nullptr;
         return std::nullopt;

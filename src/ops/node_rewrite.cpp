@@ -1,4 +1,4 @@
-#include "ops/trs_from_matrix.hpp"
+#include "ops/node_rewrite.hpp"
 
 #include "math/decompose.hpp"
 #include "math/transform_flags.hpp"
@@ -45,6 +45,47 @@ TrsFromMatrix trs_from_matrix(const NodeTransform& t, const std::string& label, 
                                   " kept as matrix (--shear split makes it exact TRS)");
         out.outcome = TrsOutcome::keep;
     }
+    return out;
+}
+
+MatrixFromTrs matrix_from_trs(const NodeTransform& t, bool animated, const std::string& label, const Convention& c,
+                              RewriteResult& result) {
+    MatrixFromTrs out;
+    if (t.has_matrix && t.has_trs) {
+        // Invalid both ways (NODE_MATRIX_TRS); the matrix is the one in effect.
+        out.outcome = MatrixOutcome::drop_trs;
+        result.warnings.push_back(label + ": had both matrix and TRS; the TRS members were removed");
+        ++result.changed;
+    } else if (t.source == TransformSource::trs) {
+        if (animated) {
+            out.outcome = MatrixOutcome::keep;
+            result.warnings.push_back(label + ": animated, keeps TRS");
+        } else if (decompose(t.matrix, c.reflection).singular) {
+            out.outcome = MatrixOutcome::keep;
+            result.warnings.push_back(label + ": zero scale, keeps TRS (a singular matrix is not valid glTF)");
+        } else {
+            out.outcome = MatrixOutcome::replace;
+            out.matrix = matrix_json(t.matrix);
+            ++result.changed;
+        }
+    }
+    return out;
+}
+
+std::optional<nlohmann::ordered_json> extras_with_decomposition(const nlohmann::ordered_json* extras,
+                                                                const TransformReport& report, const Convention& c,
+                                                                std::vector<std::string>& warnings,
+                                                                const std::string& label) {
+    if (extras && !extras->is_object()) {
+        warnings.push_back(label + ": extras is not an object; decomposition not recorded");
+        return std::nullopt;
+    }
+    nlohmann::ordered_json record = convention_json(c);
+    nlohmann::ordered_json full = transform_json(report, c);
+    if (full["rotation"].is_object()) record["euler"] = full["rotation"]["euler"];
+    record["shear"] = full["shear"];
+    nlohmann::ordered_json out = extras ? *extras : nlohmann::ordered_json::object();
+    out["shrt"] = std::move(record);
     return out;
 }
 

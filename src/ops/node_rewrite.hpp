@@ -1,6 +1,6 @@
-// What `rewrite --to trs` makes of one node's matrix, whichever way the document is held
-// (a tree in rewrite_nodes, text in rewrite_nodes_in_text), so that both decide and word
-// their messages alike.
+// What `rewrite` makes of one node, whichever way the document is held (a tree in
+// rewrite_nodes, text in rewrite_nodes_in_text), so that both decide and word their
+// messages alike: --to trs for a matrix, --to matrix for TRS, --extras.
 #pragma once
 
 #include <optional>
@@ -44,6 +44,30 @@ std::optional<NodeTransform> rewritable_transform(const Node& node, size_t index
 // also clear result.ok); result.changed counts a replacement.
 TrsFromMatrix trs_from_matrix(const NodeTransform& t, const std::string& label, const RewriteOptions& options,
                               RewriteResult& result);
+
+enum class MatrixOutcome {
+    none,         // nothing to change
+    drop_trs,     // matrix and TRS both: the TRS members go, the matrix stays
+    replace,      // write `matrix` in place of the TRS members
+    keep,         // kept as TRS (animated, or a zero scale): a warning says so
+};
+
+struct MatrixFromTrs {
+    MatrixOutcome outcome = MatrixOutcome::none;
+    nlohmann::ordered_json matrix;  // for replace
+};
+
+// --to matrix for a node (`animated`: an animation moves it in translation, rotation or
+// scale). Warnings go to `result`; result.changed counts a change.
+MatrixFromTrs matrix_from_trs(const NodeTransform& t, bool animated, const std::string& label, const Convention& c,
+                              RewriteResult& result);
+
+// --extras: `extras` (the node's, null when it has none) with the decomposition recorded
+// in its member "shrt", or nullopt, with a warning in `warnings`, when it is not an object.
+std::optional<nlohmann::ordered_json> extras_with_decomposition(const nlohmann::ordered_json* extras,
+                                                                const TransformReport& report, const Convention& c,
+                                                                std::vector<std::string>& warnings,
+                                                                const std::string& label);
 
 // "shear xy=0.5 xz=0 yz=0", as the messages about a kept or dropped shear say it.
 std::string shear_text(const Shear& h);

@@ -9,7 +9,7 @@
 #include "math/compose.hpp"
 #include "math/decompose.hpp"
 #include "math/quaternion.hpp"
-#include "ops/trs_from_matrix.hpp"
+#include "ops/node_rewrite.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
@@ -37,15 +37,9 @@ void move_payload(json& from, json& to) {
 
 void record_extras(json& node, const TransformReport& r, const Convention& c, std::vector<std::string>& warnings,
                    const std::string& label) {
-    if (node.contains("extras") && !node["extras"].is_object()) {
-        warnings.push_back(label + ": extras is not an object; decomposition not recorded");
-        return;
-    }
-    json record = convention_json(c);
-    json full = transform_json(r, c);
-    if (full["rotation"].is_object()) record["euler"] = full["rotation"]["euler"];
-    record["shear"] = full["shear"];
-    node["extras"]["shrt"] = std::move(record);
+    auto extras = node.find("extras");
+    if (std::optional<json> e = extras_with_decomposition(extras == node.end() ? nullptr : &*extras, r, c, warnings, label))
+        node["extras"] = std::move(*e);
 }
 
 }  // namespace
@@ -82,21 +76,11 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
         };
 
         if (opt.to == RewriteTarget::matrix) {
-            if (t->has_matrix && t->has_trs) {
-                // Invalid both ways (NODE_MATRIX_TRS); the matrix is the one in effect.
+            MatrixFromTrs m = matrix_from_trs(*t, animated.count(index) > 0, label, c, result);
+            if (m.outcome == MatrixOutcome::drop_trs)
                 node = with_transform(node, json{{"matrix", node["matrix"]}});
-                result.warnings.push_back(label + ": had both matrix and TRS; the TRS members were removed");
-                ++result.changed;
-            } else if (t->source == TransformSource::trs) {
-                if (animated.count(index)) {
-                    result.warnings.push_back(label + ": animated, keeps TRS");
-                } else if (decompose(t->matrix, c.reflection).singular) {
-                    result.warnings.push_back(label + ": zero scale, keeps TRS (a singular matrix is not valid glTF)");
-                } else {
-                    node = with_transform(node, json{{"matrix", matrix_json(t->matrix)}});
-                    ++result.changed;
-                }
-            }
+            else if (m.outcome == MatrixOutcome::replace)
+                node = with_transform(node, json{{"matrix", std::move(m.matrix)}});
         } else if (t->has_matrix) {
             TrsFromMatrix trs = trs_from_matrix(*t, label, opt, result);
             if (trs.outcome == TrsOutcome::invalid) continue;

@@ -43,8 +43,9 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
     const std::string_view body = without_bom(text);
     NodeSpans spans;
     std::optional<ScannedNodes> scanned = scan_node_table(body, spans);
-    if (!scanned) return;
-    std::optional<TextRewrite> t = rewrite_nodes_in_text(body, scanned->table, spans, options, -1);
+    nlohmann::ordered_json members;
+    if (!scanned || !parse_top_level_members(body, spans, {"animations"}, members)) return;
+    std::optional<TextRewrite> t = rewrite_nodes_in_text(body, scanned->table, spans, members, options, -1);
     if (!t) return;
     if (t->result.ok != tree.ok || t->result.warnings != tree.warnings || t->result.errors != tree.errors ||
         t->result.changed != tree.changed)

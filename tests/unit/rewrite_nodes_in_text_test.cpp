@@ -11,6 +11,7 @@
 #include "gltf/scan_node_table.hpp"
 #include "math/compose.hpp"
 #include "ops/rewrite_nodes.hpp"
+#include "math/euler.hpp"
 #include "ops/rewrite_nodes_in_text.hpp"
 #include "test_support.hpp"
 #include "text/json_text.hpp"
@@ -20,17 +21,32 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-RewriteOptions options(ShearPolicy shear = ShearPolicy::keep) {
+RewriteOptions options(ShearPolicy shear = ShearPolicy::keep, RewriteTarget to = RewriteTarget::trs,
+                       bool extras = false) {
     RewriteOptions o;
     o.shear = shear;
+    o.to = to;
+    o.extras = extras;
     return o;
+}
+
+// Every option set the text path takes.
+std::vector<RewriteOptions> every_option_set() {
+    std::vector<RewriteOptions> out;
+    for (bool extras : {false, true}) {
+        for (ShearPolicy shear : {ShearPolicy::keep, ShearPolicy::drop, ShearPolicy::error})
+            out.push_back(options(shear, RewriteTarget::trs, extras));
+        out.push_back(options(ShearPolicy::keep, RewriteTarget::matrix, extras));
+    }
+    return out;
 }
 
 std::optional<TextRewrite> in_text(const std::string& text, const RewriteOptions& o, int indent = -1) {
     NodeSpans spans;
     std::optional<ScannedNodes> scanned = scan_node_table(text, spans);
-    if (!scanned) return std::nullopt;
-    return rewrite_nodes_in_text(text, scanned->table, spans, o, indent);
+    json members;
+    if (!scanned || !parse_top_level_members(text, spans, {"animations"}, members)) return std::nullopt;
+    return rewrite_nodes_in_text(text, scanned->table, spans, members, o, indent);
 }
 
 // Both ways agree; returns the tree's result document.
@@ -69,6 +85,10 @@ TEST(RewriteNodesInText, AgreesWithTheTreeOnHandWrittenNodes) {
             {"name": "t\u00e9st \"q\"", "matrix": [2,0,0,0, 0,2,0,0, 0,0,2,0, 0,0,0,1]},
             {}, {"children": [1, 2]}]})",
         "{" + kAsset + R"(, "nodes": [{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,2]}]})",
+        "{" + kAsset + R"(, "animations": [{"channels": [{"target": {"node": 0, "path": "rotation"}},
+            {"target": {"node": 1, "path": "weights"}}, {"target": {"node": 9}}, 5]}, 3],
+            "nodes": [{"rotation": [0, 0, 1, 0]}, {"translation": [1, 0, 0], "extras": 7}, {"scale": [0, 1, 1]},
+            {"extras": {"shrt": 1, "other": [1.50]}, "translation": [0, 0, 1]}, {"extras": null}]})",
         "{" + kAsset + R"(, "nodes": [{"matrix": [1,0,0]}, {"matrix": "x"}, {"scale": [1, null, 1]}, 7]})",
         "{" + kAsset + R"(, "nodes": [{"children": [1]}, {"children": [0]}]})",
         "{" + kAsset + R"(, "nodes": [{"children": [5]}]})",
@@ -77,7 +97,7 @@ TEST(RewriteNodesInText, AgreesWithTheTreeOnHandWrittenNodes) {
             kAsset + "\n}\n",
     };
     for (const std::string& text : texts)
-        for (ShearPolicy shear : {ShearPolicy::keep, ShearPolicy::drop, ShearPolicy::error}) expect_same(text, options(shear));
+        for (const RewriteOptions& o : every_option_set()) expect_same(text, o);
 }
 
 // A node of random members in random order; its matrix from random TRS, some sheared,
@@ -105,7 +125,9 @@ json random_node(test::Random& rng, int index, int count) {
         members.push_back({"translation", json::array({rng.uniform(-1, 1), 0.5, 2})});
         members.push_back({"rotation", json::array({0, 0, 0, 1})});
     }
-    if (rng.coin()) members.push_back({"extras", json{{"note", "x"}, {"v", json::array({1.5, -0.0})}}});
+    const int extras = rng.integer(0, 5);
+    if (extras < 2) members.push_back({"extras", json{{"note", "x"}, {"v", json::array({1.5, -0.0})}}});
+    if (extras == 2) members.push_back({"extras", json::array({1})});
     for (size_t i = members.size(); i > 1; --i) std::swap(members[i - 1], members[rng.integer(0, static_cast<int>(i) - 1)]);
     json node = json::object();
     for (auto& [key, value] : members) node[key] = value;
@@ -120,6 +142,12 @@ json random_document(test::Random& rng) {
     doc["nodes"] = nodes;
     doc["scenes"] = json::array({json{{"nodes", json::array({0})}}});
     if (rng.coin()) doc["buffers"] = json::array({json{{"byteLength", 4}}});
+    if (count > 0 && rng.coin()) {
+        json channels = json::array();
+        for (const char* path : {"translation", "weights"})
+            channels.push_back({{"sampler", 0}, {"target", {{"node", rng.integer(0, count - 1)}, {"path", path}}}});
+        doc["animations"] = json::array({json{{"channels", channels}}});
+    }
     return doc;
 }
 
@@ -127,27 +155,24 @@ TEST(RewriteNodesInText, AgreesWithTheTreeOnRandomDocumentsInEveryLayout) {
     const uint64_t seed = 7;
     SCOPED_TRACE(test::seed_note(seed));
     test::Random rng(seed);
+    const std::vector<RewriteOptions> sets = every_option_set();
     for (int k = 0; k < 400; ++k) {
         const json doc = random_document(rng);
-        const ShearPolicy shear = std::array{ShearPolicy::keep, ShearPolicy::drop, ShearPolicy::error}[k % 3];
+        const RewriteOptions& o = sets[k % sets.size()];
         // One line and indented as shrt writes them: the text path writes the same bytes.
         for (int indent : {-1, 2}) {
             std::string text = dump_json(doc, indent, JsonZero::keep_sign) + (indent < 0 ? "" : "\n");
-            json after = expect_same(text, options(shear), indent);
-            std::optional<TextRewrite> got = in_text(text, options(shear), indent);
+            json after = expect_same(text, o, indent);
+            std::optional<TextRewrite> got = in_text(text, o, indent);
             ASSERT_TRUE(got);
-            if (!got->result.ok) continue;
-            // A node left with no member is "{}" in a tree; the text keeps the lines around it.
-            bool emptied = false;
-            for (const json& node : after["nodes"]) emptied = emptied || node.empty();
-            if (!emptied) {
+            if (got->result.ok) {
                 EXPECT_EQ(got->text, dump_json(after, indent, JsonZero::keep_sign) + (indent < 0 ? "" : "\n"))
                     << "document " << k;
             }
         }
         // As other tools write them: nlohmann's own layouts.
-        expect_same(doc.dump(), options(shear));
-        expect_same(doc.dump(4), options(shear), 2);
+        expect_same(doc.dump(), o);
+        expect_same(doc.dump(4), o, 2);
     }
 }
 
@@ -184,13 +209,63 @@ TEST(RewriteNodesInText, LeavesToTheTreeWhatItCannotEditInPlace) {
                                     "{" + kAsset + R"(, "nodes": [{"mesh": 0, "mesh": 1}]})",
                                     "{" + kAsset + ", " + kAsset + R"(, "nodes": []})"})
         EXPECT_FALSE(in_text(text, options())) << text;
-    // Options that change more than transform members.
+    // --shear split adds nodes: the tree path's.
     const std::string plain = "{" + kAsset + R"(, "nodes": [{"matrix": )" + m + "}]}";
     EXPECT_TRUE(in_text(plain, options()));
-    RewriteOptions split = options(ShearPolicy::split), extras = options(), to_matrix = options();
-    extras.extras = true;
-    to_matrix.to = RewriteTarget::matrix;
-    for (const RewriteOptions& o : {split, extras, to_matrix}) EXPECT_FALSE(in_text(plain, o));
+    EXPECT_FALSE(in_text(plain, options(ShearPolicy::split)));
+    EXPECT_FALSE(in_text(plain, options(ShearPolicy::split, RewriteTarget::trs, true)));
+    EXPECT_TRUE(in_text(plain, options(ShearPolicy::split, RewriteTarget::matrix)));  // no shear to split there
+}
+
+TEST(RewriteNodesInText, ExtrasAndMatricesInAnIndentedFile) {
+    const std::string text = "{\n  " + kAsset + R"(,
+  "nodes": [
+    {"translation": [1.50, 2.0e0, 3],   "extras": {"why": "kept"}},
+    {
+      "name": "first",
+      "rotation": [0, 0, 0, 1]
+    },
+    {}
+  ]
+}
+)";
+    RewriteOptions o = options(ShearPolicy::keep, RewriteTarget::matrix, true);
+    o.convention.orders = {Sequence{{2, 1, 0}}};
+    expect_same(text, o, 2);
+    std::optional<TextRewrite> got = in_text(text, o, 2);
+    ASSERT_TRUE(got);
+    // The record as dump_json lays it out, its lines after the first indented by `base`.
+    auto record = [](const std::string& base) {
+        std::string text = "{\n  \"order\": [\"zyx\"],\n  \"frame\": \"extrinsic\",\n  \"unit\": \"deg\",\n"
+                           "  \"reflection\": \"auto\",\n  \"euler\": {\n    \"zyx\": [0, 0, 0]\n  },\n"
+                           "  \"shear\": {\n    \"xy\": 0,\n    \"xz\": 0,\n    \"yz\": 0\n  }\n}";
+        std::string out;
+        for (char c : text) out += c == '\n' ? "\n" + base : std::string(1, c);
+        return out;
+    };
+    const std::string compact = R"({"order":["zyx"],"frame":"extrinsic","unit":"deg","reflection":"auto",)"
+                                R"("euler":{"zyx":[0,0,0]},"shear":{"xy":0,"xz":0,"yz":0}})";
+    // Members stay where they were and as written (the three spaces too); a new or changed
+    // one follows its node's layout (one line, or across lines from the indentation of its
+    // line), and one added to {} the file's.
+    EXPECT_EQ(got->text, "{\n  " + kAsset + R"(,
+  "nodes": [
+    {"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1.5, 2, 3, 1],   "extras": {"why":"kept","shrt":)" + compact + R"(}},
+    {
+      "name": "first",
+      "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+      "extras": {
+        "shrt": )" + record("        ") + R"(
+      }
+    },
+    {
+      "extras": {
+        "shrt": )" + record("        ") + R"(
+      }
+    }
+  ]
+}
+)");
 }
 
 TEST(RewriteNodesInText, AgreesWithTheTreeOnEveryTestScene) {
