@@ -35,10 +35,15 @@ struct NodeEdit {
 
 bool has_white_space(std::string_view text) { return text.find_first_of(" \t\r\n") != std::string_view::npos; }
 
-// The white space that starts the line `at` is on.
+// The white space that starts the line `at` is on. Only the 4 KiB before `at` are looked
+// at: a one-line document (a GLB's, megabytes long) has no line start to find, and
+// searching the whole of it for every node would make a rewrite quadratic.
 std::string_view line_indent(std::string_view text, size_t at) {
-    const size_t newline = text.rfind('\n', at == 0 ? 0 : at - 1);
-    const size_t start = newline == std::string_view::npos || newline >= at ? 0 : newline + 1;
+    constexpr size_t kLookBack = 4096;
+    const size_t from = at > kLookBack ? at - kLookBack : 0;
+    size_t start = at;
+    while (start > from && text[start - 1] != '\n') --start;
+    if (start > 0 && text[start - 1] != '\n') return {};  // no line start within reach
     size_t end = start;
     while (end < at && (text[end] == ' ' || text[end] == '\t')) ++end;
     return slice(text, start, end);
@@ -73,7 +78,7 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
     std::string separator, prefix, suffix, base, colon;
     int array_indent = indent, object_indent = indent;
     if (first == last) {  // {}: laid out as dump_json would, one level inside the node's line
-        const std::string outer(line_indent(text, node.begin));
+        const std::string outer(indent < 0 ? std::string_view() : line_indent(text, node.begin));
         base = indent < 0 ? "" : outer + std::string(indent, ' ');
         separator = indent < 0 ? "," : ",\n" + base;
         prefix = indent < 0 ? "{" : "{\n" + base;
@@ -84,8 +89,8 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
                                      : "," + std::string(slice(text, node.begin + 1, first->member.begin));
         prefix = slice(text, node.begin, first->member.begin);
         suffix = slice(text, (last - 1)->member.end, node.end);
-        base = line_indent(text, first->member.begin);
         object_indent = slice(text, node.begin, node.end).find('\n') != std::string_view::npos ? 2 : -1;
+        if (edit.extras && object_indent >= 0) base = line_indent(text, first->member.begin);  // only used there
         array_indent = -1;
         for (const MemberSpan* m = first; m != last; ++m)
             if (is_transform_key(m->key)) {
