@@ -9,6 +9,13 @@ double max_abs_shear(const Shear& h) {
     return std::max({std::fabs(h.xy), std::fabs(h.xz), std::fabs(h.yz)});
 }
 
+bool is_finite(const mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
 bool has_shear(const Shear& h, double tolerance) { return max_abs_shear(h) > tolerance; }
 
 bool is_uniform_scale(const vec3& s, double relative_tolerance) {

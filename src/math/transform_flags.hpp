@@ -16,6 +16,8 @@ struct Tolerances {
 };
 
 bool has_shear(const Shear& h, double tolerance);
+// Every element a finite number.
+bool is_finite(const mat4& m);
 double max_abs_shear(const Shear& h);
 bool is_uniform_scale(const vec3& scale, double relative_tolerance);
 

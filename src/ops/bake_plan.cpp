@@ -4,6 +4,7 @@
 
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
+#include "math/transform_flags.hpp"
 
 namespace shrt {
 namespace {
@@ -12,13 +13,6 @@ using json = nlohmann::ordered_json;
 
 bool is_affine(const mat4& m) {
     return m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0;
-}
-
-bool is_finite(const mat4& m) {
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            if (!std::isfinite(m[c][r])) return false;
-    return true;
 }
 
 // Reasons a node's world transform must stay, from the node itself.

@@ -60,6 +60,9 @@ MatrixFromTrs matrix_from_trs(const NodeTransform& t, bool animated, const std::
         if (animated) {
             out.outcome = MatrixOutcome::keep;
             result.warnings.push_back(label + ": animated, keeps TRS");
+        } else if (!is_finite(t.matrix)) {
+            out.outcome = MatrixOutcome::keep;
+            result.warnings.push_back(label + ": its TRS makes a matrix that is not finite, keeps TRS");
         } else if (decompose(t.matrix, c.reflection).singular) {
             out.outcome = MatrixOutcome::keep;
             result.warnings.push_back(label + ": zero scale, keeps TRS (a singular matrix is not valid glTF)");

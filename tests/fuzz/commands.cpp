@@ -50,7 +50,10 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
     if (t->result.ok != tree.ok || t->result.warnings != tree.warnings || t->result.errors != tree.errors ||
         t->result.changed != tree.changed)
         fuzz::invariant_failed("the text rewrite says something else than the tree rewrite");
-    if (tree.ok && nlohmann::ordered_json::parse(t->text, nullptr, false) != rewritten)
+    // Compared as written: a non-finite number (an extras record of a degenerate matrix) is
+    // null in both texts, while the tree holds it as NaN.
+    if (tree.ok && nlohmann::ordered_json::parse(t->text, nullptr, false) !=
+                       nlohmann::ordered_json::parse(dump_json(rewritten, -1, JsonZero::keep_sign), nullptr, false))
         fuzz::invariant_failed("the text rewrite makes another document than the tree rewrite");
 }
 

@@ -116,15 +116,19 @@ TEST(RewriteNodes, SplitLeavesJointsAndAnimatedNodes) {
     EXPECT_NE(r.warnings.at(0).find("a skin joint"), std::string::npos);
 }
 
-TEST(RewriteNodes, ToMatrixKeepsAnimatedAndSingularTrs) {
-    json doc = json::parse(R"({"nodes": [{"translation": [1,2,3]}, {"rotation": [0,0,0,1]}, {"scale": [1,0,1]}, {}],
+TEST(RewriteNodes, ToMatrixKeepsAnimatedSingularAndNonFiniteTrs) {
+    json doc = json::parse(R"({"nodes": [{"translation": [1,2,3]}, {"rotation": [0,0,0,1]}, {"scale": [1,0,1]}, {},
+        {"rotation": [0, 0, 0.7e308, 0.7]}],
         "animations": [{"channels": [{"target": {"node": 1, "path": "rotation"}, "sampler": 0}], "samplers": []}]})");
     RewriteResult r = rewrite_nodes(doc, options(ShearPolicy::keep, RewriteTarget::matrix));
     EXPECT_EQ(doc["nodes"][0].dump(), R"({"matrix":[1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0,0.0,1.0,2.0,3.0,1.0]})");
     EXPECT_TRUE(doc["nodes"][1].contains("rotation"));
     EXPECT_TRUE(doc["nodes"][2].contains("scale"));
     EXPECT_EQ(doc["nodes"][3].dump(), "{}");
-    EXPECT_EQ(r.warnings.size(), 2u);
+    // A quaternion that long overflows the matrix: nulls would make invalid glTF.
+    EXPECT_EQ(doc["nodes"][4].dump(), R"({"rotation":[0,0,7e+307,0.7]})");
+    ASSERT_EQ(r.warnings.size(), 3u);
+    EXPECT_EQ(r.warnings[2], "nodes[4]: its TRS makes a matrix that is not finite, keeps TRS");
 }
 
 TEST(RewriteNodes, ToMatrixRemovesTrsBesideAMatrix) {
