@@ -40,6 +40,10 @@ void append_text(std::string& out, double value, std::optional<int> digits) {
         out += '0';
         return;
     }
+    if (std::isnan(value)) {  // the sign of a NaN means nothing; to_chars would write "-nan"
+        out += "nan";
+        return;
+    }
     char buf[64];
     auto res = digits ? std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, *digits)
                       : std::to_chars(buf, buf + sizeof buf, value);

@@ -13,10 +13,10 @@ namespace shrt {
 // "inf" and "nan" parse (as non-finite values); anything else not fully consumed fails.
 std::optional<double> parse_double(std::string_view token);
 
-// Shortest text that reads back as the same double; -0 is written as 0.
+// Shortest text that reads back as the same double; -0 is written as 0, any NaN as nan.
 std::string format_shortest(double value);
 
-// At most `digits` significant digits (like %g); -0 is written as 0.
+// At most `digits` significant digits (like %g); -0 is written as 0, any NaN as nan.
 std::string format_significant(double value, int digits);
 
 // The same, appended to `out` without a string of their own: reports write millions.

@@ -2,6 +2,7 @@
 
 #include <clocale>
 #include <cmath>
+#include <limits>
 
 #include "text/number_text.hpp"
 
@@ -47,6 +48,15 @@ TEST(FormatNumber, SignificantDigits) {
     EXPECT_EQ(format_significant(0.70710678118654757, 6), "0.707107");
     EXPECT_EQ(format_significant(-0.0, 6), "0");
     EXPECT_EQ(format_significant(1234567, 3), "1.23e+06");
+}
+
+TEST(FormatNumber, NonFiniteValues) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(format_shortest(nan), "nan");
+    EXPECT_EQ(format_shortest(-nan), "nan");  // to_chars writes "-nan" for a NaN with its sign bit set
+    EXPECT_EQ(format_significant(std::copysign(nan, -1.0), 6), "nan");
+    EXPECT_EQ(format_significant(-HUGE_VAL, 6), "-inf");
+    EXPECT_EQ(join_significant({HUGE_VAL, -nan, 1}, 6), "inf nan 1");
 }
 
 TEST(FormatNumber, IgnoresTheLocale) {
