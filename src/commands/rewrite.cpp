@@ -38,7 +38,6 @@ ShearPolicy shear_policy(const std::string& name) {
 // document goes to the tree path as loaded.
 std::optional<int> rewrite_text(UnparsedDocument& loaded, const std::string& input, const RewriteArgs& args,
                                 const RewriteOptions& options, OutputWriter& outputs) {
-    if (!rewrites_in_text(options)) return std::nullopt;
     Document& doc = loaded.doc;
     const std::string_view text = without_bom(loaded.text);
     NodeSpans spans;
@@ -51,7 +50,7 @@ std::optional<int> rewrite_text(UnparsedDocument& loaded, const std::string& inp
     }
     const ContainerFormat format = outputs.format_for(doc, input);
     std::optional<TextRewrite> r;
-    if (parse_top_level_members(text, spans, {"buffers", "bufferViews", "images", "animations"}, doc.json) &&
+    if (parse_top_level_members(text, spans, {"buffers", "bufferViews", "images", "animations", "skins"}, doc.json) &&
         container_keeps_json(doc, format))
         r = rewrite_nodes_in_text(text, scanned->table, spans, doc.json, options,
                                   format == ContainerFormat::glb ? -1 : 2);

@@ -92,4 +92,21 @@ std::optional<nlohmann::ordered_json> extras_with_decomposition(const nlohmann::
     return out;
 }
 
+void move_payload(nlohmann::ordered_json& from, nlohmann::ordered_json& to) {
+    for (const char* key : {"mesh", "camera", "skin", "weights", "children"}) {
+        if (!from.contains(key)) continue;
+        to[key] = from[key];
+        from.erase(key);
+    }
+    if (from.contains("extensions") && from["extensions"].is_object()) {
+        nlohmann::ordered_json& ext = from["extensions"];
+        for (const char* key : {"KHR_lights_punctual", "EXT_mesh_gpu_instancing"}) {
+            if (!ext.contains(key)) continue;
+            to["extensions"][key] = ext[key];
+            ext.erase(key);
+        }
+        if (ext.empty()) from.erase("extensions");
+    }
+}
+
 }  // namespace shrt

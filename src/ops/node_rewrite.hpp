@@ -69,6 +69,11 @@ std::optional<nlohmann::ordered_json> extras_with_decomposition(const nlohmann::
                                                                 std::vector<std::string>& warnings,
                                                                 const std::string& label);
 
+// --shear split: what the new child takes of its node, everything the node draws or
+// carries (mesh, camera, skin, weights, children, and the KHR_lights_punctual and
+// EXT_mesh_gpu_instancing extensions), moved from `from` to `to`.
+void move_payload(nlohmann::ordered_json& from, nlohmann::ordered_json& to);
+
 // "shear xy=0.5 xz=0 yz=0", as the messages about a kept or dropped shear say it.
 std::string shear_text(const Shear& h);
 

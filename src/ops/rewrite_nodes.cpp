@@ -17,24 +17,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// What --shear split moves to the new child: everything the node draws or carries.
-void move_payload(json& from, json& to) {
-    for (const char* key : {"mesh", "camera", "skin", "weights", "children"}) {
-        if (!from.contains(key)) continue;
-        to[key] = from[key];
-        from.erase(key);
-    }
-    if (from.contains("extensions") && from["extensions"].is_object()) {
-        json& ext = from["extensions"];
-        for (const char* key : {"KHR_lights_punctual", "EXT_mesh_gpu_instancing"}) {
-            if (!ext.contains(key)) continue;
-            to["extensions"][key] = ext[key];
-            ext.erase(key);
-        }
-        if (ext.empty()) from.erase("extensions");
-    }
-}
-
 void record_extras(json& node, const TransformReport& r, const Convention& c, std::vector<std::string>& warnings,
                    const std::string& label) {
     auto extras = node.find("extras");

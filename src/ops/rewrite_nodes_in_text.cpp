@@ -1,5 +1,6 @@
 #include "ops/rewrite_nodes_in_text.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include "gltf/node_graph.hpp"
@@ -31,7 +32,16 @@ struct NodeEdit {
     bool transform_changed = false;
     std::vector<NewMember> transform;
     std::optional<json> extras;
+    // --shear split: members moved to the new child, "extensions" as it is left (null:
+    // removed), and the child's index as the node's one child.
+    std::vector<std::string> moved;
+    std::optional<json> extensions;
+    std::optional<size_t> child;
 };
+
+bool contains(const std::vector<std::string>& keys, std::string_view key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
 
 bool has_white_space(std::string_view text) { return text.find_first_of(" \t\r\n") != std::string_view::npos; }
 
@@ -90,7 +100,8 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
         prefix = slice(text, node.begin, first->member.begin);
         suffix = slice(text, (last - 1)->member.end, node.end);
         object_indent = slice(text, node.begin, node.end).find('\n') != std::string_view::npos ? 2 : -1;
-        if (edit.extras && object_indent >= 0) base = line_indent(text, first->member.begin);  // only used there
+        if ((edit.extras || edit.extensions) && object_indent >= 0)
+            base = line_indent(text, first->member.begin);  // only used there
         array_indent = -1;
         for (const MemberSpan* m = first; m != last; ++m)
             if (is_transform_key(m->key)) {
@@ -124,6 +135,11 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
         } else if (edit.extras && m->key == "extras") {
             member("extras", colon_of(*m), value_text(*edit.extras, object_indent, base));
             extras_placed = true;
+        } else if (contains(edit.moved, m->key)) {
+            continue;
+        } else if (edit.extensions && m->key == "extensions") {
+            if (!edit.extensions->is_null())
+                member("extensions", colon_of(*m), value_text(*edit.extensions, object_indent, base));
         } else {
             if (any) body += separator;
             any = true;
@@ -131,6 +147,7 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
         }
     }
     if (edit.transform_changed && !placed) transform(colon);
+    if (edit.child) member("children", colon, "[" + std::to_string(*edit.child) + "]");
     if (edit.extras && !extras_placed) member("extras", colon, value_text(*edit.extras, object_indent, base));
     if (!any) {
         out += "{}";
@@ -155,15 +172,35 @@ std::optional<json> parsed(std::string_view value) {
     return slow;
 }
 
-}  // namespace
-
-bool rewrites_in_text(const RewriteOptions& options) {
-    return options.to == RewriteTarget::matrix || options.shear != ShearPolicy::split;
+// --shear split's new nodes after the last node (the text up to it copied from `at` on),
+// each after the separator the nodes have (",\n    " in an indented file) and laid out as
+// the last node is.
+void append_children(std::string& out, size_t& at, std::string_view text, const NodeSpans& spans,
+                     const std::vector<json>& children) {
+    const size_t n = spans.nodes.size();
+    const TextSpan last = spans.nodes[n - 1];
+    std::string separator = ",";
+    if (n >= 2) {
+        separator = slice(text, spans.nodes[n - 2].end, last.begin);
+    } else {
+        for (const MemberSpan& m : spans.top_level)
+            if (m.key == "nodes") separator += slice(text, m.value.begin + 1, last.begin);
+    }
+    const int indent = slice(text, last.begin, last.end).find('\n') != std::string_view::npos ? 2 : -1;
+    const std::string_view base = indent < 0 ? std::string_view() : line_indent(text, last.begin);
+    out += slice(text, at, last.end);
+    at = last.end;
+    for (const json& child : children) {
+        out += separator;
+        out += value_text(child, indent, base);
+    }
 }
+
+}  // namespace
 
 std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const NodeTable& table, const NodeSpans& spans,
                                                  const json& members, const RewriteOptions& options, int indent) {
-    if (!rewrites_in_text(options) || !spans.plain || spans.nodes.size() != table.nodes.size()) return std::nullopt;
+    if (!spans.plain || spans.nodes.size() != table.nodes.size()) return std::nullopt;
     TextRewrite out;
     RewriteResult& result = out.result;
     const size_t n = table.nodes.size();
@@ -175,8 +212,10 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
             return out;
         }
     }
-    const std::set<int> animated = options.to == RewriteTarget::matrix ? animated_nodes(members) : std::set<int>{};
+    const std::set<int> animated = animated_nodes(members);
+    const std::set<int> joints = joint_nodes(members);
     const Convention& c = options.convention;
+    std::vector<json> children;  // --shear split's new nodes, appended to the nodes in order
 
     // One pass: the text up to each node rewritten, then the node (all dropped if an error
     // turns up, as nothing is written then).
@@ -200,10 +239,42 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         } else if (t->has_matrix) {
             TrsFromMatrix trs = trs_from_matrix(*t, label, options, result);
             if (trs.outcome == TrsOutcome::invalid) continue;
+            const bool fixed = joints.count(static_cast<int>(i)) || animated.count(static_cast<int>(i));
             if (trs.outcome == TrsOutcome::replace) {
                 edit.transform_changed = true;
                 for (auto m = trs.members.begin(); m != trs.members.end(); ++m)
                     edit.transform.push_back({m.key(), m.value(), {}});
+            } else if (trs.outcome == TrsOutcome::split && fixed) {
+                result.warnings.push_back(label + ": " + shear_text(trs.decomposition.shear) + " kept as matrix: " +
+                                          (joints.count(static_cast<int>(i)) ? "a skin joint" : "animated") +
+                                          " cannot be split without moving it");
+            } else if (trs.outcome == TrsOutcome::split) {
+                // As rewrite_nodes splits it: the node keeps T·R(U)·S(Σ), a new child gets R(Vᵀ)
+                // and everything the node carried.
+                ShearSplit parts = split_shear(t->matrix);
+                json child = json::object();
+                if (node.name) child["name"] = *node.name + ".shear";
+                for (auto m = parts.inner.begin(); m != parts.inner.end(); ++m) child[m.key()] = m.value();
+                json payload = json::object();  // the members move_payload reads, parsed
+                for (const char* key : {"mesh", "camera", "skin", "weights", "children", "extensions"}) {
+                    if (std::string_view value = member_value(text, spans, i, key); !value.empty()) {
+                        std::optional<json> v = parsed(value);
+                        if (!v) return std::nullopt;  // cannot happen for scanned text
+                        payload[key] = std::move(*v);
+                    }
+                }
+                move_payload(payload, child);
+                for (const char* key : {"mesh", "camera", "skin", "weights", "children"})
+                    if (child.contains(key)) edit.moved.emplace_back(key);
+                if (child.contains("extensions"))
+                    edit.extensions = payload.contains("extensions") ? payload["extensions"] : json(nullptr);
+                edit.transform_changed = true;
+                for (auto m = parts.outer.begin(); m != parts.outer.end(); ++m)
+                    edit.transform.push_back({m.key(), m.value(), {}});
+                edit.child = n + children.size();
+                children.push_back(std::move(child));
+                ++result.changed;
+                ++result.added;
             }
         }
         if (options.extras) {
@@ -224,6 +295,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         out.text = std::string();
         return out;
     }
+    if (!children.empty()) append_children(out.text, at, text, spans, children);
     out.text += text.substr(at);
     return out;
 }

@@ -44,7 +44,7 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
     NodeSpans spans;
     std::optional<ScannedNodes> scanned = scan_node_table(body, spans);
     nlohmann::ordered_json members;
-    if (!scanned || !parse_top_level_members(body, spans, {"animations"}, members)) return;
+    if (!scanned || !parse_top_level_members(body, spans, {"animations", "skins"}, members)) return;
     std::optional<TextRewrite> t = rewrite_nodes_in_text(body, scanned->table, spans, members, options, -1);
     if (!t) return;
     if (t->result.ok != tree.ok || t->result.warnings != tree.warnings || t->result.errors != tree.errors ||
@@ -97,7 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         options.extras = pick & 16;
         RewriteResult r = rewrite_nodes(doc.json, options);
         if (r.ok) save_both(doc, "rewritten");
-        if (rewrites_in_text(options)) agree_in_text(data, size, options, r, doc.json);
+        agree_in_text(data, size, options, r, doc.json);
     }
 
     // bake

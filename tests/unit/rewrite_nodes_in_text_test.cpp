@@ -30,11 +30,11 @@ RewriteOptions options(ShearPolicy shear = ShearPolicy::keep, RewriteTarget to =
     return o;
 }
 
-// Every option set the text path takes.
+// Every option set.
 std::vector<RewriteOptions> every_option_set() {
     std::vector<RewriteOptions> out;
     for (bool extras : {false, true}) {
-        for (ShearPolicy shear : {ShearPolicy::keep, ShearPolicy::drop, ShearPolicy::error})
+        for (ShearPolicy shear : {ShearPolicy::keep, ShearPolicy::drop, ShearPolicy::error, ShearPolicy::split})
             out.push_back(options(shear, RewriteTarget::trs, extras));
         out.push_back(options(ShearPolicy::keep, RewriteTarget::matrix, extras));
     }
@@ -45,7 +45,7 @@ std::optional<TextRewrite> in_text(const std::string& text, const RewriteOptions
     NodeSpans spans;
     std::optional<ScannedNodes> scanned = scan_node_table(text, spans);
     json members;
-    if (!scanned || !parse_top_level_members(text, spans, {"animations"}, members)) return std::nullopt;
+    if (!scanned || !parse_top_level_members(text, spans, {"animations", "skins"}, members)) return std::nullopt;
     return rewrite_nodes_in_text(text, scanned->table, spans, members, o, indent);
 }
 
@@ -107,6 +107,14 @@ json random_node(test::Random& rng, int index, int count) {
     std::vector<std::pair<std::string, json>> members;
     if (rng.coin()) members.push_back({"name", "n" + std::to_string(index)});
     if (rng.integer(0, 3) == 0) members.push_back({"mesh", rng.integer(0, 3)});
+    if (rng.integer(0, 7) == 0) members.push_back({"camera", 0});
+    if (rng.integer(0, 7) == 0) members.push_back({"weights", json::array({0.5, 0.25})});
+    const int ext = rng.integer(0, 7);
+    if (ext == 0) members.push_back({"extensions", json{{"KHR_lights_punctual", {{"light", 0}}}}});
+    if (ext == 1)
+        members.push_back({"extensions", json{{"EXT_mesh_gpu_instancing", {{"attributes", json::object()}}},
+                                              {"OTHER_vendor", {{"k", 1}}}}});
+    if (ext == 2) members.push_back({"extensions", 5});
     if (index + 1 < count && rng.coin()) members.push_back({"children", json::array({index + 1})});
     const int kind = rng.integer(0, 9);
     if (kind < 7) {
@@ -143,6 +151,8 @@ json random_document(test::Random& rng) {
     doc["nodes"] = nodes;
     doc["scenes"] = json::array({json{{"nodes", json::array({0})}}});
     if (rng.coin()) doc["buffers"] = json::array({json{{"byteLength", 4}}});
+    if (count > 0 && rng.integer(0, 3) == 0)
+        doc["skins"] = json::array({json{{"joints", json::array({rng.integer(0, count - 1)})}}});
     if (count > 0 && rng.coin()) {
         json channels = json::array();
         for (const char* path : {"translation", "weights"})
@@ -210,12 +220,60 @@ TEST(RewriteNodesInText, LeavesToTheTreeWhatItCannotEditInPlace) {
                                     "{" + kAsset + R"(, "nodes": [{"mesh": 0, "mesh": 1}]})",
                                     "{" + kAsset + ", " + kAsset + R"(, "nodes": []})"})
         EXPECT_FALSE(in_text(text, options())) << text;
-    // --shear split adds nodes: the tree path's.
     const std::string plain = "{" + kAsset + R"(, "nodes": [{"matrix": )" + m + "}]}";
-    EXPECT_TRUE(in_text(plain, options()));
-    EXPECT_FALSE(in_text(plain, options(ShearPolicy::split)));
-    EXPECT_FALSE(in_text(plain, options(ShearPolicy::split, RewriteTarget::trs, true)));
-    EXPECT_TRUE(in_text(plain, options(ShearPolicy::split, RewriteTarget::matrix)));  // no shear to split there
+    for (const RewriteOptions& o : every_option_set()) EXPECT_TRUE(in_text(plain, o));
+}
+
+TEST(RewriteNodesInText, SplitAppendsTheNewNodesInTheFilesLayout) {
+    const std::string text = "{\n  " + kAsset + R"(,
+  "nodes": [
+    {"name": "keep", "mesh": 0},
+    {
+      "name": "sheared",
+      "children": [0],
+      "matrix": [1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+      "mesh": 1,
+      "extensions": {"KHR_lights_punctual": {"light": 0}, "OTHER": {}}
+    }
+  ]
+}
+)";
+    const RewriteOptions split = options(ShearPolicy::split);
+    json tree = expect_same(text, split, 2);
+    std::optional<TextRewrite> got = in_text(text, split, 2);
+    ASSERT_TRUE(got);
+    EXPECT_EQ(got->result.added, 1u);
+    // The node keeps its place and its other members; the child is appended as dump_json
+    // lays out a node of this file, after the separator its nodes have.
+    const json& outer = tree["nodes"][1];
+    const json& child = tree["nodes"][2];
+    EXPECT_FALSE(outer.contains("translation"));  // zero: left out
+    EXPECT_EQ(got->text, "{\n  " + kAsset + R"(,
+  "nodes": [
+    {"name": "keep", "mesh": 0},
+    {
+      "name": "sheared",
+      "rotation": )" + dump_json(outer["rotation"], 2) + R"(,
+      "scale": )" + dump_json(outer["scale"], 2) + R"(,
+      "extensions": {
+        "OTHER": {}
+      },
+      "children": [2]
+    },
+    {
+      "name": "sheared.shear",
+      "rotation": )" + dump_json(child["rotation"], 2) + R"(,
+      "mesh": 1,
+      "children": [0],
+      "extensions": {
+        "KHR_lights_punctual": {
+          "light": 0
+        }
+      }
+    }
+  ]
+}
+)") << got->text;
 }
 
 TEST(RewriteNodesInText, ExtrasAndMatricesInAnIndentedFile) {
