@@ -390,6 +390,14 @@ private:
                 m.error = m.where + ".indices: " + accessor_label(m.source) + " is not SCALAR";
                 return;
             }
+            // glTF §3.7.2.1: unsigned byte, short or int, not normalized (a float or signed
+            // index would not even convert to an index).
+            const int t = data->component_type;
+            if ((t != 5121 && t != 5123 && t != 5125) || data->normalized) {
+                m.error = m.where + ".indices: " + accessor_label(m.source) +
+                          " is not of unsigned integers (componentType 5121, 5123 or 5125, not normalized)";
+                return;
+            }
             m.type = data->component_type;
             order.assign(data->values.begin(), data->values.end());
         } else {
