@@ -228,7 +228,7 @@ private:
         list.begin = static_cast<uint32_t>(table.items.size());
         array([&](size_t) {
             const char* start = p_;
-            if (!number() || std::memchr(start, '.', p_ - start) || has_exponent(start)) throw Defer{};
+            if (!number() || std::memchr(start, '.', p_ - start) || has_exponent_in(start, p_)) throw Defer{};
             int64_t v = 0;
             auto [ptr, ec] = std::from_chars(start, p_, v);
             if (ec != std::errc() || ptr != p_) throw Defer{};  // past 64 bits
@@ -253,7 +253,6 @@ private:
         member.close(count);
     }
 
-    bool has_exponent(const char* start) const { return has_exponent_in(start, p_); }
 
     // A number as nlohmann reads it: "-0" is the integer 0, so +0.
     double to_double(const char* start, const char* stop) const {

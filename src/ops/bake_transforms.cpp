@@ -144,10 +144,13 @@ public:
     // Elements `m` is made of, an estimate of its work: its source accessor is checked
     // only when it is read.
     size_t work_of(const Made& m) const {
-        if (m.indices && !m.indexed) return m.count;
-        const json& a = std::as_const(doc_.json)["accessors"][m.source];
-        auto count = a.is_object() ? a.find("count") : a.end();
-        return count != a.end() && count->is_number_unsigned() ? count->get<size_t>() : 0;
+        return m.indices && !m.indexed ? m.count : declared_count(std::as_const(doc_.json)["accessors"][m.source]);
+    }
+
+    // An accessor's count as it says it, 0 if it says none: read_accessor checks it later.
+    static size_t declared_count(const json& accessor) {
+        auto count = accessor.is_object() ? accessor.find("count") : accessor.end();
+        return count != accessor.end() && count->is_number_unsigned() ? count->get<size_t>() : 0;
     }
 
     size_t group_of(const mat4& m) {
@@ -266,9 +269,7 @@ private:
             m.source = *indices;
         } else {
             if (!position) return fail(where + ": a primitive without indices needs POSITION");
-            const json& a = std::as_const(doc_.json)["accessors"][*position];
-            auto count = a.find("count");  // checked when the positions are read
-            m.count = count != a.end() && count->is_number_unsigned() ? count->get<size_t>() : 0;
+            m.count = declared_count(std::as_const(doc_.json)["accessors"][*position]);
         }
         // An indexed primitive by its indices accessor, a non-indexed one by its count.
         const PlannedKey key{m.indexed ? m.source : m.count, m.indexed ? mode : -mode, 0, 0};

@@ -6,6 +6,13 @@
 
 namespace shrt {
 
+bool graph_is_sound(const NodeGraph& graph, RewriteResult& result) {
+    for (const std::string& p : graph.problems) result.errors.push_back("node-graph: " + p);
+    if (graph.problems.empty()) return true;
+    result.ok = false;
+    return false;
+}
+
 std::string shear_text(const Shear& h) {
     return "shear xy=" + format_significant(h.xy, 6) + " xz=" + format_significant(h.xz, 6) +
            " yz=" + format_significant(h.yz, 6);

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf/node_graph.hpp"
 #include "gltf/node_transform.hpp"
 #include "ops/rewrite_nodes.hpp"
 
@@ -26,6 +27,9 @@ struct TrsFromMatrix {
     Decomposition decomposition;
     nlohmann::ordered_json members;  // for replace: trs_members of the decomposition
 };
+
+// The node graph's problems as rewrite's errors ("node-graph: ..."); true when it has none.
+bool graph_is_sound(const NodeGraph& graph, RewriteResult& result);
 
 // Node `index`'s transform (a tree's node or a NodeRecord), or nullopt with the error in
 // `result` ("nodes[3].matrix: expected 16 numbers, got 12").

@@ -30,12 +30,7 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
     RewriteResult result;
     const size_t n = node_count(doc);
     if (n == 0) return result;
-    NodeGraph graph = build_node_graph(doc);
-    for (const std::string& p : graph.problems) result.errors.push_back("node-graph: " + p);
-    if (!graph.problems.empty()) {
-        result.ok = false;
-        return result;
-    }
+    if (!graph_is_sound(build_node_graph(doc), result)) return result;
     const std::set<int> animated = animated_nodes(doc);
     const std::set<int> joints = joint_nodes(doc);
     const Convention& c = opt.convention;

@@ -200,18 +200,11 @@ void append_children(std::string& out, size_t& at, std::string_view text, const 
 
 std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const NodeTable& table, const NodeSpans& spans,
                                                  const json& members, const RewriteOptions& options, int indent) {
-    if (!spans.plain || spans.nodes.size() != table.nodes.size()) return std::nullopt;
+    if (!spans.plain) return std::nullopt;
     TextRewrite out;
     RewriteResult& result = out.result;
     const size_t n = table.nodes.size();
-    if (n > 0) {
-        NodeGraph graph = build_node_graph(table);
-        for (const std::string& p : graph.problems) result.errors.push_back("node-graph: " + p);
-        if (!graph.problems.empty()) {
-            result.ok = false;
-            return out;
-        }
-    }
+    if (n > 0 && !graph_is_sound(build_node_graph(table), result)) return out;
     const std::set<int> animated = animated_nodes(members);
     const std::set<int> joints = joint_nodes(members);
     const Convention& c = options.convention;
