@@ -65,20 +65,11 @@ ContainerFormat OutputWriter::format_for(const Document& doc, const std::string&
     return doc.format;
 }
 
-int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs) {
-    return write(doc, input, std::move(inputs), nullptr);
-}
-
-int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
-                        const std::string& json_text) {
-    return write(doc, input, std::move(inputs), &json_text);
-}
-
 int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
                         const std::string* json_text) {
     const std::string& output = output_for(args_, input);
     const ContainerFormat format = format_for(doc, input);
-    SaveResult saved = json_text ? save_document(doc, output, format, *json_text) : save_document(doc, output, format);
+    SaveResult saved = save_document(doc, output, format, json_text);
     if (!saved.ok) {
         print_error(saved.write_failed ? "" : input, saved.error);
         return saved.write_failed ? exit_write_failed : exit_bad_input;

@@ -42,10 +42,9 @@ public:
     explicit OutputWriter(const OutputArgs& args) : args_(args) {}
     // Saves `doc` for `input` (format by --output-format, else -o's extension, else the
     // input's); prints any error and returns the exit status.
-    int write(const Document& doc, const std::string& input, std::vector<std::string> inputs);
-    // The same with the document's JSON given as text (save_document's second form).
+    // `json_text`: the document's JSON as text, as save_document takes it.
     int write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
-              const std::string& json_text);
+              const std::string* json_text = nullptr);
     // The container `input`'s output is written in.
     ContainerFormat format_for(const Document& doc, const std::string& input) const;
     // Records an output written some other way.
@@ -57,9 +56,6 @@ public:
     int for_each(const std::vector<std::string>& inputs, const std::function<int(const std::string&)>& one);
 
 private:
-    int write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
-              const std::string* json_text);
-
     const OutputArgs& args_;
     std::vector<DepRule> rules_;
 };

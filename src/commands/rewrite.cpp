@@ -61,7 +61,7 @@ std::optional<int> rewrite_text(UnparsedDocument& loaded, const std::string& inp
     std::vector<std::string> inputs = inputs_of(doc, input);
     print_outcome(input, {}, r->result.warnings, r->result.errors, args.quiet);
     if (!r->result.ok) return exit_bad_input;
-    int status = outputs.write(doc, input, std::move(inputs), r->text);
+    int status = outputs.write(doc, input, std::move(inputs), &r->text);
     free_later_value(std::move(loaded));
     return status;
 }

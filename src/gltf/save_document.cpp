@@ -116,8 +116,6 @@ bool copy_external_files(const Document& doc, bool buffers_too, const fs::path& 
     return true;
 }
 
-SaveResult save(const Document& doc, const std::string& output, ContainerFormat format, const std::string* json_text);
-
 }  // namespace
 
 std::optional<ContainerFormat> format_from_extension(const std::string& path) {
@@ -149,18 +147,8 @@ bool container_keeps_json(const Document& doc, ContainerFormat format) {
     return true;
 }
 
-SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format) {
-    return save(doc, output, format, nullptr);
-}
-
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const std::string& json_text) {
-    return save(doc, output, format, &json_text);
-}
-
-namespace {
-
-SaveResult save(const Document& doc, const std::string& output, ContainerFormat format, const std::string* json_text) {
+                         const std::string* json_text) {
     SaveResult r;
     const bool to_stdout = output == "-";
     fs::path out_path(output);
@@ -274,7 +262,5 @@ SaveResult save(const Document& doc, const std::string& output, ContainerFormat 
     r.written.push_back(output);
     return r;
 }
-
-}  // namespace
 
 }  // namespace shrt

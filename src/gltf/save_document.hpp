@@ -24,13 +24,11 @@ struct SaveResult {
     std::vector<std::string> written;  // every file written, the document last
 };
 
-SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format);
-
-// The same with the document's JSON given as text (an edited input, whose members other
-// than buffers, bufferViews and images doc.json need not hold), written as it is. Only
-// for a container that keeps the JSON as it is (container_keeps_json); any other fails.
+// `json_text`, when given, is the document's JSON as text (an edited input, whose members
+// other than buffers, bufferViews and images doc.json need not hold), written as it is:
+// only for a container that keeps the JSON as it is (container_keeps_json); any other fails.
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const std::string& json_text);
+                         const std::string* json_text = nullptr);
 
 // True when writing `doc` as `format` leaves its JSON as it is: no buffers merged into a
 // GLB's BIN chunk, and no BIN chunk moved to a .bin file beside a .gltf.
