@@ -85,6 +85,7 @@ add_library(shrt_report STATIC
   ops/lint_checks.cpp
   ops/lint_obj.cpp
   ops/node_rewrite.cpp
+  ops/rewrite_document.cpp
   ops/rewrite_nodes.cpp
   ops/rewrite_nodes_in_text.cpp
   ops/run_in_order.cpp)

@@ -8,10 +8,7 @@
 #include "cli/free_later.hpp"
 #include "cli/input_options.hpp"
 #include "cli/output_options.hpp"
-#include "gltf/save_document.hpp"
-#include "gltf/scan_node_table.hpp"
-#include "ops/rewrite_nodes.hpp"
-#include "ops/rewrite_nodes_in_text.hpp"
+#include "ops/rewrite_document.hpp"
 
 namespace shrt {
 namespace {
@@ -34,59 +31,20 @@ ShearPolicy shear_policy(const std::string& name) {
     return ShearPolicy::keep;
 }
 
-// The text path (ops/rewrite_nodes_in_text): nullopt when it does not apply, and the
-// document goes to the tree path as loaded.
-std::optional<int> rewrite_text(UnparsedDocument& loaded, const std::string& input, const RewriteArgs& args,
-                                const RewriteOptions& options, OutputWriter& outputs) {
-    Document& doc = loaded.doc;
-    const std::string_view text = without_bom(loaded.text);
-    NodeSpans spans;
-    std::optional<ScannedNodes> scanned = scan_node_table(text, spans);
-    if (!scanned || !spans.plain) return std::nullopt;
-    std::string error;
-    if (!check_asset_version(scanned->asset, error)) {
-        print_error(input, error);
-        return exit_bad_input;
-    }
-    const ContainerFormat format = outputs.format_for(doc, input);
-    std::optional<TextRewrite> r;
-    if (parse_top_level_members(text, spans, {"buffers", "bufferViews", "images", "animations", "skins"}, doc.json) &&
-        container_keeps_json(doc, format))
-        r = rewrite_nodes_in_text(text, scanned->table, spans, doc.json, options,
-                                  format == ContainerFormat::glb ? -1 : 2);
-    if (!r) {
-        doc.json = nullptr;
-        return std::nullopt;
-    }
-    std::vector<std::string> inputs = inputs_of(doc, input);
-    print_outcome(input, {}, r->result.warnings, r->result.errors, args.quiet);
-    if (!r->result.ok) return exit_bad_input;
-    int status = outputs.write(doc, input, std::move(inputs), &r->text);
-    free_later_value(std::move(loaded));
-    return status;
-}
-
 int rewrite_one(const std::string& input, const RewriteArgs& args, const RewriteOptions& options,
                 OutputWriter& outputs) {
     std::string error;
     std::optional<UnparsedDocument> loaded = load_unparsed_document(input, resolve_input(args.input), error);
-    if (!loaded) {
+    std::optional<DocumentRewrite> r;
+    if (loaded) r = rewrite_document(*loaded, outputs.format_for(loaded->doc, input), options, error);
+    if (!r) {
         print_error(input, error);
         return exit_bad_input;
     }
-    if (std::optional<int> status = rewrite_text(*loaded, input, args, options, outputs)) return *status;
-    Document& doc = loaded->doc;
-    if (!parse_gltf_json(loaded->text, doc.json, error)) {
-        print_error(input, error);
-        return exit_bad_input;
-    }
-    loaded->text = std::string();
-    std::vector<std::string> inputs = inputs_of(doc, input);
-    RewriteResult r = rewrite_nodes(doc.json, options);
-    print_outcome(input, {}, r.warnings, r.errors, args.quiet);
-    if (!r.ok) return exit_bad_input;
-    int status = outputs.write(doc, input, std::move(inputs));
-    free_later_value(std::move(doc));
+    print_outcome(input, {}, r->result.warnings, r->result.errors, args.quiet);
+    if (!r->result.ok) return exit_bad_input;
+    int status = outputs.write(loaded->doc, input, inputs_of(loaded->doc, input), r->text ? &*r->text : nullptr);
+    free_later_value(std::move(*loaded));
     return status;
 }
 
