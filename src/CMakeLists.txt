@@ -38,6 +38,7 @@ add_library(shrt_io STATIC
   io/asset_kind.cpp
   io/atomic_file.cpp
   io/byte_source.cpp
+  io/mapped_file.cpp
   io/byte_stream.cpp
   io/find_assets.cpp
   io/line_scanner.cpp

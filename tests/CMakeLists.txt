@@ -46,12 +46,14 @@ shrt_unit_test(test_gltf
   unit/apply_root_test.cpp
   unit/atomic_file_test.cpp
   unit/bake_oracle_test.cpp
+  unit/bake_ranged_read_test.cpp
   unit/document_test.cpp
   unit/glb_test.cpp
   unit/held_buffer_test.cpp
   unit/inspect_obj_test.cpp
   unit/inspect_output_test.cpp
   unit/lint_test.cpp
+  unit/mapped_file_test.cpp
   unit/node_graph_test.cpp
   unit/rewrite_nodes_in_text_test.cpp
   unit/rewrite_nodes_test.cpp

@@ -9,6 +9,10 @@
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/free_later.hpp"
+#include "io/mapped_file.hpp"
+
+// A mapped input that shrinks ends the process with the status of an unreadable input.
+static_assert(shrt::kMappedFileShrankStatus == shrt::exit_bad_input);
 
 namespace {
 

@@ -209,6 +209,7 @@ std::optional<std::string_view> BufferCache::range(size_t index, uint64_t offset
     const Entry* e = entry(index, error);
     if (!e) return std::nullopt;
     if (e->bytes) return std::string_view(*e->bytes).substr(offset, length);
+    if (auto mapped = e->file->view(e->offset + offset, length)) return mapped;
     if (!e->file->read(e->offset + offset, length, scratch, error)) {
         error = "buffers[" + std::to_string(index) + "]: " + error;
         return std::nullopt;
@@ -230,6 +231,10 @@ bool BufferCache::share(size_t index, uint64_t offset, uint64_t length, HeldBuff
     if (!e) return false;
     if (e->bytes) {
         out.append(std::string_view(*e->bytes).substr(offset, length), e->bytes);
+        return true;
+    }
+    if (auto mapped = e->file->view(e->offset + offset, length)) {
+        out.append(*mapped, e->file);
         return true;
     }
     std::string bytes;
@@ -260,50 +265,97 @@ int component_size(int component_type) {
     }
 }
 
-std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buffers, size_t index, std::string& error) {
-    const std::string where = "accessors[" + std::to_string(index) + "]";
+namespace {
+
+// An accessor's members checked and its elements located; `a` is the accessor.
+bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, const std::string& where,
+                     AccessorLayout& out, bool& has_view, const json*& accessor, std::string& error) {
     const json& list = member_array(doc.json, "accessors");
     if (!list.is_array() || index >= list.size() || !list[index].is_object()) {
         error = where + ": does not exist";
-        return std::nullopt;
+        return false;
     }
     const json& a = list[index];
-    AccessorData out;
+    accessor = &a;
     uint64_t count = 0, type = 0, offset = 0, view = UINT64_MAX;
     if (!member_uint(a, "count", UINT64_MAX, count, where, error) ||
         !member_uint(a, "componentType", 0, type, where, error) ||
         !member_uint(a, "byteOffset", 0, offset, where, error) || !member_uint(a, "bufferView", UINT64_MAX, view, where, error))
-        return std::nullopt;
+        return false;
     out.components = a.contains("type") && a["type"].is_string() ? component_count(a["type"].get<std::string>()) : 0;
     out.component_type = static_cast<int>(std::min<uint64_t>(type, 1 << 20));
     if (count == UINT64_MAX || out.components == 0 || component_size(out.component_type) == 0) {
         error = where + ": count, a known type and a known componentType are required";
-        return std::nullopt;
+        return false;
     }
     if (auto n = a.find("normalized"); n != a.end() && !n->is_boolean()) {
         error = where + ".normalized: not a boolean";
-        return std::nullopt;
+        return false;
     }
     out.normalized = a.value("normalized", false);
+    out.sparse = a.contains("sparse");
     // Refuse before allocating: the data must fit in its view, or (no view, sparse only)
     // the count must not exceed what a document of this size could describe.
-    if (view == UINT64_MAX && !a.contains("sparse")) {
+    has_view = view != UINT64_MAX;
+    if (!has_view && !out.sparse) {
         error = where + ": no bufferView and no sparse values";
-        return std::nullopt;
+        return false;
     }
-    if (view == UINT64_MAX && count > 64 * doc.source->size() + (1u << 20)) {
+    if (!has_view && count > 64 * doc.source->size() + (1u << 20)) {
         error = where + ": count " + std::to_string(count) + " is implausible for a file of " +
                 std::to_string(doc.source->size()) + " bytes";
-        return std::nullopt;
+        return false;
     }
     const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
     ViewExtent extent;
-    if (view != UINT64_MAX && !element_extent(doc, buffers, view, offset, count, element, extent, where, error))
-        return std::nullopt;
+    if (has_view && !element_extent(doc, buffers, view, offset, count, element, extent, where, error)) return false;
     out.count = static_cast<size_t>(count);
+    out.buffer = extent.buffer;
+    out.offset = extent.offset + offset;
+    out.stride = extent.stride;
+    return true;
+}
+
+ViewExtent extent_of(const AccessorLayout& layout) { return {layout.buffer, layout.offset, 0, layout.stride}; }
+
+}  // namespace
+
+std::optional<AccessorLayout> accessor_layout(const Document& doc, BufferCache& buffers, size_t index,
+                                              std::string& error) {
+    AccessorLayout layout;
+    bool has_view = false;
+    const json* accessor = nullptr;
+    if (!locate_accessor(doc, buffers, index, "accessors[" + std::to_string(index) + "]", layout, has_view, accessor,
+                         error))
+        return std::nullopt;
+    return layout;
+}
+
+bool read_accessor_range(BufferCache& buffers, const AccessorLayout& layout, size_t first, size_t n,
+                         std::vector<double>& out, std::string& error) {
+    out.resize(n * static_cast<size_t>(layout.components));
+    return read_elements(buffers, extent_of(layout), first * layout.stride, n, layout.components,
+                         layout.component_type, layout.normalized, out, static_cast<size_t>(layout.components),
+                         nullptr, error);
+}
+
+std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buffers, size_t index, std::string& error) {
+    const std::string where = "accessors[" + std::to_string(index) + "]";
+    AccessorLayout layout;
+    bool has_view = false;
+    const json* accessor = nullptr;
+    if (!locate_accessor(doc, buffers, index, where, layout, has_view, accessor, error)) return std::nullopt;
+    const json& a = *accessor;
+    AccessorData out;
+    out.count = layout.count;
+    out.components = layout.components;
+    out.component_type = layout.component_type;
+    out.normalized = layout.normalized;
+    const uint64_t count = layout.count;
+    const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
     out.values.assign(out.count * out.components, 0.0);
-    if (view != UINT64_MAX && !read_elements(buffers, extent, offset, count, out.components, out.component_type,
-                                             out.normalized, out.values, out.components, nullptr, error))
+    if (has_view && !read_elements(buffers, extent_of(layout), 0, count, out.components, out.component_type,
+                                   out.normalized, out.values, out.components, nullptr, error))
         return std::nullopt;
 
     auto sparse = a.find("sparse");

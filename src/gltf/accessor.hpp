@@ -57,6 +57,27 @@ struct AccessorData {
 // stride 12 exceeds bufferView 2 (1024 bytes)".
 std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buffers, size_t index, std::string& error);
 
+// Where an accessor's elements lie, checked as read_accessor checks them, so that a long
+// accessor can be read a range at a time (a bake then holds a few thousand elements as
+// doubles, not millions).
+struct AccessorLayout {
+    size_t count = 0;
+    int components = 0;
+    int component_type = 5126;
+    bool normalized = false;
+    bool sparse = false;  // values replaced by sparse ones: read it whole with read_accessor
+    size_t buffer = 0;    // where element 0 lies, when not sparse
+    uint64_t offset = 0;
+    uint64_t stride = 0;
+};
+std::optional<AccessorLayout> accessor_layout(const Document& doc, BufferCache& buffers, size_t index,
+                                              std::string& error);
+
+// Elements [first, first + n) of an accessor that is not sparse (first + n <= count), as
+// n × components doubles in `out` (resized to that).
+bool read_accessor_range(BufferCache& buffers, const AccessorLayout& layout, size_t first, size_t n,
+                         std::vector<double>& out, std::string& error);
+
 int component_count(const std::string& type);  // 0 for an unknown type
 int component_size(int component_type);        // 0 for an unknown type
 

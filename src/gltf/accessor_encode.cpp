@@ -85,4 +85,27 @@ std::string encode_values(const std::vector<double>& values, int component_type,
     return out;
 }
 
+namespace {
+
+template <typename T>
+void encode_narrowed(const std::vector<uint32_t>& indices, char* p) {
+    for (uint32_t i : indices) {
+        const T c = static_cast<T>(i);
+        std::memcpy(p, &c, sizeof c);
+        p += sizeof c;
+    }
+}
+
+}  // namespace
+
+std::string encode_indices(const std::vector<uint32_t>& indices, int component_type) {
+    std::string out(indices.size() * component_size(component_type), '\0');
+    switch (component_type) {
+        case 5121: encode_narrowed<uint8_t>(indices, out.data()); break;
+        case 5123: encode_narrowed<uint16_t>(indices, out.data()); break;
+        default: encode_narrowed<uint32_t>(indices, out.data()); break;
+    }
+    return out;
+}
+
 }  // namespace shrt

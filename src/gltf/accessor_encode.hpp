@@ -3,6 +3,7 @@
 // c = round(f·127).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ bool values_fit(const std::vector<double>& values, int component_type, bool norm
 
 // Tightly packed little-endian components (the caller checked values_fit).
 std::string encode_values(const std::vector<double>& values, int component_type, bool normalized);
+
+// Indices as unsigned bytes, shorts or ints (5121, 5123, 5125), each of which fits.
+std::string encode_indices(const std::vector<uint32_t>& indices, int component_type);
 
 // The component as the buffer holds it: the float32 value, or the integer code (for
 // normalized types too). Accessor min/max are stated in these terms (glTF 2.0 §5.1.1).

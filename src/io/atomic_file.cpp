@@ -52,6 +52,15 @@ constexpr int kSlots = 1 << 14;
 std::atomic<char*> slots[kSlots];
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
+}  // namespace
+
+void remove_temporary_files_now() {
+    for (std::atomic<char*>& s : slots)
+        if (char* path = s.load()) ::unlink(path);
+}
+
+namespace {
+
 // What each signal did before shrt's handler took it over (SIG_DFL for the command line;
 // a fuzzer's or an embedding program's own handler otherwise): after the temporary files
 // are gone, that disposition is restored and the signal raised again, so it does what it
@@ -59,8 +68,7 @@ constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct sigaction previous[NSIG];
 
 extern "C" void remove_temporaries_and_reraise(int sig) {
-    for (std::atomic<char*>& s : slots)
-        if (char* path = s.load()) ::unlink(path);
+    remove_temporary_files_now();
     ::sigaction(sig, &previous[sig], nullptr);
     ::raise(sig);  // delivered when this handler returns (the signal is blocked until then)
 }

@@ -63,6 +63,10 @@ private:
 // The same, for bytes already whole.
 bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error);
 
+// Unlinks every temporary file in progress, for a signal handler that ends the process
+// (async-signal-safe: it reads a fixed table and calls unlink only).
+void remove_temporary_files_now();
+
 // True when both paths name the same existing file (after links).
 bool same_file(const std::string& a, const std::string& b);
 

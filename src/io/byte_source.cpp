@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "io/byte_stream.hpp"
+#include "io/mapped_file.hpp"
 
 namespace shrt {
 namespace {
@@ -16,10 +17,18 @@ std::string errno_text(const char* what) { return std::string(what) + ": " + std
 
 class FileSource final : public ByteSource {
 public:
-    FileSource(int fd, uint64_t size) : fd_(fd), size_(size) {}
+    FileSource(int fd, uint64_t size, const std::string& path) : fd_(fd), size_(size) {
+        // Small files are read as they are used: mapping one costs more than reading it.
+        if (size_ >= kMapAtLeast) map_ = MappedFile::map(fd_, size_, path);
+    }
     ~FileSource() override { ::close(fd_); }
     FileSource(const FileSource&) = delete;
     FileSource& operator=(const FileSource&) = delete;
+
+    std::optional<std::string_view> view(uint64_t offset, uint64_t length) const override {
+        if (!map_ || offset > size_ || length > size_ - offset) return std::nullopt;
+        return map_->bytes().substr(static_cast<size_t>(offset), static_cast<size_t>(length));
+    }
 
     uint64_t size() const override { return size_; }
 
@@ -43,14 +52,20 @@ public:
     }
 
 private:
+    static constexpr uint64_t kMapAtLeast = 1 << 20;
     int fd_;
     uint64_t size_;
+    std::unique_ptr<MappedFile> map_;  // declared last: unmapped before the file is closed
 };
 
 class MemorySource final : public ByteSource {
 public:
     explicit MemorySource(std::string bytes) : bytes_(std::move(bytes)) {}
     uint64_t size() const override { return bytes_.size(); }
+    std::optional<std::string_view> view(uint64_t offset, uint64_t length) const override {
+        if (offset > bytes_.size() || length > bytes_.size() - offset) return std::nullopt;
+        return std::string_view(bytes_).substr(static_cast<size_t>(offset), static_cast<size_t>(length));
+    }
     bool read(uint64_t offset, uint64_t length, std::string& out, std::string& error) const override {
         if (offset > bytes_.size() || length > bytes_.size() - offset) {
             error = "read past the end of the input";
@@ -83,7 +98,7 @@ std::shared_ptr<ByteSource> open_file_source(const std::string& path, std::strin
         ::close(fd);
         return nullptr;
     }
-    return std::make_shared<FileSource>(fd, static_cast<uint64_t>(st.st_size));
+    return std::make_shared<FileSource>(fd, static_cast<uint64_t>(st.st_size), path);
 }
 
 std::shared_ptr<ByteSource> read_stdin_source(std::string& error) {

@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace shrt {
 
@@ -15,6 +17,14 @@ public:
     // Reads exactly `length` bytes at `offset` into `out` (replacing its contents).
     // False, with `error` set, when the range is past the end or the read fails.
     virtual bool read(uint64_t offset, uint64_t length, std::string& out, std::string& error) const = 0;
+    // The same bytes where the source already holds them in memory (a mapped file, bytes
+    // read from standard input), valid while the source lives; empty when it does not hold
+    // them, and the caller reads them. The range must lie within size().
+    virtual std::optional<std::string_view> view(uint64_t offset, uint64_t length) const {
+        (void)offset;
+        (void)length;
+        return std::nullopt;
+    }
 };
 
 // Opens a regular file; null with `error` set (e.g. "cannot open: No such file or directory").

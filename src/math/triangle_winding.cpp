@@ -13,14 +13,13 @@ void push_unless_degenerate(std::vector<uint32_t>& out, uint32_t a, uint32_t b, 
 
 }  // namespace
 
-std::vector<uint32_t> reversed_triangle_list(int mode, const std::vector<uint32_t>& v) {
-    std::vector<uint32_t> out;
+std::vector<uint32_t> reversed_triangle_list(int mode, std::vector<uint32_t> v) {
     const std::size_t n = v.size();
     if (mode == kModeTriangles) {
-        out = v;
-        for (std::size_t i = 0; i + 2 < n; i += 3) std::swap(out[i + 1], out[i + 2]);
-        return out;
+        for (std::size_t i = 0; i + 2 < n; i += 3) std::swap(v[i + 1], v[i + 2]);
+        return v;
     }
+    std::vector<uint32_t> out;
     if (n < 3) return out;
     out.reserve(3 * (n - 2));
     for (std::size_t i = 0; i + 2 < n; ++i) {

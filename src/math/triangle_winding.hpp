@@ -15,7 +15,8 @@ inline bool is_triangle_mode(int mode) { return mode >= kModeTriangles && mode <
 // (2nd and 3rd vertex swapped). `indices` are the primitive's vertex indices in draw order
 // (0, 1, 2, … for a non-indexed one). Strips and fans use repeated vertices to join
 // runs; those degenerate triangles draw nothing and are left out of the list. An
-// incomplete last triangle of a list is kept as it is.
-std::vector<uint32_t> reversed_triangle_list(int mode, const std::vector<uint32_t>& indices);
+// incomplete last triangle of a list is kept as it is. A list is reversed in the vector it
+// is given (move it in: an index buffer is not copied).
+std::vector<uint32_t> reversed_triangle_list(int mode, std::vector<uint32_t> indices);
 
 }  // namespace shrt

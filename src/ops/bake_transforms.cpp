@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -94,7 +95,8 @@ struct Made {
 
 class Baker {
 public:
-    Baker(Document& doc, BakeResult& result) : doc_(doc), r_(result), buffers_(doc), views_(doc) {}
+    Baker(Document& doc, BakeResult& result, bool whole_accessors)
+        : doc_(doc), r_(result), buffers_(doc), views_(doc), whole_attributes_(whole_accessors) {}
 
     // Walks every primitive of meshes[mesh] (a copy of meshes[original] or that mesh
     // itself) for transform group `group`, pointing it at the accessors it will have;
@@ -295,8 +297,113 @@ private:
 
     std::optional<AccessorData> read(size_t index, Made& m) { return read_accessor(doc_, buffers_, index, m.error); }
 
-    void make_attribute(Made& m) {
+    // Float attributes that are not sparse, nearly every one, a few thousand elements at a
+    // time: the doubles stay in cache and each output byte is written once. False for any
+    // other accessor, or one whose base is sparse, of another shape or shorter, or that
+    // does not check out: make_attribute reads those whole, which also reports what is
+    // wrong with them in its own order. The bytes, warnings and bounds are those of the
+    // whole path exactly (tests/unit/bake_ranged_read_test.cpp compares the two).
+    bool make_float_attribute(Made& m) {
+        constexpr size_t kChunk = 4096;
+        std::string unused;
+        const std::optional<AccessorLayout> layout = accessor_layout(doc_, buffers_, m.source, unused);
+        if (!layout || layout->sparse || layout->component_type != 5126 ||
+            layout->components != expected_components(m.role))
+            return false;
+        std::optional<AccessorLayout> base;
+        if (m.base >= 0) {
+            base = accessor_layout(doc_, buffers_, static_cast<size_t>(m.base), unused);
+            if (!base || base->sparse || base->count < layout->count ||
+                base->components != (m.role == Role::normal_delta ? 3 : 4))
+                return false;
+        }
+        const size_t count = layout->count;
+        const size_t components = static_cast<size_t>(layout->components);
+        std::vector<double> lo(components, std::numeric_limits<double>::infinity());
+        std::vector<double> hi(components, -std::numeric_limits<double>::infinity());
+        std::string bytes(count * components * sizeof(float), '\0');
+        std::vector<double> values, base_values;
+        size_t skipped = 0;
+        for (size_t first = 0; first < count; first += kChunk) {
+            const size_t n = std::min(kChunk, count - first);
+            if (!read_accessor_range(buffers_, *layout, first, n, values, m.error) ||
+                (base && !read_accessor_range(buffers_, *base, first, n, base_values, m.error)))
+                return true;
+            if (std::optional<size_t> bad = first_non_finite(values, components)) {
+                m.error = non_finite_error(m, first + *bad);
+                return true;
+            }
+            skipped += transform_values(m, base_values, values);
+            char* out = bytes.data() + first * components * sizeof(float);
+            for (size_t i = 0; i < values.size(); i += components)
+                for (size_t c = 0; c < components; ++c) {
+                    const float f = static_cast<float>(values[i + c]);
+                    std::memcpy(out + (i + c) * sizeof f, &f, sizeof f);
+                    lo[c] = std::min(lo[c], static_cast<double>(f));
+                    hi[c] = std::max(hi[c], static_cast<double>(f));
+                }
+        }
+        warn_zero_length(m, skipped, count);
+        m.type = 5126;
+        m.bytes = std::move(bytes);
+        m.elements = count;
+        if (wants_bounds(m) && count > 0) set_bounds(m, lo, hi);
+        return true;
+    }
+
+    // The first element of `values` (rows of `components`) holding NaN or infinity. Such
+    // values cannot be transformed into anything meaningful, nor bounded by min/max: the
+    // input is refused, as lint's non-finite check reports it.
+    static std::optional<size_t> first_non_finite(const std::vector<double>& values, size_t components) {
+        for (size_t i = 0; i < values.size(); ++i)
+            if (!std::isfinite(values[i])) return i / components;
+        return std::nullopt;
+    }
+
+    static std::string non_finite_error(const Made& m, size_t element) {
+        return m.where + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
+               " holds NaN or infinity, which cannot be baked";
+    }
+
+    // `values` transformed for m's role under m's group (`base`: the base vectors of a
+    // normal or tangent delta, empty for none); how many were left as they were.
+    size_t transform_values(const Made& m, const std::vector<double>& base, std::vector<double>& values) const {
         const VertexTransform& t = transforms_[m.group];
+        switch (m.role) {
+            case Role::position: transform_positions(t, values); return 0;
+            case Role::position_delta: transform_position_deltas(t, values); return 0;
+            case Role::normal: return transform_normals(t, values);
+            case Role::tangent: return transform_tangents(t, values);
+            case Role::normal_delta: return transform_normal_deltas(t, base, values);
+            case Role::tangent_delta: return transform_tangent_deltas(t, base, values);
+        }
+        return 0;
+    }
+
+    static void warn_zero_length(Made& m, size_t skipped, size_t count) {
+        if (skipped)
+            m.warnings.push_back(m.where + ": " + std::to_string(skipped) + " of " + std::to_string(count) + " " +
+                                 role_name(m.role) + " values map to zero length and were left as they were");
+    }
+
+    // Positions always carry min/max (glTF §3.7.2.1), other data when the input gave them.
+    bool wants_bounds(const Made& m) const {
+        const json& source = std::as_const(doc_.json)["accessors"][m.source];
+        return m.role == Role::position || m.role == Role::position_delta || source.contains("min") ||
+               source.contains("max");
+    }
+
+    static void set_bounds(Made& m, const std::vector<double>& lo, const std::vector<double>& hi) {
+        m.min = json::array();
+        m.max = json::array();
+        for (size_t c = 0; c < lo.size(); ++c) {
+            m.min.push_back(lo[c] + 0.0);
+            m.max.push_back(hi[c] + 0.0);
+        }
+    }
+
+    void make_attribute(Made& m) {
+        if (!whole_attributes_ && make_float_attribute(m)) return;
         std::optional<AccessorData> data = read(m.source, m);
         if (!data) return;
         if (data->components != expected_components(m.role)) {
@@ -304,42 +411,21 @@ private:
                       " components, " + role_name(m.role) + " needs " + std::to_string(expected_components(m.role));
             return;
         }
-        // NaN or infinity cannot be transformed into anything meaningful, nor bounded by
-        // min/max: the input is refused, as lint's non-finite check reports it.
-        for (size_t i = 0; i < data->values.size(); ++i)
-            if (!std::isfinite(data->values[i])) {
-                m.error = m.where + ": " + accessor_label(m.source) + " element " +
-                          std::to_string(i / data->components) + " holds NaN or infinity, which cannot be baked";
-                return;
-            }
-        size_t skipped = 0;
-        switch (m.role) {
-            case Role::position: transform_positions(t, data->values); break;
-            case Role::position_delta: transform_position_deltas(t, data->values); break;
-            case Role::normal: skipped = transform_normals(t, data->values); break;
-            case Role::tangent: skipped = transform_tangents(t, data->values); break;
-            case Role::normal_delta:
-            case Role::tangent_delta: {
-                std::optional<AccessorData> b;
-                if (m.base >= 0 && !(b = read(static_cast<size_t>(m.base), m))) return;
-                const std::vector<double> none;
-                skipped = m.role == Role::normal_delta
-                              ? transform_normal_deltas(t, b ? b->values : none, data->values)
-                              : transform_tangent_deltas(t, b ? b->values : none, data->values);
-                if (b && b->count < data->count) {
-                    m.error = m.where + ": " + accessor_label(m.source) +
-                              " has more deltas than the primitive has vertices";
-                    return;
-                }
-                break;
-            }
+        if (std::optional<size_t> bad = first_non_finite(data->values, static_cast<size_t>(data->components))) {
+            m.error = non_finite_error(m, *bad);
+            return;
         }
-        if (skipped)
-            m.warnings.push_back(m.where + ": " + std::to_string(skipped) + " of " + std::to_string(data->count) + " " +
-                                 role_name(m.role) + " values map to zero length and were left as they were");
-        const json& source = std::as_const(doc_.json)["accessors"][m.source];
-        encode(m, *data, m.role == Role::position || m.role == Role::position_delta || source.contains("min") ||
-                             source.contains("max"));
+        std::optional<AccessorData> b;
+        const bool delta = m.role == Role::normal_delta || m.role == Role::tangent_delta;
+        if (delta && m.base >= 0 && !(b = read(static_cast<size_t>(m.base), m))) return;
+        static const std::vector<double> none;
+        const size_t skipped = transform_values(m, b ? b->values : none, data->values);
+        if (b && b->count < data->count) {
+            m.error = m.where + ": " + accessor_label(m.source) + " has more deltas than the primitive has vertices";
+            return;
+        }
+        warn_zero_length(m, skipped, data->count);
+        encode(m, *data, wants_bounds(m));
     }
 
     // The bytes of `data`, in its own component type while the values fit it, else as
@@ -367,48 +453,63 @@ private:
         }
         m.elements = data.count;
         if (bounds && data.count > 0) {
-            m.min = json::array();
-            m.max = json::array();
-            for (int c = 0; c < data.components; ++c) {
-                double mn = std::numeric_limits<double>::infinity(), mx = -mn;
-                for (size_t i = 0; i < data.count; ++i) {
-                    const double v = buffer_value(data.values[i * data.components + c], m.type, normalized);
-                    mn = std::min(mn, v);
-                    mx = std::max(mx, v);
+            const size_t components = static_cast<size_t>(data.components);
+            std::vector<double> lo(components, std::numeric_limits<double>::infinity());
+            std::vector<double> hi(components, -std::numeric_limits<double>::infinity());
+            for (size_t i = 0; i < data.values.size(); i += components)
+                for (size_t c = 0; c < components; ++c) {
+                    const double v = buffer_value(data.values[i + c], m.type, normalized);
+                    lo[c] = std::min(lo[c], v);
+                    hi[c] = std::max(hi[c], v);
                 }
-                m.min.push_back(mn + 0.0);
-                m.max.push_back(mx + 0.0);
-            }
+            set_bounds(m, lo, hi);
         }
     }
 
     void make_indices(Made& m) {
         std::vector<uint32_t> order;
         if (m.indexed) {
-            std::optional<AccessorData> data = read(m.source, m);
-            if (!data) return;
-            if (data->components != 1) {
-                m.error = m.where + ".indices: " + accessor_label(m.source) + " is not SCALAR";
-                return;
+            std::optional<AccessorData> data;
+            std::optional<AccessorLayout> layout = accessor_layout(doc_, buffers_, m.source, m.error);
+            if (!layout) return;
+            if (layout->sparse) {
+                if (!(data = read(m.source, m))) return;
+                layout->count = 0;  // its values are read
             }
             // glTF §3.7.2.1: unsigned byte, short or int, not normalized (a float or signed
             // index would not even convert to an index).
-            const int t = data->component_type;
-            if ((t != 5121 && t != 5123 && t != 5125) || data->normalized) {
+            const int t = layout->component_type;
+            const bool unsigned_ints = (t == 5121 || t == 5123 || t == 5125) && !layout->normalized;
+            // A few thousand at a time: a float or signed index is refused below, before it
+            // is converted.
+            std::vector<double> chunk;
+            if (layout->components == 1 && unsigned_ints) order.reserve(layout->count);  // checked to fit its view
+            for (size_t first = 0; first < layout->count && layout->components == 1 && unsigned_ints;
+                 first += 4096) {
+                if (!read_accessor_range(buffers_, *layout, first, std::min<size_t>(4096, layout->count - first),
+                                         chunk, m.error))
+                    return;
+                order.insert(order.end(), chunk.begin(), chunk.end());
+            }
+            if (layout->components != 1) {
+                m.error = m.where + ".indices: " + accessor_label(m.source) + " is not SCALAR";
+                return;
+            }
+            if (!unsigned_ints) {
                 m.error = m.where + ".indices: " + accessor_label(m.source) +
                           " is not of unsigned integers (componentType 5121, 5123 or 5125, not normalized)";
                 return;
             }
-            m.type = data->component_type;
-            order.assign(data->values.begin(), data->values.end());
+            m.type = t;
+            if (data) order.assign(data->values.begin(), data->values.end());
         } else {
             order.resize(m.count);
             std::iota(order.begin(), order.end(), 0u);
             // 65535 is the primitive restart value of 16-bit indices.
             m.type = m.count < 65535 ? 5123 : 5125;
         }
-        const std::vector<uint32_t> faces = reversed_triangle_list(m.mode, order);
-        m.bytes = encode_values(std::vector<double>(faces.begin(), faces.end()), m.type, false);
+        const std::vector<uint32_t> faces = reversed_triangle_list(m.mode, std::move(order));
+        m.bytes = encode_indices(faces, m.type);
         m.elements = faces.size();
     }
 
@@ -440,6 +541,7 @@ private:
     BakeResult& r_;
     BufferCache buffers_;
     NewBufferViews views_;
+    const bool whole_attributes_;
     std::map<MatrixKey, size_t> groups_;
     std::vector<VertexTransform> transforms_;
     std::vector<Made> made_;
@@ -526,7 +628,7 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
         for (const char* array : {"accessors", "bufferViews", "buffers"})
             if (!j.contains(array) || !j[array].is_array()) j[array] = json::array();
         const DataReferences before = count_data_references(j);
-        Baker baker(doc, r);
+        Baker baker(doc, r, options.whole_accessors);
         // Meshes drawn under several transforms: the first (or the untouched) users keep
         // the mesh, each further transform gets a copy. Copies are made before any
         // primitive is rewritten so that they start from the original data.

@@ -20,6 +20,9 @@ struct BakeOptions {
     bool all_scenes = false;
     unsigned jobs = 0;  // threads making the new accessors (0: one per core); the output
                         // is the same for every count
+    bool whole_accessors = false;  // read every accessor whole rather than float ones a
+                                   // range at a time: the same output, slower (the
+                                   // reference the tests hold the ranged path to)
 };
 
 struct KeptTransform {

@@ -1,0 +1,36 @@
+// A regular file mapped read-only, so that a large input is used where the page cache
+// holds it instead of being copied into memory of its own. A mapped page the file no
+// longer has (another process truncated the file) raises SIGBUS when it is touched; shrt
+// then removes its temporary output files, writes "shrt: error: FILE: the file shrank
+// while it was being read" on standard error and ends with kMappedFileShrankStatus,
+// rather than dying of the signal. SIGBUS from anywhere else does what it did before.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace shrt {
+
+constexpr int kMappedFileShrankStatus = 3;  // CLI.md: an input could not be read
+
+class MappedFile {
+public:
+    // Null when the file cannot be mapped (empty, or no slot left for the handler): the
+    // caller reads it instead.
+    static std::unique_ptr<MappedFile> map(int fd, uint64_t size, const std::string& path);
+    ~MappedFile();
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+
+    std::string_view bytes() const { return {data_, size_}; }
+
+private:
+    MappedFile(const char* data, uint64_t size, int slot) : data_(data), size_(size), slot_(slot) {}
+    const char* data_;
+    uint64_t size_;
+    int slot_;  // where the SIGBUS handler finds this mapping
+};
+
+}  // namespace shrt

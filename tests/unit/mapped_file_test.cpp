@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/atomic_file.hpp"
+#include "io/byte_source.hpp"
+#include "io/mapped_file.hpp"
+
+namespace shrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Folder {
+    fs::path path = fs::temp_directory_path() / ("shrt-mapped-" + std::to_string(::getpid()));
+    Folder() {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~Folder() { fs::remove_all(path); }
+    size_t entries() const { return static_cast<size_t>(std::distance(fs::directory_iterator(path), {})); }
+};
+
+// `size` bytes, byte i being i * 7 mod 251 (no period that divides a page).
+std::string pattern(size_t size) {
+    std::string bytes(size, '\0');
+    for (size_t i = 0; i < size; ++i) bytes[i] = static_cast<char>(i * 7 % 251);
+    return bytes;
+}
+
+fs::path write_file(const fs::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+}
+
+TEST(MappedFile, LargeFilesAreViewedWhereTheyLieSmallOnesRead) {
+    Folder dir;
+    const std::string big = pattern(3 << 20), small = pattern(1000);
+    std::string error;
+    std::shared_ptr<ByteSource> source = open_file_source(write_file(dir.path / "big.bin", big).string(), error);
+    ASSERT_TRUE(source) << error;
+    std::optional<std::string_view> view = source->view(1 << 20, 4096);
+    ASSERT_TRUE(view);
+    EXPECT_EQ(*view, std::string_view(big).substr(1 << 20, 4096));
+    EXPECT_EQ(source->view(0, big.size()), std::string_view(big));
+    EXPECT_FALSE(source->view(big.size() - 10, 11));  // past the end
+    EXPECT_FALSE(source->view(big.size() + 1, 0));
+    std::shared_ptr<ByteSource> read = open_file_source(write_file(dir.path / "small.bin", small).string(), error);
+    ASSERT_TRUE(read) << error;
+    EXPECT_FALSE(read->view(0, 10));
+    std::string out;
+    ASSERT_TRUE(read->read(10, 20, out, error)) << error;
+    EXPECT_EQ(out, small.substr(10, 20));
+    EXPECT_EQ(memory_source("abcdef")->view(2, 3), "cde");
+}
+
+// Another process truncating a mapped input makes the next touch of a lost page a SIGBUS:
+// the process ends with one line and status 3, and its temporary output is gone.
+TEST(MappedFileDeathTest, ShrunkInputEndsTheProcessCleanly) {
+    // Forked, not run again from the start: the child writes into this folder.
+    GTEST_FLAG_SET(death_test_style, "fast");
+    Folder dir;
+    const fs::path input = write_file(dir.path / "big.bin", pattern(3 << 20));
+    auto touch_after_truncation = [&] {
+        std::string error;
+        std::shared_ptr<ByteSource> source = open_file_source(input.string(), error);
+        AtomicFileWriter out;
+        if (!source || !out.open((dir.path / "out.glb").string(), error) || !out.write("partial", error)) std::_Exit(9);
+        const std::string_view bytes = *source->view(0, source->size());
+        fs::resize_file(input, 4096);
+        volatile char c = bytes[2 << 20];
+        (void)c;
+        std::_Exit(8);  // not reached
+    };
+    EXPECT_EXIT(touch_after_truncation(), testing::ExitedWithCode(3),
+                "^shrt: error: .*big\\.bin: the file shrank while it was being read\n$");
+    EXPECT_EQ(dir.entries(), 1u) << "the temporary output was left behind";
+}
+
+// A SIGBUS that is not about a mapped input does what it did before shrt mapped one.
+TEST(MappedFileDeathTest, OtherBusErrorsAreLeftAlone) {
+    GTEST_FLAG_SET(death_test_style, "fast");
+    Folder dir;
+    const fs::path input = write_file(dir.path / "big.bin", pattern(2 << 20));
+    auto raise_after_mapping = [&] {
+        std::string error;
+        std::shared_ptr<ByteSource> source = open_file_source(input.string(), error);
+        if (!source || !source->view(0, 1)) std::_Exit(9);
+        ::raise(SIGBUS);
+        std::_Exit(8);
+    };
+    EXPECT_EXIT(raise_after_mapping(), testing::KilledBySignal(SIGBUS), "");
+}
+
+}  // namespace
+}  // namespace shrt
