@@ -92,7 +92,7 @@ ShearSplit split_shear(const mat4& m) {
             trs_members(vec3(0.0), quaternion_from_matrix(glm::transpose(svd.v)), vec3(1.0))};
 }
 
-json with_transform(const json& node, const json& transform) {
+json with_transform(json node, const json& transform) {
     static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
     json out = json::object();
     bool placed = false;
@@ -103,7 +103,7 @@ json with_transform(const json& node, const json& transform) {
             placed = true;
             continue;
         }
-        out[it.key()] = it.value();
+        out[it.key()] = std::move(it.value());
     }
     if (!placed)
         for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();

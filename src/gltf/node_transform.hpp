@@ -49,7 +49,7 @@ ShearSplit split_shear(const mat4& m);
 
 // The node with its transform members replaced by those of `transform`, placed where the
 // first old transform member was (at the end if it had none), every other member in its
-// place.
-nlohmann::ordered_json with_transform(const nlohmann::ordered_json& node, const nlohmann::ordered_json& transform);
+// place. Members are moved out of `node` (pass it moved when it is not needed again).
+nlohmann::ordered_json with_transform(nlohmann::ordered_json node, const nlohmann::ordered_json& transform);
 
 }  // namespace shrt

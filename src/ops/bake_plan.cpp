@@ -116,8 +116,9 @@ BakePlan plan_bake(const json& doc, const NodeGraph& graph, const std::vector<in
                 b.role = BakeRole::cleared;
                 b.rewrite_local = has_transform;
                 if (nodes[i].contains("mesh") && e != mat4(1.0)) b.mesh = e;
-                for (const json& c : nodes[i].value("children", json::array()))
-                    if (c.is_number_unsigned() && c.get<size_t>() < count) pushed[c.get<size_t>()] = e;
+                if (auto children = nodes[i].find("children"); children != nodes[i].end() && children->is_array())
+                    for (const json& c : *children)
+                        if (c.is_number_unsigned() && c.get<size_t>() < count) pushed[c.get<size_t>()] = e;
             }
         }
     }

@@ -692,10 +692,10 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
         const NodeBake& b = plan.nodes[i];
         json& node = j["nodes"][i];
         if (b.role == BakeRole::cleared && b.rewrite_local) {
-            node = with_transform(node, json::object());
+            node = with_transform(std::move(node), json::object());
             ++r.nodes_cleared;
         } else if (b.role == BakeRole::absorbed && b.rewrite_local) {
-            node = with_transform(node, b.local == mat4(1.0) ? json::object() : json{{"matrix", matrix_json(b.local)}});
+            node = with_transform(std::move(node), b.local == mat4(1.0) ? json::object() : json{{"matrix", matrix_json(b.local)}});
         }
         if ((b.role == BakeRole::kept || b.role == BakeRole::absorbed) && b.local != mat4(1.0))
             r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), node, LabelStyle::prose), b.reasons});

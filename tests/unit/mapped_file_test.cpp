@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -81,7 +82,9 @@ TEST(MappedFileDeathTest, ShrunkInputEndsTheProcessCleanly) {
     EXPECT_EQ(dir.entries(), 1u) << "the temporary output was left behind";
 }
 
-// A SIGBUS that is not about a mapped input does what it did before shrt mapped one.
+// A SIGBUS that is not about a mapped input does what it did before shrt mapped one: it
+// ends the process by the signal (or, under AddressSanitizer, by ASan's report), neither
+// swallowed (status 8) nor taken for a shrunk input (status 3).
 TEST(MappedFileDeathTest, OtherBusErrorsAreLeftAlone) {
     GTEST_FLAG_SET(death_test_style, "fast");
     Folder dir;
@@ -93,7 +96,10 @@ TEST(MappedFileDeathTest, OtherBusErrorsAreLeftAlone) {
         ::raise(SIGBUS);
         std::_Exit(8);
     };
-    EXPECT_EXIT(raise_after_mapping(), testing::KilledBySignal(SIGBUS), "");
+    auto ended_as_before = [](int status) {
+        return !(WIFEXITED(status) && (WEXITSTATUS(status) == 3 || WEXITSTATUS(status) == 8));
+    };
+    EXPECT_EXIT(raise_after_mapping(), ended_as_before, "");
 }
 
 }  // namespace
