@@ -21,8 +21,23 @@ const json& member_array(const json& doc, const char* key) {
     return it == doc.end() ? empty : *it;
 }
 
+// A JSON path for messages ("accessors[3]", "bufferViews[1]", "accessors[3].sparse"),
+// spelled out only when a message is written: a bake checks tens of thousands of
+// accessors that are fine.
+class Where {
+public:
+    Where(const char* array, uint64_t index) : array_(array), index_(index) {}
+    Where(std::string text) : text_(std::move(text)) {}  // NOLINT: a path spelled out
+    std::string text() const { return array_ ? std::string(array_) + "[" + std::to_string(index_) + "]" : text_; }
+
+private:
+    const char* array_ = nullptr;
+    uint64_t index_ = 0;
+    std::string text_;
+};
+
 // Reads a non-negative integer member; `fallback` when absent.
-bool member_uint(const json& obj, const char* key, uint64_t fallback, uint64_t& out, const std::string& where,
+bool member_uint(const json& obj, const char* key, uint64_t fallback, uint64_t& out, const Where& where,
                  std::string& error) {
     auto it = obj.find(key);
     if (it == obj.end()) {
@@ -30,7 +45,7 @@ bool member_uint(const json& obj, const char* key, uint64_t fallback, uint64_t& 
         return true;
     }
     if (!it->is_number_unsigned()) {
-        error = where + "." + key + ": not a non-negative integer";
+        error = where.text() + "." + key + ": not a non-negative integer";
         return false;
     }
     out = it->get<uint64_t>();
@@ -84,15 +99,15 @@ struct ViewExtent {
     uint64_t offset = 0, length = 0, stride = 0;
 };
 
-bool view_extent(const Document& doc, BufferCache& buffers, uint64_t view, ViewExtent& out, const std::string& where,
+bool view_extent(const Document& doc, BufferCache& buffers, uint64_t view, ViewExtent& out, const Where& where,
                  std::string& error) {
     const json& views = member_array(doc.json, "bufferViews");
     if (!views.is_array() || view >= views.size() || !views[view].is_object()) {
-        error = where + ": bufferView " + std::to_string(view) + " does not exist";
+        error = where.text() + ": bufferView " + std::to_string(view) + " does not exist";
         return false;
     }
     const json& v = views[view];
-    const std::string vwhere = "bufferViews[" + std::to_string(view) + "]";
+    const Where vwhere("bufferViews", view);
     uint64_t buffer = 0;
     if (!member_uint(v, "buffer", UINT64_MAX, buffer, vwhere, error) ||
         !member_uint(v, "byteOffset", 0, out.offset, vwhere, error) ||
@@ -100,13 +115,13 @@ bool view_extent(const Document& doc, BufferCache& buffers, uint64_t view, ViewE
         !member_uint(v, "byteStride", 0, out.stride, vwhere, error))
         return false;
     if (buffer == UINT64_MAX || out.length == UINT64_MAX) {
-        error = vwhere + ": buffer and byteLength are required";
+        error = vwhere.text() + ": buffer and byteLength are required";
         return false;
     }
     auto list = doc.json.find("buffers");
     const size_t buffer_count = list != doc.json.end() && list->is_array() ? list->size() : 0;
     if (buffer >= buffer_count) {
-        error = vwhere + ".buffer: " + std::to_string(buffer) + " is not a buffer index (the document has " +
+        error = vwhere.text() + ".buffer: " + std::to_string(buffer) + " is not a buffer index (the document has " +
                 std::to_string(buffer_count) + ")";
         return false;
     }
@@ -114,7 +129,7 @@ bool view_extent(const Document& doc, BufferCache& buffers, uint64_t view, ViewE
     const std::optional<uint64_t> size = buffers.size(out.buffer, error);
     if (!size) return false;
     if (out.offset > *size || out.length > *size - out.offset) {
-        error = vwhere + ": bytes " + std::to_string(out.offset) + " + " + std::to_string(out.length) +
+        error = vwhere.text() + ": bytes " + std::to_string(out.offset) + " + " + std::to_string(out.length) +
                 " exceed buffer " + std::to_string(buffer) + " (" + std::to_string(*size) + " bytes)";
         return false;
     }
@@ -130,14 +145,14 @@ std::string extent_text(uint64_t offset, uint64_t count, uint64_t stride) {
 // Where `count` elements of `element` bytes lie in bufferView `view` from `offset`:
 // checked, overflow-safe, to fit in it, with the stride they are read at.
 bool element_extent(const Document& doc, BufferCache& buffers, uint64_t view, uint64_t offset, uint64_t count,
-                    uint64_t element, ViewExtent& extent, const std::string& where, std::string& error) {
+                    uint64_t element, ViewExtent& extent, const Where& where, std::string& error) {
     if (!view_extent(doc, buffers, view, extent, where, error)) return false;
     if (extent.stride == 0) extent.stride = element;
     const uint64_t length = extent.length;
     // offset + (count − 1) × stride + element <= length.
     if (count > 0 && (offset > length || element > length - offset ||
                       (count - 1) > (length - offset - element) / extent.stride)) {
-        error = where + ": " + extent_text(offset, count, extent.stride) + " exceeds bufferView " +
+        error = where.text() + ": " + extent_text(offset, count, extent.stride) + " exceeds bufferView " +
                 std::to_string(view) + " (" + std::to_string(length) + " bytes)";
         return false;
     }
@@ -268,11 +283,11 @@ int component_size(int component_type) {
 namespace {
 
 // An accessor's members checked and its elements located; `a` is the accessor.
-bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, const std::string& where,
+bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, const Where& where,
                      AccessorLayout& out, bool& has_view, const json*& accessor, std::string& error) {
     const json& list = member_array(doc.json, "accessors");
     if (!list.is_array() || index >= list.size() || !list[index].is_object()) {
-        error = where + ": does not exist";
+        error = where.text() + ": does not exist";
         return false;
     }
     const json& a = list[index];
@@ -282,14 +297,14 @@ bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, co
         !member_uint(a, "componentType", 0, type, where, error) ||
         !member_uint(a, "byteOffset", 0, offset, where, error) || !member_uint(a, "bufferView", UINT64_MAX, view, where, error))
         return false;
-    out.components = a.contains("type") && a["type"].is_string() ? component_count(a["type"].get<std::string>()) : 0;
+    out.components = a.contains("type") && a["type"].is_string() ? component_count(a["type"].get_ref<const std::string&>()) : 0;
     out.component_type = static_cast<int>(std::min<uint64_t>(type, 1 << 20));
     if (count == UINT64_MAX || out.components == 0 || component_size(out.component_type) == 0) {
-        error = where + ": count, a known type and a known componentType are required";
+        error = where.text() + ": count, a known type and a known componentType are required";
         return false;
     }
     if (auto n = a.find("normalized"); n != a.end() && !n->is_boolean()) {
-        error = where + ".normalized: not a boolean";
+        error = where.text() + ".normalized: not a boolean";
         return false;
     }
     out.normalized = a.value("normalized", false);
@@ -298,11 +313,11 @@ bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, co
     // the count must not exceed what a document of this size could describe.
     has_view = view != UINT64_MAX;
     if (!has_view && !out.sparse) {
-        error = where + ": no bufferView and no sparse values";
+        error = where.text() + ": no bufferView and no sparse values";
         return false;
     }
     if (!has_view && count > 64 * doc.source->size() + (1u << 20)) {
-        error = where + ": count " + std::to_string(count) + " is implausible for a file of " +
+        error = where.text() + ": count " + std::to_string(count) + " is implausible for a file of " +
                 std::to_string(doc.source->size()) + " bytes";
         return false;
     }
@@ -325,8 +340,7 @@ std::optional<AccessorLayout> accessor_layout(const Document& doc, BufferCache& 
     AccessorLayout layout;
     bool has_view = false;
     const json* accessor = nullptr;
-    if (!locate_accessor(doc, buffers, index, "accessors[" + std::to_string(index) + "]", layout, has_view, accessor,
-                         error))
+    if (!locate_accessor(doc, buffers, index, Where("accessors", index), layout, has_view, accessor, error))
         return std::nullopt;
     return layout;
 }
@@ -340,11 +354,11 @@ bool read_accessor_range(BufferCache& buffers, const AccessorLayout& layout, siz
 }
 
 std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buffers, size_t index, std::string& error) {
-    const std::string where = "accessors[" + std::to_string(index) + "]";
     AccessorLayout layout;
     bool has_view = false;
     const json* accessor = nullptr;
-    if (!locate_accessor(doc, buffers, index, where, layout, has_view, accessor, error)) return std::nullopt;
+    if (!locate_accessor(doc, buffers, index, Where("accessors", index), layout, has_view, accessor, error))
+        return std::nullopt;
     const json& a = *accessor;
     AccessorData out;
     out.count = layout.count;
@@ -360,7 +374,7 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
 
     auto sparse = a.find("sparse");
     if (sparse == a.end()) return out;
-    const std::string swhere = where + ".sparse";
+    const std::string swhere = "accessors[" + std::to_string(index) + "].sparse";
     if (!sparse->is_object() || !sparse->contains("indices") || !sparse->contains("values") ||
         !(*sparse)["indices"].is_object() || !(*sparse)["values"].is_object()) {
         error = swhere + ": indices and values are required";

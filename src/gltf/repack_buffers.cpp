@@ -22,7 +22,11 @@ NewBufferViews::NewBufferViews(Document& doc) : doc_(doc), buffer_(array_member(
 
 size_t NewBufferViews::add(std::string bytes, int target, uint64_t stride) {
     bytes_.pad_to(4);
-    json view = {{"buffer", buffer_}, {"byteOffset", bytes_.size()}, {"byteLength", bytes.size()}};
+    // Member by member: an initializer list costs more than the rest of the call.
+    json view = json::object();
+    view["buffer"] = static_cast<uint64_t>(buffer_);
+    view["byteOffset"] = bytes_.size();
+    view["byteLength"] = static_cast<uint64_t>(bytes.size());
     if (stride) view["byteStride"] = stride;
     view["target"] = static_cast<uint64_t>(target);
     bytes_.append(std::move(bytes));

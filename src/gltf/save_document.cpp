@@ -72,6 +72,19 @@ bool merge_buffers(const Document& doc, json& out, HeldBuffer& bin, std::string&
     return true;
 }
 
+// Whether buffers[0] (of a document container_keeps_json says a GLB holds as it is) has
+// as many bytes as its byteLength says, with them appended to `bin`; false, with `bin`
+// empty, when it has more or fewer (merge_buffers then corrects byteLength). An error
+// reading it is left in `error`.
+bool holds_its_byte_length(const Document& doc, HeldBuffer& bin, std::string& error) {
+    auto buffers = doc.json.find("buffers");
+    if (buffers == doc.json.end() || buffers->empty()) return true;
+    if (!append_buffer(doc, 0, bin, error)) return false;
+    if (bin.size() == (*buffers)[0]["byteLength"].get<uint64_t>()) return true;
+    bin = HeldBuffer();
+    return false;
+}
+
 struct PendingFile {
     fs::path path;
     HeldBuffer bytes;
@@ -163,23 +176,32 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         return r;
     }
 
-    // Only the members a container changes are copied; the rest of a large document is
-    // written from where it is.
-    json out = json::object();
-    for (const char* key : {"buffers", "bufferViews"})
-        if (auto it = doc.json.find(key); it != doc.json.end()) out[key] = *it;
-    auto replaced = [&out] {
-        JsonReplacements r;
-        for (const char* key : {"buffers", "bufferViews"}) r.push_back({key, out.contains(key) ? &out[key] : nullptr});
-        return r;
-    };
     std::vector<PendingFile> files;
     HeldBuffer bin;
     std::vector<std::string_view> document;
     std::string text;
+    // A GLB of one buffer, as a bake or a GLB input leaves it, is written with its JSON as
+    // it is (a document of 100,000 bufferViews is not copied to change none of them).
+    const bool as_it_is = format == ContainerFormat::glb && container_keeps_json(doc, format) &&
+                          holds_its_byte_length(doc, bin, r.error);
+    if (!r.error.empty()) {
+        r.ok = false;
+        return r;
+    }
+    // Otherwise only the members a container changes are copied; the rest of a large
+    // document is written from where it is.
+    json out = json::object();
+    for (const char* key : {"buffers", "bufferViews"})
+        if (auto it = doc.json.find(key); !as_it_is && it != doc.json.end()) out[key] = *it;
+    auto replaced = [&out, as_it_is] {
+        JsonReplacements r;
+        if (as_it_is) return r;
+        for (const char* key : {"buffers", "bufferViews"}) r.push_back({key, out.contains(key) ? &out[key] : nullptr});
+        return r;
+    };
 
     if (format == ContainerFormat::glb) {
-        if (!merge_buffers(doc, out, bin, r.error)) {
+        if (!as_it_is && !merge_buffers(doc, out, bin, r.error)) {
             r.ok = false;
             return r;
         }
@@ -204,7 +226,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         return r;
     }
 
-    if (json_text) {
+    if (json_text && !as_it_is) {
         for (const char* key : {"buffers", "bufferViews"}) {
             auto before = doc.json.find(key);
             auto after = out.find(key);
@@ -224,7 +246,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             return r;
         }
         const uint64_t bin_size = bin.size();
-        const bool has_bin = bin_size > 0 || out.contains("buffers");
+        const bool has_bin = bin_size > 0 || (as_it_is ? doc.json.contains("buffers") : out.contains("buffers"));
         head = glb_head(text, has_bin ? &bin_size : nullptr);
         document.push_back(head);
         if (has_bin) {

@@ -600,8 +600,11 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
     const size_t mesh_count = j.contains("meshes") && j["meshes"].is_array() ? j["meshes"].size() : 0;
     std::vector<std::vector<std::pair<size_t, std::optional<mat4>>>> uses(mesh_count);
     bool any_data = false;
+    // j["nodes"] once a loop, not once a node: a lookup among the document's members.
+    // Looked up again after members are added to the document (which moves them).
+    const json* nodes = plan.nodes.empty() ? nullptr : &j["nodes"];
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
-        const json& node = j["nodes"][i];
+        const json& node = (*nodes)[i];
         if (!node.contains("mesh")) continue;
         if (!node["mesh"].is_number_unsigned() || node["mesh"].get<uint64_t>() >= mesh_count) {
             r.ok = false;
@@ -637,6 +640,8 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
             std::string user;
         };
         std::vector<Work> work;
+        json& meshes = j["meshes"];
+        json& mesh_users = j["nodes"];
         for (size_t m = 0; m < mesh_count; ++m) {
             // The users of each distinct transform (a transform group), in order of first use.
             std::map<size_t, size_t> slot;  // group → place in `distinct`
@@ -655,13 +660,13 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
             for (const auto& [group, users] : distinct) {
                 size_t target = m;
                 if (original_taken) {
-                    j["meshes"].push_back(j["meshes"][m]);
-                    target = j["meshes"].size() - 1;
+                    meshes.push_back(meshes[m]);
+                    target = meshes.size() - 1;
                     ++r.meshes_added;
                 }
                 original_taken = true;
-                for (size_t node : users) j["nodes"][node]["mesh"] = target;
-                const std::string user = node_label(static_cast<int>(users[0]), j["nodes"][users[0]], LabelStyle::prose);
+                for (size_t node : users) mesh_users[node]["mesh"] = target;
+                const std::string user = node_label(static_cast<int>(users[0]), mesh_users[users[0]], LabelStyle::prose);
                 work.push_back({target, m, group, user});
             }
         }
@@ -688,11 +693,13 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
             if (j[array].empty()) j.erase(array);
     }
 
+    json* final_nodes = plan.nodes.empty() ? nullptr : &j["nodes"];
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
         const NodeBake& b = plan.nodes[i];
-        json& node = j["nodes"][i];
+        json& node = (*final_nodes)[i];
         if (b.role == BakeRole::cleared && b.rewrite_local) {
-            node = with_transform(std::move(node), json::object());
+            // with_transform(node, {}) in place: the other members keep their order.
+            for (const char* key : {"matrix", "translation", "rotation", "scale"}) node.erase(key);
             ++r.nodes_cleared;
         } else if (b.role == BakeRole::absorbed && b.rewrite_local) {
             node = with_transform(std::move(node), b.local == mat4(1.0) ? json::object() : json{{"matrix", matrix_json(b.local)}});
