@@ -186,6 +186,8 @@ bool read_elements(BufferCache& buffers, const ViewExtent& extent, uint64_t offs
     return true;
 }
 
+constexpr uint64_t kViewAtLeast = 1 << 20;
+
 }  // namespace
 
 const BufferCache::Entry* BufferCache::entry(size_t index, std::string& error) {
@@ -224,7 +226,12 @@ std::optional<std::string_view> BufferCache::range(size_t index, uint64_t offset
     const Entry* e = entry(index, error);
     if (!e) return std::nullopt;
     if (e->bytes) return std::string_view(*e->bytes).substr(offset, length);
-    if (auto mapped = e->file->view(e->offset + offset, length)) return mapped;
+    // A large range is used where a mapped file has it; a small one (a bake reads a few
+    // thousand elements at a time) is copied into `scratch`, which stays in cache, so
+    // that the mapped pages are not all touched: they would count as this process's
+    // memory (a 1,000,000-vertex bake: 116 MiB peak instead of 81, in the same time).
+    if (length >= kViewAtLeast)
+        if (auto mapped = e->file->view(e->offset + offset, length)) return mapped;
     if (!e->file->read(e->offset + offset, length, scratch, error)) {
         error = "buffers[" + std::to_string(index) + "]: " + error;
         return std::nullopt;
