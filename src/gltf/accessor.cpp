@@ -256,7 +256,7 @@ bool BufferCache::share(size_t index, uint64_t offset, uint64_t length, HeldBuff
         return true;
     }
     if (auto mapped = e->file->view(e->offset + offset, length)) {
-        out.append(*mapped, e->file);
+        out.append(*mapped, e->file, e->file->file_range(e->offset + offset, length));
         return true;
     }
     std::string bytes;

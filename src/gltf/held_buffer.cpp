@@ -6,10 +6,11 @@ namespace shrt {
 
 HeldBuffer::HeldBuffer(std::string bytes) { append(std::move(bytes)); }
 
-void HeldBuffer::append(std::string_view piece, std::shared_ptr<const void> owner) {
+void HeldBuffer::append(std::string_view piece, std::shared_ptr<const void> owner, FileRange origin) {
     if (piece.empty()) return;
     pieces_.push_back(piece);
     owners_.push_back(std::move(owner));
+    origins_.push_back(origin);
     starts_.push_back(size_);
     size_ += piece.size();
     joined_.reset();
@@ -28,9 +29,11 @@ void HeldBuffer::append(const HeldBuffer& from, uint64_t offset, uint64_t length
     offset -= from.starts_[i];
     for (; i < from.pieces_.size() && length > 0; ++i) {
         const std::string_view part = from.pieces_[i].substr(offset, length);
+        FileRange origin = from.origins_[i];
+        if (origin.fd >= 0) origin.offset += offset;
         offset = 0;
         length -= part.size();
-        append(part, from.owners_[i]);
+        append(part, from.owners_[i], origin);
     }
 }
 

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "io/byte_source.hpp"
+
 namespace shrt {
 
 class HeldBuffer {
@@ -16,8 +18,10 @@ public:
     HeldBuffer() = default;
     explicit HeldBuffer(std::string bytes);
 
-    // `piece` lies in memory that `owner` keeps alive (null for static memory).
-    void append(std::string_view piece, std::shared_ptr<const void> owner);
+    // `piece` lies in memory that `owner` keeps alive (null for static memory); `origin`,
+    // where the same bytes lie in a file that `owner` keeps open, lets a writer copy them
+    // file to file instead of from memory.
+    void append(std::string_view piece, std::shared_ptr<const void> owner, FileRange origin = {});
     void append(std::string bytes);
     // Bytes [offset, offset + length) of `from`, which must hold them (found by binary
     // search: a buffer of many small views is repacked in n log n).
@@ -27,12 +31,14 @@ public:
 
     uint64_t size() const { return size_; }
     const std::vector<std::string_view>& pieces() const { return pieces_; }
+    const std::vector<FileRange>& origins() const { return origins_; }  // of each piece
     // All of it in one piece; joined (once) when it has several.
     std::string_view bytes() const;
 
 private:
     std::vector<std::string_view> pieces_;
     std::vector<std::shared_ptr<const void>> owners_;  // of each piece
+    std::vector<FileRange> origins_;
     std::vector<uint64_t> starts_;                     // each piece's offset
     uint64_t size_ = 0;
     mutable std::shared_ptr<const std::string> joined_;

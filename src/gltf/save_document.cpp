@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "gltf/accessor.hpp"
 #include "gltf/resources.hpp"
 #include "gltf/uri.hpp"
 #include "io/asset_kind.hpp"
@@ -27,10 +28,11 @@ bool append_buffer(const Document& doc, size_t index, HeldBuffer& out, std::stri
         out.append(*held, 0, doc.json["buffers"][index]["byteLength"].get<uint64_t>());
         return true;
     }
-    std::optional<std::string> loaded = load_buffer(doc, index, error);
-    if (!loaded) return false;
-    out.append(std::move(*loaded));
-    return true;
+    // Where the input holds them: a mapped file's bytes are copied file to file when
+    // written, a data URI's are decoded once.
+    BufferCache cache(doc);
+    const std::optional<uint64_t> size = cache.size(index, error);
+    return size && cache.share(index, 0, *size, out, error);
 }
 
 // Every buffer in one, each starting 4-byte aligned; bufferViews follow.
@@ -83,6 +85,11 @@ bool holds_its_byte_length(const Document& doc, HeldBuffer& bin, std::string& er
     if (bin.size() == (*buffers)[0]["byteLength"].get<uint64_t>()) return true;
     bin = HeldBuffer();
     return false;
+}
+
+// The pieces of `held`, with where each lies in a file when it does.
+void append_pieces(const HeldBuffer& held, std::vector<OutputPiece>& out) {
+    for (size_t i = 0; i < held.pieces().size(); ++i) out.push_back({held.pieces()[i], held.origins()[i]});
 }
 
 struct PendingFile {
@@ -178,7 +185,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
 
     std::vector<PendingFile> files;
     HeldBuffer bin;
-    std::vector<std::string_view> document;
+    std::vector<OutputPiece> document;
     std::string text;
     // A GLB of one buffer, as a bake or a GLB input leaves it, is written with its JSON as
     // it is (a document of 100,000 bufferViews is not copied to change none of them).
@@ -248,16 +255,16 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         const uint64_t bin_size = bin.size();
         const bool has_bin = bin_size > 0 || (as_it_is ? doc.json.contains("buffers") : out.contains("buffers"));
         head = glb_head(text, has_bin ? &bin_size : nullptr);
-        document.push_back(head);
+        document.push_back({head, {}});
         if (has_bin) {
-            document.insert(document.end(), bin.pieces().begin(), bin.pieces().end());
-            document.push_back(glb_tail(bin_size));
+            append_pieces(bin, document);
+            document.push_back({glb_tail(bin_size), {}});
         }
     } else {
         if (json_text)
-            document.push_back(*json_text);
+            document.push_back({*json_text, {}});
         else
-            document.push_back(text = dump_json(doc.json, replaced(), 2, JsonZero::keep_sign) + "\n");
+            document.push_back({text = dump_json(doc.json, replaced(), 2, JsonZero::keep_sign) + "\n", {}});
     }
 
     // Every file goes to its temporary file first; they are renamed into place only when
@@ -273,7 +280,9 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     std::vector<AtomicFile> prepared(files.size());
     for (size_t i = 0; i < files.size(); ++i) {
         fs::create_directories(files[i].path.parent_path(), ec);
-        if (!prepared[i].prepare(files[i].path.string(), files[i].bytes.pieces(), r.error))
+        std::vector<OutputPiece> pieces;
+        append_pieces(files[i].bytes, pieces);
+        if (!prepared[i].prepare(files[i].path.string(), pieces, r.error))
             return failed(files[i].path.string());
     }
     for (size_t i = 0; i < files.size(); ++i) {

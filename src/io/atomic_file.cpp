@@ -203,14 +203,47 @@ bool AtomicFileWriter::write(std::string_view bytes, std::string& error) {
         return false;
     }
     if (!write_all(fd_, bytes, temporary_.empty() ? nullptr : temporary_.c_str(), written_, error)) return false;
-    written_ += bytes.size();
+    wrote(bytes.size());
+    return true;
+}
+
+bool AtomicFileWriter::write(const OutputPiece& piece, std::string& error) {
+    if (fd_ < 0) {
+        error = "write failed: not open";
+        return false;
+    }
+    const char* temp = temporary_.empty() ? nullptr : temporary_.c_str();
+    size_t done = 0;
+    if (piece.origin.fd >= 0) {
+        loff_t from = static_cast<loff_t>(piece.origin.offset);
+        while (done < piece.bytes.size()) {
+            AtomicWriteHook hook = write_hook.load();
+            if (temp && hook && !hook(temp, written_ + done)) {
+                error = std::string("write failed: ") + std::strerror(ENOSPC);
+                return false;
+            }
+            ssize_t n = ::copy_file_range(piece.origin.fd, &from, fd_, nullptr,
+                                          std::min(piece.bytes.size() - done, kWriteChunk), 0);
+            if (n < 0 && errno == EINTR) continue;
+            // Not here (a pipe, a file system that cannot), or the origin ended early: the
+            // rest from memory, whose write reports a real error.
+            if (n <= 0) break;
+            done += static_cast<size_t>(n);
+        }
+    }
+    if (!write_all(fd_, piece.bytes.substr(done), temp, written_ + done, error)) return false;
+    wrote(piece.bytes.size());
+    return true;
+}
+
+void AtomicFileWriter::wrote(uint64_t bytes) {
+    written_ += bytes;
     if (!temporary_.empty() && written_ - flushed_ >= kEarlyFlushBytes) {
         // Only a hint: the fsync of finish() is what guarantees the bytes.
         (void)::sync_file_range(fd_, static_cast<off_t>(flushed_), static_cast<off_t>(written_ - flushed_),
                                 SYNC_FILE_RANGE_WRITE);
         flushed_ = written_;
     }
-    return true;
 }
 
 bool AtomicFileWriter::finish(std::string& error) {
@@ -257,22 +290,51 @@ bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std:
 }
 
 bool AtomicFile::prepare(const std::string& target, const std::vector<std::string_view>& pieces, std::string& error) {
+    std::vector<OutputPiece> in_memory;
+    in_memory.reserve(pieces.size());
+    for (std::string_view piece : pieces) in_memory.push_back({piece, {}});
+    return prepare(target, in_memory, error);
+}
+
+bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiece>& pieces, std::string& error) {
     if (!writer_.open(target, error)) return false;
-    // Small pieces (padding, small views) are gathered so that each costs no system call.
-    constexpr size_t kGather = 1 << 18;
+    // Pieces that lie in a file go file to file, joined with the next where they continue
+    // it there and in memory. Small pieces in memory (padding, small views) are gathered,
+    // so that each costs no system call.
+    constexpr size_t kGather = 1 << 18, kCopyAtLeast = 1 << 16;
     std::string gathered;
-    for (std::string_view piece : pieces) {
-        if (gathered.size() + piece.size() > kGather && !gathered.empty()) {
-            if (!writer_.write(gathered, error)) return false;
-            gathered.clear();
+    OutputPiece run;  // file pieces in a row
+    auto flush_gathered = [&] {
+        bool ok = gathered.empty() || writer_.write(gathered, error);
+        gathered.clear();
+        return ok;
+    };
+    auto flush_run = [&] {
+        bool ok = run.bytes.empty() || writer_.write(run, error);
+        run = OutputPiece();
+        return ok;
+    };
+    for (const OutputPiece& piece : pieces) {
+        if (piece.origin.fd >= 0 && !run.bytes.empty() && piece.origin.fd == run.origin.fd &&
+            piece.origin.offset == run.origin.offset + run.bytes.size() &&
+            piece.bytes.data() == run.bytes.data() + run.bytes.size()) {
+            run.bytes = std::string_view(run.bytes.data(), run.bytes.size() + piece.bytes.size());
+            continue;
         }
-        if (piece.size() >= kGather) {
-            if (!writer_.write(piece, error)) return false;
+        if (!flush_run()) return false;
+        if (piece.origin.fd >= 0 && piece.bytes.size() >= kCopyAtLeast) {
+            if (!flush_gathered()) return false;
+            run = piece;
+            continue;
+        }
+        if (gathered.size() + piece.bytes.size() > kGather && !flush_gathered()) return false;
+        if (piece.bytes.size() >= kGather) {
+            if (!writer_.write(piece.bytes, error)) return false;
         } else {
-            gathered += piece;
+            gathered += piece.bytes;
         }
     }
-    return (gathered.empty() || writer_.write(gathered, error)) && writer_.finish(error);
+    return flush_run() && flush_gathered() && writer_.finish(error);
 }
 
 bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error) {

@@ -7,9 +7,18 @@
 #include <string_view>
 #include <vector>
 
+#include "io/byte_source.hpp"
 #include "io/byte_stream.hpp"
 
 namespace shrt {
+
+// A piece of output: its bytes, and where the same bytes lie in an open file (`origin`),
+// from where they are copied file to file by the kernel when the target allows it, so
+// that a large input's unchanged parts are neither read nor touched in memory.
+struct OutputPiece {
+    std::string_view bytes;
+    FileRange origin;
+};
 
 // A file written piece by piece that appears only on commit(). "-" writes to standard
 // output instead, and a target that exists and is not a regular file (a device, a FIFO)
@@ -26,6 +35,9 @@ public:
     // cannot: "is a directory", "cannot create a file in DIR: ...".
     bool open(const std::string& target, std::string& error);
     bool write(std::string_view bytes, std::string& error) override;
+    // The piece from its origin when it has one and the target takes it (copy_file_range:
+    // a regular file), else from memory.
+    bool write(const OutputPiece& piece, std::string& error);
     // Flushes to disk and renames into place; on failure the temporary file is removed and
     // the target left as it was. finish() then rename() do the same in two steps, so that
     // several files can be written before any of them appears.
@@ -41,6 +53,7 @@ private:
     int fd_ = -1;
     bool owns_fd_ = false;
     uint64_t written_ = 0, flushed_ = 0;  // bytes written, and handed to the disk early
+    void wrote(uint64_t bytes);
 };
 
 // An output in two steps, for bytes already whole: prepare() writes them to a temporary
@@ -54,6 +67,7 @@ public:
     bool prepare(const std::string& target, std::string_view bytes, std::string& error);
     // The same for bytes in pieces, written in order.
     bool prepare(const std::string& target, const std::vector<std::string_view>& pieces, std::string& error);
+    bool prepare(const std::string& target, const std::vector<OutputPiece>& pieces, std::string& error);
     bool commit(std::string& error) { return writer_.rename(error); }
 
 private:

@@ -30,6 +30,11 @@ public:
         return map_->bytes().substr(static_cast<size_t>(offset), static_cast<size_t>(length));
     }
 
+    FileRange file_range(uint64_t offset, uint64_t length) const override {
+        if (offset > size_ || length > size_ - offset) return {};
+        return {fd_, offset};
+    }
+
     uint64_t size() const override { return size_; }
 
     bool read(uint64_t offset, uint64_t length, std::string& out, std::string& error) const override {

@@ -10,6 +10,13 @@
 
 namespace shrt {
 
+// Where bytes lie in an open file, so that they can be copied file to file by the kernel
+// without being read (copy_file_range); fd -1 for bytes that are only in memory.
+struct FileRange {
+    int fd = -1;
+    uint64_t offset = 0;
+};
+
 class ByteSource {
 public:
     virtual ~ByteSource() = default;
@@ -24,6 +31,13 @@ public:
         (void)offset;
         (void)length;
         return std::nullopt;
+    }
+    // Where those bytes lie in an open file that lives as long as the source; fd -1 when
+    // they are not in one.
+    virtual FileRange file_range(uint64_t offset, uint64_t length) const {
+        (void)offset;
+        (void)length;
+        return {};
     }
 };
 

@@ -469,39 +469,36 @@ private:
     void make_indices(Made& m) {
         std::vector<uint32_t> order;
         if (m.indexed) {
-            std::optional<AccessorData> data;
-            std::optional<AccessorLayout> layout = accessor_layout(doc_, buffers_, m.source, m.error);
+            const std::optional<AccessorLayout> layout = accessor_layout(doc_, buffers_, m.source, m.error);
             if (!layout) return;
-            if (layout->sparse) {
-                if (!(data = read(m.source, m))) return;
-                layout->count = 0;  // its values are read
-            }
-            // glTF §3.7.2.1: unsigned byte, short or int, not normalized (a float or signed
-            // index would not even convert to an index).
-            const int t = layout->component_type;
-            const bool unsigned_ints = (t == 5121 || t == 5123 || t == 5125) && !layout->normalized;
-            // A few thousand at a time: a float or signed index is refused below, before it
-            // is converted.
-            std::vector<double> chunk;
-            if (layout->components == 1 && unsigned_ints) order.reserve(layout->count);  // checked to fit its view
-            for (size_t first = 0; first < layout->count && layout->components == 1 && unsigned_ints;
-                 first += 4096) {
-                if (!read_accessor_range(buffers_, *layout, first, std::min<size_t>(4096, layout->count - first),
-                                         chunk, m.error))
-                    return;
-                order.insert(order.end(), chunk.begin(), chunk.end());
-            }
+            // A sparse index list (rare) is read whole, which checks its sparse members first.
+            std::optional<AccessorData> sparse;
+            if (layout->sparse && !(sparse = read(m.source, m))) return;
             if (layout->components != 1) {
                 m.error = m.where + ".indices: " + accessor_label(m.source) + " is not SCALAR";
                 return;
             }
-            if (!unsigned_ints) {
+            // glTF §3.7.2.1: unsigned byte, short or int, not normalized (a float or signed
+            // index would not even convert to an index).
+            const int t = layout->component_type;
+            if ((t != 5121 && t != 5123 && t != 5125) || layout->normalized) {
                 m.error = m.where + ".indices: " + accessor_label(m.source) +
                           " is not of unsigned integers (componentType 5121, 5123 or 5125, not normalized)";
                 return;
             }
             m.type = t;
-            if (data) order.assign(data->values.begin(), data->values.end());
+            if (sparse) {
+                order.assign(sparse->values.begin(), sparse->values.end());
+            } else {
+                // A few thousand at a time, so that no index list is held as doubles.
+                order.reserve(layout->count);  // checked to fit its view
+                std::vector<double> chunk;
+                for (size_t first = 0; first < layout->count; first += 4096) {
+                    const size_t n = std::min<size_t>(4096, layout->count - first);
+                    if (!read_accessor_range(buffers_, *layout, first, n, chunk, m.error)) return;
+                    order.insert(order.end(), chunk.begin(), chunk.end());
+                }
+            }
         } else {
             order.resize(m.count);
             std::iota(order.begin(), order.end(), 0u);

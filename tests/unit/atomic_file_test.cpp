@@ -3,11 +3,13 @@
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "gltf/document.hpp"
 #include "gltf/save_document.hpp"
@@ -215,6 +217,86 @@ TEST(AtomicFile, PreparedPiecesAreWrittenInOrder) {
     ASSERT_TRUE(file.commit(error)) << error;
     EXPECT_EQ(read_all(target), expected);
     fs::remove_all(dir);
+}
+
+// Pieces that lie in a file go file to file. The test gives each such piece memory that
+// differs from the file, so the output shows which way every byte came: from the file
+// for a regular target (adjacent ranges joined, small ones gathered from memory), from
+// memory where the file ends early, and from memory for a target the kernel cannot copy
+// into (a FIFO).
+struct CopyCase {
+    fs::path dir = fresh_dir("atomic-copy");
+    std::string in_file = std::string(400000, 'F'), in_memory = std::string(400000, 'm');
+    int fd = -1;
+    std::vector<OutputPiece> pieces;
+    std::string from_file, from_memory;  // what a target gets each way
+
+    CopyCase() {
+        for (size_t i = 0; i < in_file.size(); ++i) in_file[i] = static_cast<char>('A' + i % 23);
+        std::ofstream(dir / "in.bin", std::ios::binary) << in_file;
+        fd = ::open((dir / "in.bin").c_str(), O_RDONLY);
+        auto piece = [&](std::string_view bytes, FileRange origin) {
+            pieces.push_back({bytes, origin});
+            from_memory += bytes;
+        };
+        const std::string_view memory(in_memory);
+        piece("head", {});
+        piece(memory.substr(1000, 100000), {fd, 1000});     // file to file,
+        piece(memory.substr(101000, 50000), {fd, 101000});  // joined with the one before
+        piece(memory.substr(151000, 100), {fd, 151000});    // in a row still
+        piece(memory.substr(200000, 100), {fd, 200000});    // small: gathered from memory
+        piece("middle", {});
+        piece(memory.substr(250000, 100000), {fd, 350000});  // the file ends 50,000 bytes in
+        piece("tail", {});
+        from_file = "head" + in_file.substr(1000, 150100) + in_memory.substr(200000, 100) + "middle" +
+                    in_file.substr(350000, 50000) + in_memory.substr(300000, 50000) + "tail";
+    }
+    ~CopyCase() {
+        ::close(fd);
+        fs::remove_all(dir);
+    }
+};
+
+TEST(AtomicFile, PiecesInAFileAreCopiedFileToFile) {
+    CopyCase c;
+    AtomicFile file;
+    std::string error;
+    const std::string target = (c.dir / "out.bin").string();
+    ASSERT_TRUE(file.prepare(target, c.pieces, error)) << error;
+    ASSERT_TRUE(file.commit(error)) << error;
+    EXPECT_TRUE(read_all(target) == c.from_file);
+    EXPECT_EQ(entries(c.dir), 2u);
+}
+
+TEST(AtomicFile, PiecesInAFileGoFromMemoryWhereTheKernelCannotCopy) {
+    CopyCase c;
+    const fs::path fifo = c.dir / "fifo";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::string got;
+    std::thread reader([&] { got = read_all(fifo); });
+    AtomicFile file;
+    std::string error;
+    const bool ok = file.prepare(fifo.string(), c.pieces, error) && file.commit(error);
+    reader.join();
+    ASSERT_TRUE(ok) << error;
+    EXPECT_TRUE(got == c.from_memory);
+}
+
+TEST(AtomicFile, PiecesInAFileFailLikeAnyWriteWhenTheDiskIsFull) {
+    CopyCase c;
+    hook_fail_when = ".out.bin";
+    set_atomic_write_hook(fail_some);
+    std::string error;
+    bool ok = true;
+    {
+        AtomicFile file;
+        // The file piece alone, so that its copy is the first write.
+        ok = file.prepare((c.dir / "out.bin").string(), std::vector<OutputPiece>{c.pieces[1]}, error);
+    }
+    set_atomic_write_hook(nullptr);
+    EXPECT_FALSE(ok);
+    EXPECT_EQ(error, "write failed: No space left on device");
+    EXPECT_EQ(entries(c.dir), 1u);  // the input only: the uncommitted temporary file is gone
 }
 
 // A GLB written as .gltf into another folder is three files, OUT.bin, its image (copied)
