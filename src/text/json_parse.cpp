@@ -1,6 +1,7 @@
 #include "text/json_parse.hpp"
 
 #include <charconv>
+#include <deque>
 #include <cstdint>
 #include <utility>
 
@@ -68,10 +69,16 @@ private:
         return true;
     }
 
+    // An object's members are gathered first, then moved into it at once: growing its
+    // member vector one member at a time copied every key at each reallocation (the key
+    // is const there), nearly half the parse of a document of 100,000 small nodes. The
+    // gathering vector of each depth is kept, so it costs no allocation after the first.
     bool object(json& out, int depth) {
         ++p_;  // '{'
         out = json::object();
-        auto& members = out.get_ref<json::object_t&>();
+        if (pending_.size() <= static_cast<size_t>(depth)) pending_.resize(static_cast<size_t>(depth) + 1);
+        std::vector<std::pair<std::string, json>>& pending = pending_[static_cast<size_t>(depth)];
+        pending.clear();
         bool done = false;
         if (closes('}', done)) return true;
         while (!done) {
@@ -84,9 +91,15 @@ private:
             json item;
             if (!value(item, depth + 1)) return false;
             // nlohmann keeps the first place and the last value of a repeated key.
-            if (!members.emplace(std::move(key), std::move(item)).second) return false;
+            for (const auto& member : pending)
+                if (member.first == key) return false;
+            pending.emplace_back(std::move(key), std::move(item));
             if (!next('}', done)) return false;
         }
+        auto& members = out.get_ref<json::object_t&>();
+        members.reserve(pending.size());
+        for (auto& [key, item] : pending) members.emplace_back(std::move(key), std::move(item));
+        pending.clear();
         return true;
     }
 
@@ -181,6 +194,9 @@ private:
 
     const char* p_;
     const char* end_;
+    // Members being gathered, one list per depth; a deque, so that a deeper object adding
+    // its list leaves the shallower ones where they are.
+    std::deque<std::vector<std::pair<std::string, json>>> pending_;
 };
 
 }  // namespace
