@@ -92,6 +92,28 @@ ShearSplit split_shear(const mat4& m) {
             trs_members(vec3(0.0), quaternion_from_matrix(glm::transpose(svd.v)), vec3(1.0))};
 }
 
+namespace {
+
+bool is_transform_member(const std::string& key) {
+    return key == "matrix" || key == "translation" || key == "rotation" || key == "scale";
+}
+
+}  // namespace
+
+void clear_transform(json& node) {
+    // The members are nearly always in one run (a matrix, or T, R and S together): one
+    // erase of the run moves the members after it once. ordered_json moves them by
+    // copying their keys, so erasing member by member would move them for each.
+    auto& members = node.get_ref<json::object_t&>();
+    auto first = std::find_if(members.begin(), members.end(), [](const auto& m) { return is_transform_member(m.first); });
+    auto last = std::find_if(first, members.end(), [](const auto& m) { return !is_transform_member(m.first); });
+    if (std::none_of(last, members.end(), [](const auto& m) { return is_transform_member(m.first); })) {
+        if (first != last) members.erase(first, last);
+        return;
+    }
+    node = with_transform(std::move(node), json::object());
+}
+
 json with_transform(json node, const json& transform) {
     static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
     json out = json::object();

@@ -52,4 +52,7 @@ ShearSplit split_shear(const mat4& m);
 // place. Members are moved out of `node` (pass it moved when it is not needed again).
 nlohmann::ordered_json with_transform(nlohmann::ordered_json node, const nlohmann::ordered_json& transform);
 
+// with_transform(node, {}) in place: the node without its transform members.
+void clear_transform(nlohmann::ordered_json& node);
+
 }  // namespace shrt

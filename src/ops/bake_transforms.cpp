@@ -695,8 +695,7 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
         const NodeBake& b = plan.nodes[i];
         json& node = (*final_nodes)[i];
         if (b.role == BakeRole::cleared && b.rewrite_local) {
-            // with_transform(node, {}) in place: the other members keep their order.
-            for (const char* key : {"matrix", "translation", "rotation", "scale"}) node.erase(key);
+            clear_transform(node);
             ++r.nodes_cleared;
         } else if (b.role == BakeRole::absorbed && b.rewrite_local) {
             node = with_transform(std::move(node), b.local == mat4(1.0) ? json::object() : json{{"matrix", matrix_json(b.local)}});

@@ -30,6 +30,23 @@ RewriteOptions options(ShearPolicy shear, RewriteTarget to = RewriteTarget::trs)
     return o;
 }
 
+// clear_transform is with_transform(node, {}) done in place, whatever the order of members.
+TEST(NodeTransform, ClearTransformLeavesWhatWithTransformLeaves) {
+    const std::vector<json> nodes = {
+        json::parse(R"({"name":"a","translation":[1,2,3],"rotation":[0,0,0,1],"scale":[2,2,2],"mesh":0})"),
+        json::parse(R"({"matrix":[1,0,0,0,0,1,0,0,0,0,1,0,4,5,6,1],"children":[1,2]})"),
+        json::parse(R"({"translation":[1,2,3],"name":"split","scale":[2,2,2],"extras":{"k":1}})"),
+        json::parse(R"({"name":"none","mesh":3})"),
+        json::parse(R"({"scale":[1,1,1]})"),
+        json::parse(R"({})"),
+    };
+    for (const json& node : nodes) {
+        json cleared = node;
+        clear_transform(cleared);
+        EXPECT_EQ(cleared.dump(), with_transform(node, json::object()).dump()) << node.dump();
+    }
+}
+
 TEST(RewriteNodes, MatrixBecomesTrsWithDefaultsLeftOutExactly) {
     json doc = json::parse(R"({"nodes": [
         {"name": "a", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0.000005,0,0,1], "mesh": 0},
