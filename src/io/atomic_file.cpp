@@ -301,7 +301,8 @@ bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiec
     // Pieces that lie in a file go file to file, joined with the next where they continue
     // it there and in memory. Small pieces in memory (padding, small views) are gathered,
     // so that each costs no system call.
-    constexpr size_t kGather = 1 << 18, kCopyAtLeast = 1 << 16;
+    // A piece of 64 KiB or more costs less as a system call of its own than copied.
+    constexpr size_t kGather = 1 << 18, kCopyAtLeast = 1 << 16, kWriteAtLeast = 1 << 16;
     std::string gathered;
     OutputPiece run;  // file pieces in a row
     auto flush_gathered = [&] {
@@ -327,8 +328,10 @@ bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiec
             run = piece;
             continue;
         }
-        if (gathered.size() + piece.bytes.size() > kGather && !flush_gathered()) return false;
-        if (piece.bytes.size() >= kGather) {
+        if ((gathered.size() + piece.bytes.size() > kGather || piece.bytes.size() >= kWriteAtLeast) &&
+            !flush_gathered())
+            return false;
+        if (piece.bytes.size() >= kWriteAtLeast) {
             if (!writer_.write(piece.bytes, error)) return false;
         } else {
             gathered += piece.bytes;
