@@ -228,10 +228,19 @@ private:
 
     // A new accessor, like `like` (name, extras, extensions) but for its data members,
     // at the end of the accessors; its index.
-    size_t reserve_accessor(json like) {
-        for (const char* k : {"bufferView", "byteOffset", "sparse", "min", "max"}) like.erase(k);
+    // The other members are copied one by one (a copy of the whole accessor, bounds
+    // included, then erasing its data members cost more than the rest of the plan).
+    size_t reserve_accessor(const json& like) {
+        json made = json::object();
+        auto& members = made.get_ref<json::object_t&>();
+        members.reserve(like.size());
+        for (auto it = like.begin(); it != like.end(); ++it) {
+            const std::string& k = it.key();
+            if (k != "bufferView" && k != "byteOffset" && k != "sparse" && k != "min" && k != "max")
+                members.emplace_back(k, it.value());  // keys of an object: no repeats
+        }
         json& accessors = doc_.json["accessors"];
-        accessors.push_back(std::move(like));
+        accessors.push_back(std::move(made));
         return accessors.size() - 1;
     }
 
@@ -277,7 +286,7 @@ private:
         const PlannedKey key{m.indexed ? m.source : m.count, m.indexed ? mode : -mode, 0, 0};
         auto it = planned_indices_.find(key);
         if (it == planned_indices_.end()) {
-            m.accessor = reserve_accessor(m.indexed ? doc_.json["accessors"][m.source] : json::object());
+            m.accessor = m.indexed ? reserve_accessor(doc_.json["accessors"][m.source]) : reserve_accessor(json::object());
             it = planned_indices_.emplace(key, m.accessor).first;
             made_.push_back(std::move(m));
         }
