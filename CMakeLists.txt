@@ -16,7 +16,7 @@ option(SHRT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)  # ordered_map::erase(first, last): 3.10.5 on
 find_package(TinyGLTF REQUIRED)
 
 # Flags every target of the project shares.

@@ -231,7 +231,21 @@ bool AtomicFileWriter::write(const OutputPiece& piece, std::string& error) {
             done += static_cast<size_t>(n);
         }
     }
-    if (!write_all(fd_, piece.bytes.substr(done), temp, written_ + done, error)) return false;
+    if (piece.origin.fd < 0) {
+        if (!write_all(fd_, piece.bytes, temp, written_, error)) return false;
+    } else {
+        // The rest through memory of our own: the piece's bytes are a mapped file, and a
+        // page of it that the file lost (truncated meanwhile) must fault here, where the
+        // SIGBUS handler says so (io/mapped_file), not inside write(), which would fail
+        // with EFAULT as if the output were at fault.
+        std::string bounce;
+        while (done < piece.bytes.size()) {
+            const size_t n = std::min(piece.bytes.size() - done, kWriteChunk);
+            bounce.assign(piece.bytes.substr(done, n));
+            if (!write_all(fd_, bounce, temp, written_ + done, error)) return false;
+            done += n;
+        }
+    }
     wrote(piece.bytes.size());
     return true;
 }

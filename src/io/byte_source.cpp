@@ -21,7 +21,10 @@ public:
         // Small files are read as they are used: mapping one costs more than reading it.
         if (size_ >= kMapAtLeast) map_ = MappedFile::map(fd_, size_, path);
     }
-    ~FileSource() override { ::close(fd_); }
+    ~FileSource() override {
+        map_.reset();  // the mapping first: a view of it must not outlive the file's slot
+        ::close(fd_);
+    }
     FileSource(const FileSource&) = delete;
     FileSource& operator=(const FileSource&) = delete;
 
@@ -60,7 +63,7 @@ private:
     static constexpr uint64_t kMapAtLeast = 1 << 20;
     int fd_;
     uint64_t size_;
-    std::unique_ptr<MappedFile> map_;  // declared last: unmapped before the file is closed
+    std::unique_ptr<MappedFile> map_;
 };
 
 class MemorySource final : public ByteSource {

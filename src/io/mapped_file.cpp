@@ -35,23 +35,45 @@ void write_text(const char* text) {
     }
 }
 
-extern "C" void on_sigbus(int sig, siginfo_t* info, void* context) {
-    const auto address = reinterpret_cast<uintptr_t>(info->si_addr);
+// Whether the fault at `address` lies in a mapped input; the slot read twice around its
+// end so that a slot emptied and filled again meanwhile is not taken for either mapping.
+const char* mapped_input_at(uintptr_t address) {
     for (Slot& s : slots) {
-        if (info->si_code <= 0) break;  // sent (kill, raise): no address
         const uintptr_t start = s.start.load();
-        if (start == 0 || address < start || address >= s.end.load()) continue;
-        remove_temporary_files_now();
-        write_text("shrt: error: ");
-        if (const char* path = s.path.load()) write_text(path);
-        write_text(": the file shrank while it was being read\n");
-        ::_exit(kMappedFileShrankStatus);
+        if (start == 0 || address < start) continue;
+        const uintptr_t end = s.end.load();
+        char* path = s.path.load();
+        if (s.start.load() == start && address < end) return path ? path : "";
     }
-    // Not a mapped input: what was there before takes over. A fault repeats when this
-    // returns; a signal another process sent is raised again.
-    (void)context;
-    ::sigaction(SIGBUS, &previous, nullptr);
-    if (info->si_code <= 0) ::raise(sig);
+    return nullptr;
+}
+
+extern "C" void on_sigbus(int sig, siginfo_t* info, void* context) {
+    // A page past the end of a mapped file is BUS_ADRERR (BUS_OBJERR on some file
+    // systems); anything else (a machine check, a signal sent by kill) is not a shrunk input.
+    const bool fault = info->si_code == BUS_ADRERR || info->si_code == BUS_OBJERR || info->si_code == BUS_ADRALN;
+    if (info->si_code == BUS_ADRERR || info->si_code == BUS_OBJERR)
+        if (const char* path = mapped_input_at(reinterpret_cast<uintptr_t>(info->si_addr))) {
+            remove_temporary_files_now();
+            write_text("shrt: error: ");
+            write_text(path);
+            write_text(": the file shrank while it was being read\n");
+            ::_exit(kMappedFileShrankStatus);
+        }
+    // Not a mapped input: what was there before shrt's handler, which stays installed.
+    if ((previous.sa_flags & SA_SIGINFO) && previous.sa_sigaction) {
+        previous.sa_sigaction(sig, info, context);
+        return;
+    }
+    if (previous.sa_handler != SIG_DFL && previous.sa_handler != SIG_IGN && previous.sa_handler) {
+        previous.sa_handler(sig);
+        return;
+    }
+    if (previous.sa_handler == SIG_IGN && !fault) return;  // a sent signal stays ignored
+    // The default (a fault cannot be ignored either): end by the signal. A fault repeats
+    // when this returns; a sent signal, blocked while this runs, arrives then.
+    ::signal(SIGBUS, SIG_DFL);
+    if (!fault) ::raise(sig);
 }
 
 void install_handler() {

@@ -82,6 +82,61 @@ TEST(MappedFileDeathTest, ShrunkInputEndsTheProcessCleanly) {
     EXPECT_EQ(dir.entries(), 1u) << "the temporary output was left behind";
 }
 
+// The same when the lost pages are being written out: a piece that lies in the input is
+// copied file to file, and where the file ended early, the rest goes through memory of
+// shrt's own, so the fault is the handler's (write() would fail with EFAULT, as if the
+// output were at fault).
+TEST(MappedFileDeathTest, ShrunkInputWhileWrittenOutEndsTheProcessCleanly) {
+    GTEST_FLAG_SET(death_test_style, "fast");
+    Folder dir;
+    const fs::path input = write_file(dir.path / "big.bin", pattern(3 << 20));
+    auto write_after_truncation = [&] {
+        std::string error;
+        std::shared_ptr<ByteSource> source = open_file_source(input.string(), error);
+        if (!source) std::_Exit(9);
+        const OutputPiece piece{*source->view(1 << 20, 2 << 20), source->file_range(1 << 20, 2 << 20)};
+        fs::resize_file(input, (1 << 20) + 4096);
+        AtomicFile out;
+        out.prepare((dir.path / "out.glb").string(), std::vector<OutputPiece>{piece}, error);
+        std::_Exit(8);  // not reached
+    };
+    EXPECT_EXIT(write_after_truncation(), testing::ExitedWithCode(3),
+                "^shrt: error: .*big\\.bin: the file shrank while it was being read\n$");
+    EXPECT_EQ(dir.entries(), 1u) << "the temporary output was left behind";
+}
+
+// A SIGBUS from elsewhere reaches the handler that was there before shrt's, and shrt's
+// stays: a later truncation is still reported. Run in a process of its own (threadsafe
+// style runs the test again from the start), so that the handler before is this one.
+volatile sig_atomic_t foreign_signals = 0;
+
+TEST(MappedFileDeathTest, OtherBusErrorsReachTheHandlerBeforeWhichStaysSecond) {
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    Folder dir;
+    auto forward_then_truncate = [&] {
+        struct sigaction before {};
+        before.sa_sigaction = [](int, siginfo_t* info, void*) {
+            if (info->si_code > 0) std::_Exit(6);  // a fault handed on: shrt's handler was gone
+            foreign_signals = foreign_signals + 1;
+        };
+        before.sa_flags = SA_SIGINFO;
+        sigemptyset(&before.sa_mask);
+        ::sigaction(SIGBUS, &before, nullptr);
+        const fs::path input = write_file(dir.path / "big.bin", pattern(2 << 20));
+        std::string error;
+        std::shared_ptr<ByteSource> source = open_file_source(input.string(), error);
+        if (!source || !source->view(0, 1)) std::_Exit(9);
+        ::raise(SIGBUS);
+        if (foreign_signals != 1) std::_Exit(7);
+        const std::string_view bytes = *source->view(0, source->size());
+        fs::resize_file(input, 4096);
+        volatile char c = bytes[1 << 20];
+        (void)c;
+        std::_Exit(8);
+    };
+    EXPECT_EXIT(forward_then_truncate(), testing::ExitedWithCode(3), "the file shrank while it was being read");
+}
+
 // A SIGBUS that is not about a mapped input does what it did before shrt mapped one: it
 // ends the process by the signal (or, under AddressSanitizer, by ASan's report), neither
 // swallowed (status 8) nor taken for a shrunk input (status 3).
