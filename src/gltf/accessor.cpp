@@ -289,16 +289,22 @@ int component_size(int component_type) {
 
 namespace {
 
-// An accessor's members checked and its elements located; `a` is the accessor.
-bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, const Where& where,
-                     AccessorLayout& out, bool& has_view, const json*& accessor, std::string& error) {
+// accessors[index], or null when there is no such object.
+const json* accessor_at(const Document& doc, size_t index) {
     const json& list = member_array(doc.json, "accessors");
-    if (!list.is_array() || index >= list.size() || !list[index].is_object()) {
+    return list.is_array() && index < list.size() && list[index].is_object() ? &list[index] : nullptr;
+}
+
+// An accessor's members checked and its elements located.
+bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, AccessorLayout& out,
+                     std::string& error) {
+    const Where where("accessors", index);
+    const json* accessor = accessor_at(doc, index);
+    if (!accessor) {
         error = where.text() + ": does not exist";
         return false;
     }
-    const json& a = list[index];
-    accessor = &a;
+    const json& a = *accessor;
     uint64_t count = 0, type = 0, offset = 0, view = UINT64_MAX;
     if (!member_uint(a, "count", UINT64_MAX, count, where, error) ||
         !member_uint(a, "componentType", 0, type, where, error) ||
@@ -318,19 +324,20 @@ bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, co
     out.sparse = a.contains("sparse");
     // Refuse before allocating: the data must fit in its view, or (no view, sparse only)
     // the count must not exceed what a document of this size could describe.
-    has_view = view != UINT64_MAX;
-    if (!has_view && !out.sparse) {
+    out.has_view = view != UINT64_MAX;
+    if (!out.has_view && !out.sparse) {
         error = where.text() + ": no bufferView and no sparse values";
         return false;
     }
-    if (!has_view && count > 64 * doc.source->size() + (1u << 20)) {
+    if (!out.has_view && count > 64 * doc.source->size() + (1u << 20)) {
         error = where.text() + ": count " + std::to_string(count) + " is implausible for a file of " +
                 std::to_string(doc.source->size()) + " bytes";
         return false;
     }
     const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
     ViewExtent extent;
-    if (has_view && !element_extent(doc, buffers, view, offset, count, element, extent, where, error)) return false;
+    if (out.has_view && !element_extent(doc, buffers, view, offset, count, element, extent, where, error))
+        return false;
     out.count = static_cast<size_t>(count);
     out.buffer = extent.buffer;
     out.offset = extent.offset + offset;
@@ -345,10 +352,7 @@ ViewExtent extent_of(const AccessorLayout& layout) { return {layout.buffer, layo
 std::optional<AccessorLayout> accessor_layout(const Document& doc, BufferCache& buffers, size_t index,
                                               std::string& error) {
     AccessorLayout layout;
-    bool has_view = false;
-    const json* accessor = nullptr;
-    if (!locate_accessor(doc, buffers, index, Where("accessors", index), layout, has_view, accessor, error))
-        return std::nullopt;
+    if (!locate_accessor(doc, buffers, index, layout, error)) return std::nullopt;
     return layout;
 }
 
@@ -362,11 +366,8 @@ bool read_accessor_range(BufferCache& buffers, const AccessorLayout& layout, siz
 
 std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buffers, size_t index, std::string& error) {
     AccessorLayout layout;
-    bool has_view = false;
-    const json* accessor = nullptr;
-    if (!locate_accessor(doc, buffers, index, Where("accessors", index), layout, has_view, accessor, error))
-        return std::nullopt;
-    const json& a = *accessor;
+    if (!locate_accessor(doc, buffers, index, layout, error)) return std::nullopt;
+    const json& a = *accessor_at(doc, index);
     AccessorData out;
     out.count = layout.count;
     out.components = layout.components;
@@ -374,10 +375,11 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
     out.normalized = layout.normalized;
     const uint64_t count = layout.count;
     const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
-    out.values.assign(out.count * out.components, 0.0);
-    if (has_view && !read_elements(buffers, extent_of(layout), 0, count, out.components, out.component_type,
-                                   out.normalized, out.values, out.components, nullptr, error))
-        return std::nullopt;
+    if (layout.has_view) {
+        if (!read_accessor_range(buffers, layout, 0, layout.count, out.values, error)) return std::nullopt;
+    } else {
+        out.values.assign(out.count * out.components, 0.0);
+    }
 
     auto sparse = a.find("sparse");
     if (sparse == a.end()) return out;

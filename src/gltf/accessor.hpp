@@ -65,8 +65,9 @@ struct AccessorLayout {
     int components = 0;
     int component_type = 5126;
     bool normalized = false;
-    bool sparse = false;  // values replaced by sparse ones: read it whole with read_accessor
-    size_t buffer = 0;    // where element 0 lies, when not sparse
+    bool sparse = false;    // values replaced by sparse ones: read it whole with read_accessor
+    bool has_view = false;  // else all its values are sparse ones, the rest zero
+    size_t buffer = 0;      // where element 0 lies, with a view
     uint64_t offset = 0;
     uint64_t stride = 0;
 };

@@ -54,26 +54,23 @@ double buffer_value(double value, int component_type, bool normalized) {
 namespace {
 
 // The switch on the component type is outside the loop: this is the inner loop of every
-// bake.
-template <typename T>
-void encode_all(const std::vector<double>& values, const Range& r, bool normalized, char* p) {
-    for (double v : values) {
+// bake. Values are doubles (vertex data) or uint32 (indices, which always fit).
+template <typename T, typename V>
+void encode_all(const std::vector<V>& values, const Range& r, bool normalized, char* p) {
+    for (V v : values) {
         T c;
         if constexpr (std::is_floating_point_v<T>)
             c = static_cast<T>(v);
         else
-            c = static_cast<T>(to_integer(v, r, normalized));
+            c = static_cast<T>(to_integer(static_cast<double>(v), r, normalized));
         std::memcpy(p, &c, sizeof c);
         p += sizeof c;
     }
 }
 
-}  // namespace
-
-std::string encode_values(const std::vector<double>& values, int component_type, bool normalized) {
-    std::string out(values.size() * component_size(component_type), '\0');
+template <typename V>
+void encode_typed(const std::vector<V>& values, int component_type, bool normalized, char* p) {
     const Range r = range_of(component_type);
-    char* p = out.data();
     switch (component_type) {
         case 5120: encode_all<int8_t>(values, r, normalized, p); break;
         case 5121: encode_all<uint8_t>(values, r, normalized, p); break;
@@ -82,29 +79,23 @@ std::string encode_values(const std::vector<double>& values, int component_type,
         case 5125: encode_all<uint32_t>(values, r, normalized, p); break;
         default: encode_all<float>(values, r, normalized, p); break;
     }
-    return out;
-}
-
-namespace {
-
-template <typename T>
-void encode_narrowed(const std::vector<uint32_t>& indices, char* p) {
-    for (uint32_t i : indices) {
-        const T c = static_cast<T>(i);
-        std::memcpy(p, &c, sizeof c);
-        p += sizeof c;
-    }
 }
 
 }  // namespace
 
+void encode_values_into(const std::vector<double>& values, int component_type, bool normalized, char* out) {
+    encode_typed(values, component_type, normalized, out);
+}
+
+std::string encode_values(const std::vector<double>& values, int component_type, bool normalized) {
+    std::string out(values.size() * component_size(component_type), '\0');
+    encode_typed(values, component_type, normalized, out.data());
+    return out;
+}
+
 std::string encode_indices(const std::vector<uint32_t>& indices, int component_type) {
     std::string out(indices.size() * component_size(component_type), '\0');
-    switch (component_type) {
-        case 5121: encode_narrowed<uint8_t>(indices, out.data()); break;
-        case 5123: encode_narrowed<uint16_t>(indices, out.data()); break;
-        default: encode_narrowed<uint32_t>(indices, out.data()); break;
-    }
+    encode_typed(indices, component_type, false, out.data());
     return out;
 }
 

@@ -16,6 +16,8 @@ bool values_fit(const std::vector<double>& values, int component_type, bool norm
 
 // Tightly packed little-endian components (the caller checked values_fit).
 std::string encode_values(const std::vector<double>& values, int component_type, bool normalized);
+// The same into `out`, which has room for them.
+void encode_values_into(const std::vector<double>& values, int component_type, bool normalized, char* out);
 
 // Indices as unsigned bytes, shorts or ints (5121, 5123, 5125), each of which fits.
 std::string encode_indices(const std::vector<uint32_t>& indices, int component_type);

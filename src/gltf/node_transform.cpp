@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
@@ -115,11 +114,10 @@ void clear_transform(json& node) {
 }
 
 json with_transform(json node, const json& transform) {
-    static const std::set<std::string> members = {"matrix", "translation", "rotation", "scale"};
     json out = json::object();
     bool placed = false;
     for (auto it = node.begin(); it != node.end(); ++it) {
-        if (members.count(it.key())) {
+        if (is_transform_member(it.key())) {
             if (!placed)
                 for (auto t = transform.begin(); t != transform.end(); ++t) out[t.key()] = t.value();
             placed = true;

@@ -74,19 +74,6 @@ bool merge_buffers(const Document& doc, json& out, HeldBuffer& bin, std::string&
     return true;
 }
 
-// Whether buffers[0] (of a document container_keeps_json says a GLB holds as it is) has
-// as many bytes as its byteLength says, with them appended to `bin`; false, with `bin`
-// empty, when it has more or fewer (merge_buffers then corrects byteLength). An error
-// reading it is left in `error`.
-bool holds_its_byte_length(const Document& doc, HeldBuffer& bin, std::string& error) {
-    auto buffers = doc.json.find("buffers");
-    if (buffers == doc.json.end() || buffers->empty()) return true;
-    if (!append_buffer(doc, 0, bin, error)) return false;
-    if (bin.size() == (*buffers)[0]["byteLength"].get<uint64_t>()) return true;
-    bin = HeldBuffer();
-    return false;
-}
-
 // The pieces of `held`, with where each lies in a file when it does.
 void append_pieces(const HeldBuffer& held, std::vector<OutputPiece>& out) {
     for (size_t i = 0; i < held.pieces().size(); ++i) out.push_back({held.pieces()[i], held.origins()[i]});
@@ -189,9 +176,9 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     std::string text;
     // A GLB of one buffer, as a bake or a GLB input leaves it, is written with its JSON as
     // it is (a document of 100,000 bufferViews is not copied to change none of them).
-    const bool as_it_is = format == ContainerFormat::glb && container_keeps_json(doc, format) &&
-                          holds_its_byte_length(doc, bin, r.error);
-    if (!r.error.empty()) {
+    // Its buffer is appended as it is: the bytes held or located are its byteLength.
+    const bool as_it_is = format == ContainerFormat::glb && container_keeps_json(doc, format);
+    if (as_it_is && doc.json.contains("buffers") && !append_buffer(doc, 0, bin, r.error)) {
         r.ok = false;
         return r;
     }

@@ -20,14 +20,20 @@ std::string errno_text(const char* what) { return std::string(what) + ": " + std
 constexpr size_t kWriteChunk = size_t{1} << 20;
 std::atomic<AtomicWriteHook> write_hook{nullptr};
 
+// The test hook's say before a write into temporary file `temp` (null: not one) at `at`.
+bool hook_allows(const char* temp, uint64_t at, std::string& error) {
+    AtomicWriteHook hook = write_hook.load();
+    if (temp && hook && !hook(temp, at)) {
+        error = std::string("write failed: ") + std::strerror(ENOSPC);
+        return false;
+    }
+    return true;
+}
+
 bool write_all(int fd, std::string_view bytes, const char* temp, uint64_t before, std::string& error) {
     size_t done = 0;
     while (done < bytes.size()) {
-        AtomicWriteHook hook = write_hook.load();
-        if (temp && hook && !hook(temp, before + done)) {
-            error = std::string("write failed: ") + std::strerror(ENOSPC);
-            return false;
-        }
+        if (!hook_allows(temp, before + done, error)) return false;
         ssize_t n = ::write(fd, bytes.data() + done, std::min(bytes.size() - done, kWriteChunk));
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) {
@@ -217,11 +223,7 @@ bool AtomicFileWriter::write(const OutputPiece& piece, std::string& error) {
     if (piece.origin.fd >= 0) {
         loff_t from = static_cast<loff_t>(piece.origin.offset);
         while (done < piece.bytes.size()) {
-            AtomicWriteHook hook = write_hook.load();
-            if (temp && hook && !hook(temp, written_ + done)) {
-                error = std::string("write failed: ") + std::strerror(ENOSPC);
-                return false;
-            }
+            if (!hook_allows(temp, written_ + done, error)) return false;
             ssize_t n = ::copy_file_range(piece.origin.fd, &from, fd_, nullptr,
                                           std::min(piece.bytes.size() - done, kWriteChunk), 0);
             if (n < 0 && errno == EINTR) continue;
@@ -312,11 +314,11 @@ bool AtomicFile::prepare(const std::string& target, const std::vector<std::strin
 
 bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiece>& pieces, std::string& error) {
     if (!writer_.open(target, error)) return false;
-    // Pieces that lie in a file go file to file, joined with the next where they continue
-    // it there and in memory. Small pieces in memory (padding, small views) are gathered,
-    // so that each costs no system call.
-    // A piece of 64 KiB or more costs less as a system call of its own than copied.
-    constexpr size_t kGather = 1 << 18, kCopyAtLeast = 1 << 16, kWriteAtLeast = 1 << 16;
+    // A piece of 64 KiB or more costs less as a system call of its own than copied: one
+    // that lies in a file goes file to file, joined with the next where that continues it
+    // there and in memory; one in memory is written as it is. Smaller pieces (padding,
+    // small views) are gathered, so that each costs no system call.
+    constexpr size_t kGather = 1 << 18, kOwnCallAtLeast = 1 << 16;
     std::string gathered;
     OutputPiece run;  // file pieces in a row
     auto flush_gathered = [&] {
@@ -337,15 +339,15 @@ bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiec
             continue;
         }
         if (!flush_run()) return false;
-        if (piece.origin.fd >= 0 && piece.bytes.size() >= kCopyAtLeast) {
+        if (piece.origin.fd >= 0 && piece.bytes.size() >= kOwnCallAtLeast) {
             if (!flush_gathered()) return false;
             run = piece;
             continue;
         }
-        if ((gathered.size() + piece.bytes.size() > kGather || piece.bytes.size() >= kWriteAtLeast) &&
+        if ((gathered.size() + piece.bytes.size() > kGather || piece.bytes.size() >= kOwnCallAtLeast) &&
             !flush_gathered())
             return false;
-        if (piece.bytes.size() >= kWriteAtLeast) {
+        if (piece.bytes.size() >= kOwnCallAtLeast) {
             if (!writer_.write(piece.bytes, error)) return false;
         } else {
             gathered += piece.bytes;

@@ -21,10 +21,7 @@ public:
         // Small files are read as they are used: mapping one costs more than reading it.
         if (size_ >= kMapAtLeast) map_ = MappedFile::map(fd_, size_, path);
     }
-    ~FileSource() override {
-        map_.reset();  // the mapping first: a view of it must not outlive the file's slot
-        ::close(fd_);
-    }
+    ~FileSource() override { ::close(fd_); }  // the mapping keeps the file open for itself
     FileSource(const FileSource&) = delete;
     FileSource& operator=(const FileSource&) = delete;
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -328,8 +327,8 @@ private:
         }
         const size_t count = layout->count;
         const size_t components = static_cast<size_t>(layout->components);
-        std::vector<double> lo(components, std::numeric_limits<double>::infinity());
-        std::vector<double> hi(components, -std::numeric_limits<double>::infinity());
+        const bool bounds = wants_bounds(m);
+        Bounds range(components);
         std::string bytes(count * components * sizeof(float), '\0');
         std::vector<double> values, base_values;
         size_t skipped = 0;
@@ -343,22 +342,42 @@ private:
                 return true;
             }
             skipped += transform_values(m, base_values, values);
-            char* out = bytes.data() + first * components * sizeof(float);
-            for (size_t i = 0; i < values.size(); i += components)
-                for (size_t c = 0; c < components; ++c) {
-                    const float f = static_cast<float>(values[i + c]);
-                    std::memcpy(out + (i + c) * sizeof f, &f, sizeof f);
-                    lo[c] = std::min(lo[c], static_cast<double>(f));
-                    hi[c] = std::max(hi[c], static_cast<double>(f));
-                }
+            encode_values_into(values, 5126, false, bytes.data() + first * components * sizeof(float));
+            if (bounds) range.extend(values, [](double v) { return static_cast<double>(static_cast<float>(v)); });
         }
         warn_zero_length(m, skipped, count);
         m.type = 5126;
         m.bytes = std::move(bytes);
         m.elements = count;
-        if (wants_bounds(m) && count > 0) set_bounds(m, lo, hi);
+        if (bounds && count > 0) range.set(m);
         return true;
     }
+
+    // Accessor min/max, per component, of the values as the buffer holds them (glTF 2.0
+    // §5.1.1: the float32 value, or the integer code), gathered over one or more ranges.
+    struct Bounds {
+        explicit Bounds(size_t components)
+            : lo(components, std::numeric_limits<double>::infinity()),
+              hi(components, -std::numeric_limits<double>::infinity()) {}
+        template <typename Stored>
+        void extend(const std::vector<double>& values, Stored stored) {
+            for (size_t i = 0; i < values.size(); i += lo.size())
+                for (size_t c = 0; c < lo.size(); ++c) {
+                    const double v = stored(values[i + c]);
+                    lo[c] = std::min(lo[c], v);
+                    hi[c] = std::max(hi[c], v);
+                }
+        }
+        void set(Made& m) const {
+            m.min = json::array();
+            m.max = json::array();
+            for (size_t c = 0; c < lo.size(); ++c) {
+                m.min.push_back(lo[c] + 0.0);
+                m.max.push_back(hi[c] + 0.0);
+            }
+        }
+        std::vector<double> lo, hi;
+    };
 
     // The first element of `values` (rows of `components`) holding NaN or infinity. Such
     // values cannot be transformed into anything meaningful, nor bounded by min/max: the
@@ -400,15 +419,6 @@ private:
         const json& source = std::as_const(doc_.json)["accessors"][m.source];
         return m.role == Role::position || m.role == Role::position_delta || source.contains("min") ||
                source.contains("max");
-    }
-
-    static void set_bounds(Made& m, const std::vector<double>& lo, const std::vector<double>& hi) {
-        m.min = json::array();
-        m.max = json::array();
-        for (size_t c = 0; c < lo.size(); ++c) {
-            m.min.push_back(lo[c] + 0.0);
-            m.max.push_back(hi[c] + 0.0);
-        }
     }
 
     void make_attribute(Made& m) {
@@ -462,16 +472,9 @@ private:
         }
         m.elements = data.count;
         if (bounds && data.count > 0) {
-            const size_t components = static_cast<size_t>(data.components);
-            std::vector<double> lo(components, std::numeric_limits<double>::infinity());
-            std::vector<double> hi(components, -std::numeric_limits<double>::infinity());
-            for (size_t i = 0; i < data.values.size(); i += components)
-                for (size_t c = 0; c < components; ++c) {
-                    const double v = buffer_value(data.values[i + c], m.type, normalized);
-                    lo[c] = std::min(lo[c], v);
-                    hi[c] = std::max(hi[c], v);
-                }
-            set_bounds(m, lo, hi);
+            Bounds range(static_cast<size_t>(data.components));
+            range.extend(data.values, [&](double v) { return buffer_value(v, m.type, normalized); });
+            range.set(m);
         }
     }
 

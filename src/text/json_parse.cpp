@@ -1,8 +1,8 @@
 #include "text/json_parse.hpp"
 
 #include <charconv>
-#include <deque>
 #include <cstdint>
+#include <deque>
 #include <utility>
 
 #include "text/json_string.hpp"
@@ -99,7 +99,6 @@ private:
         auto& members = out.get_ref<json::object_t&>();
         members.reserve(pending.size());
         for (auto& [key, item] : pending) members.emplace_back(std::move(key), std::move(item));
-        pending.clear();
         return true;
     }
 

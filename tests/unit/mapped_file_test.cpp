@@ -59,6 +59,21 @@ TEST(MappedFile, LargeFilesAreViewedWhereTheyLieSmallOnesRead) {
     EXPECT_EQ(memory_source("abcdef")->view(2, 3), "cde");
 }
 
+// Reads a byte the mapping may no longer have.
+void touch(std::string_view bytes, size_t at) {
+    volatile char c = bytes[at];
+    (void)c;
+}
+
+// `statement` (forked) must end with the one line and status 3 a shrunk input gets, and
+// leave nothing in `dir` but the input.
+template <typename Statement>
+void expect_shrink_reported(const Folder& dir, Statement statement) {
+    EXPECT_EXIT(statement(), testing::ExitedWithCode(3),
+                "^shrt: error: .*big\\.bin: the file shrank while it was being read\n$");
+    EXPECT_EQ(dir.entries(), 1u) << "the temporary output was left behind";
+}
+
 // Another process truncating a mapped input makes the next touch of a lost page a SIGBUS:
 // the process ends with one line and status 3, and its temporary output is gone.
 TEST(MappedFileDeathTest, ShrunkInputEndsTheProcessCleanly) {
@@ -73,13 +88,10 @@ TEST(MappedFileDeathTest, ShrunkInputEndsTheProcessCleanly) {
         if (!source || !out.open((dir.path / "out.glb").string(), error) || !out.write("partial", error)) std::_Exit(9);
         const std::string_view bytes = *source->view(0, source->size());
         fs::resize_file(input, 4096);
-        volatile char c = bytes[2 << 20];
-        (void)c;
+        touch(bytes, 2 << 20);
         std::_Exit(8);  // not reached
     };
-    EXPECT_EXIT(touch_after_truncation(), testing::ExitedWithCode(3),
-                "^shrt: error: .*big\\.bin: the file shrank while it was being read\n$");
-    EXPECT_EQ(dir.entries(), 1u) << "the temporary output was left behind";
+    expect_shrink_reported(dir, touch_after_truncation);
 }
 
 // The same when the lost pages are being written out: a piece that lies in the input is
@@ -100,9 +112,7 @@ TEST(MappedFileDeathTest, ShrunkInputWhileWrittenOutEndsTheProcessCleanly) {
         out.prepare((dir.path / "out.glb").string(), std::vector<OutputPiece>{piece}, error);
         std::_Exit(8);  // not reached
     };
-    EXPECT_EXIT(write_after_truncation(), testing::ExitedWithCode(3),
-                "^shrt: error: .*big\\.bin: the file shrank while it was being read\n$");
-    EXPECT_EQ(dir.entries(), 1u) << "the temporary output was left behind";
+    expect_shrink_reported(dir, write_after_truncation);
 }
 
 // A SIGBUS from elsewhere reaches the handler that was there before shrt's, and shrt's
@@ -130,8 +140,7 @@ TEST(MappedFileDeathTest, OtherBusErrorsReachTheHandlerBeforeWhichStaysSecond) {
         if (foreign_signals != 1) std::_Exit(7);
         const std::string_view bytes = *source->view(0, source->size());
         fs::resize_file(input, 4096);
-        volatile char c = bytes[1 << 20];
-        (void)c;
+        touch(bytes, 1 << 20);
         std::_Exit(8);
     };
     EXPECT_EXIT(forward_then_truncate(), testing::ExitedWithCode(3), "the file shrank while it was being read");
