@@ -78,6 +78,7 @@ add_library(shrt_report STATIC
   report/inspect_output.cpp
   report/lint_output.cpp
   report/transform_report.cpp
+  ops/bake_document.cpp
   ops/bake_plan.cpp
   ops/bake_transforms.cpp
   ops/apply_root.cpp
@@ -86,6 +87,7 @@ add_library(shrt_report STATIC
   ops/lint_checks.cpp
   ops/lint_obj.cpp
   ops/node_rewrite.cpp
+  ops/node_text_edit.cpp
   ops/rewrite_document.cpp
   ops/rewrite_nodes.cpp
   ops/rewrite_nodes_in_text.cpp

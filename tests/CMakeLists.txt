@@ -45,6 +45,7 @@ shrt_unit_test(test_gltf
   unit/accessor_read_test.cpp
   unit/apply_root_test.cpp
   unit/atomic_file_test.cpp
+  unit/bake_document_test.cpp
   unit/bake_oracle_test.cpp
   unit/bake_ranged_read_test.cpp
   unit/document_test.cpp

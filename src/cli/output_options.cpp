@@ -66,10 +66,10 @@ ContainerFormat OutputWriter::format_for(const Document& doc, const std::string&
 }
 
 int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
-                        const std::string* json_text) {
+                        const JsonAsText& given) {
     const std::string& output = output_for(args_, input);
     const ContainerFormat format = format_for(doc, input);
-    SaveResult saved = save_document(doc, output, format, json_text);
+    SaveResult saved = save_document(doc, output, format, given);
     if (!saved.ok) {
         print_error(saved.write_failed ? "" : input, saved.error);
         return saved.write_failed ? exit_write_failed : exit_bad_input;

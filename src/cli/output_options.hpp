@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gltf/document.hpp"
+#include "gltf/save_document.hpp"
 #include "text/depfile.hpp"
 
 namespace shrt {
@@ -42,9 +43,9 @@ public:
     explicit OutputWriter(const OutputArgs& args) : args_(args) {}
     // Saves `doc` for `input` (format by --output-format, else -o's extension, else the
     // input's); prints any error and returns the exit status.
-    // `json_text`: the document's JSON as text, as save_document takes it.
+    // `given`: JSON as text, as save_document takes it.
     int write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
-              const std::string* json_text = nullptr);
+              const JsonAsText& given = {});
     // The container `input`'s output is written in.
     ContainerFormat format_for(const Document& doc, const std::string& input) const;
     // Records an output written some other way.

@@ -3,6 +3,7 @@
 
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
@@ -11,7 +12,7 @@
 #include "cli/input_options.hpp"
 #include "cli/output_options.hpp"
 #include "cli/parallel_files.hpp"
-#include "ops/bake_transforms.hpp"
+#include "ops/bake_document.hpp"
 #include "report/bake_report.hpp"
 #include "text/json_text.hpp"
 
@@ -33,8 +34,10 @@ struct BakeArgs {
 int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& options, json& report,
              OutputWriter& outputs) {
     std::string error;
-    std::optional<Document> doc = load_document(input, resolve_input(args.input), error);
-    if (!doc) {
+    std::optional<UnparsedDocument> loaded = load_unparsed_document(input, resolve_input(args.input), error);
+    std::optional<BakeInput> read;
+    if (loaded) read = read_for_bake(*loaded, error);
+    if (!read) {
         print_error(input, error);
         BakeResult failed;
         failed.ok = false;
@@ -42,13 +45,16 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
         report.push_back(bake_file_json(input, output_for(args.output, input), failed));
         return exit_bad_input;
     }
-    std::vector<std::string> inputs = inputs_of(*doc, input);
-    BakeResult r = bake_transforms(*doc, options);
+    std::vector<std::string> inputs = inputs_of(loaded->doc, input);
+    DocumentBake baked = bake_document(*loaded, *read, options);
+    const BakeResult& r = baked.result;
     report.push_back(bake_file_json(input, output_for(args.output, input), r));
     print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);
     if (!r.ok) return exit_bad_input;
-    int status = outputs.write(*doc, input, std::move(inputs));
-    free_later_value(std::move(*doc));
+    JsonAsText given;
+    if (baked.nodes_text) given.members.push_back({"nodes", *baked.nodes_text});
+    int status = outputs.write(loaded->doc, input, std::move(inputs), given);
+    free_later_value(std::make_tuple(std::move(*loaded), std::move(*read), std::move(baked)));
     return status;
 }
 

@@ -143,6 +143,14 @@ std::string_view container_name(ContainerFormat format) { return format == Conta
 
 namespace {
 
+std::shared_ptr<ByteSource> open_input(const std::string& path, std::filesystem::path& dir, std::string& error) {
+    dir = path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
+    if (dir.empty()) dir = ".";
+    return path == "-" ? read_stdin_source(error) : open_file_source(path, error);
+}
+
+}  // namespace
+
 std::optional<UnparsedDocument> load_unparsed_from(std::shared_ptr<ByteSource> source, std::string name,
                                                    std::filesystem::path base_dir, const LoadOptions& options,
                                                    std::string& error) {
@@ -155,14 +163,6 @@ std::optional<UnparsedDocument> load_unparsed_from(std::shared_ptr<ByteSource> s
     doc.source = std::move(source);
     return out;
 }
-
-std::shared_ptr<ByteSource> open_input(const std::string& path, std::filesystem::path& dir, std::string& error) {
-    dir = path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
-    if (dir.empty()) dir = ".";
-    return path == "-" ? read_stdin_source(error) : open_file_source(path, error);
-}
-
-}  // namespace
 
 std::optional<Document> load_document_from(std::shared_ptr<ByteSource> source, std::string name,
                                            std::filesystem::path base_dir, const LoadOptions& options,

@@ -57,6 +57,9 @@ struct UnparsedDocument {
 };
 std::optional<UnparsedDocument> load_unparsed_document(const std::string& path, const LoadOptions& options,
                                                        std::string& error);
+std::optional<UnparsedDocument> load_unparsed_from(std::shared_ptr<ByteSource> source, std::string name,
+                                                   std::filesystem::path base_dir, const LoadOptions& options,
+                                                   std::string& error);
 
 std::string_view container_name(ContainerFormat format);
 

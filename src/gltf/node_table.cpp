@@ -86,6 +86,14 @@ NodeTable node_table_from_json(const json& doc) {
                 auto name = node.find("name");
                 if (name != node.end() && name->is_string()) r.name = name->get<std::string>();
                 r.children = read_indices(node, "children", table);
+                if (auto mesh = node.find("mesh"); mesh != node.end()) {
+                    r.mesh.shape = mesh->is_number_unsigned() ? IndexMember::Shape::index : IndexMember::Shape::other;
+                    if (mesh->is_number_unsigned()) r.mesh.index = mesh->get<uint64_t>();
+                }
+                r.has_skin = node.contains("skin");
+                r.has_camera = node.contains("camera");
+                if (auto ext = node.find("extensions"); ext != node.end() && ext->is_object())
+                    for (auto it = ext->begin(); it != ext->end(); ++it) r.extensions.push_back(it.key());
             }
             table.nodes.push_back(std::move(r));
         }

@@ -1,5 +1,6 @@
 // The parts of a glTF document that place its nodes, as plain values: each node's name,
-// children and transform members, and each scene's root list. Built from a parsed
+// children and transform members, what it draws or carries (mesh, skin, camera,
+// extensions: what decides whether bake may clear it), and each scene's root list. Built from a parsed
 // document (node_table_from_json), or straight from the JSON text (scan_node_table), which
 // is how inspect reads 100,000 nodes without a document tree. Members are kept as found,
 // right or wrong, so that the checks that read them (node_graph, node_transform) say the
@@ -47,6 +48,14 @@ struct IndexList {
     friend bool operator==(const IndexList&, const IndexList&) = default;
 };
 
+// A member that must be one index (mesh): an unsigned integer as the parser reads one.
+struct IndexMember {
+    enum class Shape : uint8_t { absent, index, other };  // other: any other value
+    Shape shape = Shape::absent;
+    uint64_t index = 0;
+    friend bool operator==(const IndexMember&, const IndexMember&) = default;
+};
+
 struct NodeRecord {
     bool is_object = false;
     std::optional<std::string> name;  // when a string
@@ -55,6 +64,9 @@ struct NodeRecord {
     NumberMember<3> translation;
     NumberMember<4> rotation;
     NumberMember<3> scale;
+    IndexMember mesh;
+    bool has_skin = false, has_camera = false;  // the member is there, whatever its value
+    std::vector<std::string> extensions;        // the keys of "extensions" when an object
     friend bool operator==(const NodeRecord&, const NodeRecord&) = default;
 };
 

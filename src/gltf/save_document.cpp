@@ -155,8 +155,9 @@ bool container_keeps_json(const Document& doc, ContainerFormat format) {
 }
 
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const std::string* json_text) {
+                         const JsonAsText& given) {
     SaveResult r;
+    const std::string* json_text = given.whole;
     const bool to_stdout = output == "-";
     fs::path out_path(output);
     fs::path out_dir = to_stdout || out_path.parent_path().empty() ? fs::path(".") : out_path.parent_path();
@@ -187,10 +188,11 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     json out = json::object();
     for (const char* key : {"buffers", "bufferViews"})
         if (auto it = doc.json.find(key); !as_it_is && it != doc.json.end()) out[key] = *it;
-    auto replaced = [&out, as_it_is] {
+    auto replaced = [&out, &given, as_it_is] {
         JsonReplacements r;
+        for (const auto& [key, text] : given.members) r.push_back({key, nullptr, text});
         if (as_it_is) return r;
-        for (const char* key : {"buffers", "bufferViews"}) r.push_back({key, out.contains(key) ? &out[key] : nullptr});
+        for (const char* key : {"buffers", "bufferViews"}) r.push_back({key, out.contains(key) ? &out[key] : nullptr, {}});
         return r;
     };
 

@@ -11,6 +11,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "gltf/document.hpp"
@@ -24,11 +26,19 @@ struct SaveResult {
     std::vector<std::string> written;  // every file written, the document last
 };
 
-// `json_text`, when given, is the document's JSON as text (an edited input, whose members
-// other than buffers, bufferViews and images doc.json need not hold), written as it is:
-// only for a container that keeps the JSON as it is (container_keeps_json); any other fails.
+// JSON given as text rather than held in doc.json:
+// - `whole`: the document's JSON (an edited input, whose members other than buffers,
+//   bufferViews and images doc.json need not hold), written as it is: only for a container
+//   that keeps the JSON as it is (container_keeps_json); any other fails;
+// - `members`: top-level members written as this text in place of doc.json's value, a
+//   placeholder (bake's edited "nodes").
+struct JsonAsText {
+    const std::string* whole = nullptr;
+    std::vector<std::pair<std::string, std::string_view>> members;
+};
+
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const std::string* json_text = nullptr);
+                         const JsonAsText& given = {});
 
 // True when writing `doc` as `format` leaves its JSON as it is: no buffers merged into a
 // GLB's BIN chunk, and no BIN chunk moved to a .bin file beside a .gltf.

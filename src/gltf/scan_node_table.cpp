@@ -199,6 +199,20 @@ private:
                     numbers(r.rotation);
                 } else if (key == "scale") {
                     numbers(r.scale);
+                } else if (key == "mesh") {
+                    r.mesh = index_member();
+                } else if (key == "skin" || key == "camera") {
+                    (key == "skin" ? r.has_skin : r.has_camera) = true;
+                    skip(3);
+                } else if (key == "extensions") {
+                    r.extensions.clear();
+                    if (peek() != '{') return skip(3);
+                    // A repeated key stays where it first was, as in nlohmann's tree.
+                    object([&](std::string_view name) {
+                        if (std::find(r.extensions.begin(), r.extensions.end(), name) == r.extensions.end())
+                            r.extensions.emplace_back(name);
+                        skip(4);
+                    });
                 } else {
                     skip(3);
                 }
@@ -236,6 +250,23 @@ private:
         });
         list.end = static_cast<uint32_t>(table.items.size());
         return list;
+    }
+
+    // An unsigned integer as nlohmann reads one: digits only ("-0" is a signed integer
+    // there), within 64 bits (past them it is a float).
+    IndexMember index_member() {
+        IndexMember m;
+        m.shape = IndexMember::Shape::other;
+        const char* start = p_;
+        if (!number()) {
+            skip(3);
+            return m;
+        }
+        in_range(start, p_);
+        if (std::find_if(start, p_, [](char c) { return c < '0' || c > '9'; }) != p_) return m;
+        if (auto [ptr, ec] = std::from_chars(start, p_, m.index); ec == std::errc() && ptr == p_)
+            m.shape = IndexMember::Shape::index;
+        return m;
     }
 
     template <size_t N>
@@ -395,11 +426,19 @@ std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& sp
     }
 }
 
-bool parse_top_level_members(std::string_view text, const NodeSpans& spans, std::initializer_list<std::string_view> keys,
-                             nlohmann::ordered_json& out) {
+namespace {
+
+// The top-level members for which `parse(key)` holds, parsed into `out`; null for the others
+// when `placeholders`.
+template <class Parse>
+bool parse_members(std::string_view text, const NodeSpans& spans, Parse&& parse, bool placeholders,
+                   nlohmann::ordered_json& out) {
     out = nlohmann::ordered_json::object();
     for (const MemberSpan& m : spans.top_level) {
-        if (std::find(keys.begin(), keys.end(), m.key) == keys.end()) continue;
+        if (!parse(m.key)) {
+            if (placeholders) out[std::string(m.key)] = nullptr;
+            continue;
+        }
         std::string_view value = text.substr(m.value.begin, m.value.end - m.value.begin);
         std::optional<nlohmann::ordered_json> parsed = parse_json_quickly(value);
         if (!parsed) parsed = nlohmann::ordered_json::parse(value, nullptr, false);
@@ -407,6 +446,20 @@ bool parse_top_level_members(std::string_view text, const NodeSpans& spans, std:
         out[std::string(m.key)] = std::move(*parsed);
     }
     return true;
+}
+
+}  // namespace
+
+bool parse_top_level_members(std::string_view text, const NodeSpans& spans, std::initializer_list<std::string_view> keys,
+                             nlohmann::ordered_json& out) {
+    return parse_members(
+        text, spans, [&](std::string_view key) { return std::find(keys.begin(), keys.end(), key) != keys.end(); }, false,
+        out);
+}
+
+bool parse_top_level_members_but(std::string_view text, const NodeSpans& spans, std::string_view left_out,
+                                 nlohmann::ordered_json& out) {
+    return parse_members(text, spans, [&](std::string_view key) { return key != left_out; }, true, out);
 }
 
 }  // namespace shrt

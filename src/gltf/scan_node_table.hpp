@@ -54,4 +54,9 @@ std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& sp
 bool parse_top_level_members(std::string_view text, const NodeSpans& spans, std::initializer_list<std::string_view> keys,
                              nlohmann::ordered_json& out);
 
+// Every member of the document but `left_out`, which holds null in its place (for what
+// works on the tree but for that member, which it handles as text: bake's nodes).
+bool parse_top_level_members_but(std::string_view text, const NodeSpans& spans, std::string_view left_out,
+                                 nlohmann::ordered_json& out);
+
 }  // namespace shrt

@@ -16,36 +16,34 @@ bool is_affine(const mat4& m) {
 }
 
 // Reasons a node's world transform must stay, from the node itself.
-std::vector<std::string> own_reasons(const json& node, bool joint) {
+std::vector<std::string> own_reasons(const NodeRecord& node, bool joint) {
     std::vector<std::string> out;
     if (joint) out.push_back("skin joint");
-    if (node.contains("skin")) out.push_back("skinned mesh");
-    if (node.contains("camera")) out.push_back("camera");
-    auto ext = node.find("extensions");
-    if (ext != node.end() && ext->is_object())
-        for (auto it = ext->begin(); it != ext->end(); ++it) {
-            if (it.key() == "KHR_lights_punctual")
-                out.push_back("light");
-            else if (it.key() == "EXT_mesh_gpu_instancing")
-                out.push_back("GPU instancing");
-            else
-                out.push_back("extension " + it.key());
-        }
+    if (node.has_skin) out.push_back("skinned mesh");
+    if (node.has_camera) out.push_back("camera");
+    for (const std::string& key : node.extensions) {
+        if (key == "KHR_lights_punctual")
+            out.push_back("light");
+        else if (key == "EXT_mesh_gpu_instancing")
+            out.push_back("GPU instancing");
+        else
+            out.push_back("extension " + key);
+    }
     return out;
 }
 
 }  // namespace
 
-BakePlan plan_bake(const json& doc, const NodeGraph& graph, const std::vector<int>& scenes) {
+BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& graph, const std::vector<int>& scenes) {
     BakePlan plan;
-    const size_t count = node_count(doc);
+    const std::vector<NodeRecord>& nodes = table.nodes;
+    const size_t count = nodes.size();
     plan.nodes.resize(count);
     if (!graph.problems.empty()) {
         plan.errors = graph.problems;
         return plan;
     }
     static const json no_nodes = json::array();
-    const json& nodes = count ? doc["nodes"] : no_nodes;
 
     std::vector<bool> scene_root(count, false);
     const json* scene_list = doc.contains("scenes") && doc["scenes"].is_array() ? &doc["scenes"] : nullptr;
@@ -72,9 +70,9 @@ BakePlan plan_bake(const json& doc, const NodeGraph& graph, const std::vector<in
     std::vector<NodeTransform> given(count);
     for (size_t i = 0; i < count; ++i) {
         std::string error;
-        std::optional<NodeTransform> t = nodes[i].is_object() ? read_node_transform(nodes[i], error) : std::nullopt;
+        std::optional<NodeTransform> t = nodes[i].is_object ? read_node_transform(nodes[i], error) : std::nullopt;
         if (!t) {
-            plan.errors.push_back("nodes[" + std::to_string(i) + "]" + (nodes[i].is_object() ? "." + error : ": not an object"));
+            plan.errors.push_back("nodes[" + std::to_string(i) + "]" + (nodes[i].is_object ? "." + error : ": not an object"));
             continue;
         }
         given[i] = *t;
@@ -103,7 +101,8 @@ BakePlan plan_bake(const json& doc, const NodeGraph& graph, const std::vector<in
         } else {
             b.reasons = own_reasons(nodes[i], joints.count(i) > 0);
             if (animated_child[i] >= 0)
-                b.reasons.push_back("parent of animated " + node_label(animated_child[i], nodes[animated_child[i]], LabelStyle::prose));
+                b.reasons.push_back("parent of animated " +
+                                    node_label(animated_child[i], nodes[animated_child[i]].name, LabelStyle::prose));
             if (!is_finite(e))
                 b.reasons.push_back("non-finite transform");
             else if (!is_affine(e))
@@ -115,10 +114,11 @@ BakePlan plan_bake(const json& doc, const NodeGraph& graph, const std::vector<in
             } else {
                 b.role = BakeRole::cleared;
                 b.rewrite_local = has_transform;
-                if (nodes[i].contains("mesh") && e != mat4(1.0)) b.mesh = e;
-                if (auto children = nodes[i].find("children"); children != nodes[i].end() && children->is_array())
-                    for (const json& c : *children)
-                        if (c.is_number_unsigned() && c.get<size_t>() < count) pushed[c.get<size_t>()] = e;
+                if (nodes[i].mesh.shape != IndexMember::Shape::absent && e != mat4(1.0)) b.mesh = e;
+                const IndexList& children = nodes[i].children;
+                if (children.shape == IndexList::Shape::items)
+                    for (uint32_t k = children.begin; k < children.end; ++k)
+                        if (const int64_t c = table.items[k]; c >= 0 && static_cast<uint64_t>(c) < count) pushed[c] = e;
             }
         }
     }

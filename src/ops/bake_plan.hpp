@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf/node_graph.hpp"
+#include "gltf/node_table.hpp"
 #include "math/types.hpp"
 
 namespace shrt {
@@ -37,7 +38,10 @@ struct BakePlan {
     std::vector<std::string> errors;  // with JSON paths; bake refuses the file then
 };
 
-// `scenes`: indices of the scenes to bake.
-BakePlan plan_bake(const nlohmann::ordered_json& doc, const NodeGraph& graph, const std::vector<int>& scenes);
+// `doc` gives the scenes, animations and skins (its nodes, if any, are not read), `table`
+// and `graph` the nodes (node_table_from_json or scan_node_table); `scenes`: indices of
+// the scenes to bake.
+BakePlan plan_bake(const nlohmann::ordered_json& doc, const NodeTable& table, const NodeGraph& graph,
+                   const std::vector<int>& scenes);
 
 }  // namespace shrt

@@ -587,8 +587,10 @@ bool uses_compressed_data(const json& doc) {
 
 }  // namespace
 
-BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
+BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOptions& options,
+                           std::vector<NodeChange>& changes) {
     BakeResult r;
+    changes.clear();
     json& j = doc.json;
     std::string error;
     r.scenes = scenes_to_bake(j, options, error);
@@ -597,8 +599,8 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
         r.errors.push_back(error);
         return r;
     }
-    const NodeGraph graph = build_node_graph(j);
-    BakePlan plan = plan_bake(j, graph, r.scenes);
+    const NodeGraph graph = build_node_graph(table);
+    BakePlan plan = plan_bake(j, table, graph, r.scenes);
     if (!plan.errors.empty()) {
         r.ok = false;
         r.errors = std::move(plan.errors);
@@ -608,19 +610,17 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
     // Which transform each mesh is drawn under: nullopt where it stays as it is.
     const size_t mesh_count = j.contains("meshes") && j["meshes"].is_array() ? j["meshes"].size() : 0;
     std::vector<std::vector<std::pair<size_t, std::optional<mat4>>>> uses(mesh_count);
+    std::vector<std::optional<size_t>> new_mesh(plan.nodes.size());
     bool any_data = false;
-    // j["nodes"] once a loop, not once a node: a lookup among the document's members.
-    // Looked up again after members are added to the document (which moves them).
-    const json* nodes = plan.nodes.empty() ? nullptr : &j["nodes"];
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
-        const json& node = (*nodes)[i];
-        if (!node.contains("mesh")) continue;
-        if (!node["mesh"].is_number_unsigned() || node["mesh"].get<uint64_t>() >= mesh_count) {
+        const IndexMember& mesh = table.nodes[i].mesh;
+        if (mesh.shape == IndexMember::Shape::absent) continue;
+        if (mesh.shape != IndexMember::Shape::index || mesh.index >= mesh_count) {
             r.ok = false;
             r.errors.push_back("nodes[" + std::to_string(i) + "].mesh: not a mesh index");
             continue;
         }
-        const size_t m = node["mesh"].get<size_t>();
+        const size_t m = mesh.index;
         if (!j["meshes"][m].is_object() || !j["meshes"][m].contains("primitives") ||
             !j["meshes"][m]["primitives"].is_array()) {
             r.ok = false;
@@ -650,7 +650,6 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
         };
         std::vector<Work> work;
         json& meshes = j["meshes"];
-        json& mesh_users = j["nodes"];
         for (size_t m = 0; m < mesh_count; ++m) {
             // The users of each distinct transform (a transform group), in order of first use.
             std::map<size_t, size_t> slot;  // group → place in `distinct`
@@ -672,10 +671,11 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
                     meshes.push_back(meshes[m]);
                     target = meshes.size() - 1;
                     ++r.meshes_added;
+                    for (size_t node : users) new_mesh[node] = target;
                 }
                 original_taken = true;
-                for (size_t node : users) mesh_users[node]["mesh"] = target;
-                const std::string user = node_label(static_cast<int>(users[0]), mesh_users[users[0]], LabelStyle::prose);
+                const std::string user =
+                    node_label(static_cast<int>(users[0]), table.nodes[users[0]].name, LabelStyle::prose);
                 work.push_back({target, m, group, user});
             }
         }
@@ -702,18 +702,34 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
             if (j[array].empty()) j.erase(array);
     }
 
-    json* final_nodes = plan.nodes.empty() ? nullptr : &j["nodes"];
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
         const NodeBake& b = plan.nodes[i];
-        json& node = (*final_nodes)[i];
-        if (b.role == BakeRole::cleared && b.rewrite_local) {
-            clear_transform(node);
-            ++r.nodes_cleared;
-        } else if (b.role == BakeRole::absorbed && b.rewrite_local) {
-            node = with_transform(std::move(node), b.local == mat4(1.0) ? json::object() : json{{"matrix", matrix_json(b.local)}});
-        }
+        NodeChange change{i, new_mesh[i], NodeChange::Transform::same, b.local};
+        if (b.rewrite_local && (b.role == BakeRole::cleared || (b.role == BakeRole::absorbed && b.local == mat4(1.0))))
+            change.transform = NodeChange::Transform::cleared;
+        else if (b.rewrite_local && b.role == BakeRole::absorbed)
+            change.transform = NodeChange::Transform::matrix;
+        if (b.role == BakeRole::cleared && b.rewrite_local) ++r.nodes_cleared;
         if ((b.role == BakeRole::kept || b.role == BakeRole::absorbed) && b.local != mat4(1.0))
-            r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), node, LabelStyle::prose), b.reasons});
+            r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), table.nodes[i].name, LabelStyle::prose),
+                              b.reasons});
+        if (change.mesh || change.transform != NodeChange::Transform::same) changes.push_back(change);
+    }
+    return r;
+}
+
+BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
+    std::vector<NodeChange> changes;
+    BakeResult r = bake_transforms(doc, node_table_from_json(doc.json), options, changes);
+    if (changes.empty()) return r;
+    json& nodes = doc.json["nodes"];
+    for (const NodeChange& c : changes) {
+        json& node = nodes[c.node];
+        if (c.mesh) node["mesh"] = *c.mesh;
+        if (c.transform == NodeChange::Transform::cleared)
+            clear_transform(node);
+        else if (c.transform == NodeChange::Transform::matrix)
+            node = with_transform(std::move(node), json{{"matrix", matrix_json(c.matrix)}});
     }
     return r;
 }

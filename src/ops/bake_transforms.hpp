@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "gltf/document.hpp"
+#include "gltf/node_table.hpp"
+#include "math/types.hpp"
 
 namespace shrt {
 
@@ -45,5 +47,20 @@ struct BakeResult {
 };
 
 BakeResult bake_transforms(Document& doc, const BakeOptions& options);
+
+// What the bake changes in a node: its mesh (a copy of the one it drew) and its transform
+// members (removed, or replaced by `matrix`).
+struct NodeChange {
+    size_t node = 0;
+    std::optional<size_t> mesh;
+    enum class Transform { same, cleared, matrix } transform = Transform::same;
+    mat4 matrix{1.0};
+};
+
+// The same for a document whose nodes are read from `table` (node_table_from_json or
+// scan_node_table) and written by the caller: doc.json's "nodes", if any, is neither read
+// nor changed, and what must change in each node goes to `changes`, in node order.
+BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOptions& options,
+                           std::vector<NodeChange>& changes);
 
 }  // namespace shrt

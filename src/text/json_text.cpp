@@ -60,14 +60,10 @@ void write_array(std::string& out, const json& v, const Style& style, int depth)
     out += ']';
 }
 
-const json* replacement(const JsonReplacements* replaced, const std::string& key, bool& found) {
-    found = false;
+const JsonReplacement* replacement(const JsonReplacements* replaced, const std::string& key) {
     if (!replaced) return nullptr;
-    for (const auto& [name, value] : *replaced)
-        if (name == key) {
-            found = true;
-            return value;
-        }
+    for (const JsonReplacement& r : *replaced)
+        if (r.key == key) return &r;
     return nullptr;
 }
 
@@ -76,25 +72,29 @@ void write_object(std::string& out, const json& v, const Style& style, int depth
     const int indent = style.indent;
     out += '{';
     bool first = true;
-    auto member = [&](const std::string& key, const json& value) {
+    auto key = [&](const std::string& name) {
         if (!first) out += ',';
         if (indent >= 0) newline(out, indent, depth + 1);
-        append_json_string(out, key);
+        append_json_string(out, name);
         out += indent >= 0 ? ": " : ":";
-        write(out, value, style, depth + 1);
         first = false;
     };
+    auto member = [&](const std::string& name, const JsonReplacement* instead, const json* value) {
+        if (instead && instead->text) {
+            key(name);
+            out += *instead->text;
+        } else if (value) {
+            key(name);
+            write(out, *value, style, depth + 1);
+        }
+    };
     for (auto it = v.begin(); it != v.end(); ++it) {
-        bool found;
-        const json* instead = replacement(replaced, it.key(), found);
-        if (!found)
-            member(it.key(), it.value());
-        else if (instead)
-            member(it.key(), *instead);
+        const JsonReplacement* instead = replacement(replaced, it.key());
+        member(it.key(), instead, instead ? instead->value : &it.value());
     }
     if (replaced)
-        for (const auto& [name, value] : *replaced)
-            if (value && !v.contains(name)) member(name, *value);
+        for (const JsonReplacement& r : *replaced)
+            if (!v.contains(r.key)) member(r.key, &r, r.value);
     if (indent >= 0 && !first) newline(out, indent, depth);
     out += '}';
 }

@@ -5,7 +5,9 @@
 // std::to_chars is (tests/unit/json_text_test.cpp shows both).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -22,10 +24,15 @@ enum class JsonZero { unsigned_zero, keep_sign };
 std::string dump_json(const nlohmann::ordered_json& value, int indent = -1, JsonZero zero = JsonZero::unsigned_zero);
 
 // The same for an object with some of its members replaced: each member named in
-// `replaced` is written as the value given there (left out for null; added at the end
-// when the object lacks it). A writer changes a few members of a large document this
-// way without copying it.
-using JsonReplacements = std::vector<std::pair<std::string, const nlohmann::ordered_json*>>;
+// `replaced` is written as the value given there, or as its JSON text when that is given
+// (left out when neither is; added at the end when the object lacks it). A writer changes
+// a few members of a large document this way without copying it.
+struct JsonReplacement {
+    std::string key;
+    const nlohmann::ordered_json* value = nullptr;
+    std::optional<std::string_view> text;  // written as it is, instead of `value`
+};
+using JsonReplacements = std::vector<JsonReplacement>;
 std::string dump_json(const nlohmann::ordered_json& object, const JsonReplacements& replaced, int indent, JsonZero zero);
 
 }  // namespace shrt

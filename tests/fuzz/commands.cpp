@@ -1,7 +1,7 @@
 // Fuzz target: the fuzzed asset through inspect, lint, rewrite and bake as the commands run
 // them, outputs rendered as the commands print them, and the rewritten and baked documents
 // saved (.glb and .gltf) into the scratch folder; rewrite on the text agrees with rewrite
-// on the tree. The asset's size picks the options, so that every option set is reached
+// on the tree, and so does bake. The asset's size picks the options, so that every option set is reached
 // without a header that would spoil the seeds.
 #include <cstddef>
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include "gltf/node_table.hpp"
 #include "gltf/save_document.hpp"
 #include "gltf/scan_node_table.hpp"
+#include "ops/bake_document.hpp"
 #include "ops/bake_transforms.hpp"
 #include "ops/lint_checks.hpp"
 #include "ops/rewrite_nodes.hpp"
@@ -55,6 +56,34 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
     if (tree.ok && nlohmann::ordered_json::parse(t->text, nullptr, false) !=
                        nlohmann::ordered_json::parse(dump_json(rewritten, -1, JsonZero::keep_sign), nullptr, false))
         fuzz::invariant_failed("the text rewrite makes another document than the tree rewrite");
+}
+
+// The text path of bake (ops/bake_document) says and makes what the tree path did.
+void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& options, const BakeResult& tree,
+                         const Document& baked) {
+    std::string error;
+    std::optional<UnparsedDocument> loaded =
+        load_unparsed_from(memory_source(fuzz::bytes_of(data, size)), "fuzz", fuzz::kNoSuchDir, LoadOptions{}, error);
+    if (!loaded) fuzz::invariant_failed("a loaded document cannot be loaded unparsed");
+    std::optional<BakeInput> input = read_for_bake(*loaded, error);
+    if (!input) fuzz::invariant_failed("bake's text path refuses a document the tree path reads");
+    if (!input->in_text) return;
+    DocumentBake text = bake_document(*loaded, *input, options);
+    const BakeResult& r = text.result;
+    bool same_kept = r.kept.size() == tree.kept.size();
+    for (size_t i = 0; same_kept && i < r.kept.size(); ++i)
+        same_kept = r.kept[i].node == tree.kept[i].node && r.kept[i].label == tree.kept[i].label &&
+                    r.kept[i].reasons == tree.kept[i].reasons;
+    if (r.ok != tree.ok || r.errors != tree.errors || r.warnings != tree.warnings || !same_kept ||
+        r.nodes_cleared != tree.nodes_cleared || r.meshes_added != tree.meshes_added ||
+        r.primitives_reversed != tree.primitives_reversed)
+        fuzz::invariant_failed("the text bake says something else than the tree bake");
+    if (!tree.ok) return;
+    JsonReplacements nodes;
+    if (text.nodes_text) nodes.push_back({"nodes", nullptr, *text.nodes_text});
+    if (nlohmann::ordered_json::parse(dump_json(loaded->doc.json, nodes, -1, JsonZero::keep_sign), nullptr, false) !=
+        nlohmann::ordered_json::parse(dump_json(baked.json, -1, JsonZero::keep_sign), nullptr, false))
+        fuzz::invariant_failed("the text bake makes another document than the tree bake");
 }
 
 }  // namespace
@@ -108,6 +137,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         BakeResult r = bake_transforms(doc, options);
         (void)dump_json(bake_file_json("fuzz", "baked.glb", r), 2);
         if (r.ok) save_both(doc, "baked");
+        bake_agrees_in_text(data, size, options, r, doc);
     }
     return 0;
 }

@@ -69,14 +69,26 @@ TEST(JsonText, ReplacedMembersAreWrittenInPlaceLeftOutOrAdded) {
     expected["buffers"] = buffers;
     expected.erase("bufferViews");
     expected["images"] = images;
-    const JsonReplacements replaced = {{"buffers", &buffers}, {"bufferViews", nullptr}, {"images", &images},
-                                       {"absent", nullptr}};
+    const JsonReplacements replaced = {{"buffers", &buffers, {}}, {"bufferViews", nullptr, {}}, {"images", &images, {}},
+                                       {"absent", nullptr, {}}};
     for (int indent : {-1, 2})
         EXPECT_EQ(dump_json(doc, replaced, indent, JsonZero::keep_sign), dump_json(expected, indent, JsonZero::keep_sign))
             << indent;
-    const JsonReplacements everything = {{"asset", nullptr}, {"buffers", nullptr}, {"nodes", nullptr},
-                                         {"bufferViews", nullptr}};
+    const JsonReplacements everything = {{"asset", nullptr, {}}, {"buffers", nullptr, {}}, {"nodes", nullptr, {}},
+                                         {"bufferViews", nullptr, {}}};
     EXPECT_EQ(dump_json(doc, everything, 2, JsonZero::keep_sign), "{}");
+}
+
+// A member given as text is written as it is, in the member's place or, when the object
+// lacks it, at the end; its value in the object is not read.
+TEST(JsonText, MembersGivenAsTextAreWrittenAsTheyAre) {
+    const json doc = json::parse(R"({"asset":{"version":"2.0"},"nodes":null,"scene":0})");
+    const JsonReplacements nodes = {{"nodes", nullptr, "[ {\"mesh\" : 1.50} ]"}, {"extras", nullptr, "{}"}};
+    EXPECT_EQ(dump_json(doc, nodes, -1, JsonZero::keep_sign),
+              R"({"asset":{"version":"2.0"},"nodes":[ {"mesh" : 1.50} ],"scene":0,"extras":{}})");
+    EXPECT_EQ(dump_json(doc, nodes, 2, JsonZero::keep_sign),
+              "{\n  \"asset\": {\n    \"version\": \"2.0\"\n  },\n  \"nodes\": [ {\"mesh\" : 1.50} ],\n  \"scene\": 0,\n"
+              "  \"extras\": {}\n}");
 }
 
 }  // namespace

@@ -4,10 +4,6 @@
 // writes of the tree's result.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include "gltf/scan_node_table.hpp"
 #include "math/compose.hpp"
 #include "ops/rewrite_nodes.hpp"
@@ -328,17 +324,12 @@ TEST(RewriteNodesInText, ExtrasAndMatricesInAnIndentedFile) {
 }
 
 TEST(RewriteNodesInText, AgreesWithTheTreeOnEveryTestScene) {
-    size_t scenes = 0;
-    for (const auto& entry : std::filesystem::directory_iterator(SHRT_TEST_DATA_DIR)) {
-        if (entry.path().extension() != ".gltf") continue;
-        std::ifstream in(entry.path(), std::ios::binary);
-        std::stringstream text;
-        text << in.rdbuf();
-        SCOPED_TRACE(entry.path().string());
-        expect_same(text.str(), options(), 2);
-        ++scenes;
+    const auto scenes = test::files_in(SHRT_TEST_DATA_DIR, ".gltf");
+    for (const auto& [path, text] : scenes) {
+        SCOPED_TRACE(path.string());
+        expect_same(text, options(), 2);
     }
-    EXPECT_GE(scenes, 8u);
+    EXPECT_GE(scenes.size(), 8u);
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ json resolved(const NodeTable& t) {
     json out = json::array();
     for (const NodeRecord& r : t.nodes)
         out.push_back({r.is_object, r.name ? json(*r.name) : json(nullptr), list(r.children), numbers(r.matrix),
-                       numbers(r.translation), numbers(r.rotation), numbers(r.scale)});
+                       numbers(r.translation), numbers(r.rotation), numbers(r.scale),
+                       {static_cast<int>(r.mesh.shape), r.mesh.index}, r.has_skin, r.has_camera, r.extensions});
     json scenes = json::array();
     for (const IndexList& s : t.scenes) scenes.push_back(list(s));
     return {{"nodes", out}, {"scenes", scenes}};
@@ -72,6 +73,13 @@ const std::vector<std::string> kScanned = {
     "{" + kAsset + R"(, "extras": {"a": [[[{"b": [true, false, null, -1.5e+10, "\u00ff"]}]]], "": {}},
         "extensionsUsed": [], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
         "nodes": [{"mesh": 0, "extras": {"matrix": "not this one"}, "extensions": {"x": {"children": "no"}}}]})",
+    // What a node draws or carries, as bake reads it: a mesh index is an unsigned integer
+    // as the parser has one ("-0" and 1.0 are not; past 64 bits is a float).
+    "{" + kAsset + R"(, "nodes": [{"mesh": 0}, {"mesh": 18446744073709551615}, {"mesh": 18446744073709551616},
+        {"mesh": -0}, {"mesh": -3}, {"mesh": 1.0}, {"mesh": 1e0}, {"mesh": "1"}, {"mesh": null}, {"mesh": [1]},
+        {"mesh": 2, "mesh": {}}, {"mesh": {}, "mesh": 7}, {"skin": null}, {"camera": 0, "skin": 1}, {"camera": {}},
+        {"extensions": {"B": 1, "A": {"x": [1]}, "B": 2, "C": 3}}, {"extensions": []}, {"extensions": {}},
+        {"extensions": {"A": 1}, "extensions": 5}, {"extensions": 5, "extensions": {"Z": null}}]})",
     R"({"asset": {"generator": "g", "version": "2.1", "extras": [1]}})",
     R"({"asset": {"version": "1.0"}})",
     R"({"asset": {"version": 2}})",
@@ -100,6 +108,9 @@ const std::vector<std::string> kDeferred = {
     "{" + kAsset + R"(, "meshes": [{"weights": [-1E+999]}], "nodes": [{"mesh": 0}]})",
     "{" + kAsset + R"(, "extras": [1)" + std::string(320, '0') + "]}",
     "{" + kAsset + R"(, "extras": [1e-400]})",
+    "{" + kAsset + R"(, "nodes": [{"mesh": 1e400}]})",
+    "{" + kAsset + R"(, "nodes": [{"mesh": 01}]})",
+    "{" + kAsset + R"(, "nodes": [{"extensions": {"A": 1e999}}]})",
     "",
     "[]",
     "{" + kAsset + "} x",

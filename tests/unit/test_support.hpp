@@ -1,14 +1,35 @@
 // Shared test helpers: seeded random transforms and exact-ish error measures.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "math/types.hpp"
 
 namespace shrt::test {
+
+// The files of `dir` whose extension is `ext` (".gltf"), path and bytes, in name order.
+inline std::vector<std::pair<std::filesystem::path, std::string>> files_in(const std::filesystem::path& dir,
+                                                                           const std::string& ext) {
+    std::vector<std::pair<std::filesystem::path, std::string>> out;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ext) continue;
+        std::ifstream in(entry.path(), std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        out.push_back({entry.path(), text.str()});
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
 
 // Every random test names its seed, so a failure can be replayed.
 inline std::string seed_note(uint64_t seed) { return "random seed " + std::to_string(seed); }

@@ -1,0 +1,84 @@
+#include "ops/bake_document.hpp"
+
+#include <algorithm>
+
+#include "gltf/node_transform.hpp"
+#include "ops/node_text_edit.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// The nodes' data references the text path leaves to the tree: GPU instancing's accessors,
+// which the bake's renumbering of accessors (remove_orphaned_data) would have to follow.
+bool has_node_data_references(const NodeTable& table) {
+    return std::any_of(table.nodes.begin(), table.nodes.end(), [](const NodeRecord& n) {
+        return std::find(n.extensions.begin(), n.extensions.end(), "EXT_mesh_gpu_instancing") != n.extensions.end();
+    });
+}
+
+const MemberSpan* top_level(const NodeSpans& spans, std::string_view key) {
+    for (const MemberSpan& m : spans.top_level)
+        if (m.key == key) return &m;
+    return nullptr;
+}
+
+// The "nodes" value of `text` with `changes` made to the nodes they name.
+std::string edited_nodes(std::string_view text, const NodeSpans& spans, const TextSpan& value,
+                         const std::vector<NodeChange>& changes) {
+    std::string out;
+    out.reserve(value.end - value.begin);
+    size_t at = value.begin;
+    for (const NodeChange& c : changes) {
+        NodeEdit edit;
+        if (c.mesh) edit.values.push_back({"mesh", std::to_string(*c.mesh)});
+        edit.transform_changed = c.transform != NodeChange::Transform::same;
+        if (c.transform == NodeChange::Transform::matrix) edit.transform.push_back({"matrix", matrix_json(c.matrix), {}});
+        out += slice(text, at, spans.nodes[c.node].begin);
+        append_node(out, text, spans, c.node, edit, -1);  // a node bake edits is never {}
+        at = spans.nodes[c.node].end;
+    }
+    out += slice(text, at, value.end);
+    return out;
+}
+
+}  // namespace
+
+std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& error, bool text_path) {
+    BakeInput input;
+    const std::string_view text = without_bom(loaded.text);
+    if (text_path) {
+        std::optional<ScannedNodes> scanned = scan_node_table(text, input.spans);
+        if (scanned && input.spans.plain) {
+            if (!check_asset_version(scanned->asset, error)) return std::nullopt;
+            if (!has_node_data_references(scanned->table) &&
+                parse_top_level_members_but(text, input.spans, "nodes", loaded.doc.json)) {
+                input.in_text = true;
+                input.table = std::move(scanned->table);
+                return input;
+            }
+        }
+        input.spans = NodeSpans{};
+    }
+    if (!parse_gltf_json(loaded.text, loaded.doc.json, error)) return std::nullopt;
+    loaded.text = std::string();
+    return input;
+}
+
+DocumentBake bake_document(UnparsedDocument& loaded, const BakeInput& input, const BakeOptions& options) {
+    DocumentBake out;
+    if (!input.in_text) {
+        out.result = bake_transforms(loaded.doc, options);
+        return out;
+    }
+    std::vector<NodeChange> changes;
+    out.result = bake_transforms(loaded.doc, input.table, options, changes);
+    if (!out.result.ok) return out;
+    const std::string_view text = without_bom(loaded.text);
+    if (const MemberSpan* nodes = top_level(input.spans, "nodes"))
+        out.nodes_text = edited_nodes(text, input.spans, nodes->value, changes);
+    return out;
+}
+
+}  // namespace shrt

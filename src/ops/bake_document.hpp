@@ -1,0 +1,41 @@
+// bake on a loaded document: on the JSON text of its nodes where it can, else on the tree
+// of the whole document. The text path parses every member but "nodes" into the tree, bakes
+// with the node table scanned from the text (bake_transforms' NodeChange list), and edits
+// the nodes where they stand (ops/node_text_edit), so that 100,000 nodes are neither
+// parsed into nor written from a tree. Both paths say and make the same: the tree path is
+// the reference the tests and the commands fuzz target hold the text path to.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "gltf/document.hpp"
+#include "gltf/node_table.hpp"
+#include "gltf/scan_node_table.hpp"
+#include "ops/bake_transforms.hpp"
+
+namespace shrt {
+
+// A document read for a bake: loaded.doc.json holds every member (the tree path), or
+// every member but "nodes", which is null there (the text path: `table` and `spans` are
+// the scanner's, of loaded.text).
+struct BakeInput {
+    bool in_text = false;
+    NodeTable table;
+    NodeSpans spans;
+};
+
+// nullopt: the text is not a glTF document (error says why, as load_document words it).
+// `text_path` false keeps to the tree.
+std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& error, bool text_path = true);
+
+struct DocumentBake {
+    BakeResult result;
+    // The text path's new "nodes" value, to be written in place of doc.json's null
+    // (save_document's JsonAsText::members).
+    std::optional<std::string> nodes_text;
+};
+
+DocumentBake bake_document(UnparsedDocument& loaded, const BakeInput& input, const BakeOptions& options);
+
+}  // namespace shrt

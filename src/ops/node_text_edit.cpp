@@ -1,0 +1,158 @@
+#include "ops/node_text_edit.hpp"
+
+#include <algorithm>
+
+#include "text/json_text.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+bool is_transform_key(std::string_view key) {
+    return key == "matrix" || key == "translation" || key == "rotation" || key == "scale";
+}
+
+bool contains(const std::vector<std::string>& keys, std::string_view key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+const std::string* replaced_value(const NodeEdit& edit, std::string_view key) {
+    for (const auto& [name, value] : edit.values)
+        if (name == key) return &value;
+    return nullptr;
+}
+
+// Not find_first_of: libstdc++'s calls memchr on the set for every character, which was
+// the better part of a 100,000-node bake's node edits.
+bool has_white_space(std::string_view text) {
+    return std::any_of(text.begin(), text.end(), [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; });
+}
+
+}  // namespace
+
+std::string_view slice(std::string_view text, size_t begin, size_t end) { return text.substr(begin, end - begin); }
+
+// The white space that starts the line `at` is on. Only the 4 KiB before `at` are looked
+// at: a one-line document (a GLB's, megabytes long) has no line start to find, and
+// searching the whole of it for every node would make a rewrite quadratic.
+std::string_view line_indent(std::string_view text, size_t at) {
+    constexpr size_t kLookBack = 4096;
+    const size_t from = at > kLookBack ? at - kLookBack : 0;
+    size_t start = at;
+    while (start > from && text[start - 1] != '\n') --start;
+    if (start > 0 && text[start - 1] != '\n') return {};  // no line start within reach
+    size_t end = start;
+    while (end < at && (text[end] == ' ' || text[end] == '\t')) ++end;
+    return slice(text, start, end);
+}
+
+// A value as dump_json writes it with `indent`, its lines after the first indented by
+// `base` (the indent of the line it starts on), as it would be in the whole document.
+std::string value_text(const json& value, int indent, std::string_view base) {
+    std::string dumped = dump_json(value, indent, JsonZero::keep_sign);
+    if (indent < 0 || base.empty()) return dumped;
+    std::string out;
+    out.reserve(dumped.size() + dumped.size() / 4);
+    for (char c : dumped) {
+        out += c;
+        if (c == '\n') out += base;
+    }
+    return out;
+}
+
+// Node `i`'s text with `edit` made: the new transform members where the first old one was
+// (at the end if it had none, as with_transform places them in a tree), "extras" in its
+// place (at the end if new), every other member as written. Members are joined by the
+// node's first separator (",\n      " in an indented file, "," in a one-line one), or for a
+// node of one member by a comma and the white space before it. New values follow the
+// node's layout: arrays spaced ([1, 2, 3]) where the member replaced was, objects across
+// lines where the node is; a node that was {} takes dump_json's with `indent`.
+void append_node(std::string& out, std::string_view text, const NodeSpans& spans, size_t i, const NodeEdit& edit,
+                 int indent) {
+    const TextSpan node = spans.nodes[i];
+    const MemberSpan* first = spans.members.data() + spans.first_member[i];
+    const MemberSpan* last = spans.members.data() + spans.first_member[i + 1];
+    std::string separator, prefix, suffix, base, colon;
+    int array_indent = indent, object_indent = indent;
+    if (first == last) {  // {}: laid out as dump_json would, one level inside the node's line
+        const std::string outer(indent < 0 ? std::string_view() : line_indent(text, node.begin));
+        base = indent < 0 ? "" : outer + std::string(indent, ' ');
+        separator = indent < 0 ? "," : ",\n" + base;
+        prefix = indent < 0 ? "{" : "{\n" + base;
+        suffix = indent < 0 ? "}" : "\n" + outer + "}";
+        colon = indent < 0 ? ":" : ": ";
+    } else {
+        separator = last - first > 1 ? std::string(slice(text, first[0].member.end, first[1].member.begin))
+                                     : "," + std::string(slice(text, node.begin + 1, first->member.begin));
+        prefix = slice(text, node.begin, first->member.begin);
+        suffix = slice(text, (last - 1)->member.end, node.end);
+        object_indent = slice(text, node.begin, node.end).find('\n') != std::string_view::npos ? 2 : -1;
+        if ((edit.extras || edit.extensions) && object_indent >= 0)
+            base = line_indent(text, first->member.begin);  // only used there
+        array_indent = -1;
+        for (const MemberSpan* m = first; m != last; ++m)
+            if (is_transform_key(m->key)) {
+                array_indent = has_white_space(slice(text, m->value.begin, m->value.end)) ? 2 : -1;
+                break;
+            }
+    }
+    auto colon_of = [&](const MemberSpan& m) { return slice(text, m.member.begin + m.key.size() + 2, m.value.begin); };
+    if (first != last) colon = colon_of(*first);
+
+    std::string body;
+    bool any = false;
+    auto member = [&](std::string_view key, std::string_view sep, std::string_view value) {
+        if (any) body += separator;
+        any = true;
+        body += '"';
+        body += key;
+        body += '"';
+        body += sep;
+        body += value;
+    };
+    auto transform = [&](std::string_view sep) {
+        for (const NewMember& t : edit.transform)
+            member(t.key, sep, t.as_written.empty() ? dump_json(t.value, array_indent, JsonZero::keep_sign) : t.as_written);
+    };
+    bool placed = false, extras_placed = false;
+    for (const MemberSpan* m = first; m != last; ++m) {
+        if (edit.transform_changed && is_transform_key(m->key)) {
+            if (!placed) transform(colon_of(*m));
+            placed = true;
+        } else if (edit.extras && m->key == "extras") {
+            member("extras", colon_of(*m), value_text(*edit.extras, object_indent, base));
+            extras_placed = true;
+        } else if (contains(edit.moved, m->key)) {
+            continue;
+        } else if (const std::string* value = replaced_value(edit, m->key)) {
+            member(m->key, colon_of(*m), *value);
+        } else if (edit.extensions && m->key == "extensions") {
+            if (!edit.extensions->is_null())
+                member("extensions", colon_of(*m), value_text(*edit.extensions, object_indent, base));
+        } else {
+            if (any) body += separator;
+            any = true;
+            body += slice(text, m->member.begin, m->member.end);
+        }
+    }
+    if (edit.transform_changed && !placed) transform(colon);
+    if (edit.child) member("children", colon, "[" + std::to_string(*edit.child) + "]");
+    if (edit.extras && !extras_placed) member("extras", colon, value_text(*edit.extras, object_indent, base));
+    if (!any) {
+        out += "{}";
+        return;
+    }
+    out += prefix;
+    out += body;
+    out += suffix;
+}
+
+// The value of node `i`'s member `key`, as written; empty when it has none.
+std::string_view member_value(std::string_view text, const NodeSpans& spans, size_t i, std::string_view key) {
+    for (uint32_t k = spans.first_member[i]; k < spans.first_member[i + 1]; ++k)
+        if (spans.members[k].key == key) return slice(text, spans.members[k].value.begin, spans.members[k].value.end);
+    return {};
+}
+
+}  // namespace shrt

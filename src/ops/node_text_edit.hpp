@@ -1,0 +1,58 @@
+// A node of a glTF document's JSON text rewritten where it stands: the members an edit
+// replaces or removes changed, every other byte of the node kept (rewrite_nodes_in_text,
+// bake_in_text).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gltf/scan_node_table.hpp"
+
+namespace shrt {
+
+// What one node becomes: new transform members in place of the old ones, and a new value
+// for "extras".
+struct NewMember {
+    std::string key;
+    nlohmann::ordered_json value;
+    std::string_view as_written;  // when not empty, written instead of `value` (a kept matrix)
+};
+struct NodeEdit {
+    bool transform_changed = false;
+    std::vector<NewMember> transform;
+    std::optional<nlohmann::ordered_json> extras;
+    // --shear split: members moved to the new child, "extensions" as it is left (null:
+    // removed), and the child's index as the node's one child.
+    std::vector<std::string> moved;
+    std::optional<nlohmann::ordered_json> extensions;
+    std::optional<size_t> child;
+    // Members whose value is replaced where it stands, by this JSON text (bake's "mesh");
+    // one the node lacks is not added.
+    std::vector<std::pair<std::string_view, std::string>> values;
+};
+
+// Appends node `i` of `text` (spans: scan_node_table's) with `edit` made. The new
+// transform members go where the first old one was (at the end if it had none), "extras"
+// in its place (at the end if new), every other member as written; see the definition for
+// how the node's layout is followed. `indent`: dump_json's, for a node that was {}.
+void append_node(std::string& out, std::string_view text, const NodeSpans& spans, size_t i, const NodeEdit& edit,
+                 int indent);
+
+// The white space that starts the line `at` is on (empty when no line start is near).
+std::string_view line_indent(std::string_view text, size_t at);
+
+// A value as dump_json writes it with `indent`, its lines after the first indented by
+// `base`, as it would be in the whole document.
+std::string value_text(const nlohmann::ordered_json& value, int indent, std::string_view base);
+
+// The value of node `i`'s member `key`, as written; empty when it has none.
+std::string_view member_value(std::string_view text, const NodeSpans& spans, size_t i, std::string_view key);
+
+std::string_view slice(std::string_view text, size_t begin, size_t end);
+
+}  // namespace shrt
