@@ -22,13 +22,16 @@ NewBufferViews::NewBufferViews(Document& doc) : doc_(doc), buffer_(array_member(
 
 size_t NewBufferViews::add(std::string bytes, int target, uint64_t stride) {
     bytes_.pad_to(4);
-    // Member by member: an initializer list costs more than the rest of the call.
+    // Appended to the members directly: an initializer list, or operator[] (which looks
+    // each key up first), costs more than the rest of the call.
     json view = json::object();
-    view["buffer"] = static_cast<uint64_t>(buffer_);
-    view["byteOffset"] = bytes_.size();
-    view["byteLength"] = static_cast<uint64_t>(bytes.size());
-    if (stride) view["byteStride"] = stride;
-    view["target"] = static_cast<uint64_t>(target);
+    auto& members = view.get_ref<json::object_t&>();
+    members.reserve(5);
+    members.emplace_back("buffer", static_cast<uint64_t>(buffer_));
+    members.emplace_back("byteOffset", bytes_.size());
+    members.emplace_back("byteLength", static_cast<uint64_t>(bytes.size()));
+    if (stride) members.emplace_back("byteStride", stride);
+    members.emplace_back("target", static_cast<uint64_t>(target));
     bytes_.append(std::move(bytes));
     json& views = array_member(doc_.json, "bufferViews");
     views.push_back(std::move(view));

@@ -251,6 +251,8 @@ private:
         if (auto it = planned_.find(key); it != planned_.end()) return it->second;
         Made m;
         m.accessor = reserve_accessor(doc_.json["accessors"][source]);
+        locate(source);
+        if (base >= 0) locate(static_cast<size_t>(base));
         m.where = where;
         m.source = source;
         m.role = role;
@@ -258,6 +260,15 @@ private:
         m.group = group;
         made_.push_back(std::move(m));
         return planned_[key] = made_.back().accessor;
+    }
+
+    // Where the float path will read accessor `index`, found once however many transforms
+    // it is made under (100,000 nodes may draw one mesh): nullopt when it does not check
+    // out, which the whole path then reports in its own words.
+    void locate(size_t index) {
+        if (layouts_.count(index)) return;
+        std::string unused;
+        layouts_.emplace(index, accessor_layout(doc_, buffers_, index, unused));
     }
 
     // Under a negative determinant every face turns inside out: reverse it in the data.
@@ -313,16 +324,15 @@ private:
     // whole path exactly (tests/unit/bake_ranged_read_test.cpp compares the two).
     bool make_float_attribute(Made& m) {
         constexpr size_t kChunk = 4096;
-        std::string unused;
-        const std::optional<AccessorLayout> layout = accessor_layout(doc_, buffers_, m.source, unused);
+        const std::optional<AccessorLayout>& layout = layouts_.at(m.source);
         if (!layout || layout->sparse || layout->component_type != 5126 ||
             layout->components != expected_components(m.role))
             return false;
-        std::optional<AccessorLayout> base;
+        const std::optional<AccessorLayout>* base = nullptr;
         if (m.base >= 0) {
-            base = accessor_layout(doc_, buffers_, static_cast<size_t>(m.base), unused);
-            if (!base || base->sparse || base->count < layout->count ||
-                base->components != (m.role == Role::normal_delta ? 3 : 4))
+            base = &layouts_.at(static_cast<size_t>(m.base));
+            if (!*base || (*base)->sparse || (*base)->count < layout->count ||
+                (*base)->components != (m.role == Role::normal_delta ? 3 : 4))
                 return false;
         }
         const size_t count = layout->count;
@@ -335,7 +345,7 @@ private:
         for (size_t first = 0; first < count; first += kChunk) {
             const size_t n = std::min(kChunk, count - first);
             if (!read_accessor_range(buffers_, *layout, first, n, values, m.error) ||
-                (base && !read_accessor_range(buffers_, *base, first, n, base_values, m.error)))
+                (base && !read_accessor_range(buffers_, **base, first, n, base_values, m.error)))
                 return true;
             if (std::optional<size_t> bad = first_non_finite(values, components)) {
                 m.error = non_finite_error(m, first + *bad);
@@ -557,6 +567,7 @@ private:
     // (source or count, role or mode, base, group) → the accessor planned for it.
     using PlannedKey = std::tuple<size_t, int, int64_t, size_t>;
     std::map<PlannedKey, size_t> planned_, planned_indices_;
+    std::map<size_t, std::optional<AccessorLayout>> layouts_;  // read by the workers, filled before
 };
 
 std::vector<int> scenes_to_bake(const json& doc, const BakeOptions& options, std::string& error) {
