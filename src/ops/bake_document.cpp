@@ -36,7 +36,9 @@ std::string edited_nodes(std::string_view text, const NodeSpans& spans, const Te
         edit.transform_changed = c.transform != NodeChange::Transform::same;
         if (c.transform == NodeChange::Transform::matrix) edit.transform.push_back({"matrix", matrix_json(c.matrix), {}});
         out += slice(text, at, spans.nodes[c.node].begin);
-        append_node(out, text, spans, c.node, edit, -1);  // a node bake edits is never {}
+        // -1: a node that was {} (a joint under a cleared parent, given a matrix) is
+        // written on one line, whatever the file's layout.
+        append_node(out, text, spans, c.node, edit, -1);
         at = spans.nodes[c.node].end;
     }
     out += slice(text, at, value.end);

@@ -103,10 +103,14 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
             if (animated_child[i] >= 0)
                 b.reasons.push_back("parent of animated " +
                                     node_label(animated_child[i], nodes[animated_child[i]].name, LabelStyle::prose));
-            if (!is_finite(e))
-                b.reasons.push_back("non-finite transform");
-            else if (!is_affine(e))
-                b.reasons.push_back("non-affine transform");
+            // Every local transform is finite (read_node_transform), but their product may
+            // not be: such a node can neither keep what was pushed into it nor hand it on.
+            if (!is_finite(e)) {
+                plan.errors.push_back("nodes[" + std::to_string(i) +
+                                      "]: its transform times those above it overflows (not finite), which cannot be baked");
+                continue;
+            }
+            if (!is_affine(e)) b.reasons.push_back("non-affine transform");
             if (!b.reasons.empty()) {
                 b.role = BakeRole::absorbed;
                 b.local = e;

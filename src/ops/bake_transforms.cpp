@@ -352,6 +352,10 @@ private:
                 return true;
             }
             skipped += transform_values(m, base_values, values);
+            if (std::optional<size_t> bad = first_past_float(values, components)) {
+                m.error = past_float_error(m, first + *bad);
+                return true;
+            }
             encode_values_into(values, 5126, false, bytes.data() + first * components * sizeof(float));
             if (bounds) range.extend(values, [](double v) { return static_cast<double>(static_cast<float>(v)); });
         }
@@ -396,6 +400,20 @@ private:
         for (size_t i = 0; i < values.size(); ++i)
             if (!std::isfinite(values[i])) return i / components;
         return std::nullopt;
+    }
+
+    // The first element of `values` that a float cannot hold once transformed: past its
+    // range (a huge scale), or NaN (a normal matrix that overflowed). Integer data that
+    // no longer fits its type is written as float, so this is the limit for every type.
+    static std::optional<size_t> first_past_float(const std::vector<double>& values, size_t components) {
+        for (size_t i = 0; i < values.size(); ++i)
+            if (!std::isfinite(static_cast<float>(values[i]))) return i / components;
+        return std::nullopt;
+    }
+
+    static std::string past_float_error(const Made& m, size_t element) {
+        return m.where + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
+               " does not fit a float once transformed, which cannot be baked";
     }
 
     static std::string non_finite_error(const Made& m, size_t element) {
@@ -451,6 +469,10 @@ private:
         const size_t skipped = transform_values(m, b ? b->values : none, data->values);
         if (b && b->count < data->count) {
             m.error = m.where + ": " + accessor_label(m.source) + " has more deltas than the primitive has vertices";
+            return;
+        }
+        if (std::optional<size_t> bad = first_past_float(data->values, static_cast<size_t>(data->components))) {
+            m.error = past_float_error(m, *bad);
             return;
         }
         warn_zero_length(m, skipped, data->count);

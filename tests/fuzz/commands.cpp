@@ -3,6 +3,7 @@
 // saved (.glb and .gltf) into the scratch folder; rewrite on the text agrees with rewrite
 // on the tree, and so does bake. The asset's size picks the options, so that every option set is reached
 // without a header that would spoil the seeds.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -24,10 +25,10 @@ namespace {
 
 using namespace shrt;
 
-void save_both(const Document& doc, const char* stem) {
+void save_both(const Document& doc, const char* stem, const JsonAsText& given = {}) {
     for (ContainerFormat format : {ContainerFormat::glb, ContainerFormat::gltf}) {
         std::string out = (fuzz::scratch_dir() / (std::string(stem) + "." + std::string(container_name(format)))).string();
-        SaveResult saved = save_document(doc, out, format);
+        SaveResult saved = save_document(doc, out, format, given);
         if (!saved.ok && saved.error.empty()) fuzz::invariant_failed("a failed save without an error");
         if (saved.write_failed) fuzz::invariant_failed(("cannot write into the scratch folder: " + saved.error).c_str());
     }
@@ -75,8 +76,9 @@ void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& op
         same_kept = r.kept[i].node == tree.kept[i].node && r.kept[i].label == tree.kept[i].label &&
                     r.kept[i].reasons == tree.kept[i].reasons;
     if (r.ok != tree.ok || r.errors != tree.errors || r.warnings != tree.warnings || !same_kept ||
-        r.nodes_cleared != tree.nodes_cleared || r.meshes_added != tree.meshes_added ||
-        r.primitives_reversed != tree.primitives_reversed)
+        r.scenes != tree.scenes || r.nodes_cleared != tree.nodes_cleared || r.meshes_baked != tree.meshes_baked ||
+        r.meshes_added != tree.meshes_added || r.primitives_reversed != tree.primitives_reversed ||
+        r.accessors_promoted != tree.accessors_promoted)
         fuzz::invariant_failed("the text bake says something else than the tree bake");
     if (!tree.ok) return;
     JsonReplacements nodes;
@@ -84,6 +86,15 @@ void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& op
     if (nlohmann::ordered_json::parse(dump_json(loaded->doc.json, nodes, -1, JsonZero::keep_sign), nullptr, false) !=
         nlohmann::ordered_json::parse(dump_json(baked.json, -1, JsonZero::keep_sign), nullptr, false))
         fuzz::invariant_failed("the text bake makes another document than the tree bake");
+    const auto& held = loaded->doc.held_buffers;
+    if (held.size() != baked.held_buffers.size() ||
+        !std::equal(held.begin(), held.end(), baked.held_buffers.begin(),
+                    [](const auto& a, const auto& b) { return a.first == b.first && a.second.bytes() == b.second.bytes(); }))
+        fuzz::invariant_failed("the text bake makes other binary data than the tree bake");
+    // Written as the command writes it: the nodes' text in place of the placeholder.
+    JsonAsText given;
+    if (text.nodes_text) given.members.push_back({"nodes", *text.nodes_text});
+    save_both(loaded->doc, "baked-in-text", given);
 }
 
 }  // namespace

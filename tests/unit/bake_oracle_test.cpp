@@ -26,15 +26,20 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+// `doc` as a Document read from a file named `name` (non-negative integers unsigned).
+Document as_read(const json& doc, const char* name) {
+    Document d;
+    d.name = name;
+    d.base_dir = ".";
+    d.json = json::parse(doc.dump());
+    d.source = memory_source("");
+    return d;
+}
+
 Document bake_scene_document() {
     test::BuiltScene s = test::build_bake_scene();
     s.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(s.bin);
-    Document doc;
-    doc.name = "bake.gltf";
-    doc.base_dir = ".";
-    doc.json = json::parse(s.json.dump());  // as read from a file: non-negative integers unsigned
-    doc.source = memory_source("");
-    return doc;
+    return as_read(s.json, "bake.gltf");
 }
 
 struct Vertex {
@@ -437,12 +442,7 @@ Document one_mesh_many_nodes(size_t n) {
         doc["nodes"].push_back({{"mesh", 0u}, {"translation", {x, 0.5, -x}}, {"scale", {i % 3 ? 1.0 : -1.0, 2.0, 1.0}}});
         doc["scenes"][0]["nodes"].push_back(i);
     }
-    Document d;
-    d.name = "many.gltf";
-    d.base_dir = ".";
-    d.json = json::parse(doc.dump());
-    d.source = memory_source("");
-    return d;
+    return as_read(doc, "many.gltf");
 }
 
 TEST(Bake, OneMeshUnderManyTransformsOnManyThreadsGivesTheSameDocument) {
@@ -478,6 +478,61 @@ TEST(Bake, SceneOptionBakesOnlyThatScene) {
     r = bake_transforms(again, options);
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.errors, std::vector<std::string>{"--scene 2: the file has 2 scenes"});
+}
+
+// A document of one triangle (float positions at 0, 1 and 1 on the axes) drawn by the
+// nodes given, as read from a file.
+Document triangle_document(const json& nodes, const json& roots) {
+    std::string bin;
+    for (float v : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f}) bin.append(reinterpret_cast<const char*>(&v), 4);
+    const json doc = {{"asset", {{"version", "2.0"}}},
+                      {"scenes", {{{"nodes", roots}}}},
+                      {"nodes", nodes},
+                      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}}}}}}},
+                      {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
+                                      {"min", {0, 0, 0}}, {"max", {1, 1, 0}}}}},
+                      {"bufferViews", {{{"buffer", 0}, {"byteLength", 36}}}},
+                      {"buffers", {{{"byteLength", 36}, {"uri", "data:application/octet-stream;base64," + encode_base64(bin)}}}}};
+    return as_read(doc, "t.gltf");
+}
+
+// Transforms whose product, or whose effect on the data, a float cannot hold are refused:
+// written, they would be null in the matrix or the bounds and infinite in the data.
+TEST(Bake, RefusesWhatOverflowsInsteadOfWritingInfinity) {
+    const json huge = {1e200, 1e200, 1e200};
+    Document nested = triangle_document({{{"scale", huge}, {"children", {1}}}, {{"scale", huge}}}, {0});
+    BakeResult r = bake_transforms(nested, BakeOptions{});
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.errors, std::vector<std::string>{
+                            "nodes[1]: its transform times those above it overflows (not finite), which cannot be baked"});
+
+    for (bool whole : {false, true}) {
+        Document drawn = triangle_document({{{"scale", huge}, {"mesh", 0}}}, {0});
+        BakeOptions options;
+        options.whole_accessors = whole;
+        r = bake_transforms(drawn, options);
+        EXPECT_FALSE(r.ok);
+        EXPECT_EQ(r.errors, std::vector<std::string>{"node 0: meshes[0].primitives[0].attributes.POSITION: accessors[0] "
+                                                     "element 1 does not fit a float once transformed, which cannot be baked"})
+            << whole;
+    }
+    // Large, and still a float: baked.
+    Document large = triangle_document({{{"scale", {1e30, 1, 1}}, {"mesh", 0}}}, {0});
+    r = bake_transforms(large, BakeOptions{});
+    ASSERT_TRUE(r.ok) << r.errors[0];
+    EXPECT_EQ(large.json["accessors"][0]["max"], json({1e30f, 1.0, 0.0}));
+}
+
+// A child index written -0 is node 0, for the node graph and for what its parent pushes
+// down (before, the graph took it and the parent's transform was dropped on the way).
+TEST(Bake, AChildWrittenMinusZeroTakesItsParentsTransform) {
+    Document doc = triangle_document(json::array(), {1});
+    doc.json["nodes"] = json::parse(R"([{"mesh": 0}, {"translation": [1, 2, 3], "children": [-0]}])");
+    const BakeResult r = bake_transforms(doc, BakeOptions{});
+    ASSERT_TRUE(r.ok) << r.errors[0];
+    EXPECT_EQ(r.meshes_baked, 1u);
+    EXPECT_EQ(doc.json["accessors"][0]["min"], json({1.0, 2.0, 3.0}));
+    EXPECT_EQ(doc.json["nodes"][1], json::parse(R"({"children": [0]})"));
 }
 
 }  // namespace
