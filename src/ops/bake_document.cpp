@@ -26,15 +26,16 @@ const MemberSpan* top_level(const NodeSpans& spans, std::string_view key) {
 
 // The "nodes" value of `text` with `changes` made to the nodes they name.
 std::string edited_nodes(std::string_view text, const NodeSpans& spans, const TextSpan& value,
-                         const std::vector<NodeChange>& changes) {
+                         const NodeChanges& changes) {
     std::string out;
     out.reserve(value.end - value.begin);
     size_t at = value.begin;
-    for (const NodeChange& c : changes) {
+    for (const NodeChange& c : changes.nodes) {
         NodeEdit edit;
         if (c.mesh) edit.values.push_back({"mesh", std::to_string(*c.mesh)});
         edit.transform_changed = c.transform != NodeChange::Transform::same;
-        if (c.transform == NodeChange::Transform::matrix) edit.transform.push_back({"matrix", matrix_json(c.matrix), {}});
+        if (c.transform == NodeChange::Transform::matrix)
+            edit.transform.push_back({"matrix", matrix_json(changes.matrices[c.matrix]), {}});
         out += slice(text, at, spans.nodes[c.node].begin);
         // -1: a node that was {} (a joint under a cleared parent, given a matrix) is
         // written on one line, whatever the file's layout.
@@ -74,7 +75,7 @@ DocumentBake bake_document(UnparsedDocument& loaded, const BakeInput& input, con
         out.result = bake_transforms(loaded.doc, options);
         return out;
     }
-    std::vector<NodeChange> changes;
+    NodeChanges changes;
     out.result = bake_transforms(loaded.doc, input.table, options, changes);
     if (!out.result.ok) return out;
     const std::string_view text = without_bom(loaded.text);

@@ -66,8 +66,10 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
 
     const std::set<int> animated = animated_nodes(doc);
     const std::set<int> joints = joint_nodes(doc);
+    // Each node's local transform; a cleared node's becomes its accumulated pushed · local
+    // once it is walked, which is what its children take (parents are walked first).
     std::vector<mat4> local(count, mat4(1.0));
-    std::vector<NodeTransform> given(count);
+    std::vector<bool> has_transform(count, false);
     for (size_t i = 0; i < count; ++i) {
         std::string error;
         std::optional<NodeTransform> t = nodes[i].is_object ? read_node_transform(nodes[i], error) : std::nullopt;
@@ -75,29 +77,34 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
             plan.errors.push_back("nodes[" + std::to_string(i) + "]" + (nodes[i].is_object ? "." + error : ": not an object"));
             continue;
         }
-        given[i] = *t;
+        has_transform[i] = t->has_matrix || t->has_trs;
         local[i] = t->matrix;
     }
     if (!plan.errors.empty()) return plan;
+    auto keep = [&plan](const mat4& m) {
+        if (m == mat4(1.0)) return -1;
+        plan.matrices.push_back(m);
+        return static_cast<int32_t>(plan.matrices.size() - 1);
+    };
 
     // The parent of an animated node cannot push its transform into the node's TRS.
     std::vector<int> animated_child(count, -1);
     for (int a : animated)
         if (a >= 0 && static_cast<size_t>(a) < count && graph.parent[a] >= 0) animated_child[graph.parent[a]] = a;
 
-    std::vector<mat4> pushed(count, mat4(1.0));  // what the node's parent hands down
     for (int i : graph.order) {
         const int p = graph.parent[i];
         const bool in_scene = scene_root[i] || (p >= 0 && plan.nodes[p].role != BakeRole::outside);
         if (!in_scene) continue;
         NodeBake& b = plan.nodes[i];
-        const mat4 e = scene_root[i] ? local[i] : pushed[i] * local[i];
-        const bool has_transform = given[i].has_matrix || given[i].has_trs;
+        // What the parent hands down: its accumulated transform if it was cleared.
+        const bool pushed = !scene_root[i] && p >= 0 && plan.nodes[p].role == BakeRole::cleared;
+        const mat4 e = pushed ? local[p] * local[i] : local[i];
 
         if (animated.count(i)) {
             b.role = BakeRole::kept;
             b.reasons.push_back("animated");
-            b.local = local[i];
+            b.local = keep(local[i]);
         } else {
             b.reasons = own_reasons(nodes[i], joints.count(i) > 0);
             if (animated_child[i] >= 0)
@@ -113,16 +120,13 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
             if (!is_affine(e)) b.reasons.push_back("non-affine transform");
             if (!b.reasons.empty()) {
                 b.role = BakeRole::absorbed;
-                b.local = e;
+                b.local = keep(e);
                 b.rewrite_local = e != local[i];
             } else {
                 b.role = BakeRole::cleared;
-                b.rewrite_local = has_transform;
-                if (nodes[i].mesh.shape != IndexMember::Shape::absent && e != mat4(1.0)) b.mesh = e;
-                const IndexList& children = nodes[i].children;
-                if (children.shape == IndexList::Shape::items)
-                    for (uint32_t k = children.begin; k < children.end; ++k)
-                        if (const int64_t c = table.items[k]; c >= 0 && static_cast<uint64_t>(c) < count) pushed[c] = e;
+                b.rewrite_local = has_transform[i];
+                if (nodes[i].mesh.shape != IndexMember::Shape::absent) b.mesh = keep(e);
+                local[i] = e;
             }
         }
     }

@@ -11,6 +11,7 @@
 // Their subtrees are still baked relative to them.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,15 +28,23 @@ enum class BakeRole { outside, cleared, kept, absorbed };
 
 struct NodeBake {
     BakeRole role = BakeRole::outside;   // outside: not in a baked scene, left alone
-    std::vector<std::string> reasons;    // why the transform stays (kept, absorbed)
-    mat4 local{1.0};                     // the node's local transform after baking
     bool rewrite_local = false;          // its transform members must be rewritten
-    std::optional<mat4> mesh;            // transform written into its mesh, when not identity
+    // Indices in BakePlan::matrices, -1 for none: its local transform after baking
+    // (none: identity), and the transform written into its mesh (none: the mesh stays).
+    // Indices, not matrices: a plan of 100,000 nodes would otherwise be 26 MB of mostly
+    // identity, and its pages are the better part of planning's time.
+    int32_t local = -1;
+    int32_t mesh = -1;
+    std::vector<std::string> reasons;    // why the transform stays (kept, absorbed)
 };
 
 struct BakePlan {
     std::vector<NodeBake> nodes;
+    std::vector<mat4> matrices;
     std::vector<std::string> errors;  // with JSON paths; bake refuses the file then
+
+    mat4 local_of(const NodeBake& b) const { return b.local < 0 ? mat4(1.0) : matrices[static_cast<size_t>(b.local)]; }
+    const mat4* mesh_of(const NodeBake& b) const { return b.mesh < 0 ? nullptr : &matrices[static_cast<size_t>(b.mesh)]; }
 };
 
 // `doc` gives the scenes, animations and skins (its nodes, if any, are not read), `table`

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "gltf/accessor.hpp"
@@ -57,6 +59,19 @@ std::string accessor_label(size_t index) { return "accessors[" + std::to_string(
 // (the plan refuses non-finite transforms, so NaN never reaches here). Grouping users by
 // key keeps a 100,000-node file linear where comparing each with each is not.
 using MatrixKey = std::array<double, 16>;
+// Hashed rather than ordered: 48,712 distinct transforms in a tree of 16-double keys
+// cost a cache miss a level.
+struct MatrixKeyHash {
+    size_t operator()(const MatrixKey& k) const {
+        uint64_t h = 14695981039346656037ull;  // FNV-1a over the elements' bits
+        for (double d : k) {
+            uint64_t bits;
+            std::memcpy(&bits, &d, sizeof bits);
+            h = (h ^ bits) * 1099511628211ull;
+        }
+        return static_cast<size_t>(h ^ (h >> 29));
+    }
+};
 MatrixKey key_of(const mat4& m) {
     MatrixKey k;
     for (int c = 0; c < 4; ++c)
@@ -583,7 +598,7 @@ private:
     BufferCache buffers_;
     NewBufferViews views_;
     const bool whole_attributes_;
-    std::map<MatrixKey, size_t> groups_;
+    std::unordered_map<MatrixKey, size_t, MatrixKeyHash> groups_;  // transform → its group
     std::vector<VertexTransform> transforms_;
     std::vector<Made> made_;
     // (source or count, role or mode, base, group) → the accessor planned for it.
@@ -620,10 +635,9 @@ bool uses_compressed_data(const json& doc) {
 
 }  // namespace
 
-BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOptions& options,
-                           std::vector<NodeChange>& changes) {
+BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOptions& options, NodeChanges& changes) {
     BakeResult r;
-    changes.clear();
+    changes = NodeChanges();
     json& j = doc.json;
     std::string error;
     r.scenes = scenes_to_bake(j, options, error);
@@ -642,7 +656,7 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
 
     // Which transform each mesh is drawn under: nullopt where it stays as it is.
     const size_t mesh_count = j.contains("meshes") && j["meshes"].is_array() ? j["meshes"].size() : 0;
-    std::vector<std::vector<std::pair<size_t, std::optional<mat4>>>> uses(mesh_count);
+    std::vector<std::vector<std::pair<size_t, const mat4*>>> uses(mesh_count);
     std::vector<std::optional<size_t>> new_mesh(plan.nodes.size());
     bool any_data = false;
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
@@ -660,8 +674,8 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
             r.errors.push_back("meshes[" + std::to_string(m) + "]: primitives are required");
             continue;
         }
-        uses[m].push_back({i, plan.nodes[i].mesh});
-        any_data = any_data || plan.nodes[i].mesh.has_value();
+        uses[m].push_back({i, plan.mesh_of(plan.nodes[i])});
+        any_data = any_data || plan.nodes[i].mesh >= 0;
     }
     if (any_data && uses_compressed_data(j)) {
         r.ok = false;
@@ -737,32 +751,35 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
 
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
         const NodeBake& b = plan.nodes[i];
-        NodeChange change{i, new_mesh[i], NodeChange::Transform::same, b.local};
-        if (b.rewrite_local && (b.role == BakeRole::cleared || (b.role == BakeRole::absorbed && b.local == mat4(1.0))))
+        NodeChange change{i, new_mesh[i], NodeChange::Transform::same, 0};
+        if (b.rewrite_local && (b.role == BakeRole::cleared || (b.role == BakeRole::absorbed && b.local < 0))) {
             change.transform = NodeChange::Transform::cleared;
-        else if (b.rewrite_local && b.role == BakeRole::absorbed)
+        } else if (b.rewrite_local && b.role == BakeRole::absorbed) {
             change.transform = NodeChange::Transform::matrix;
+            change.matrix = changes.matrices.size();
+            changes.matrices.push_back(plan.local_of(b));
+        }
         if (b.role == BakeRole::cleared && b.rewrite_local) ++r.nodes_cleared;
-        if ((b.role == BakeRole::kept || b.role == BakeRole::absorbed) && b.local != mat4(1.0))
+        if ((b.role == BakeRole::kept || b.role == BakeRole::absorbed) && b.local >= 0)
             r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), table.nodes[i].name, LabelStyle::prose),
                               b.reasons});
-        if (change.mesh || change.transform != NodeChange::Transform::same) changes.push_back(change);
+        if (change.mesh || change.transform != NodeChange::Transform::same) changes.nodes.push_back(change);
     }
     return r;
 }
 
 BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
-    std::vector<NodeChange> changes;
+    NodeChanges changes;
     BakeResult r = bake_transforms(doc, node_table_from_json(doc.json), options, changes);
-    if (changes.empty()) return r;
+    if (changes.nodes.empty()) return r;
     json& nodes = doc.json["nodes"];
-    for (const NodeChange& c : changes) {
+    for (const NodeChange& c : changes.nodes) {
         json& node = nodes[c.node];
         if (c.mesh) node["mesh"] = *c.mesh;
         if (c.transform == NodeChange::Transform::cleared)
             clear_transform(node);
         else if (c.transform == NodeChange::Transform::matrix)
-            node = with_transform(std::move(node), json{{"matrix", matrix_json(c.matrix)}});
+            node = with_transform(std::move(node), json{{"matrix", matrix_json(changes.matrices[c.matrix])}});
     }
     return r;
 }

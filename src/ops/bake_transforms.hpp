@@ -7,6 +7,7 @@
 // accessors and bufferViews the bake left unreferenced.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,18 +50,21 @@ struct BakeResult {
 BakeResult bake_transforms(Document& doc, const BakeOptions& options);
 
 // What the bake changes in a node: its mesh (a copy of the one it drew) and its transform
-// members (removed, or replaced by `matrix`).
+// members (removed, or replaced by a matrix).
 struct NodeChange {
     size_t node = 0;
     std::optional<size_t> mesh;
-    enum class Transform { same, cleared, matrix } transform = Transform::same;
-    mat4 matrix{1.0};
+    enum class Transform : uint8_t { same, cleared, matrix } transform = Transform::same;
+    size_t matrix = 0;  // for Transform::matrix: its index in NodeChanges::matrices
+};
+struct NodeChanges {
+    std::vector<NodeChange> nodes;  // in node order
+    std::vector<mat4> matrices;
 };
 
 // The same for a document whose nodes are read from `table` (node_table_from_json or
 // scan_node_table) and written by the caller: doc.json's "nodes", if any, is neither read
-// nor changed, and what must change in each node goes to `changes`, in node order.
-BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOptions& options,
-                           std::vector<NodeChange>& changes);
+// nor changed, and what must change in each node goes to `changes`.
+BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOptions& options, NodeChanges& changes);
 
 }  // namespace shrt
