@@ -32,7 +32,8 @@ add_library(shrt_text STATIC
   text/obj_statement.cpp
   text/printable.cpp
   text/table.cpp)
-target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(shrt_io STATIC
   io/asset_kind.cpp
@@ -44,7 +45,6 @@ add_library(shrt_io STATIC
   io/line_scanner.cpp
   io/parallel_lines.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(Threads REQUIRED)
 target_link_libraries(shrt_io PUBLIC shrt_flags Threads::Threads)
 
 # OBJ files rewritten as streams: knows math, io and text, nothing of glTF.
