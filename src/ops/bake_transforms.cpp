@@ -169,8 +169,15 @@ public:
         return count != accessor.end() && count->is_number_unsigned() ? count->get<size_t>() : 0;
     }
 
+    // Room for `n` transform groups, made before they are looked up: growing a hash map of
+    // 48,712 matrices rehashed it a dozen times over, a cache miss an entry each time.
+    void expect_groups(size_t n) {
+        groups_.reserve(n);
+        transforms_.reserve(n);
+    }
+
     size_t group_of(const mat4& m) {
-        auto [it, added] = groups_.emplace(key_of(m), transforms_.size());
+        auto [it, added] = groups_.try_emplace(key_of(m), transforms_.size());
         if (added) transforms_.push_back(vertex_transform(m));
         return it->second;
     }
@@ -658,6 +665,9 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
     const size_t mesh_count = j.contains("meshes") && j["meshes"].is_array() ? j["meshes"].size() : 0;
     std::vector<std::vector<std::pair<size_t, const mat4*>>> uses(mesh_count);
     std::vector<std::optional<size_t>> new_mesh(plan.nodes.size());
+    // Whether each mesh has its primitives, decided once however many nodes draw it.
+    std::vector<int8_t> mesh_ok(mesh_count, -1);
+    const json* all_meshes = mesh_count ? &j["meshes"] : nullptr;
     bool any_data = false;
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
         const IndexMember& mesh = table.nodes[i].mesh;
@@ -668,8 +678,12 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
             continue;
         }
         const size_t m = mesh.index;
-        if (!j["meshes"][m].is_object() || !j["meshes"][m].contains("primitives") ||
-            !j["meshes"][m]["primitives"].is_array()) {
+        if (mesh_ok[m] < 0) {
+            const json& one = (*all_meshes)[m];
+            auto primitives = one.is_object() ? one.find("primitives") : one.end();
+            mesh_ok[m] = primitives != one.end() && primitives->is_array();
+        }
+        if (!mesh_ok[m]) {
             r.ok = false;
             r.errors.push_back("meshes[" + std::to_string(m) + "]: primitives are required");
             continue;
@@ -697,9 +711,15 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         };
         std::vector<Work> work;
         json& meshes = j["meshes"];
+        size_t transformed_uses = 0;
+        for (const auto& users : uses)
+            for (const auto& use : users) transformed_uses += use.second != nullptr;
+        baker.expect_groups(transformed_uses);
+        // Each group's place in the current mesh's `distinct`, valid where its stamp is
+        // that mesh (groups are numbered densely, across meshes).
+        std::vector<std::pair<size_t, size_t>> slot;  // group → (mesh + 1, place)
         for (size_t m = 0; m < mesh_count; ++m) {
             // The users of each distinct transform (a transform group), in order of first use.
-            std::map<size_t, size_t> slot;  // group → place in `distinct`
             std::vector<std::pair<size_t, std::vector<size_t>>> distinct;
             bool original_taken = false;  // by a user that leaves the mesh as it is
             for (const auto& [node, transform] : uses[m]) {
@@ -708,9 +728,12 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
                     continue;
                 }
                 const size_t group = baker.group_of(*transform);
-                auto [it, added] = slot.emplace(group, distinct.size());
-                if (added) distinct.push_back({group, {}});
-                distinct[it->second].second.push_back(node);
+                if (group >= slot.size()) slot.resize(group + 1, {0, 0});
+                if (slot[group].first != m + 1) {
+                    slot[group] = {m + 1, distinct.size()};
+                    distinct.push_back({group, {}});
+                }
+                distinct[slot[group].second].second.push_back(node);
             }
             for (const auto& [group, users] : distinct) {
                 size_t target = m;
