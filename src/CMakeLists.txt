@@ -32,8 +32,7 @@ add_library(shrt_text STATIC
   text/obj_statement.cpp
   text/printable.cpp
   text/table.cpp)
-find_package(Threads REQUIRED)
-target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
 
 add_library(shrt_io STATIC
   io/asset_kind.cpp
@@ -45,6 +44,7 @@ add_library(shrt_io STATIC
   io/line_scanner.cpp
   io/parallel_lines.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
 target_link_libraries(shrt_io PUBLIC shrt_flags Threads::Threads)
 
 # OBJ files rewritten as streams: knows math, io and text, nothing of glTF.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "text/json_writer.hpp"
 #include "text/number_text.hpp"
@@ -68,12 +67,8 @@ const JsonReplacement* replacement(const JsonReplacements* replaced, const std::
     return nullptr;
 }
 
-// A replacement text that is a hole: `hole` gets where its value would start, and nothing
-// is written there (dump_json fills it in afterwards).
-const char kHole[] = "";
-
 void write_object(std::string& out, const json& v, const Style& style, int depth,
-                  const JsonReplacements* replaced = nullptr, size_t* hole = nullptr) {
+                  const JsonReplacements* replaced = nullptr) {
     const int indent = style.indent;
     out += '{';
     bool first = true;
@@ -87,10 +82,7 @@ void write_object(std::string& out, const json& v, const Style& style, int depth
     auto member = [&](const std::string& name, const JsonReplacement* instead, const json* value) {
         if (instead && instead->text) {
             key(name);
-            if (hole && instead->text->data() == kHole)
-                *hole = out.size();
-            else
-                out += *instead->text;
+            out += *instead->text;
         } else if (value) {
             key(name);
             write(out, *value, style, depth + 1);
@@ -125,30 +117,8 @@ std::string dump_json(const json& value, int indent, JsonZero zero) {
 }
 
 std::string dump_json(const json& object, const JsonReplacements& replaced, int indent, JsonZero zero) {
-    constexpr size_t kOwnThread = 8192;  // elements of a member worth a thread of its own
-    const Style style{indent, zero};
-    const json* largest = nullptr;
-    const std::string* largest_key = nullptr;
-    if (object.is_object())
-        for (auto it = object.begin(); it != object.end(); ++it)
-            if (it->is_array() && it->size() >= kOwnThread && (!largest || it->size() > largest->size()) &&
-                !replacement(&replaced, it.key()))
-                largest = &it.value(), largest_key = &it.key();
     std::string out;
-    if (!largest) {
-        write_object(out, object, style, 0, &replaced);
-        return out;
-    }
-    // A large document (a bake's 48,712 new accessors) is written on two threads: its
-    // largest array on a second one, the rest around a hole left for it. The same bytes.
-    std::string member;
-    std::jthread worker([&] { write(member, *largest, style, 1); });
-    JsonReplacements with = replaced;
-    with.push_back({*largest_key, nullptr, std::string_view(kHole, 0)});
-    size_t hole = 0;
-    write_object(out, object, style, 0, &with, &hole);
-    worker.join();
-    out.insert(hole, member);
+    write_object(out, object, Style{indent, zero}, 0, &replaced);
     return out;
 }
 

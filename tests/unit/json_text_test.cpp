@@ -91,32 +91,5 @@ TEST(JsonText, MembersGivenAsTextAreWrittenAsTheyAre) {
               "  \"extras\": {}\n}");
 }
 
-// A document with a large array is written on two threads (the array on its own, the rest
-// around it): the bytes are those of one thread, whichever member is largest and wherever
-// it stands, and members given as text or replaced are never the one moved.
-TEST(JsonText, ALargeDocumentIsWrittenAsOneThreadWritesIt) {
-    json doc = json::object();
-    doc["asset"] = {{"version", "2.0"}};
-    doc["small"] = json::array({1, 2.5, "x"});
-    for (const char* key : {"first", "big", "last"}) {
-        json list = json::array();
-        const size_t n = std::string(key) == "big" ? 9000 : std::string(key) == "first" ? 8500 : 100;
-        for (size_t i = 0; i < n; ++i) list.push_back({{"i", i}, {"v", 0.1 * static_cast<double>(i)}, {"k", key}});
-        doc[key] = list;
-    }
-    doc["end"] = nullptr;
-    for (int indent : {-1, 2}) {
-        EXPECT_EQ(dump_json(doc, JsonReplacements{}, indent, JsonZero::keep_sign), dump_json(doc, indent, JsonZero::keep_sign))
-            << indent;
-        // "big" given as text: "first" is the largest left, and goes to the other thread.
-        json expected = doc;
-        expected["big"] = json::array({7});
-        const JsonReplacements replaced = {{"big", nullptr, "[7]"}, {"added", nullptr, "{}"}};
-        expected["added"] = json::object();
-        std::string want = dump_json(expected, indent, JsonZero::keep_sign);
-        EXPECT_EQ(dump_json(doc, replaced, indent, JsonZero::keep_sign), want) << indent;
-    }
-}
-
 }  // namespace
 }  // namespace shrt
