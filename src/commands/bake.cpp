@@ -3,7 +3,7 @@
 
 #include <iostream>
 #include <memory>
-#include <tuple>
+#include <utility>
 
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
@@ -47,6 +47,10 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     }
     std::vector<std::string> inputs = inputs_of(loaded->doc, input);
     DocumentBake baked = bake_document(*loaded, *read, options);
+    // The text and the node table are not needed to write the result: freed now (a few
+    // large blocks), their memory serves the writing instead of fresh pages.
+    read.reset();
+    loaded->text = std::string();
     const BakeResult& r = baked.result;
     report.push_back(bake_file_json(input, output_for(args.output, input), r));
     print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);
@@ -54,7 +58,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     JsonAsText given;
     if (baked.nodes_text) given.members.push_back({"nodes", *baked.nodes_text});
     int status = outputs.write(loaded->doc, input, std::move(inputs), given);
-    free_later_value(std::make_tuple(std::move(*loaded), std::move(*read), std::move(baked)));
+    free_later_value(std::make_pair(std::move(*loaded), std::move(baked)));
     return status;
 }
 
