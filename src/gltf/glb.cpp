@@ -97,21 +97,24 @@ std::optional<GlbLayout> read_glb_layout(const ByteSource& source, std::string& 
     return layout;
 }
 
-std::string glb_head(std::string_view json, const uint64_t* bin_size) {
-    const uint64_t json_padded = (json.size() + 3) & ~uint64_t{3};
+std::string glb_before_json(uint64_t json_size, const uint64_t* bin_size) {
+    const uint64_t json_padded = (json_size + 3) & ~uint64_t{3};
     const uint64_t bin_padded = bin_size ? (*bin_size + 3) & ~uint64_t{3} : 0;
     const uint64_t total = 12 + 8 + json_padded + (bin_size ? 8 + bin_padded : 0);
     std::string out;
-    out.reserve(28 + json_padded);
     put32(out, kGlbMagic);
     put32(out, 2);
     put32(out, static_cast<uint32_t>(total));
     put32(out, static_cast<uint32_t>(json_padded));
     put32(out, kChunkJson);
-    out.append(json);
-    out.append(json_padded - json.size(), ' ');
+    return out;
+}
+
+std::string glb_after_json(uint64_t json_size, const uint64_t* bin_size) {
+    const uint64_t json_padded = (json_size + 3) & ~uint64_t{3};
+    std::string out(json_padded - json_size, ' ');
     if (bin_size) {
-        put32(out, static_cast<uint32_t>(bin_padded));
+        put32(out, static_cast<uint32_t>((*bin_size + 3) & ~uint64_t{3}));
         put32(out, kChunkBin);
     }
     return out;
@@ -120,9 +123,12 @@ std::string glb_head(std::string_view json, const uint64_t* bin_size) {
 std::string_view glb_tail(uint64_t bin_size) { return std::string_view("\0\0\0", 3).substr(0, (4 - bin_size % 4) % 4); }
 
 std::string write_glb(std::string_view json, const std::string* bin) {
-    if (!bin) return glb_head(json, nullptr);
-    const uint64_t size = bin->size();
-    std::string out = glb_head(json, &size);
+    const uint64_t size = bin ? bin->size() : 0;
+    const uint64_t* bin_size = bin ? &size : nullptr;
+    std::string out = glb_before_json(json.size(), bin_size);
+    out += json;
+    out += glb_after_json(json.size(), bin_size);
+    if (!bin) return out;
     out += *bin;
     out += glb_tail(size);
     return out;

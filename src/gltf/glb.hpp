@@ -37,10 +37,12 @@ std::optional<GlbLayout> read_glb_layout(const ByteSource& source, std::string& 
 // zeros).
 std::string write_glb(std::string_view json, const std::string* bin);
 
-// The same in pieces, for a BIN chunk too large to join: glb_head() is the header, the
-// padded JSON chunk and the BIN chunk's header (when `bin_size` is given); the BIN bytes
-// follow, then glb_tail(bin_size) zeros.
-std::string glb_head(std::string_view json, const uint64_t* bin_size);
+// The same in pieces, for a document too large to join: glb_before_json() is the header
+// and the JSON chunk's header, the JSON text follows, then glb_after_json() (its padding
+// and, when `bin_size` is given, the BIN chunk's header), the BIN bytes and
+// glb_tail(bin_size) zeros.
+std::string glb_before_json(uint64_t json_size, const uint64_t* bin_size);
+std::string glb_after_json(uint64_t json_size, const uint64_t* bin_size);
 std::string_view glb_tail(uint64_t bin_size);
 
 }  // namespace shrt

@@ -233,18 +233,24 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             }
         }
     }
-    std::string head;
+    std::string head, after;
     if (format == ContainerFormat::glb) {
-        text = json_text ? *json_text : dump_json(doc.json, replaced(), -1, JsonZero::keep_sign);
-        if (20 + text.size() + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
+        // The JSON is written from where it is, between the pieces that frame it (joined,
+        // a copy of 20 MB for a 100,000-node document).
+        if (!json_text) text = dump_json(doc.json, replaced(), -1, JsonZero::keep_sign);
+        const std::string_view json = json_text ? std::string_view(*json_text) : std::string_view(text);
+        if (20 + json.size() + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
             r.ok = false;
             r.error = "GLB output would exceed 4 GiB";
             return r;
         }
         const uint64_t bin_size = bin.size();
         const bool has_bin = bin_size > 0 || (as_it_is ? doc.json.contains("buffers") : out.contains("buffers"));
-        head = glb_head(text, has_bin ? &bin_size : nullptr);
+        head = glb_before_json(json.size(), has_bin ? &bin_size : nullptr);
+        after = glb_after_json(json.size(), has_bin ? &bin_size : nullptr);
         document.push_back({head, {}});
+        document.push_back({json, {}});
+        document.push_back({after, {}});
         if (has_bin) {
             append_pieces(bin, document);
             document.push_back({glb_tail(bin_size), {}});

@@ -93,15 +93,35 @@ TEST(Glb, ChunkChecks) {
     EXPECT_EQ(error_of(ignored), "");
 }
 
-// A streamed GLB (head, BIN pieces, tail) is byte for byte the joined one.
-TEST(Glb, HeadAndTailFrameTheBinLikeWriteGlb) {
-    for (size_t n = 0; n <= 9; ++n) {
-        const std::string bin(n, 'b');
-        const uint64_t size = n;
-        EXPECT_EQ(glb_head(kJson, &size) + bin + std::string(glb_tail(size)), write_glb(kJson, &bin)) << n;
-        EXPECT_EQ((n + glb_tail(size).size()) % 4, 0u) << n;
+// The pieces around the JSON and the BIN bytes, spelled out byte by byte (glTF 2.0 §4.4:
+// the JSON padded with spaces, the BIN with zeros, each chunk to 4 bytes), for every
+// padding of each; write_glb joins the same pieces.
+TEST(Glb, PiecesAroundTheJsonAndTheBinFrameThemAsTheSpecSays) {
+    auto le32 = [](uint32_t v) {
+        std::string out(4, '\0');
+        for (int i = 0; i < 4; ++i) out[static_cast<size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xFF);
+        return out;
+    };
+    for (size_t j = 1; j <= 4; ++j) {
+        const std::string json = "{" + std::string(j - 1, ' ');  // 1 to 4 bytes: every padding
+        const uint32_t json_padded = 4;
+        for (size_t n = 0; n <= 5; ++n) {
+            const std::string bin(n, 'b');
+            const uint64_t size = n;
+            const uint32_t bin_padded = static_cast<uint32_t>((n + 3) / 4 * 4);
+            const std::string expected = "glTF" + le32(2) + le32(12 + 8 + json_padded + 8 + bin_padded) + le32(json_padded) +
+                                         "JSON" + json + std::string(json_padded - j, ' ') + le32(bin_padded) +
+                                         std::string("BIN\0", 4) + bin + std::string(bin_padded - n, '\0');
+            EXPECT_EQ(glb_before_json(j, &size) + json + glb_after_json(j, &size) + bin + std::string(glb_tail(size)),
+                      expected)
+                << j << " " << n;
+            EXPECT_EQ(write_glb(json, &bin), expected) << j << " " << n;
+        }
+        const std::string alone = "glTF" + le32(2) + le32(12 + 8 + json_padded) + le32(json_padded) + "JSON" + json +
+                                  std::string(json_padded - j, ' ');
+        EXPECT_EQ(glb_before_json(j, nullptr) + json + glb_after_json(j, nullptr), alone) << j;
+        EXPECT_EQ(write_glb(json, nullptr), alone) << j;
     }
-    EXPECT_EQ(glb_head(kJson, nullptr), write_glb(kJson, nullptr));
 }
 
 }  // namespace
