@@ -46,11 +46,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
         return exit_bad_input;
     }
     std::vector<std::string> inputs = inputs_of(loaded->doc, input);
-    DocumentBake baked = bake_document(*loaded, *read, options);
-    // The text and the node table are not needed to write the result: freed now (a few
-    // large blocks), their memory serves the writing instead of fresh pages.
-    read.reset();
-    loaded->text = std::string();
+    DocumentBake baked = bake_document(*loaded, std::move(*read), options);
     const BakeResult& r = baked.result;
     report.push_back(bake_file_json(input, output_for(args.output, input), r));
     print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);

@@ -37,6 +37,13 @@ struct NodeSpans {
     // then says something a tree of it would not keep (only the last of a repeated key),
     // and must not be edited in place.
     bool plain = true;
+
+    // The top-level member `key`, or null.
+    const MemberSpan* top_level_member(std::string_view key) const {
+        for (const MemberSpan& m : top_level)
+            if (m.key == key) return &m;
+        return nullptr;
+    }
 };
 
 // The same table as node_table_from_json of the parsed text, or nullopt when the text

@@ -18,12 +18,6 @@ bool has_node_data_references(const NodeTable& table) {
     });
 }
 
-const MemberSpan* top_level(const NodeSpans& spans, std::string_view key) {
-    for (const MemberSpan& m : spans.top_level)
-        if (m.key == key) return &m;
-    return nullptr;
-}
-
 // The "nodes" value of `text` with `changes` made to the nodes they name.
 std::string edited_nodes(std::string_view text, const NodeSpans& spans, const TextSpan& value,
                          const NodeChanges& changes) {
@@ -69,7 +63,7 @@ std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& er
     return input;
 }
 
-DocumentBake bake_document(UnparsedDocument& loaded, const BakeInput& input, const BakeOptions& options) {
+DocumentBake bake_document(UnparsedDocument& loaded, BakeInput input, const BakeOptions& options) {
     DocumentBake out;
     if (!input.in_text) {
         out.result = bake_transforms(loaded.doc, options);
@@ -77,10 +71,12 @@ DocumentBake bake_document(UnparsedDocument& loaded, const BakeInput& input, con
     }
     NodeChanges changes;
     out.result = bake_transforms(loaded.doc, input.table, options, changes);
-    if (!out.result.ok) return out;
-    const std::string_view text = without_bom(loaded.text);
-    if (const MemberSpan* nodes = top_level(input.spans, "nodes"))
-        out.nodes_text = edited_nodes(text, input.spans, nodes->value, changes);
+    if (out.result.ok)
+        if (const MemberSpan* nodes = input.spans.top_level_member("nodes"))
+            out.nodes_text = edited_nodes(without_bom(loaded.text), input.spans, nodes->value, changes);
+    // Writing reads neither the text nor the node table: freed now (a few large blocks),
+    // their memory serves the output instead of fresh pages.
+    loaded.text = std::string();
     return out;
 }
 

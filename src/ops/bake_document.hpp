@@ -36,6 +36,8 @@ struct DocumentBake {
     std::optional<std::string> nodes_text;
 };
 
-DocumentBake bake_document(UnparsedDocument& loaded, const BakeInput& input, const BakeOptions& options);
+// Takes `input` (freed when it returns) and loaded.text (emptied): the result is written
+// from loaded.doc and nodes_text alone.
+DocumentBake bake_document(UnparsedDocument& loaded, BakeInput input, const BakeOptions& options);
 
 }  // namespace shrt

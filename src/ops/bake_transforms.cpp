@@ -369,12 +369,12 @@ private:
             if (!read_accessor_range(buffers_, *layout, first, n, values, m.error) ||
                 (base && !read_accessor_range(buffers_, **base, first, n, base_values, m.error)))
                 return true;
-            if (std::optional<size_t> bad = first_non_finite(values, components)) {
+            if (std::optional<size_t> bad = first_element(values, components, non_finite)) {
                 m.error = non_finite_error(m, first + *bad);
                 return true;
             }
             skipped += transform_values(m, base_values, values);
-            if (std::optional<size_t> bad = first_past_float(values, components)) {
+            if (std::optional<size_t> bad = first_element(values, components, past_float)) {
                 m.error = past_float_error(m, first + *bad);
                 return true;
             }
@@ -415,23 +415,22 @@ private:
         std::vector<double> lo, hi;
     };
 
-    // The first element of `values` (rows of `components`) holding NaN or infinity. Such
-    // values cannot be transformed into anything meaningful, nor bounded by min/max: the
-    // input is refused, as lint's non-finite check reports it.
-    static std::optional<size_t> first_non_finite(const std::vector<double>& values, size_t components) {
+    // The first element of `values` (rows of `components`) with a component `bad` holds.
+    template <typename Bad>
+    static std::optional<size_t> first_element(const std::vector<double>& values, size_t components, Bad bad) {
         for (size_t i = 0; i < values.size(); ++i)
-            if (!std::isfinite(values[i])) return i / components;
+            if (bad(values[i])) return i / components;
         return std::nullopt;
     }
 
-    // The first element of `values` that a float cannot hold once transformed: past its
-    // range (a huge scale), or NaN (a normal matrix that overflowed). Integer data that
-    // no longer fits its type is written as float, so this is the limit for every type.
-    static std::optional<size_t> first_past_float(const std::vector<double>& values, size_t components) {
-        for (size_t i = 0; i < values.size(); ++i)
-            if (!std::isfinite(static_cast<float>(values[i]))) return i / components;
-        return std::nullopt;
-    }
+    // NaN or infinity in the input: it cannot be transformed into anything meaningful, nor
+    // bounded by min/max, and is refused, as lint's non-finite check reports it.
+    static bool non_finite(double v) { return !std::isfinite(v); }
+
+    // Once transformed, what a float cannot hold: past its range (a huge scale), or NaN (a
+    // normal matrix that overflowed). Integer data that no longer fits its type is written
+    // as float, so this is the limit for every type.
+    static bool past_float(double v) { return !std::isfinite(static_cast<float>(v)); }
 
     static std::string past_float_error(const Made& m, size_t element) {
         return m.where + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
@@ -480,7 +479,7 @@ private:
                       " components, " + role_name(m.role) + " needs " + std::to_string(expected_components(m.role));
             return;
         }
-        if (std::optional<size_t> bad = first_non_finite(data->values, static_cast<size_t>(data->components))) {
+        if (std::optional<size_t> bad = first_element(data->values, static_cast<size_t>(data->components), non_finite)) {
             m.error = non_finite_error(m, *bad);
             return;
         }
@@ -493,7 +492,7 @@ private:
             m.error = m.where + ": " + accessor_label(m.source) + " has more deltas than the primitive has vertices";
             return;
         }
-        if (std::optional<size_t> bad = first_past_float(data->values, static_cast<size_t>(data->components))) {
+        if (std::optional<size_t> bad = first_element(data->values, static_cast<size_t>(data->components), past_float)) {
             m.error = past_float_error(m, *bad);
             return;
         }
@@ -775,14 +774,15 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
         const NodeBake& b = plan.nodes[i];
         NodeChange change{i, new_mesh[i], NodeChange::Transform::same, 0};
-        if (b.rewrite_local && (b.role == BakeRole::cleared || (b.role == BakeRole::absorbed && b.local < 0))) {
+        const bool cleared = b.role == BakeRole::cleared && b.rewrite_local;
+        if (cleared || (b.role == BakeRole::absorbed && b.rewrite_local && b.local < 0)) {
             change.transform = NodeChange::Transform::cleared;
-        } else if (b.rewrite_local && b.role == BakeRole::absorbed) {
+        } else if (b.role == BakeRole::absorbed && b.rewrite_local) {
             change.transform = NodeChange::Transform::matrix;
             change.matrix = changes.matrices.size();
             changes.matrices.push_back(plan.local_of(b));
         }
-        if (b.role == BakeRole::cleared && b.rewrite_local) ++r.nodes_cleared;
+        r.nodes_cleared += cleared;
         if ((b.role == BakeRole::kept || b.role == BakeRole::absorbed) && b.local >= 0)
             r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), table.nodes[i].name, LabelStyle::prose),
                               b.reasons});

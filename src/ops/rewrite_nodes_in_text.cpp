@@ -34,8 +34,7 @@ void append_children(std::string& out, size_t& at, std::string_view text, const 
     if (n >= 2) {
         separator = slice(text, spans.nodes[n - 2].end, last.begin);
     } else {
-        for (const MemberSpan& m : spans.top_level)
-            if (m.key == "nodes") separator += slice(text, m.value.begin + 1, last.begin);
+        separator += slice(text, spans.top_level_member("nodes")->value.begin + 1, last.begin);
     }
     const int indent = slice(text, last.begin, last.end).find('\n') != std::string_view::npos ? 2 : -1;
     const std::string_view base = indent < 0 ? std::string_view() : line_indent(text, last.begin);

@@ -69,7 +69,7 @@ void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& op
     std::optional<BakeInput> input = read_for_bake(*loaded, error);
     if (!input) fuzz::invariant_failed("bake's text path refuses a document the tree path reads");
     if (!input->in_text) return;
-    DocumentBake text = bake_document(*loaded, *input, options);
+    DocumentBake text = bake_document(*loaded, std::move(*input), options);
     const BakeResult& r = text.result;
     bool same_kept = r.kept.size() == tree.kept.size();
     for (size_t i = 0; same_kept && i < r.kept.size(); ++i)

@@ -31,7 +31,7 @@ Baked bake(const std::string& text, const BakeOptions& options, bool text_path, 
     Baked out;
     if (!input) return out;
     out.in_text = input->in_text;
-    out.bake = bake_document(*loaded, *input, options);
+    out.bake = bake_document(*loaded, std::move(*input), options);
     JsonReplacements nodes;
     if (out.bake.nodes_text) nodes.push_back({"nodes", nullptr, *out.bake.nodes_text});
     out.document = json::parse(dump_json(loaded->doc.json, nodes, -1, JsonZero::keep_sign));
