@@ -65,11 +65,15 @@ void touch(std::string_view bytes, size_t at) {
     (void)c;
 }
 
-// `statement` (forked) must end with the one line and status 3 a shrunk input gets, and
-// leave nothing in `dir` but the input.
+// `statement(input, dir)`, forked, on a 3 MiB input `big.bin` in a folder of its own, must
+// end with the one line and status 3 a shrunk input gets, and leave nothing in the folder
+// but the input. Forked, not run again from the start: the child writes into the folder.
 template <typename Statement>
-void expect_shrink_reported(const Folder& dir, Statement statement) {
-    EXPECT_EXIT(statement(), testing::ExitedWithCode(3),
+void expect_shrink_reported(Statement statement) {
+    GTEST_FLAG_SET(death_test_style, "fast");
+    Folder dir;
+    const fs::path input = write_file(dir.path / "big.bin", pattern(3 << 20));
+    EXPECT_EXIT(statement(input, dir), testing::ExitedWithCode(3),
                 "^shrt: error: .*big\\.bin: the file shrank while it was being read\n$");
     EXPECT_EQ(dir.entries(), 1u) << "the temporary output was left behind";
 }
@@ -77,11 +81,7 @@ void expect_shrink_reported(const Folder& dir, Statement statement) {
 // Another process truncating a mapped input makes the next touch of a lost page a SIGBUS:
 // the process ends with one line and status 3, and its temporary output is gone.
 TEST(MappedFileDeathTest, ShrunkInputEndsTheProcessCleanly) {
-    // Forked, not run again from the start: the child writes into this folder.
-    GTEST_FLAG_SET(death_test_style, "fast");
-    Folder dir;
-    const fs::path input = write_file(dir.path / "big.bin", pattern(3 << 20));
-    auto touch_after_truncation = [&] {
+    expect_shrink_reported([](const fs::path& input, const Folder& dir) {
         std::string error;
         std::shared_ptr<ByteSource> source = open_file_source(input.string(), error);
         AtomicFileWriter out;
@@ -90,8 +90,7 @@ TEST(MappedFileDeathTest, ShrunkInputEndsTheProcessCleanly) {
         fs::resize_file(input, 4096);
         touch(bytes, 2 << 20);
         std::_Exit(8);  // not reached
-    };
-    expect_shrink_reported(dir, touch_after_truncation);
+    });
 }
 
 // The same when the lost pages are being written out: a piece that lies in the input is
@@ -99,10 +98,7 @@ TEST(MappedFileDeathTest, ShrunkInputEndsTheProcessCleanly) {
 // shrt's own, so the fault is the handler's (write() would fail with EFAULT, as if the
 // output were at fault).
 TEST(MappedFileDeathTest, ShrunkInputWhileWrittenOutEndsTheProcessCleanly) {
-    GTEST_FLAG_SET(death_test_style, "fast");
-    Folder dir;
-    const fs::path input = write_file(dir.path / "big.bin", pattern(3 << 20));
-    auto write_after_truncation = [&] {
+    expect_shrink_reported([](const fs::path& input, const Folder& dir) {
         std::string error;
         std::shared_ptr<ByteSource> source = open_file_source(input.string(), error);
         if (!source) std::_Exit(9);
@@ -111,8 +107,7 @@ TEST(MappedFileDeathTest, ShrunkInputWhileWrittenOutEndsTheProcessCleanly) {
         AtomicFile out;
         out.prepare((dir.path / "out.glb").string(), std::vector<OutputPiece>{piece}, error);
         std::_Exit(8);  // not reached
-    };
-    expect_shrink_reported(dir, write_after_truncation);
+    });
 }
 
 // A SIGBUS from elsewhere reaches the handler that was there before shrt's, and shrt's
