@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <memory_resource>
 #include <numeric>
 #include <tuple>
 #include <unordered_map>
@@ -79,12 +80,50 @@ MatrixKey key_of(const mat4& m) {
     return k;
 }
 
+// Where in the input a primitive, or a member of it, is, as messages name it: `node 3
+// "Leg": meshes[0].primitives[1]`, then `.attributes.NORMAL`, `.targets[0].POSITION` or
+// `.indices`. Kept as indices and written out for a message only: a 100,000-node bake plans
+// some 50,000 of them, and made as text up front they cost as much as the plan itself.
+struct Where {
+    enum class Part : uint8_t { primitive, attribute, target, member };
+    const NodeTable* table = nullptr;
+    size_t node = 0, mesh = 0, primitive = 0;
+    Part part = Part::primitive;
+    size_t target = 0;  // for Part::target
+    std::string key;    // the attribute or member; empty for a target itself
+
+    Where attribute(const std::string& k) const { return with(Part::attribute, 0, k); }
+    Where in_target(size_t t, const std::string& k = {}) const { return with(Part::target, t, k); }
+    Where member(const std::string& k) const { return with(Part::member, 0, k); }
+
+    std::string text() const {
+        std::string s = node_label(static_cast<int>(node), table->nodes[node].name, LabelStyle::prose) + ": meshes[" +
+                        std::to_string(mesh) + "].primitives[" + std::to_string(primitive) + "]";
+        switch (part) {
+            case Part::primitive: break;
+            case Part::attribute: s += ".attributes." + key; break;
+            case Part::target: s += ".targets[" + std::to_string(target) + "]" + (key.empty() ? "" : "." + key); break;
+            case Part::member: s += "." + key; break;
+        }
+        return s;
+    }
+
+private:
+    Where with(Part p, size_t t, const std::string& k) const {
+        Where w = *this;
+        w.part = p;
+        w.target = t;
+        w.key = k;
+        return w;
+    }
+};
+
 // An accessor the bake makes: what it is made from (decided while walking the meshes),
 // then its bytes and members (made on a worker thread), written into the document in
 // order.
 struct Made {
     size_t accessor = 0;  // its index, reserved while walking
-    std::string where;    // for messages
+    Where where;          // for messages: the attribute, or the primitive whose faces turn
     // Vertex attributes: `source` transformed for `role` under `group`; `base`, for a
     // normal or tangent delta, the accessor of its base values (-1 for none).
     bool indices = false;
@@ -109,19 +148,16 @@ struct Made {
 
 class Baker {
 public:
-    Baker(Document& doc, BakeResult& result, bool whole_accessors)
-        : doc_(doc), r_(result), buffers_(doc), views_(doc), whole_attributes_(whole_accessors) {}
+    Baker(Document& doc, const NodeTable& table, BakeResult& result, bool whole_accessors)
+        : doc_(doc), table_(table), r_(result), buffers_(doc), views_(doc), whole_attributes_(whole_accessors) {}
 
     // Walks every primitive of meshes[mesh] (a copy of meshes[original] or that mesh
     // itself) for transform group `group`, pointing it at the accessors it will have;
     // messages name the input's mesh and a node that draws it.
-    bool plan_mesh(size_t mesh, size_t original, const std::string& user, size_t group) {
+    bool plan_mesh(size_t mesh, size_t original, size_t user, size_t group) {
         json& primitives = doc_.json["meshes"][mesh]["primitives"];
-        for (size_t p = 0; p < primitives.size(); ++p) {
-            const std::string where =
-                user + ": meshes[" + std::to_string(original) + "].primitives[" + std::to_string(p) + "]";
-            if (!plan_primitive(primitives[p], group, where)) return false;
-        }
+        for (size_t p = 0; p < primitives.size(); ++p)
+            if (!plan_primitive(primitives[p], group, Where{&table_, user, original, p, Where::Part::primitive, 0, {}})) return false;
         return true;
     }
 
@@ -192,12 +228,13 @@ private:
     }
 
     // obj[key] as the index of an accessor that is an object (a planned accessor copies it).
-    std::optional<size_t> index_member(const json& obj, const std::string& key, const std::string& where) {
+    // `where` names obj[key].
+    std::optional<size_t> index_member(const json& obj, const std::string& key, const Where& where) {
         const json& v = obj[key];
         auto accessors = std::as_const(doc_.json).find("accessors");
         if (!v.is_number_unsigned() || accessors == doc_.json.cend() || !accessors->is_array() ||
             v.get<uint64_t>() >= accessors->size()) {
-            fail(where + "." + key + ": not an accessor index");
+            fail(where.text() + ": not an accessor index");
             return std::nullopt;
         }
         if (!(*accessors)[v.get<size_t>()].is_object()) {
@@ -207,42 +244,41 @@ private:
         return v.get<size_t>();
     }
 
-    bool plan_primitive(json& prim, size_t group, const std::string& where) {
+    bool plan_primitive(json& prim, size_t group, const Where& where) {
         if (!prim.is_object() || !prim.contains("attributes") || !prim["attributes"].is_object())
-            return fail(where + ": attributes are required");
+            return fail(where.text() + ": attributes are required");
         if (prim.contains("extensions") && prim["extensions"].is_object() &&
             prim["extensions"].contains("KHR_draco_mesh_compression"))
-            return fail(where + ": Draco-compressed geometry cannot be baked");
+            return fail(where.text() + ": Draco-compressed geometry cannot be baked");
         json& attributes = prim["attributes"];
         // Bases of the target deltas, as the primitive had them before this bake.
         std::optional<size_t> base_normal, base_tangent, position;
         for (auto it = attributes.begin(); it != attributes.end(); ++it) {
             if (it.key() != "POSITION" && it.key() != "NORMAL" && it.key() != "TANGENT") continue;
-            std::optional<size_t> index = index_member(attributes, it.key(), where + ".attributes");
+            std::optional<size_t> index = index_member(attributes, it.key(), where.attribute(it.key()));
             if (!index) return false;
             (it.key() == "NORMAL" ? base_normal : it.key() == "TANGENT" ? base_tangent : position) = index;
         }
         if (prim.contains("targets")) {
-            if (!prim["targets"].is_array()) return fail(where + ".targets: not an array");
+            if (!prim["targets"].is_array()) return fail(where.member("targets").text() + ": not an array");
             for (size_t k = 0; k < prim["targets"].size(); ++k) {
                 json& target = prim["targets"][k];
-                const std::string twhere = where + ".targets[" + std::to_string(k) + "]";
-                if (!target.is_object()) return fail(twhere + ": not an object");
+                if (!target.is_object()) return fail(where.in_target(k).text() + ": not an object");
                 for (auto it = target.begin(); it != target.end(); ++it) {
                     Role role;
                     if (!role_of(it.key(), true, role)) continue;
-                    std::optional<size_t> index = index_member(target, it.key(), twhere);
+                    std::optional<size_t> index = index_member(target, it.key(), where.in_target(k, it.key()));
                     if (!index) return false;
                     const std::optional<size_t>& base_of = role == Role::normal_delta ? base_normal : base_tangent;
                     const int64_t base = role != Role::position_delta && base_of ? static_cast<int64_t>(*base_of) : -1;
-                    it.value() = transformed(*index, role, base, group, twhere + "." + it.key());
+                    it.value() = transformed(*index, role, base, group, where.in_target(k, it.key()));
                 }
             }
         }
         for (auto it = attributes.begin(); it != attributes.end(); ++it) {
             Role role;
             if (!role_of(it.key(), false, role)) continue;
-            it.value() = transformed(it.value().get<size_t>(), role, -1, group, where + ".attributes." + it.key());
+            it.value() = transformed(it.value().get<size_t>(), role, -1, group, where.attribute(it.key()));
         }
         return transforms_[group].det < 0.0 ? reverse_faces(prim, position, where) : true;
     }
@@ -268,7 +304,7 @@ private:
     // The accessor that will hold `source` transformed for `role` under group `group`;
     // planned once per (source, role, base, group) and shared by every primitive that asks
     // for it.
-    size_t transformed(size_t source, Role role, int64_t base, size_t group, const std::string& where) {
+    size_t transformed(size_t source, Role role, int64_t base, size_t group, const Where& where) {
         const PlannedKey key{source, static_cast<int>(role), base, group};
         if (auto it = planned_.find(key); it != planned_.end()) return it->second;
         Made m;
@@ -294,9 +330,10 @@ private:
     }
 
     // Under a negative determinant every face turns inside out: reverse it in the data.
-    bool reverse_faces(json& prim, std::optional<size_t> position, const std::string& where) {
+    bool reverse_faces(json& prim, std::optional<size_t> position, const Where& where) {
         auto mode_it = prim.find("mode");
-        if (mode_it != prim.end() && !mode_it->is_number_integer()) return fail(where + ".mode: not an integer");
+        if (mode_it != prim.end() && !mode_it->is_number_integer())
+            return fail(where.member("mode").text() + ": not an integer");
         const int mode = mode_it == prim.end()
                              ? kModeTriangles
                              : static_cast<int>(std::clamp<int64_t>(mode_it->get<int64_t>(), -1, 1 << 20));
@@ -306,12 +343,12 @@ private:
         m.mode = mode;
         m.where = where;
         if (prim.contains("indices")) {
-            std::optional<size_t> indices = index_member(prim, "indices", where);
+            std::optional<size_t> indices = index_member(prim, "indices", where.member("indices"));
             if (!indices) return false;
             m.indexed = true;
             m.source = *indices;
         } else {
-            if (!position) return fail(where + ": a primitive without indices needs POSITION");
+            if (!position) return fail(where.text() + ": a primitive without indices needs POSITION");
             m.count = declared_count(std::as_const(doc_.json)["accessors"][*position]);
         }
         // An indexed primitive by its indices accessor, a non-indexed one by its count.
@@ -433,12 +470,12 @@ private:
     static bool past_float(double v) { return !std::isfinite(static_cast<float>(v)); }
 
     static std::string past_float_error(const Made& m, size_t element) {
-        return m.where + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
+        return m.where.text() + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
                " does not fit a float once transformed, which cannot be baked";
     }
 
     static std::string non_finite_error(const Made& m, size_t element) {
-        return m.where + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
+        return m.where.text() + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
                " holds NaN or infinity, which cannot be baked";
     }
 
@@ -459,7 +496,7 @@ private:
 
     static void warn_zero_length(Made& m, size_t skipped, size_t count) {
         if (skipped)
-            m.warnings.push_back(m.where + ": " + std::to_string(skipped) + " of " + std::to_string(count) + " " +
+            m.warnings.push_back(m.where.text() + ": " + std::to_string(skipped) + " of " + std::to_string(count) + " " +
                                  role_name(m.role) + " values map to zero length and were left as they were");
     }
 
@@ -475,7 +512,7 @@ private:
         std::optional<AccessorData> data = read(m.source, m);
         if (!data) return;
         if (data->components != expected_components(m.role)) {
-            m.error = m.where + ": " + accessor_label(m.source) + " has " + std::to_string(data->components) +
+            m.error = m.where.text() + ": " + accessor_label(m.source) + " has " + std::to_string(data->components) +
                       " components, " + role_name(m.role) + " needs " + std::to_string(expected_components(m.role));
             return;
         }
@@ -489,7 +526,7 @@ private:
         static const std::vector<double> none;
         const size_t skipped = transform_values(m, b ? b->values : none, data->values);
         if (b && b->count < data->count) {
-            m.error = m.where + ": " + accessor_label(m.source) + " has more deltas than the primitive has vertices";
+            m.error = m.where.text() + ": " + accessor_label(m.source) + " has more deltas than the primitive has vertices";
             return;
         }
         if (std::optional<size_t> bad = first_element(data->values, static_cast<size_t>(data->components), past_float)) {
@@ -506,7 +543,7 @@ private:
         m.type = data.component_type;
         bool normalized = data.normalized;
         if (!values_fit(data.values, m.type, normalized)) {
-            m.warnings.push_back(m.where + ": " + accessor_label(m.source) +
+            m.warnings.push_back(m.where.text() + ": " + accessor_label(m.source) +
                                  "'s values no longer fit component type " + std::to_string(m.type) +
                                  (normalized ? " (normalized)" : "") + "; written as float");
             m.promoted = true;
@@ -540,14 +577,14 @@ private:
             std::optional<AccessorData> sparse;
             if (layout->sparse && !(sparse = read(m.source, m))) return;
             if (layout->components != 1) {
-                m.error = m.where + ".indices: " + accessor_label(m.source) + " is not SCALAR";
+                m.error = m.where.text() + ".indices: " + accessor_label(m.source) + " is not SCALAR";
                 return;
             }
             // glTF §3.7.2.1: unsigned byte, short or int, not normalized (a float or signed
             // index would not even convert to an index).
             const int t = layout->component_type;
             if ((t != 5121 && t != 5123 && t != 5125) || layout->normalized) {
-                m.error = m.where + ".indices: " + accessor_label(m.source) +
+                m.error = m.where.text() + ".indices: " + accessor_label(m.source) +
                           " is not of unsigned integers (componentType 5121, 5123 or 5125, not normalized)";
                 return;
             }
@@ -600,17 +637,22 @@ private:
     }
 
     Document& doc_;
+    const NodeTable& table_;  // for the names in messages
     BakeResult& r_;
     BufferCache buffers_;
     NewBufferViews views_;
     const bool whole_attributes_;
-    std::unordered_map<MatrixKey, size_t, MatrixKeyHash> groups_;  // transform → its group
+    // The maps below hold an entry or two for each of up to 100,000 transforms: taken from
+    // one arena, they are given back at once rather than node by node (freeing them one
+    // by one was 2% of a 100,000-node bake).
+    std::pmr::monotonic_buffer_resource arena_;
+    std::pmr::unordered_map<MatrixKey, size_t, MatrixKeyHash> groups_{&arena_};  // transform → its group
     std::vector<VertexTransform> transforms_;
     std::vector<Made> made_;
     // (source or count, role or mode, base, group) → the accessor planned for it.
     using PlannedKey = std::tuple<size_t, int, int64_t, size_t>;
-    std::map<PlannedKey, size_t> planned_, planned_indices_;
-    std::map<size_t, std::optional<AccessorLayout>> layouts_;  // read by the workers, filled before
+    std::pmr::map<PlannedKey, size_t> planned_{&arena_}, planned_indices_{&arena_};
+    std::pmr::map<size_t, std::optional<AccessorLayout>> layouts_{&arena_};  // read by the workers, filled before
 };
 
 std::vector<int> scenes_to_bake(const json& doc, const BakeOptions& options, std::string& error) {
@@ -700,13 +742,13 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         for (const char* array : {"accessors", "bufferViews", "buffers"})
             if (!j.contains(array) || !j[array].is_array()) j[array] = json::array();
         const DataReferences before = count_data_references(j);
-        Baker baker(doc, r, options.whole_accessors);
+        Baker baker(doc, table, r, options.whole_accessors);
         // Meshes drawn under several transforms: the first (or the untouched) users keep
         // the mesh, each further transform gets a copy. Copies are made before any
         // primitive is rewritten so that they start from the original data.
         struct Work {
             size_t mesh, original, group;
-            std::string user;
+            size_t user;  // the first node drawing it, named in messages
         };
         std::vector<Work> work;
         json& meshes = j["meshes"];
@@ -743,9 +785,7 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
                     for (size_t node : users) new_mesh[node] = target;
                 }
                 original_taken = true;
-                const std::string user =
-                    node_label(static_cast<int>(users[0]), table.nodes[users[0]].name, LabelStyle::prose);
-                work.push_back({target, m, group, user});
+                work.push_back({target, m, group, users[0]});
             }
         }
         for (const Work& w : work)

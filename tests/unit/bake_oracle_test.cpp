@@ -535,5 +535,36 @@ TEST(Bake, AChildWrittenMinusZeroTakesItsParentsTransform) {
     EXPECT_EQ(doc.json["nodes"][1], json::parse(R"({"children": [0]})"));
 }
 
+// Messages name the node that draws a primitive, the input's mesh and the member at
+// fault, on the planning side and on the worker side alike.
+TEST(Bake, MessagesNameThePlaceInTheInput) {
+    auto errors_for = [](const json& primitive, const json& scale) {
+        Document doc = triangle_document({{{"name", "Leg"}, {"scale", scale}, {"mesh", 1}}}, {0});
+        doc.json["meshes"].push_back({{"primitives", {primitive}}});
+        doc.json["accessors"].push_back({{"bufferView", 0u}, {"componentType", 5126u}, {"count", 4u}, {"type", "VEC2"}});
+        return bake_transforms(doc, BakeOptions{}).errors;
+    };
+    const json plain = {2, 2, 2}, mirrored = {-1, 1, 1};
+    const std::string at = "node 0 \"Leg\": meshes[1].primitives[0]";
+    const std::vector<std::tuple<json, json, std::string>> cases = {
+        {json::parse(R"({"attributes": 3})"), plain, ": attributes are required"},
+        {json::parse(R"({"attributes": {"POSITION": 7}})"), plain, ".attributes.POSITION: not an accessor index"},
+        {json::parse(R"({"attributes": {"POSITION": 0}, "targets": 3})"), plain, ".targets: not an array"},
+        {json::parse(R"({"attributes": {"POSITION": 0}, "targets": [{"POSITION": 0}, 5]})"), plain,
+         ".targets[1]: not an object"},
+        {json::parse(R"({"attributes": {"POSITION": 0}, "targets": [{"NORMAL": 9}]})"), plain,
+         ".targets[0].NORMAL: not an accessor index"},
+        {json::parse(R"({"attributes": {"POSITION": 0}, "indices": 9})"), mirrored, ".indices: not an accessor index"},
+        {json::parse(R"({"attributes": {"POSITION": 0}, "mode": "x"})"), mirrored, ".mode: not an integer"},
+        {json::parse(R"({"attributes": {"NORMAL": 0}})"), mirrored, ": a primitive without indices needs POSITION"},
+        {json::parse(R"({"attributes": {"POSITION": 1}})"), plain,
+         ".attributes.POSITION: accessors[1] has 2 components, POSITION needs 3"},
+        {json::parse(R"({"attributes": {"POSITION": 0}, "targets": [{"TANGENT": 1}]})"), plain,
+         ".targets[0].TANGENT: accessors[1] has 2 components, target TANGENT needs 3"},
+    };
+    for (const auto& [primitive, scale, message] : cases)
+        EXPECT_EQ(errors_for(primitive, scale), std::vector<std::string>{at + message}) << primitive.dump();
+}
+
 }  // namespace
 }  // namespace shrt
