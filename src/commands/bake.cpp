@@ -1,6 +1,7 @@
 // shrt bake: node transforms written into vertex data, nodes left with identity.
 #include <malloc.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <utility>
@@ -13,6 +14,7 @@
 #include "cli/output_options.hpp"
 #include "cli/parallel_files.hpp"
 #include "ops/bake_document.hpp"
+#include "ops/run_in_order.hpp"
 #include "report/bake_report.hpp"
 #include "text/json_text.hpp"
 
@@ -36,7 +38,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     std::string error;
     std::optional<UnparsedDocument> loaded = load_unparsed_document(input, resolve_input(args.input), error);
     std::optional<BakeInput> read;
-    if (loaded) read = read_for_bake(*loaded, error);
+    if (loaded) read = read_for_bake(*loaded, error, true, ScanOptions{std::min(2u, job_count(args.jobs))});
     if (!read) {
         print_error(input, error);
         BakeResult failed;

@@ -10,6 +10,7 @@
 
 #include "gltf/document.hpp"
 #include "gltf/node_table.hpp"
+#include "gltf/scan_node_table.hpp"
 
 namespace shrt {
 
@@ -19,6 +20,6 @@ struct LoadedNodes {
 };
 
 std::optional<LoadedNodes> load_node_table(const ByteSource& source, std::string_view name, const LoadOptions& options,
-                                           std::string& error);
+                                           std::string& error, const ScanOptions& scan = {});
 
 }  // namespace shrt

@@ -1,8 +1,11 @@
 #include "gltf/scan_node_table.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cstring>
+#include <memory>
+#include <thread>
 
 #include "text/json_parse.hpp"
 #include "text/json_string.hpp"
@@ -16,10 +19,30 @@ constexpr int kMaxDepth = 512;
 // the text to that parser.
 struct Defer {};
 
+struct Aside;
+
 class Scanner {
 public:
-    Scanner(std::string_view text, NodeSpans* spans)
-        : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()), spans_(spans) {}
+    Scanner(std::string_view text, NodeSpans* spans, const ScanOptions& options = {})
+        : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()), spans_(spans), options_(options) {}
+
+    // The second thread's part: the nodes array from `from`, an element's first byte, to
+    // its end. Stops early, as a failure, once `abandon` is set.
+    const char* rest_of_nodes(const char* from, NodeTable& table, const std::atomic<bool>& abandon) {
+        p_ = from;
+        for (;;) {
+            if (abandon.load(std::memory_order_relaxed)) throw Defer{};
+            node(table);
+            space();
+            if (peek() == ',') {
+                ++p_;
+                space();
+                continue;
+            }
+            expect(']');
+            return p_;
+        }
+    }
 
     ScannedNodes document() {
         ScannedNodes out;
@@ -38,6 +61,7 @@ public:
         space();
         if (p_ != end_) throw Defer{};
         if (spans_) check_plain(spans_->top_level, 0);
+        out.nodes_aside = nodes_aside_;
         return out;
     }
 
@@ -94,6 +118,12 @@ private:
     // `[` value, ... `]`, with `element(i)` reading each.
     template <class Element>
     size_t array(Element&& element) {
+        return array(element, [](size_t) { return false; });
+    }
+    // The same, asking `finished(i)` before element i whether the rest of the array, its
+    // `]` included, has been read by other means.
+    template <class Element, class Finished>
+    size_t array(Element&& element, Finished&& finished) {
         expect('[');
         space();
         size_t count = 0;
@@ -103,6 +133,7 @@ private:
         }
         for (;;) {
             space();
+            if (finished(count)) return count;
             element(count++);
             space();
             if (peek() == ',') {
@@ -133,27 +164,30 @@ private:
 
     // An array into one T a element; a value that is not an array leaves `out` empty. For
     // each element that is an object, opened(t) and then member(t, key) for its members.
-    // `record`: each element's span and its members' go to spans_ (nodes, members).
     template <class T, class Opened, class Member>
-    void elements(std::vector<T>& out, Opened&& opened, Member&& member, bool record = false) {
+    void elements(std::vector<T>& out, Opened&& opened, Member&& member) {
         out.clear();
         if (peek() != '[') return skip(1);
-        array([&](size_t) {
-            T& t = out.emplace_back();
-            const char* start = p_;
-            if (peek() != '{') {
-                skip(2);
-            } else {
-                opened(t);
-                const size_t from = record ? spans_->members.size() : 0;
-                object(record ? &spans_->members : nullptr, [&](std::string_view key) { member(t, key); });
-                if (record) check_plain(spans_->members, from);
-            }
-            if (record) {
-                spans_->nodes.push_back({offset(start), offset(p_)});
-                spans_->first_member.push_back(static_cast<uint32_t>(spans_->members.size()));
-            }
-        });
+        array([&](size_t) { element(out, opened, member, false); });
+    }
+    // One element of such an array. `record`: its span and its members' go to spans_
+    // (nodes, members).
+    template <class T, class Opened, class Member>
+    void element(std::vector<T>& out, Opened&& opened, Member&& member, bool record) {
+        T& t = out.emplace_back();
+        const char* start = p_;
+        if (peek() != '{') {
+            skip(2);
+        } else {
+            opened(t);
+            const size_t from = record ? spans_->members.size() : 0;
+            object(record ? &spans_->members : nullptr, [&](std::string_view key) { member(t, key); });
+            if (record) check_plain(spans_->members, from);
+        }
+        if (record) {
+            spans_->nodes.push_back({offset(start), offset(p_)});
+            spans_->first_member.push_back(static_cast<uint32_t>(spans_->members.size()));
+        }
     }
 
     size_t offset(const char* at) const { return static_cast<size_t>(at - begin_); }
@@ -181,44 +215,90 @@ private:
             spans_->first_member.assign(1, 0);
             spans_->members.clear();
         }
-        elements(
-            table.nodes, [](NodeRecord& r) { r.is_object = true; },
-            [&](NodeRecord& r, std::string_view key) {
-                if (key == "name") {
-                    if (peek() == '"')
-                        r.name = std::string(string(value_));
-                    else
-                        r.name.reset(), skip(3);
-                } else if (key == "children") {
-                    r.children = indices(table);
-                } else if (key == "matrix") {
-                    numbers(r.matrix);
-                } else if (key == "translation") {
-                    numbers(r.translation);
-                } else if (key == "rotation") {
-                    numbers(r.rotation);
-                } else if (key == "scale") {
-                    numbers(r.scale);
-                } else if (key == "mesh") {
-                    r.mesh = index_member();
-                } else if (key == "skin" || key == "camera") {
-                    (key == "skin" ? r.has_skin : r.has_camera) = true;
-                    skip(3);
-                } else if (key == "extensions") {
-                    r.extensions.clear();
-                    if (peek() != '{') return skip(3);
-                    // A repeated key stays where it first was, as in nlohmann's tree.
-                    object([&](std::string_view name) {
-                        if (std::find(r.extensions.begin(), r.extensions.end(), name) == r.extensions.end())
-                            r.extensions.emplace_back(name);
-                        skip(4);
-                    });
-                } else {
-                    skip(3);
-                }
-            },
-            spans_ != nullptr);
+        table.nodes.clear();
+        if (peek() != '[') return skip(1);
+        const char* const start = p_;
+        std::unique_ptr<Aside> aside;
+        array([&](size_t) { node(table); },
+              [&](size_t i) {
+                  if (i == kSampled && options_.threads >= 2 && static_cast<size_t>(end_ - start) >= options_.split_at_least)
+                      aside = start_aside(table, start);
+                  return aside && joined_aside(aside, table);
+              });
     }
+
+    // One element of "nodes".
+    void node(NodeTable& table) {
+        element(
+            table.nodes, [](NodeRecord& r) { r.is_object = true; },
+            [&](NodeRecord& r, std::string_view key) { node_member(r, key, table); }, spans_ != nullptr);
+    }
+
+    void node_member(NodeRecord& r, std::string_view key, NodeTable& table) {
+        if (key == "name") {
+            if (peek() == '"')
+                r.name = std::string(string(value_));
+            else
+                r.name.reset(), skip(3);
+        } else if (key == "children") {
+            r.children = indices(table);
+        } else if (key == "matrix") {
+            numbers(r.matrix);
+        } else if (key == "translation") {
+            numbers(r.translation);
+        } else if (key == "rotation") {
+            numbers(r.rotation);
+        } else if (key == "scale") {
+            numbers(r.scale);
+        } else if (key == "mesh") {
+            r.mesh = index_member();
+        } else if (key == "skin" || key == "camera") {
+            (key == "skin" ? r.has_skin : r.has_camera) = true;
+            skip(3);
+        } else if (key == "extensions") {
+            r.extensions.clear();
+            if (peek() != '{') return skip(3);
+            // A repeated key stays where it first was, as in nlohmann's tree.
+            object([&](std::string_view name) {
+                if (std::find(r.extensions.begin(), r.extensions.end(), name) == r.extensions.end())
+                    r.extensions.emplace_back(name);
+                skip(4);
+            });
+        } else {
+            skip(3);
+        }
+    }
+
+    // Room in `table` (and `spans`) for `bytes` more of text like the kSampled nodes read
+    // from `start`, if it can be had. Grown by doubling instead, a table of 100,000 nodes
+    // touched some 90 MB of fresh pages for 35 MB of records. The estimate is far too
+    // large when the array is not most of the text: what is not used is never touched.
+    void reserve_like_sampled(NodeTable& table, NodeSpans* spans, const char* start, size_t bytes) const {
+        size_t estimate = bytes / std::max<size_t>(1, static_cast<size_t>(p_ - start) / kSampled);
+        estimate += estimate / 8;
+        try {
+            table.nodes.reserve(table.nodes.size() + estimate);
+            table.items.reserve(table.items.size() + estimate * (table.items.size() / kSampled + 1));
+            if (!spans) return;
+            spans->nodes.reserve(spans->nodes.size() + estimate);
+            spans->first_member.reserve(spans->first_member.size() + estimate);
+            spans->members.reserve(spans->members.size() + estimate * (spans_->members.size() / kSampled + 1));
+        } catch (const std::bad_alloc&) {  // they grow as they go instead
+        }
+    }
+    static constexpr size_t kSampled = 32;
+
+    // A large nodes array is read on two threads, once the first kSampled nodes are read
+    // (from `start`): the second from what looks like an element's start halfway through
+    // the rest of the text, `}` `,` `{`. Only when this scan reaches exactly that place
+    // between two elements is the second thread's reading used (it is then what this one
+    // would have read from there), else it is dropped: the place was inside a string, or
+    // past the array. Null when no such place is found.
+    std::unique_ptr<Aside> start_aside(NodeTable& table, const char* start);
+    // At an element's start: true when the aside began here and read the rest of the
+    // array, now appended to `table` (and spans_), with p_ past its `]`. An aside passed,
+    // or one that failed, is dropped and this scan goes on.
+    bool joined_aside(std::unique_ptr<Aside>& aside, NodeTable& table);
 
     void scenes(NodeTable& table) {
         elements(
@@ -403,24 +483,121 @@ private:
     const char* p_;
     const char* end_;
     NodeSpans* spans_;  // null: nothing recorded
+    ScanOptions options_;
+    size_t nodes_aside_ = 0;
     std::string key_, value_;  // decoded strings with escapes
 };
 
+// The rest of a nodes array, read on a thread of its own into a table and spans of its own.
+struct Aside {
+    const char* from = nullptr;  // the element it starts at
+    const char* end = nullptr;   // past the array's `]`, once read
+    bool ok = false;
+    std::atomic<bool> abandon{false};
+    NodeTable table;
+    NodeSpans spans;
+    std::thread thread;
+
+    ~Aside() { stop(); }
+    void stop() {
+        abandon = true;
+        if (thread.joinable()) thread.join();
+    }
+};
+
+std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const char* start) {
+    // `}` `,` `{`, white space between, within 64 KiB of the middle of what is left.
+    const char* q = p_ + (end_ - p_) / 2;
+    const char* const limit = std::min(end_, q + (size_t{64} << 10));
+    const char* from = nullptr;
+    while (!from && q < limit) {
+        q = static_cast<const char*>(std::memchr(q, '}', static_cast<size_t>(limit - q)));
+        if (!q) return nullptr;
+        const char* r = ++q;
+        auto blank = [&] {
+            while (r < end_ && (*r == ' ' || *r == '\n' || *r == '\r' || *r == '\t')) ++r;
+        };
+        blank();
+        if (r >= end_ || *r != ',') continue;
+        ++r;
+        blank();
+        if (r < end_ && *r == '{') from = r;
+    }
+    if (!from) return nullptr;
+    auto aside = std::make_unique<Aside>();
+    aside->from = from;
+    if (spans_) aside->spans.first_member.assign(1, 0);
+    // Reserved here, the second thread's tables come from this thread's malloc arena, to
+    // which they return once merged: from its own, they would stay there, unused, as
+    // fresh pages were taken for the rest of the work.
+    reserve_like_sampled(table, spans_, start, static_cast<size_t>(end_ - p_));
+    reserve_like_sampled(aside->table, spans_ ? &aside->spans : nullptr, start, static_cast<size_t>(end_ - from));
+    Aside* a = aside.get();
+    const std::string_view text(begin_, static_cast<size_t>(end_ - begin_));
+    NodeSpans* spans = spans_ ? &a->spans : nullptr;
+    try {
+        a->thread = std::thread([a, text, spans] {
+            try {
+                Scanner scanner(text, spans);
+                a->end = scanner.rest_of_nodes(a->from, a->table, a->abandon);
+                a->ok = true;
+            } catch (...) {  // Defer, or out of memory: this thread's scan goes on alone
+                a->ok = false;
+            }
+        });
+    } catch (const std::system_error&) {  // no thread to be had
+        return nullptr;
+    }
+    return aside;
+}
+
+bool Scanner::joined_aside(std::unique_ptr<Aside>& aside, NodeTable& table) {
+    if (p_ < aside->from) return false;
+    const bool here = p_ == aside->from;
+    if (here) aside->thread.join();
+    if (!here || !aside->ok) {
+        aside.reset();
+        return false;
+    }
+    const auto items = static_cast<uint32_t>(table.items.size());
+    table.items.insert(table.items.end(), aside->table.items.begin(), aside->table.items.end());
+    table.nodes.reserve(table.nodes.size() + aside->table.nodes.size());
+    for (NodeRecord& r : aside->table.nodes) {
+        if (r.children.shape == IndexList::Shape::items) {
+            r.children.begin += items;
+            r.children.end += items;
+        }
+        table.nodes.push_back(std::move(r));
+    }
+    if (spans_) {
+        NodeSpans& s = aside->spans;
+        const auto members = static_cast<uint32_t>(spans_->members.size());
+        spans_->members.insert(spans_->members.end(), s.members.begin(), s.members.end());
+        spans_->nodes.insert(spans_->nodes.end(), s.nodes.begin(), s.nodes.end());
+        for (size_t i = 1; i < s.first_member.size(); ++i) spans_->first_member.push_back(members + s.first_member[i]);
+        spans_->plain = spans_->plain && s.plain;
+    }
+    nodes_aside_ = aside->table.nodes.size();
+    p_ = aside->end;
+    aside.reset();
+    return true;
+}
+
 }  // namespace
 
-std::optional<ScannedNodes> scan_node_table(std::string_view text) {
+std::optional<ScannedNodes> scan_node_table(std::string_view text, const ScanOptions& options) {
     try {
-        return Scanner(text, nullptr).document();
+        return Scanner(text, nullptr, options).document();
     } catch (const Defer&) {
         return std::nullopt;
     }
 }
 
-std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans) {
+std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans, const ScanOptions& options) {
     spans = NodeSpans{};
     spans.first_member.assign(1, 0);
     try {
-        return Scanner(text, &spans).document();
+        return Scanner(text, &spans, options).document();
     } catch (const Defer&) {
         return std::nullopt;
     }

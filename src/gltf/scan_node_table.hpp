@@ -16,6 +16,14 @@ namespace shrt {
 struct ScannedNodes {
     AssetVersion asset;
     NodeTable table;
+    size_t nodes_aside = 0;  // of the nodes, how many a second thread read
+};
+
+struct ScanOptions {
+    // Up to two: a nodes array read on two threads, when the text from its start on is at
+    // least `split_at_least` bytes (the thread costs what some 50 KB of scanning does).
+    unsigned threads = 1;
+    size_t split_at_least = size_t{1} << 20;
 };
 
 // Where things are in the text scanned, as byte offsets, for rewriting nodes in place.
@@ -27,6 +35,7 @@ struct MemberSpan {
     std::string_view key;  // a view of the text
     TextSpan member;       // the key's opening quote to the value's end
     TextSpan value;
+    friend bool operator==(const MemberSpan&, const MemberSpan&) = default;
 };
 struct NodeSpans {
     std::vector<MemberSpan> top_level;    // the document's members, in order
@@ -37,6 +46,7 @@ struct NodeSpans {
     // then says something a tree of it would not keep (only the last of a repeated key),
     // and must not be edited in place.
     bool plain = true;
+    friend bool operator==(const NodeSpans&, const NodeSpans&) = default;
 
     // The top-level member `key`, or null.
     const MemberSpan* top_level_member(std::string_view key) const {
@@ -50,10 +60,10 @@ struct NodeSpans {
 // must go to the full parser: it is not valid JSON or not an object (the parser says
 // what is wrong), or it holds a form this scanner leaves to the parser (an index that is
 // not a 64-bit integer, a number out of double range, nesting deeper than 512).
-std::optional<ScannedNodes> scan_node_table(std::string_view text);
+std::optional<ScannedNodes> scan_node_table(std::string_view text, const ScanOptions& options = {});
 
 // The same, recording where the document's members, the nodes and their members are.
-std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans);
+std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans, const ScanOptions& options = {});
 
 // The document's members named in `keys`, parsed from the text scanned into `out` (an
 // object), for what needs a few of them as a tree (saving needs buffers, bufferViews and

@@ -42,11 +42,12 @@ std::string edited_nodes(std::string_view text, const NodeSpans& spans, const Te
 
 }  // namespace
 
-std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& error, bool text_path) {
+std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& error, bool text_path,
+                                       const ScanOptions& scan) {
     BakeInput input;
     const std::string_view text = without_bom(loaded.text);
     if (text_path) {
-        std::optional<ScannedNodes> scanned = scan_node_table(text, input.spans);
+        std::optional<ScannedNodes> scanned = scan_node_table(text, input.spans, scan);
         if (scanned && input.spans.plain) {
             if (!check_asset_version(scanned->asset, error)) return std::nullopt;
             if (!has_node_data_references(scanned->table) &&

@@ -26,8 +26,9 @@ struct BakeInput {
 };
 
 // nullopt: the text is not a glTF document (error says why, as load_document words it).
-// `text_path` false keeps to the tree.
-std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& error, bool text_path = true);
+// `text_path` false keeps to the tree; `scan`, how the text path reads the nodes.
+std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& error, bool text_path = true,
+                                       const ScanOptions& scan = {});
 
 struct DocumentBake {
     BakeResult result;

@@ -11,7 +11,7 @@ std::optional<DocumentRewrite> rewrite_document(UnparsedDocument& loaded, Contai
     Document& doc = loaded.doc;
     const std::string_view text = without_bom(loaded.text);
     NodeSpans spans;
-    if (std::optional<ScannedNodes> scanned = scan_node_table(text, spans); scanned && spans.plain) {
+    if (std::optional<ScannedNodes> scanned = scan_node_table(text, spans, ScanOptions{2}); scanned && spans.plain) {
         if (!check_asset_version(scanned->asset, error)) return std::nullopt;
         if (parse_top_level_members(text, spans, {"buffers", "bufferViews", "images", "animations", "skins"}, doc.json) &&
             container_keeps_json(doc, output)) {

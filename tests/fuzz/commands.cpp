@@ -43,8 +43,12 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
     if (!read_json_text(*memory_source(fuzz::bytes_of(data, size)), "fuzz", LoadOptions{}, format, bin, text, error))
         fuzz::invariant_failed("the JSON text of a loaded document cannot be read again");
     const std::string_view body = without_bom(text);
-    NodeSpans spans;
+    NodeSpans spans, spans_two;
     std::optional<ScannedNodes> scanned = scan_node_table(body, spans);
+    // Read on two threads from wherever the second may start, the nodes are the same.
+    std::optional<ScannedNodes> two = scan_node_table(body, spans_two, ScanOptions{2, 0});
+    if (scanned.has_value() != two.has_value() || (scanned && (scanned->table != two->table || spans != spans_two)))
+        fuzz::invariant_failed("the nodes read on two threads are not those read on one");
     nlohmann::ordered_json members;
     if (!scanned || !parse_top_level_members(body, spans, {"animations", "skins"}, members)) return;
     std::optional<TextRewrite> t = rewrite_nodes_in_text(body, scanned->table, spans, members, options, -1);

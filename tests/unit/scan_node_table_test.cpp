@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <iostream>
 
 #include "gltf/load_node_table.hpp"
 #include "gltf/scan_node_table.hpp"
@@ -213,6 +214,121 @@ TEST(ScanNodeTable, AgreesWithTheParserOnDamagedText) {
             if (next() % 4 == 0) text[next() % text.size()] = replacements[next() % sizeof replacements];
             ASSERT_EQ(through_node_table(text), through_document(text)) << text;
         }
+}
+
+
+// Everything a scan says, as text: the table, the spans, whether it scanned at all.
+std::string scan_said(const std::string& text, const ScanOptions& options, size_t* aside = nullptr) {
+    NodeSpans spans;
+    std::optional<ScannedNodes> s = scan_node_table(text, spans, options);
+    if (!s) return "deferred";
+    if (aside) *aside = s->nodes_aside;
+    auto span = [](TextSpan t) { return json{t.begin, t.end}; };
+    auto members = [&](const std::vector<MemberSpan>& ms) {
+        json out = json::array();
+        for (const MemberSpan& m : ms) out.push_back({m.key, span(m.member), span(m.value)});
+        return out;
+    };
+    json nodes = json::array();
+    for (TextSpan t : spans.nodes) nodes.push_back(span(t));
+    return json{resolved(s->table), s->asset.is_object, s->asset.version ? *s->asset.version : "-",
+                members(spans.top_level), nodes, spans.first_member, members(spans.members), spans.plain}
+        .dump();
+}
+
+// A random document of many nodes, with what could mislead a second thread starting
+// halfway: names and extras holding `}, {`, escapes, repeated keys, a large member after
+// the nodes that looks like more of them.
+std::string many_nodes(uint64_t seed) {
+    uint64_t state = seed;
+    auto next = [&state] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 33; };
+    auto space = [&] { return std::string(next() % 4 == 0 ? " \n\t" : next() % 2 ? " " : ""); };
+    auto number = [&] {
+        const char* forms[] = {"1", "-0", "0.5", "1e2", "-2.25E-3", "3.0", "12345678901234567"};
+        return std::string(forms[next() % 7]);
+    };
+    auto numbers = [&](int n) {
+        std::string a = "[";
+        for (int i = 0; i < n; ++i) a += (i ? "," + space() : "") + number();
+        return a + "]";
+    };
+    const size_t count = 20 + next() % 300;
+    auto node = [&](size_t i) {
+        std::vector<std::string> members;
+        if (next() % 3) {
+            const char* names[] = {"n", "a}, {b", R"(}, {\"name\": 1)", R"(\u0041}\\)", "é"};
+            members.push_back("\"name\":" + space() + "\"" + names[next() % 5] + std::to_string(i) + "\"");
+        }
+        if (next() % 3 == 0) {
+            std::string c = "[";
+            for (int k = 0, n = static_cast<int>(next() % 4); k < n; ++k)
+                c += (k ? "," : "") + std::to_string(next() % count);
+            members.push_back("\"children\":" + space() + c + "]");
+        }
+        if (next() % 2)
+            members.push_back("\"matrix\":" + numbers(next() % 8 ? 16 : 15));
+        else {
+            members.push_back("\"translation\":" + space() + numbers(3));
+            members.push_back("\"rotation\":" + numbers(4));
+        }
+        if (next() % 2) members.push_back("\"mesh\":" + space() + std::to_string(next() % 3));
+        if (next() % 5 == 0) members.push_back(R"("extras": {"list": [{"a": 1}, {"b": [2, {"c": "}, {"}]}]})");
+        if (next() % 7 == 0) members.push_back(R"("extensions": {"KHR_lights_punctual": {"light": 0}})");
+        if (next() % 40 == 0) members.push_back("\"mesh\": 1");          // repeated, or not
+        if (next() % 60 == 0) members.push_back("\"sc\\u0061le\": [1, 1, 1]");  // an escaped key
+        if (next() % 50 == 0) return std::string("7");                      // not an object
+        std::string o = "{" + space();
+        for (size_t k = 0; k < members.size(); ++k) o += (k ? "," + space() : "") + members[k];
+        return o + space() + "}";
+    };
+    std::string text = "{" + kAsset + ", \"scenes\": [{\"nodes\": [0]}], \"nodes\":" + space() + "[";
+    for (size_t i = 0; i < count; ++i) text += (i ? "," + space() : "") + node(i);
+    text += "]";
+    if (next() % 3 == 0) {  // after the nodes, more than their size of objects like them
+        text += ", \"extras\": [";
+        for (size_t i = 0; i < count + 50; ++i) text += (i ? ", " : "") + node(i);
+        text += "]";
+    }
+    return text + "}";
+}
+
+// Read on two threads, a nodes array gives what one thread reads: every table, span and
+// deferral alike, whether the second thread's start was a real element's, a string's
+// inside, past the array, or in damaged text.
+TEST(ScanNodeTable, TwoThreadsReadWhatOneReads) {
+    const ScanOptions one{1}, two{2, 0};
+    size_t split = 0, deferred = 0;
+    for (uint64_t seed = 1; seed <= 300; ++seed) {
+        std::string text = many_nodes(seed);
+        if (seed % 4 == 0) {  // damage in the second half
+            const size_t at = text.size() / 2 + seed * 7919 % (text.size() / 2);
+            text[at] = "\"[]{},:-.e\\x"[seed % 12];
+        }
+        size_t aside = 0;
+        const std::string alone = scan_said(text, one);
+        ASSERT_EQ(scan_said(text, two, &aside), alone) << "seed " << seed;
+        split += aside > 0;
+        deferred += alone == "deferred";
+    }
+    // The test means something only if most texts were split and some deferred.
+    EXPECT_GT(split, 100u);
+    EXPECT_GT(deferred, 20u);
+    EXPECT_LT(deferred, 100u);
+    std::cout << split << " split, " << deferred << " deferred\n";
+}
+
+TEST(ScanNodeTable, SplitsOnlyWhenAskedAndLargeEnough) {
+    std::string text = "{" + kAsset + R"(, "nodes": [{"mesh": 0})";
+    for (int i = 1; i < 200; ++i) text += R"(, {"name": "n", "translation": [1, 2, 3]})";
+    text += "]}";
+    size_t aside = 0;
+    scan_said(text, ScanOptions{2, 0}, &aside);
+    EXPECT_GT(aside, 80u);
+    EXPECT_LT(aside, 100u);
+    scan_said(text, ScanOptions{1, 0}, &aside);
+    EXPECT_EQ(aside, 0u);
+    scan_said(text, ScanOptions{2, text.size()}, &aside);
+    EXPECT_EQ(aside, 0u);
 }
 
 }  // namespace
