@@ -24,8 +24,10 @@ std::string edited_nodes(std::string_view text, const NodeSpans& spans, const Te
     std::string out;
     out.reserve(value.end - value.begin);
     size_t at = value.begin;
+    NodeEdit edit;  // one for all, which keeps its vectors' room
     for (const NodeChange& c : changes.nodes) {
-        NodeEdit edit;
+        edit.values.clear();
+        edit.transform.clear();
         if (c.mesh) edit.values.push_back({"mesh", std::to_string(*c.mesh)});
         edit.transform_changed = c.transform != NodeChange::Transform::same;
         if (c.transform == NodeChange::Transform::matrix)

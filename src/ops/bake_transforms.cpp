@@ -441,13 +441,18 @@ private:
                     hi[c] = std::max(hi[c], v);
                 }
         }
+        // Built as vectors and then moved in: json::array() and push_back allocated four
+        // times an array, 100,000 times in a bake of 50,000 one-triangle meshes.
         void set(Made& m) const {
-            m.min = json::array();
-            m.max = json::array();
+            json::array_t min, max;
+            min.reserve(lo.size());
+            max.reserve(hi.size());
             for (size_t c = 0; c < lo.size(); ++c) {
-                m.min.push_back(lo[c] + 0.0);
-                m.max.push_back(hi[c] + 0.0);
+                min.emplace_back(lo[c] + 0.0);
+                max.emplace_back(hi[c] + 0.0);
             }
+            m.min = std::move(min);
+            m.max = std::move(max);
         }
         std::vector<double> lo, hi;
     };

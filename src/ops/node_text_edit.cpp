@@ -73,18 +73,25 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
     const TextSpan node = spans.nodes[i];
     const MemberSpan* first = spans.members.data() + spans.first_member[i];
     const MemberSpan* last = spans.members.data() + spans.first_member[i + 1];
-    std::string separator, prefix, suffix, base, colon;
+    // Views of the text, or of `made` for what the text does not hold: copied, the layout
+    // cost a few allocations a node, 100,000 times in a bake of as many nodes.
+    std::string_view separator, prefix, suffix, base, colon;
+    std::string made[4];
     int array_indent = indent, object_indent = indent;
     if (first == last) {  // {}: laid out as dump_json would, one level inside the node's line
         const std::string outer(indent < 0 ? std::string_view() : line_indent(text, node.begin));
-        base = indent < 0 ? "" : outer + std::string(indent, ' ');
-        separator = indent < 0 ? "," : ",\n" + base;
-        prefix = indent < 0 ? "{" : "{\n" + base;
-        suffix = indent < 0 ? "}" : "\n" + outer + "}";
+        base = made[0] = indent < 0 ? "" : outer + std::string(indent, ' ');
+        separator = made[1] = indent < 0 ? "," : ",\n" + made[0];
+        prefix = made[2] = indent < 0 ? "{" : "{\n" + made[0];
+        suffix = made[3] = indent < 0 ? "}" : "\n" + outer + "}";
         colon = indent < 0 ? ":" : ": ";
     } else {
-        separator = last - first > 1 ? std::string(slice(text, first[0].member.end, first[1].member.begin))
-                                     : "," + std::string(slice(text, node.begin + 1, first->member.begin));
+        if (last - first > 1) {
+            separator = slice(text, first[0].member.end, first[1].member.begin);
+        } else {
+            made[1] = "," + std::string(slice(text, node.begin + 1, first->member.begin));
+            separator = made[1];
+        }
         prefix = slice(text, node.begin, first->member.begin);
         suffix = slice(text, (last - 1)->member.end, node.end);
         object_indent = slice(text, node.begin, node.end).find('\n') != std::string_view::npos ? 2 : -1;
@@ -100,16 +107,18 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
     auto colon_of = [&](const MemberSpan& m) { return slice(text, m.member.begin + m.key.size() + 2, m.value.begin); };
     if (first != last) colon = colon_of(*first);
 
-    std::string body;
+    // The members go straight after the prefix; a node left with none is written {}.
+    const size_t start = out.size();
+    out += prefix;
     bool any = false;
     auto member = [&](std::string_view key, std::string_view sep, std::string_view value) {
-        if (any) body += separator;
+        if (any) out += separator;
         any = true;
-        body += '"';
-        body += key;
-        body += '"';
-        body += sep;
-        body += value;
+        out += '"';
+        out += key;
+        out += '"';
+        out += sep;
+        out += value;
     };
     auto transform = [&](std::string_view sep) {
         for (const NewMember& t : edit.transform)
@@ -131,20 +140,19 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
             if (!edit.extensions->is_null())
                 member("extensions", colon_of(*m), value_text(*edit.extensions, object_indent, base));
         } else {
-            if (any) body += separator;
+            if (any) out += separator;
             any = true;
-            body += slice(text, m->member.begin, m->member.end);
+            out += slice(text, m->member.begin, m->member.end);
         }
     }
     if (edit.transform_changed && !placed) transform(colon);
     if (edit.child) member("children", colon, "[" + std::to_string(*edit.child) + "]");
     if (edit.extras && !extras_placed) member("extras", colon, value_text(*edit.extras, object_indent, base));
     if (!any) {
+        out.resize(start);
         out += "{}";
         return;
     }
-    out += prefix;
-    out += body;
     out += suffix;
 }
 
