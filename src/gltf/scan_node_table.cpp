@@ -27,11 +27,19 @@ public:
         : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()), spans_(spans), options_(options) {}
 
     // The second thread's part: the nodes array from `from`, an element's first byte, to
-    // its end. Stops early, as a failure, once `abandon` is set.
+    // its end. Fails (Defer) once `abandon` is set, checked at every container's element,
+    // and when its tables outgrow the room reserved for them: a start that was inside a
+    // string of "{},{},..." would otherwise turn each 3 bytes into a 352-byte record until
+    // the first thread got past it.
     const char* rest_of_nodes(const char* from, NodeTable& table, const std::atomic<bool>& abandon) {
         p_ = from;
+        abandon_ = &abandon;
+        const size_t nodes = table.nodes.capacity(), items = table.items.capacity(),
+                     members = spans_ ? spans_->members.capacity() : 0;
         for (;;) {
-            if (abandon.load(std::memory_order_relaxed)) throw Defer{};
+            if (table.nodes.size() == nodes || table.items.size() > items ||
+                (spans_ && spans_->members.size() > members))
+                throw Defer{};
             node(table);
             space();
             if (peek() == ',') {
@@ -67,6 +75,9 @@ public:
 
 private:
     char peek() const { return p_ < end_ ? *p_ : '\0'; }
+    void check_abandon() const {
+        if (abandon_ && abandon_->load(std::memory_order_relaxed)) throw Defer{};
+    }
     void expect(char c) {
         if (peek() != c) throw Defer{};
         ++p_;
@@ -91,6 +102,7 @@ private:
             return;
         }
         for (;;) {
+            check_abandon();
             space();
             const char* key_begin = p_;
             std::string_view key = string(key_);
@@ -132,6 +144,7 @@ private:
             return 0;
         }
         for (;;) {
+            check_abandon();
             space();
             if (finished(count)) return count;
             element(count++);
@@ -217,12 +230,13 @@ private:
         }
         table.nodes.clear();
         if (peek() != '[') return skip(1);
-        const char* const start = p_;
+        const Sample sample{p_, table.items.size()};
         std::unique_ptr<Aside> aside;
         array([&](size_t) { node(table); },
               [&](size_t i) {
-                  if (i == kSampled && options_.threads >= 2 && static_cast<size_t>(end_ - start) >= options_.split_at_least)
-                      aside = start_aside(table, start);
+                  if (i == kSampled && options_.threads >= 2 &&
+                      static_cast<size_t>(end_ - sample.start) >= options_.split_at_least)
+                      aside = start_aside(table, sample);
                   return aside && joined_aside(aside, table);
               });
     }
@@ -269,20 +283,45 @@ private:
         }
     }
 
-    // Room in `table` (and `spans`) for `bytes` more of text like the kSampled nodes read
-    // from `start`, if it can be had. Grown by doubling instead, a table of 100,000 nodes
-    // touched some 90 MB of fresh pages for 35 MB of records. The estimate is far too
-    // large when the array is not most of the text: what is not used is never touched.
-    void reserve_like_sampled(NodeTable& table, NodeSpans* spans, const char* start, size_t bytes) const {
-        size_t estimate = bytes / std::max<size_t>(1, static_cast<size_t>(p_ - start) / kSampled);
-        estimate += estimate / 8;
+    // Where the nodes array began: its first byte, and the table's items then (scenes read
+    // before the nodes have some).
+    struct Sample {
+        const char* start;
+        size_t items;
+    };
+
+    // What a node of the kSampled read since `sample` takes: bytes of text, and entries of
+    // items and members.
+    struct NodeSize {
+        size_t text, items, members;
+    };
+    NodeSize sampled_node(const NodeTable& table, const Sample& sample) const {
+        return {std::max<size_t>(1, static_cast<size_t>(p_ - sample.start) / kSampled),
+                (table.items.size() - sample.items) / kSampled + 1, spans_ ? spans_->members.size() / kSampled + 1 : 0};
+    }
+
+    // How many nodes `bytes` more text of nodes like `node` hold, held to what would take
+    // kMaxTableRatio times those bytes: the text left may be far more than the array (a
+    // large member after it), or hold much smaller "nodes" (a string of "{},{},...").
+    static size_t nodes_in(const NodeSize& node, bool spans, size_t bytes) {
+        const size_t record = sizeof(NodeRecord) + node.items * sizeof(int64_t) +
+                              (spans ? sizeof(TextSpan) + sizeof(uint32_t) + node.members * sizeof(MemberSpan) : 0);
+        return std::min(bytes / node.text + bytes / node.text / 4, kMaxTableRatio * bytes / record);
+    }
+    // Nodes with names and transforms take 2.5 to 5 times their text.
+    static constexpr size_t kMaxTableRatio = 8;
+
+    // Room in `table` (and `spans`) for `n` more nodes of `node`'s size, if it can be had.
+    // Grown by doubling instead, a table of 100,000 nodes touched some 90 MB of fresh pages
+    // for 35 MB of records; what is reserved but not used is never touched.
+    static void reserve_for(NodeTable& table, NodeSpans* spans, const NodeSize& node, size_t n) {
         try {
-            table.nodes.reserve(table.nodes.size() + estimate);
-            table.items.reserve(table.items.size() + estimate * (table.items.size() / kSampled + 1));
+            table.nodes.reserve(table.nodes.size() + n);
+            table.items.reserve(table.items.size() + n * node.items);
             if (!spans) return;
-            spans->nodes.reserve(spans->nodes.size() + estimate);
-            spans->first_member.reserve(spans->first_member.size() + estimate);
-            spans->members.reserve(spans->members.size() + estimate * (spans_->members.size() / kSampled + 1));
+            spans->nodes.reserve(spans->nodes.size() + n);
+            spans->first_member.reserve(spans->first_member.size() + n);
+            spans->members.reserve(spans->members.size() + n * node.members);
         } catch (const std::bad_alloc&) {  // they grow as they go instead
         }
     }
@@ -294,7 +333,7 @@ private:
     // between two elements is the second thread's reading used (it is then what this one
     // would have read from there), else it is dropped: the place was inside a string, or
     // past the array. Null when no such place is found.
-    std::unique_ptr<Aside> start_aside(NodeTable& table, const char* start);
+    std::unique_ptr<Aside> start_aside(NodeTable& table, const Sample& sample);
     // At an element's start: true when the aside began here and read the rest of the
     // array, now appended to `table` (and spans_), with p_ past its `]`. An aside passed,
     // or one that failed, is dropped and this scan goes on.
@@ -484,6 +523,7 @@ private:
     const char* end_;
     NodeSpans* spans_;  // null: nothing recorded
     ScanOptions options_;
+    const std::atomic<bool>* abandon_ = nullptr;  // the second thread's stop
     size_t nodes_aside_ = 0;
     std::string key_, value_;  // decoded strings with escapes
 };
@@ -505,7 +545,7 @@ struct Aside {
     }
 };
 
-std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const char* start) {
+std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& sample) {
     // `}` `,` `{`, white space between, within 64 KiB of the middle of what is left.
     const char* q = p_ + (end_ - p_) / 2;
     const char* const limit = std::min(end_, q + (size_t{64} << 10));
@@ -530,8 +570,11 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const char* start)
     // Reserved here, the second thread's tables come from this thread's malloc arena, to
     // which they return once merged: from its own, they would stay there, unused, as
     // fresh pages were taken for the rest of the work.
-    reserve_like_sampled(table, spans_, start, static_cast<size_t>(end_ - p_));
-    reserve_like_sampled(aside->table, spans_ ? &aside->spans : nullptr, start, static_cast<size_t>(end_ - from));
+    // The second thread's room is all it may take (rest_of_nodes).
+    const NodeSize node = sampled_node(table, sample);
+    reserve_for(table, spans_, node, nodes_in(node, spans_, static_cast<size_t>(end_ - p_)));
+    reserve_for(aside->table, spans_ ? &aside->spans : nullptr, node,
+                nodes_in(node, spans_, static_cast<size_t>(end_ - from)));
     Aside* a = aside.get();
     const std::string_view text(begin_, static_cast<size_t>(end_ - begin_));
     NodeSpans* spans = spans_ ? &a->spans : nullptr;

@@ -292,6 +292,47 @@ std::string many_nodes(uint64_t seed) {
     return text + "}";
 }
 
+// The room reserved for the two threads' tables follows the nodes, not what else the text
+// holds: a scene of many roots read before them, or a large member after a few of them.
+// Before, the first made the table reserve 3 GB of items for 100,000 nodes, the second
+// some 19 million records (6.6 GB) for 40 nodes and a 50 MB string (8 MB here).
+TEST(ScanNodeTable, TwoThreadsReserveForTheNodesOnly) {
+    const ScanOptions two{2, 0};
+    std::string roots = "{" + kAsset + R"(, "scenes": [{"nodes": [0)";
+    for (int i = 1; i < 100000; ++i) roots += "," + std::to_string(i);
+    roots += R"(]}], "nodes": [{})";
+    for (int i = 1; i < 100000; ++i)
+        roots += R"(,{"name":"node )" + std::to_string(i) +
+                 R"(","translation":[1.25,2.5,3],"rotation":[0,0.7071067811865476,0,0.7071067811865476]})";
+    roots += "]}";
+    // Both readings, compared whole (scan_said's text of these would be hundreds of MB).
+    auto agree = [](const std::string& text, const ScannedNodes& two_threads, const NodeSpans& their_spans) {
+        NodeSpans spans;
+        std::optional<ScannedNodes> one = scan_node_table(text, spans, ScanOptions{1});
+        return one && one->table == two_threads.table && spans == their_spans;
+    };
+    NodeSpans spans;
+    std::optional<ScannedNodes> s = scan_node_table(roots, spans, two);
+    ASSERT_TRUE(s);
+    EXPECT_GT(s->nodes_aside, 0u);
+    EXPECT_EQ(s->table.items.size(), 100000u);
+    EXPECT_LT(s->table.items.capacity(), 400000u);
+    EXPECT_TRUE(agree(roots, *s, spans));
+
+    // 40 nodes, the last with 8 MB of "{},{},..." in a string: the second thread starts
+    // in it, and stops once it has filled the room a rest of nodes like the first would take.
+    std::string few = "{" + kAsset + R"(, "nodes": [{})";
+    for (int i = 1; i < 40; ++i) few += R"(,{"name":"n","translation":[1,2,3]})";
+    few += R"(,{"extras": ")";
+    for (int i = 0; i < (8 << 20) / 3; ++i) few += "{},";
+    few += R"("}]})";
+    s = scan_node_table(few, spans, two);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->nodes_aside, 0u);
+    EXPECT_LT(s->table.nodes.capacity() * sizeof(NodeRecord), 8 * few.size());
+    EXPECT_TRUE(agree(few, *s, spans));
+}
+
 // Read on two threads, a nodes array gives what one thread reads: every table, span and
 // deferral alike, whether the second thread's start was a real element's, a string's
 // inside, past the array, or in damaged text.
@@ -319,7 +360,9 @@ TEST(ScanNodeTable, TwoThreadsReadWhatOneReads) {
 
 TEST(ScanNodeTable, SplitsOnlyWhenAskedAndLargeEnough) {
     std::string text = "{" + kAsset + R"(, "nodes": [{"mesh": 0})";
-    for (int i = 1; i < 200; ++i) text += R"(, {"name": "n", "translation": [1, 2, 3]})";
+    for (int i = 1; i < 200; ++i)
+        text += R"(, {"name": "node )" + std::to_string(i) +
+                R"(", "translation": [1.25, 2.5, 3], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476]})";
     text += "]}";
     size_t aside = 0;
     scan_said(text, ScanOptions{2, 0}, &aside);
