@@ -327,9 +327,9 @@ private:
     }
     static constexpr size_t kSampled = 32;
 
-    // A large nodes array is read on two threads, once the first kSampled nodes are read
-    // (from `start`): the second from what looks like an element's start halfway through
-    // the rest of the text, `}` `,` `{`. Only when this scan reaches exactly that place
+    // A large nodes array is read on two threads, once its first kSampled nodes are read
+    // (`sample`): the second from what looks like an element's start halfway through the
+    // rest of the text, `}` `,` `{`. Only when this scan reaches exactly that place
     // between two elements is the second thread's reading used (it is then what this one
     // would have read from there), else it is dropped: the place was inside a string, or
     // past the array. Null when no such place is found.
@@ -569,8 +569,8 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& samp
     if (spans_) aside->spans.first_member.assign(1, 0);
     // Reserved here, the second thread's tables come from this thread's malloc arena, to
     // which they return once merged: from its own, they would stay there, unused, as
-    // fresh pages were taken for the rest of the work.
-    // The second thread's room is all it may take (rest_of_nodes).
+    // fresh pages were taken for the rest of the work. Its room is all it may take
+    // (rest_of_nodes).
     const NodeSize node = sampled_node(table, sample);
     reserve_for(table, spans_, node, nodes_in(node, spans_, static_cast<size_t>(end_ - p_)));
     reserve_for(aside->table, spans_ ? &aside->spans : nullptr, node,
