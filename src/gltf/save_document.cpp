@@ -174,7 +174,6 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     std::vector<PendingFile> files;
     HeldBuffer bin;
     std::vector<OutputPiece> document;
-    std::string text;
     // A GLB of one buffer, as a bake or a GLB input leaves it, is written with its JSON as
     // it is (a document of 100,000 bufferViews is not copied to change none of them).
     // Its buffer is appended as it is: the bytes held or located are its byteLength.
@@ -233,33 +232,39 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             }
         }
     }
+    // The JSON is written from where it is, between the pieces that frame it (joined, a
+    // copy of 20 MB for a 100,000-node document), with the members given as text in it as
+    // pieces of their own (a bake's 25 MB of nodes, copied in before).
     std::string head, after;
+    JsonPieces dumped;
+    std::vector<std::string_view> json_pieces;
+    if (json_text) {
+        json_pieces = {*json_text};
+    } else {
+        dumped = dump_json_pieces(doc.json, replaced(), format == ContainerFormat::glb ? -1 : 2, JsonZero::keep_sign);
+        if (format == ContainerFormat::gltf) dumped.cuts.push_back({dumped.text.size(), "\n"});
+        json_pieces = dumped.pieces();
+    }
     if (format == ContainerFormat::glb) {
-        // The JSON is written from where it is, between the pieces that frame it (joined,
-        // a copy of 20 MB for a 100,000-node document).
-        if (!json_text) text = dump_json(doc.json, replaced(), -1, JsonZero::keep_sign);
-        const std::string_view json = json_text ? std::string_view(*json_text) : std::string_view(text);
-        if (20 + json.size() + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
+        const uint64_t json_size = json_text ? json_text->size() : dumped.size();
+        if (20 + json_size + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
             r.ok = false;
             r.error = "GLB output would exceed 4 GiB";
             return r;
         }
         const uint64_t bin_size = bin.size();
         const bool has_bin = bin_size > 0 || (as_it_is ? doc.json.contains("buffers") : out.contains("buffers"));
-        head = glb_before_json(json.size(), has_bin ? &bin_size : nullptr);
-        after = glb_after_json(json.size(), has_bin ? &bin_size : nullptr);
+        head = glb_before_json(json_size, has_bin ? &bin_size : nullptr);
+        after = glb_after_json(json_size, has_bin ? &bin_size : nullptr);
         document.push_back({head, {}});
-        document.push_back({json, {}});
+        for (std::string_view piece : json_pieces) document.push_back({piece, {}});
         document.push_back({after, {}});
         if (has_bin) {
             append_pieces(bin, document);
             document.push_back({glb_tail(bin_size), {}});
         }
     } else {
-        if (json_text)
-            document.push_back({*json_text, {}});
-        else
-            document.push_back({text = dump_json(doc.json, replaced(), 2, JsonZero::keep_sign) + "\n", {}});
+        for (std::string_view piece : json_pieces) document.push_back({piece, {}});
     }
 
     // Every file goes to its temporary file first; they are renamed into place only when

@@ -67,8 +67,9 @@ const JsonReplacement* replacement(const JsonReplacements* replaced, const std::
     return nullptr;
 }
 
+// `cuts`, when given, gets where each member given as text goes instead of that text.
 void write_object(std::string& out, const json& v, const Style& style, int depth,
-                  const JsonReplacements* replaced = nullptr) {
+                  const JsonReplacements* replaced = nullptr, std::vector<JsonPieces::Cut>* cuts = nullptr) {
     const int indent = style.indent;
     out += '{';
     bool first = true;
@@ -82,7 +83,10 @@ void write_object(std::string& out, const json& v, const Style& style, int depth
     auto member = [&](const std::string& name, const JsonReplacement* instead, const json* value) {
         if (instead && instead->text) {
             key(name);
-            out += *instead->text;
+            if (cuts)
+                cuts->push_back({out.size(), *instead->text});
+            else
+                out += *instead->text;
         } else if (value) {
             key(name);
             write(out, *value, style, depth + 1);
@@ -120,6 +124,33 @@ std::string dump_json(const json& object, const JsonReplacements& replaced, int 
     std::string out;
     write_object(out, object, Style{indent, zero}, 0, &replaced);
     return out;
+}
+
+JsonPieces dump_json_pieces(const json& object, const JsonReplacements& replaced, int indent, JsonZero zero) {
+    JsonPieces out;
+    write_object(out.text, object, Style{indent, zero}, 0, &replaced, &out.cuts);
+    return out;
+}
+
+std::vector<std::string_view> JsonPieces::pieces() const {
+    std::vector<std::string_view> out;
+    size_t at = 0;
+    auto add = [&out](std::string_view piece) {
+        if (!piece.empty()) out.push_back(piece);
+    };
+    for (const Cut& c : cuts) {
+        add(std::string_view(text).substr(at, c.at - at));
+        add(c.given);
+        at = c.at;
+    }
+    add(std::string_view(text).substr(at));
+    return out;
+}
+
+size_t JsonPieces::size() const {
+    size_t n = text.size();
+    for (const Cut& c : cuts) n += c.given.size();
+    return n;
 }
 
 }  // namespace shrt

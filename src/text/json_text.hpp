@@ -35,4 +35,21 @@ struct JsonReplacement {
 using JsonReplacements = std::vector<JsonReplacement>;
 std::string dump_json(const nlohmann::ordered_json& object, const JsonReplacements& replaced, int indent, JsonZero zero);
 
+// The same written in pieces, the members given as text referred to rather than copied in:
+// a bake's 25 MB of edited nodes are written from where they are. The texts given must
+// outlive the pieces.
+struct JsonPieces {
+    struct Cut {
+        size_t at;               // where in `text` a given text goes
+        std::string_view given;
+    };
+    std::string text;  // all but the given texts
+    std::vector<Cut> cuts;
+
+    std::vector<std::string_view> pieces() const;  // in order, views of `text` and the given (none empty)
+    size_t size() const;
+};
+JsonPieces dump_json_pieces(const nlohmann::ordered_json& object, const JsonReplacements& replaced, int indent,
+                            JsonZero zero);
+
 }  // namespace shrt

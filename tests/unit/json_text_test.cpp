@@ -91,5 +91,24 @@ TEST(JsonText, MembersGivenAsTextAreWrittenAsTheyAre) {
               "  \"extras\": {}\n}");
 }
 
+// In pieces, the same text, with the members given as text referred to where they are.
+TEST(JsonText, MembersGivenAsTextAreNotCopiedIntoPieces) {
+    const json doc = json::parse(R"({"asset":{"version":"2.0"},"nodes":null,"scene":0})");
+    const std::string nodes_text = "[ {\"mesh\" : 1.50} ]", extras_text = "{}";
+    const JsonReplacements given = {{"nodes", nullptr, nodes_text}, {"extras", nullptr, extras_text}};
+    for (int indent : {-1, 2}) {
+        const JsonPieces pieces = dump_json_pieces(doc, given, indent, JsonZero::keep_sign);
+        std::string joined;
+        for (std::string_view piece : pieces.pieces()) joined += piece;
+        EXPECT_EQ(joined, dump_json(doc, given, indent, JsonZero::keep_sign));
+        EXPECT_EQ(pieces.size(), joined.size());
+        const std::vector<std::string_view> views = pieces.pieces();
+        ASSERT_EQ(views.size(), 5u) << indent;  // text, nodes, text, extras, the closing brace
+        EXPECT_EQ(views[1].data(), nodes_text.data());
+        EXPECT_EQ(views[3].data(), extras_text.data());
+        EXPECT_EQ(pieces.text.find(nodes_text), std::string::npos);
+    }
+}
+
 }  // namespace
 }  // namespace shrt
