@@ -1,7 +1,6 @@
 // shrt bake: node transforms written into vertex data, nodes left with identity.
 #include <malloc.h>
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <utility>
@@ -38,7 +37,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     std::string error;
     std::optional<UnparsedDocument> loaded = load_unparsed_document(input, resolve_input(args.input), error);
     std::optional<BakeInput> read;
-    if (loaded) read = read_for_bake(*loaded, error, true, ScanOptions{std::min(2u, job_count(args.jobs))});
+    if (loaded) read = read_for_bake(*loaded, error, true, ScanOptions{job_count(args.jobs)});
     if (!read) {
         print_error(input, error);
         BakeResult failed;

@@ -1,5 +1,4 @@
 // shrt inspect: every node's transform in glTF files, every object and group of OBJ files.
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -55,8 +54,7 @@ Inspected inspect_one(const std::string& path, const InspectArgs& args, const In
         return out;
     }
     std::optional<LoadedNodes> doc;
-    if (source) doc = load_node_table(*source, path, resolve_input(args.input), error,
-                                      ScanOptions{std::min(2u, job_count(args.jobs))});
+    if (source) doc = load_node_table(*source, path, resolve_input(args.input), error, ScanOptions{job_count(args.jobs)});
     if (doc) {
         file.format = std::string(container_name(doc->format));
         file.result = inspect_nodes(std::move(doc->table), options, error);

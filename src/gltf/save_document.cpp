@@ -242,7 +242,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         json_pieces = {*json_text};
     } else {
         dumped = dump_json_pieces(doc.json, replaced(), format == ContainerFormat::glb ? -1 : 2, JsonZero::keep_sign);
-        if (format == ContainerFormat::gltf) dumped.cuts.push_back({dumped.text.size(), "\n"});
+        if (format == ContainerFormat::gltf) dumped.text += '\n';
         json_pieces = dumped.pieces();
     }
     if (format == ContainerFormat::glb) {

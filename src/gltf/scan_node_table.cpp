@@ -538,8 +538,7 @@ struct Aside {
     NodeSpans spans;
     std::thread thread;
 
-    ~Aside() { stop(); }
-    void stop() {
+    ~Aside() {
         abandon = true;
         if (thread.joinable()) thread.join();
     }

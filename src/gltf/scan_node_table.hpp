@@ -20,8 +20,9 @@ struct ScannedNodes {
 };
 
 struct ScanOptions {
-    // Up to two: a nodes array read on two threads, when the text from its start on is at
-    // least `split_at_least` bytes (the thread costs what some 50 KB of scanning does).
+    // Threads the scan may use (a command's -j): two or more read a nodes array on two,
+    // when the text from its start on is at least `split_at_least` bytes (the thread costs
+    // what some 50 KB of scanning does).
     unsigned threads = 1;
     size_t split_at_least = size_t{1} << 20;
 };

@@ -92,6 +92,9 @@ struct Where {
     size_t target = 0;  // for Part::target
     std::string key;    // the attribute or member; empty for a target itself
 
+    static Where of_primitive(const NodeTable& table, size_t node, size_t mesh, size_t primitive) {
+        return {&table, node, mesh, primitive, Part::primitive, 0, {}};
+    }
     Where attribute(const std::string& k) const { return with(Part::attribute, 0, k); }
     Where in_target(size_t t, const std::string& k = {}) const { return with(Part::target, t, k); }
     Where member(const std::string& k) const { return with(Part::member, 0, k); }
@@ -157,7 +160,7 @@ public:
     bool plan_mesh(size_t mesh, size_t original, size_t user, size_t group) {
         json& primitives = doc_.json["meshes"][mesh]["primitives"];
         for (size_t p = 0; p < primitives.size(); ++p)
-            if (!plan_primitive(primitives[p], group, Where{&table_, user, original, p, Where::Part::primitive, 0, {}})) return false;
+            if (!plan_primitive(primitives[p], group, Where::of_primitive(table_, user, original, p))) return false;
         return true;
     }
 

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <iostream>
 
 #include "gltf/load_node_table.hpp"
 #include "gltf/scan_node_table.hpp"
@@ -217,6 +216,15 @@ TEST(ScanNodeTable, AgreesWithTheParserOnDamagedText) {
 }
 
 
+// A node as large files have them (a name and TRS, some 110 bytes: large enough beside its
+// tables that the scan reads them on two threads); `sep` between its tokens.
+std::string named_trs_node(int i, const char* sep) {
+    const std::string s(sep);
+    return "{\"name\":" + s + "\"node " + std::to_string(i) + "\"," + s + "\"translation\":" + s + "[1.25," + s +
+           "2.5," + s + "3]," + s + "\"rotation\":" + s + "[0," + s + "0.7071067811865476," + s + "0," + s +
+           "0.7071067811865476]}";
+}
+
 // Everything a scan says, as text: the table, the spans, whether it scanned at all.
 std::string scan_said(const std::string& text, const ScanOptions& options, size_t* aside = nullptr) {
     NodeSpans spans;
@@ -301,9 +309,7 @@ TEST(ScanNodeTable, TwoThreadsReserveForTheNodesOnly) {
     std::string roots = "{" + kAsset + R"(, "scenes": [{"nodes": [0)";
     for (int i = 1; i < 100000; ++i) roots += "," + std::to_string(i);
     roots += R"(]}], "nodes": [{})";
-    for (int i = 1; i < 100000; ++i)
-        roots += R"(,{"name":"node )" + std::to_string(i) +
-                 R"(","translation":[1.25,2.5,3],"rotation":[0,0.7071067811865476,0,0.7071067811865476]})";
+    for (int i = 1; i < 100000; ++i) roots += "," + named_trs_node(i, "");
     roots += "]}";
     // Both readings, compared whole (scan_said's text of these would be hundreds of MB).
     auto agree = [](const std::string& text, const ScannedNodes& two_threads, const NodeSpans& their_spans) {
@@ -355,14 +361,11 @@ TEST(ScanNodeTable, TwoThreadsReadWhatOneReads) {
     EXPECT_GT(split, 100u);
     EXPECT_GT(deferred, 20u);
     EXPECT_LT(deferred, 100u);
-    std::cout << split << " split, " << deferred << " deferred\n";
 }
 
 TEST(ScanNodeTable, SplitsOnlyWhenAskedAndLargeEnough) {
     std::string text = "{" + kAsset + R"(, "nodes": [{"mesh": 0})";
-    for (int i = 1; i < 200; ++i)
-        text += R"(, {"name": "node )" + std::to_string(i) +
-                R"(", "translation": [1.25, 2.5, 3], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476]})";
+    for (int i = 1; i < 200; ++i) text += ", " + named_trs_node(i, " ");
     text += "]}";
     size_t aside = 0;
     scan_said(text, ScanOptions{2, 0}, &aside);
