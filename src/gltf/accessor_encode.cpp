@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 #include "gltf/accessor.hpp"
@@ -91,6 +92,16 @@ std::string encode_values(const std::vector<double>& values, int component_type,
     std::string out(values.size() * component_size(component_type), '\0');
     encode_typed(values, component_type, normalized, out.data());
     return out;
+}
+
+bool encode_floats_into(const double* values, size_t n, char* out) {
+    unsigned bad = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const float f = static_cast<float>(values[i]);
+        bad |= !(std::fabs(f) <= std::numeric_limits<float>::max());
+        std::memcpy(out + i * sizeof f, &f, sizeof f);
+    }
+    return bad == 0;
 }
 
 std::string encode_indices(const std::vector<uint32_t>& indices, int component_type) {

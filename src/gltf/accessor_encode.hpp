@@ -3,6 +3,7 @@
 // c = round(f·127).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,6 +19,11 @@ bool values_fit(const std::vector<double>& values, int component_type, bool norm
 std::string encode_values(const std::vector<double>& values, int component_type, bool normalized);
 // The same into `out`, which has room for them.
 void encode_values_into(const std::vector<double>& values, int component_type, bool normalized, char* out);
+
+// `n` values as float32 into `out`, which has room for them; false when one of them, once
+// rounded to float, is infinite or NaN (the caller then finds which). No early exit, so
+// that the loop vectorizes: it writes every float a bake makes.
+bool encode_floats_into(const double* values, size_t n, char* out);
 
 // Indices as unsigned bytes, shorts or ints (5121, 5123, 5125), each of which fits.
 std::string encode_indices(const std::vector<uint32_t>& indices, int component_type);

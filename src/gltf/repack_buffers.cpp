@@ -21,6 +21,17 @@ json& array_member(json& doc, const char* key) {
 NewBufferViews::NewBufferViews(Document& doc) : doc_(doc), buffer_(array_member(doc.json, "buffers").size()) {}
 
 size_t NewBufferViews::add(std::string bytes, int target, uint64_t stride) {
+    auto owned = std::make_shared<const std::string>(std::move(bytes));
+    const std::string_view view(*owned);  // before `owned` is moved into an argument
+    return add(view, std::move(owned), target, stride);
+}
+
+size_t NewBufferViews::add(std::shared_ptr<const char[]> bytes, size_t size, int target, uint64_t stride) {
+    const std::string_view view(bytes.get(), size);
+    return add(view, std::move(bytes), target, stride);
+}
+
+size_t NewBufferViews::add(std::string_view bytes, std::shared_ptr<const void> owner, int target, uint64_t stride) {
     bytes_.pad_to(4);
     // Appended to the members directly: an initializer list, or operator[] (which looks
     // each key up first), costs more than the rest of the call.
@@ -32,7 +43,7 @@ size_t NewBufferViews::add(std::string bytes, int target, uint64_t stride) {
     members.emplace_back("byteLength", static_cast<uint64_t>(bytes.size()));
     if (stride) members.emplace_back("byteStride", stride);
     members.emplace_back("target", static_cast<uint64_t>(target));
-    bytes_.append(std::move(bytes));
+    bytes_.append(bytes, std::move(owner));
     json& views = array_member(doc_.json, "bufferViews");
     views.push_back(std::move(view));
     return views.size() - 1;

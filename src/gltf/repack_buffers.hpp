@@ -3,6 +3,7 @@
 // them.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -20,11 +21,15 @@ public:
     explicit NewBufferViews(Document& doc);
     // A bufferView holding `bytes`, 4-byte aligned; `stride` 0 leaves byteStride out.
     size_t add(std::string bytes, int target, uint64_t stride = 0);
+    // The same for the `size` bytes `bytes` holds.
+    size_t add(std::shared_ptr<const char[]> bytes, size_t size, int target, uint64_t stride = 0);
     bool empty() const { return bytes_.size() == 0; }
     // Appends the buffer behind the new views (held in memory).
     void finish();
 
 private:
+    size_t add(std::string_view bytes, std::shared_ptr<const void> owner, int target, uint64_t stride);
+
     Document& doc_;
     size_t buffer_;
     HeldBuffer bytes_;

@@ -142,6 +142,10 @@ struct Made {
     std::string error;
     std::vector<std::string> warnings;
     std::string bytes;
+    // Or, for float data, bytes made in place: a string would be zeroed before it is
+    // written (40 MB written twice in a 1,000,000-vertex bake).
+    std::shared_ptr<char[]> floats;
+    size_t floats_size = 0;
     uint64_t stride = 0;
     int type = 5126;
     bool promoted = false;
@@ -401,7 +405,8 @@ private:
         const size_t components = static_cast<size_t>(layout->components);
         const bool bounds = wants_bounds(m);
         Bounds range(components);
-        std::string bytes(count * components * sizeof(float), '\0');
+        const size_t size = count * components * sizeof(float);
+        std::shared_ptr<char[]> bytes = std::make_shared_for_overwrite<char[]>(size);
         std::vector<double> values, base_values;
         size_t skipped = 0;
         for (size_t first = 0; first < count; first += kChunk) {
@@ -409,21 +414,22 @@ private:
             if (!read_accessor_range(buffers_, *layout, first, n, values, m.error) ||
                 (base && !read_accessor_range(buffers_, **base, first, n, base_values, m.error)))
                 return true;
-            if (std::optional<size_t> bad = first_element(values, components, non_finite)) {
-                m.error = non_finite_error(m, first + *bad);
+            if (!all_finite(values)) {
+                m.error = non_finite_error(m, first + *first_element(values, components, non_finite));
                 return true;
             }
             skipped += transform_values(m, base_values, values);
-            if (std::optional<size_t> bad = first_element(values, components, past_float)) {
-                m.error = past_float_error(m, first + *bad);
+            char* out = bytes.get() + first * components * sizeof(float);
+            if (!encode_floats_into(values.data(), values.size(), out)) {
+                m.error = past_float_error(m, first + *first_element(values, components, past_float));
                 return true;
             }
-            encode_values_into(values, 5126, false, bytes.data() + first * components * sizeof(float));
-            if (bounds) range.extend(values, [](double v) { return static_cast<double>(static_cast<float>(v)); });
+            if (bounds) range.extend_floats(out, values.size());
         }
         warn_zero_length(m, skipped, count);
         m.type = 5126;
-        m.bytes = std::move(bytes);
+        m.floats = std::move(bytes);
+        m.floats_size = size;
         m.elements = count;
         if (bounds && count > 0) range.set(m);
         return true;
@@ -443,6 +449,28 @@ private:
                     lo[c] = std::min(lo[c], v);
                     hi[c] = std::max(hi[c], v);
                 }
+        }
+        // The same for `n` float32 values as encode_floats_into wrote them, which are what
+        // the buffer will hold: nothing to round, and the bounds kept in locals. Rows of up
+        // to 4 (the vertex data a bake transforms has 3 or 4 components).
+        void extend_floats(const char* bytes, size_t n) {
+            const size_t k = lo.size();
+            std::array<double, 4> l{}, h{};
+            std::copy(lo.begin(), lo.end(), l.begin());
+            std::copy(hi.begin(), hi.end(), h.begin());
+            for (size_t i = 0; i < n; i += k)
+                for (size_t c = 0; c < k; ++c) {
+                    const double v = float_at(bytes, i + c);
+                    l[c] = std::min(l[c], v);
+                    h[c] = std::max(h[c], v);
+                }
+            std::copy(l.begin(), l.begin() + k, lo.begin());
+            std::copy(h.begin(), h.begin() + k, hi.begin());
+        }
+        static double float_at(const char* bytes, size_t i) {
+            float f;
+            std::memcpy(&f, bytes + i * sizeof f, sizeof f);
+            return f;
         }
         // Built as vectors and then moved in: json::array() and push_back allocated four
         // times an array, 100,000 times in a bake of 50,000 one-triangle meshes.
@@ -466,6 +494,14 @@ private:
         for (size_t i = 0; i < values.size(); ++i)
             if (bad(values[i])) return i / components;
         return std::nullopt;
+    }
+
+    // Whether no value is NaN or infinite. No early exit, so that the loop vectorizes: it
+    // reads every value a bake transforms.
+    static bool all_finite(const std::vector<double>& values) {
+        unsigned bad = 0;
+        for (double v : values) bad |= !(std::fabs(v) <= std::numeric_limits<double>::max());
+        return bad == 0;
     }
 
     // NaN or infinity in the input: it cannot be transformed into anything meaningful, nor
@@ -635,7 +671,8 @@ private:
             ++r_.accessors_promoted;
             a.erase("normalized");
         }
-        a["bufferView"] = views_.add(std::move(m.bytes), kArrayBuffer, m.stride);
+        a["bufferView"] = m.floats ? views_.add(std::move(m.floats), m.floats_size, kArrayBuffer, m.stride)
+                                   : views_.add(std::move(m.bytes), kArrayBuffer, m.stride);
         a["componentType"] = static_cast<uint64_t>(m.type);
         a["count"] = m.elements;
         if (!m.min.is_null()) {

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "gltf/accessor_encode.hpp"
 #include "gltf/data_references.hpp"
@@ -36,6 +38,29 @@ TEST(AccessorEncode, ValuesFitOnlyWhenTheTypeHoldsThem) {
     EXPECT_FALSE(values_fit({2.5}, 5122, false));  // unnormalized integers stay whole
     EXPECT_FALSE(values_fit({NAN}, 5121, true));
     EXPECT_TRUE(values_fit({1e30, -0.0}, 5126, false));
+}
+
+// What rounds to a finite float is written; what rounds past it, or is NaN, is flagged
+// wherever it lies (the loop has no early exit).
+TEST(AccessorEncode, FloatsAreWrittenAndThosePastFloatFlagged) {
+    const double rounds_to_max = 3.4028235e38;  // above FLT_MAX, below the midpoint to the next
+    const std::vector<double> fine = {0.1, -2.5, rounds_to_max, -rounds_to_max, 1e-50, -0.0};
+    char out[4 * 6];
+    ASSERT_TRUE(encode_floats_into(fine.data(), fine.size(), out));
+    float back[6];
+    std::memcpy(back, out, sizeof back);
+    EXPECT_EQ(back[0], 0.1f);
+    EXPECT_EQ(back[1], -2.5f);
+    EXPECT_EQ(back[2], std::numeric_limits<float>::max());
+    EXPECT_EQ(back[3], -std::numeric_limits<float>::max());
+    EXPECT_EQ(back[4], 0.0f);
+    EXPECT_TRUE(std::signbit(back[5]));
+    for (double bad : {3.5e38, -1e39, static_cast<double>(NAN), static_cast<double>(INFINITY)})
+        for (size_t at : {size_t{0}, size_t{5}}) {
+            std::vector<double> values = fine;
+            values[at] = bad;
+            EXPECT_FALSE(encode_floats_into(values.data(), values.size(), out)) << bad << " at " << at;
+        }
 }
 
 TEST(DataReferences, OrphansAreRemovedAndEveryReferenceRenumbered) {
