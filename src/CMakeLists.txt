@@ -91,6 +91,7 @@ add_library(shrt_report STATIC
   ops/rewrite_document.cpp
   ops/rewrite_nodes.cpp
   ops/rewrite_nodes_in_text.cpp
+  ops/made_later.cpp
   ops/run_in_order.cpp)
 target_link_libraries(shrt_report PUBLIC shrt_text shrt_gltf)
 

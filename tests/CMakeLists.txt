@@ -54,6 +54,7 @@ shrt_unit_test(test_gltf
   unit/inspect_obj_test.cpp
   unit/inspect_output_test.cpp
   unit/lint_test.cpp
+  unit/made_later_test.cpp
   unit/mapped_file_test.cpp
   unit/node_graph_test.cpp
   unit/rewrite_nodes_in_text_test.cpp

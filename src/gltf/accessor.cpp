@@ -209,7 +209,7 @@ const BufferCache::Entry* BufferCache::entry(size_t index, std::string& error) {
 
 std::optional<uint64_t> BufferCache::size(size_t index, std::string& error) {
     // Bytes an operation holds are used where they are; checked like any other buffer.
-    if (doc_.held_buffers.count(index)) {
+    if (held_ == Held::used && doc_.held_buffers.count(index)) {
         const HeldBuffer* held = held_buffer(doc_, index, error);
         if (!held) return std::nullopt;
         return held->size();
@@ -221,8 +221,9 @@ std::optional<uint64_t> BufferCache::size(size_t index, std::string& error) {
 
 std::optional<std::string_view> BufferCache::range(size_t index, uint64_t offset, uint64_t length,
                                                    std::string& scratch, std::string& error) {
-    if (auto held = doc_.held_buffers.find(index); held != doc_.held_buffers.end())
-        return held_bytes(held->second, offset, length);
+    if (held_ == Held::used)
+        if (auto held = doc_.held_buffers.find(index); held != doc_.held_buffers.end())
+            return held_bytes(held->second, offset, length);
     const Entry* e = entry(index, error);
     if (!e) return std::nullopt;
     if (e->bytes) return std::string_view(*e->bytes).substr(offset, length);
@@ -245,10 +246,11 @@ std::string_view BufferCache::held_bytes(const HeldBuffer& held, uint64_t offset
 }
 
 bool BufferCache::share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out, std::string& error) {
-    if (auto held = doc_.held_buffers.find(index); held != doc_.held_buffers.end()) {
-        out.append(held->second, offset, length);
-        return true;
-    }
+    if (held_ == Held::used)
+        if (auto held = doc_.held_buffers.find(index); held != doc_.held_buffers.end()) {
+            out.append(held->second, offset, length);
+            return true;
+        }
     const Entry* e = entry(index, error);
     if (!e) return false;
     if (e->bytes) {

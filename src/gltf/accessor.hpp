@@ -19,7 +19,11 @@ namespace shrt {
 // Safe to use from several threads at once (a bake reads accessors on several).
 class BufferCache {
 public:
-    explicit BufferCache(const Document& doc) : doc_(doc) {}
+    // `held`: whether the buffers an operation holds in the document are looked at; not by
+    // a reader of the input that goes on while the operation replaces them (its entries
+    // located before that, since locating reads the document's buffers).
+    enum class Held { used, ignored };
+    explicit BufferCache(const Document& doc, Held held = Held::used) : doc_(doc), held_(held) {}
     // How many bytes buffers[index] has (a held buffer: all it holds), checked against
     // what holds them.
     std::optional<uint64_t> size(size_t index, std::string& error);
@@ -41,6 +45,7 @@ private:
     std::string_view held_bytes(const HeldBuffer& held, uint64_t offset, uint64_t length);
 
     const Document& doc_;
+    const Held held_;
     std::mutex mutex_;  // guards entries_ while they are located, and joins of held buffers
     std::vector<std::unique_ptr<Entry>> entries_;
 };

@@ -6,11 +6,46 @@ namespace shrt {
 
 HeldBuffer::HeldBuffer(std::string bytes) { append(std::move(bytes)); }
 
+namespace {
+
+// Part of late bytes, for a range that does not cover them whole. Never released: the
+// whole may have other parts still to be written.
+class LatePart final : public LateBytes {
+public:
+    LatePart(std::shared_ptr<LateBytes> whole, uint64_t offset, uint64_t length)
+        : whole_(std::move(whole)), offset_(offset), length_(length) {}
+    std::optional<std::string_view> wait(std::string& error) override {
+        std::optional<std::string_view> all = whole_->wait(error);
+        if (all) all = all->substr(offset_, length_);
+        return all;
+    }
+    void release() override {}
+    uint64_t size() const override { return length_; }
+
+private:
+    std::shared_ptr<LateBytes> whole_;
+    uint64_t offset_, length_;
+};
+
+}  // namespace
+
+void HeldBuffer::append(std::shared_ptr<LateBytes> late) {
+    if (late->size() == 0) return;
+    pieces_.emplace_back();
+    owners_.emplace_back();
+    origins_.emplace_back();
+    starts_.push_back(size_);
+    size_ += late->size();
+    lates_.push_back(std::move(late));
+    joined_.reset();
+}
+
 void HeldBuffer::append(std::string_view piece, std::shared_ptr<const void> owner, FileRange origin) {
     if (piece.empty()) return;
     pieces_.push_back(piece);
     owners_.push_back(std::move(owner));
     origins_.push_back(origin);
+    lates_.emplace_back();
     starts_.push_back(size_);
     size_ += piece.size();
     joined_.reset();
@@ -28,6 +63,13 @@ void HeldBuffer::append(const HeldBuffer& from, uint64_t offset, uint64_t length
                                    from.starts_.begin()) - 1;
     offset -= from.starts_[i];
     for (; i < from.pieces_.size() && length > 0; ++i) {
+        if (const std::shared_ptr<LateBytes>& late = from.lates_[i]) {
+            const uint64_t part = std::min(late->size() - offset, length);
+            append(offset == 0 && part == late->size() ? late : std::make_shared<LatePart>(late, offset, part));
+            offset = 0;
+            length -= part;
+            continue;
+        }
         const std::string_view part = from.pieces_[i].substr(offset, length);
         FileRange origin = from.origins_[i];
         if (origin.fd >= 0) origin.offset += offset;
@@ -43,11 +85,19 @@ void HeldBuffer::pad_to(uint64_t alignment) {
 }
 
 std::string_view HeldBuffer::bytes() const {
-    if (pieces_.size() == 1) return pieces_[0];
+    if (pieces_.size() == 1 && !lates_[0]) return pieces_[0];
     if (!joined_) {
         std::string all;
         all.reserve(size_);
-        for (std::string_view piece : pieces_) all += piece;
+        for (size_t i = 0; i < pieces_.size(); ++i) {
+            if (!lates_[i]) {
+                all += pieces_[i];
+                continue;
+            }
+            std::string error;
+            const std::optional<std::string_view> made = lates_[i]->wait(error);
+            all += made ? *made : std::string(lates_[i]->size(), '\0');
+        }
         joined_ = std::make_shared<const std::string>(std::move(all));
     }
     return *joined_;

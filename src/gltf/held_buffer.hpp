@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/byte_source.hpp"
+#include "io/late_bytes.hpp"
 
 namespace shrt {
 
@@ -26,19 +27,27 @@ public:
     // Bytes [offset, offset + length) of `from`, which must hold them (found by binary
     // search: a buffer of many small views is repacked in n log n).
     void append(const HeldBuffer& from, uint64_t offset, uint64_t length);
+    // Bytes still being made (io/late_bytes.hpp), written when they are.
+    void append(std::shared_ptr<LateBytes> late);
     // Zero bytes up to the next multiple of `alignment` (at most 8).
     void pad_to(uint64_t alignment);
 
     uint64_t size() const { return size_; }
+    // Each piece: its bytes (empty for a late one), where they lie in a file, if they do,
+    // and the late bytes it stands for, if it does.
     const std::vector<std::string_view>& pieces() const { return pieces_; }
-    const std::vector<FileRange>& origins() const { return origins_; }  // of each piece
-    // All of it in one piece; joined (once) when it has several.
+    const std::vector<FileRange>& origins() const { return origins_; }
+    const std::vector<std::shared_ptr<LateBytes>>& lates() const { return lates_; }
+    // All of it in one piece; joined (once) when it has several. Late pieces are waited
+    // for, and written as zeros if they fail: a writer that must not write them then
+    // (an output) takes the pieces instead.
     std::string_view bytes() const;
 
 private:
     std::vector<std::string_view> pieces_;
     std::vector<std::shared_ptr<const void>> owners_;  // of each piece
     std::vector<FileRange> origins_;
+    std::vector<std::shared_ptr<LateBytes>> lates_;
     std::vector<uint64_t> starts_;                     // each piece's offset
     uint64_t size_ = 0;
     mutable std::shared_ptr<const std::string> joined_;

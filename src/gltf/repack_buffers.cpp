@@ -31,7 +31,19 @@ size_t NewBufferViews::add(std::shared_ptr<const char[]> bytes, size_t size, int
     return add(view, std::move(bytes), target, stride);
 }
 
+size_t NewBufferViews::add(std::shared_ptr<LateBytes> bytes, int target, uint64_t stride) {
+    const size_t view = add_view(bytes->size(), target, stride);
+    bytes_.append(std::move(bytes));
+    return view;
+}
+
 size_t NewBufferViews::add(std::string_view bytes, std::shared_ptr<const void> owner, int target, uint64_t stride) {
+    const size_t view = add_view(bytes.size(), target, stride);
+    bytes_.append(bytes, std::move(owner));
+    return view;
+}
+
+size_t NewBufferViews::add_view(uint64_t size, int target, uint64_t stride) {
     bytes_.pad_to(4);
     // Appended to the members directly: an initializer list, or operator[] (which looks
     // each key up first), costs more than the rest of the call.
@@ -40,10 +52,9 @@ size_t NewBufferViews::add(std::string_view bytes, std::shared_ptr<const void> o
     members.reserve(5);
     members.emplace_back("buffer", static_cast<uint64_t>(buffer_));
     members.emplace_back("byteOffset", bytes_.size());
-    members.emplace_back("byteLength", static_cast<uint64_t>(bytes.size()));
+    members.emplace_back("byteLength", size);
     if (stride) members.emplace_back("byteStride", stride);
     members.emplace_back("target", static_cast<uint64_t>(target));
-    bytes_.append(bytes, std::move(owner));
     json& views = array_member(doc_.json, "bufferViews");
     views.push_back(std::move(view));
     return views.size() - 1;
@@ -56,16 +67,22 @@ void NewBufferViews::finish() {
     bytes_ = HeldBuffer();
 }
 
-bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
-    json& buffers = array_member(doc.json, "buffers");
-    bool all_data_uris = !buffers.empty();
-    for (size_t i = 0; i < buffers.size(); ++i) {
-        const json& b = buffers[i];
+bool repacks_as_data_uri(const Document& doc) {
+    auto buffers = doc.json.find("buffers");
+    if (buffers == doc.json.end() || !buffers->is_array() || buffers->empty()) return false;
+    for (size_t i = 0; i < buffers->size(); ++i) {
+        const json& b = (*buffers)[i];
         bool data = b.is_object() && b.contains("uri") && b["uri"].is_string() &&
                     is_data_uri(b["uri"].get_ref<const std::string&>());
         // Buffers added by the operation itself do not decide how the output stores data.
-        if (!data && !doc.held_buffers.count(i)) all_data_uris = false;
+        if (!data && !doc.held_buffers.count(i)) return false;
     }
+    return true;
+}
+
+bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
+    const bool all_data_uris = repacks_as_data_uri(doc);
+    json& buffers = array_member(doc.json, "buffers");
     HeldBuffer packed;
     if (doc.json.contains("bufferViews") && doc.json["bufferViews"].is_array()) {
         size_t k = 0;

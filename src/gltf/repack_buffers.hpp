@@ -23,12 +23,15 @@ public:
     size_t add(std::string bytes, int target, uint64_t stride = 0);
     // The same for the `size` bytes `bytes` holds.
     size_t add(std::shared_ptr<const char[]> bytes, size_t size, int target, uint64_t stride = 0);
+    // The same for bytes still being made.
+    size_t add(std::shared_ptr<LateBytes> bytes, int target, uint64_t stride = 0);
     bool empty() const { return bytes_.size() == 0; }
     // Appends the buffer behind the new views (held in memory).
     void finish();
 
 private:
     size_t add(std::string_view bytes, std::shared_ptr<const void> owner, int target, uint64_t stride);
+    size_t add_view(uint64_t size, int target, uint64_t stride);  // the view for bytes appended next
 
     Document& doc_;
     size_t buffer_;
@@ -41,5 +44,9 @@ private:
 // Errors name the view or buffer that could not be read. `buffers` (of this document)
 // must not be used afterwards: the buffers it holds are replaced.
 bool repack_buffers(Document& doc, BufferCache& buffers, std::string& error);
+
+// Whether repack_buffers would write the document's data as a data URI: every buffer is
+// one, or one the operation added.
+bool repacks_as_data_uri(const Document& doc);
 
 }  // namespace shrt

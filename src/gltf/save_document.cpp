@@ -76,7 +76,8 @@ bool merge_buffers(const Document& doc, json& out, HeldBuffer& bin, std::string&
 
 // The pieces of `held`, with where each lies in a file when it does.
 void append_pieces(const HeldBuffer& held, std::vector<OutputPiece>& out) {
-    for (size_t i = 0; i < held.pieces().size(); ++i) out.push_back({held.pieces()[i], held.origins()[i]});
+    for (size_t i = 0; i < held.pieces().size(); ++i)
+        out.push_back({held.pieces()[i], held.origins()[i], held.lates()[i].get()});
 }
 
 struct PendingFile {

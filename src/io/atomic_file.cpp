@@ -153,6 +153,11 @@ int finish_temporary(const std::string& temp, const char* to, int& slot) {
 
 AtomicFileWriter::~AtomicFileWriter() { abort(); }
 
+bool AtomicFileWriter::goes_through_temporary(const std::string& target) {
+    struct stat existing {};
+    return target != "-" && (::stat(target.c_str(), &existing) != 0 || S_ISREG(existing.st_mode));
+}
+
 bool AtomicFileWriter::open(const std::string& target, std::string& error) {
     abort();
     target_ = target;
@@ -332,6 +337,13 @@ bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiec
         return ok;
     };
     for (const OutputPiece& piece : pieces) {
+        if (piece.late) {
+            if (!flush_run() || !flush_gathered()) return false;
+            const std::optional<std::string_view> made = piece.late->wait(error);
+            if (!made || !writer_.write(*made, error)) return false;
+            piece.late->release();
+            continue;
+        }
         if (piece.origin.fd >= 0 && !run.bytes.empty() && piece.origin.fd == run.origin.fd &&
             piece.origin.offset == run.origin.offset + run.bytes.size() &&
             piece.bytes.data() == run.bytes.data() + run.bytes.size()) {

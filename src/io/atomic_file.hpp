@@ -9,15 +9,19 @@
 
 #include "io/byte_source.hpp"
 #include "io/byte_stream.hpp"
+#include "io/late_bytes.hpp"
 
 namespace shrt {
 
 // A piece of output: its bytes, and where the same bytes lie in an open file (`origin`),
 // from where they are copied file to file by the kernel when the target allows it, so
 // that a large input's unchanged parts are neither read nor touched in memory.
+// A piece may instead be `late`: bytes still being made, of late->size(), which the
+// writer waits for when it reaches them (io/late_bytes.hpp).
 struct OutputPiece {
     std::string_view bytes;
     FileRange origin;
+    LateBytes* late = nullptr;
 };
 
 // A file written piece by piece that appears only on commit(). "-" writes to standard
@@ -34,6 +38,9 @@ public:
     // Creates the temporary file (or opens the device). False, with `error` set, when it
     // cannot: "is a directory", "cannot create a file in DIR: ...".
     bool open(const std::string& target, std::string& error);
+    // Whether open(target) would write a temporary file (else: standard output, or a
+    // device written to directly, where what is written stays written).
+    static bool goes_through_temporary(const std::string& target);
     bool write(std::string_view bytes, std::string& error) override;
     // The piece from its origin when it has one and the target takes it (copy_file_range:
     // a regular file), else from memory.

@@ -14,6 +14,7 @@
 #include "gltf/document.hpp"
 #include "gltf/save_document.hpp"
 #include "io/atomic_file.hpp"
+#include "unit/fixed_late_bytes.hpp"
 
 namespace shrt {
 namespace {
@@ -42,6 +43,35 @@ TEST(AtomicFile, ReplacesWholeAndLeavesNoTemporary) {
 
 size_t entries(const fs::path& dir) {
     return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+// Late pieces are waited for where they lie, written and released; one that cannot be
+// made fails the file, which then does not appear.
+TEST(AtomicFile, LatePiecesAreWrittenWhenMadeOrFailTheFile) {
+    fs::path dir = fs::temp_directory_path() / ("shrt-atomic-late-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    auto late = std::make_shared<test::FixedLateBytes>(std::string(100000, 'L'));
+    std::string error;
+    {
+        AtomicFile file;
+        ASSERT_TRUE(file.prepare((dir / "a.bin").string(), std::vector<OutputPiece>{{"head", {}}, {{}, {}, late.get()}, {"tail", {}}},
+                                 error))
+            << error;
+        ASSERT_TRUE(file.commit(error)) << error;
+    }
+    EXPECT_EQ(read_all(dir / "a.bin"), "head" + std::string(100000, 'L') + "tail");
+    EXPECT_EQ(late->waits, 1);
+    EXPECT_EQ(late->releases, 1);
+    auto failing = std::make_shared<test::FixedLateBytes>("", "accessors[3] element 7 holds NaN");
+    {
+        AtomicFile file;
+        EXPECT_FALSE(file.prepare((dir / "b.bin").string(), std::vector<OutputPiece>{{"head", {}}, {{}, {}, failing.get()}},
+                                  error));
+        EXPECT_EQ(error, "accessors[3] element 7 holds NaN");
+    }
+    EXPECT_EQ(entries(dir), 1u);  // a.bin alone
+    fs::remove_all(dir);
 }
 
 // A streamed output: the target keeps its old bytes until commit, and a writer that

@@ -8,6 +8,7 @@
 #include "gltf/document.hpp"
 #include "gltf/held_buffer.hpp"
 #include "gltf/repack_buffers.hpp"
+#include "unit/fixed_late_bytes.hpp"
 
 namespace shrt {
 namespace {
@@ -24,6 +25,34 @@ TEST(HeldBuffer, PaddingAndJoinedBytes) {
     EXPECT_EQ(b.size(), 8u);
     EXPECT_EQ(b.bytes(), std::string_view("abc\0xyz\0", 8));
     EXPECT_EQ(b.pieces().size(), 4u);
+}
+
+// Late bytes stay late through ranges: whole when a range covers them, as a part of them
+// otherwise (never released: the rest may still be written); joining waits for them.
+TEST(HeldBuffer, LateBytesStayLateThroughRanges) {
+    auto late = std::make_shared<test::FixedLateBytes>("LATE");
+    HeldBuffer from(std::string("ab"));
+    from.pad_to(4);
+    from.append(late);
+    from.append(std::string("cd"));
+    ASSERT_EQ(from.size(), 10u);
+    EXPECT_EQ(from.lates()[2], late);
+    EXPECT_EQ(late->waits, 0);
+    HeldBuffer whole, part;
+    whole.append(from, 4, 4);
+    part.append(from, 5, 4);  // "ATE" and "c"
+    ASSERT_EQ(whole.pieces().size(), 1u);
+    EXPECT_EQ(whole.lates()[0], late);
+    ASSERT_EQ(part.pieces().size(), 2u);
+    ASSERT_TRUE(part.lates()[0]);
+    EXPECT_NE(part.lates()[0], late);
+    EXPECT_EQ(part.lates()[0]->size(), 3u);
+    std::string error;
+    EXPECT_EQ(part.lates()[0]->wait(error), std::optional<std::string_view>("ATE"));
+    part.lates()[0]->release();
+    EXPECT_EQ(late->releases, 0);
+    EXPECT_EQ(from.bytes(), std::string_view("ab\0\0LATEcd", 10));
+    EXPECT_EQ(part.bytes(), "ATEc");
 }
 
 TEST(HeldBuffer, OnePieceIsNotCopiedToJoin) {

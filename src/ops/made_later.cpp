@@ -1,0 +1,106 @@
+#include "ops/made_later.hpp"
+
+#include <algorithm>
+
+#include "ops/run_in_order.hpp"
+
+namespace shrt {
+
+class MadeLater::Late final : public LateBytes {
+public:
+    Late(std::shared_ptr<MadeLater> owner, size_t i) : owner_(std::move(owner)), i_(i) {}
+    std::optional<std::string_view> wait(std::string& error) override { return owner_->wait(i_, error); }
+    void release() override { owner_->release(i_); }
+    uint64_t size() const override { return owner_->sizes_[i_]; }
+
+private:
+    std::shared_ptr<MadeLater> owner_;
+    size_t i_;
+};
+
+MadeLater::MadeLater(std::vector<uint64_t> sizes, Make make)
+    : sizes_(std::move(sizes)),
+      make_(std::move(make)),
+      pieces_(sizes_.size()),
+      states_(sizes_.size(), State::waiting),
+      stop_at_(sizes_.size()) {}
+
+std::shared_ptr<MadeLater> MadeLater::start(std::vector<uint64_t> sizes, unsigned threads, Make make) {
+    std::shared_ptr<MadeLater> later(new MadeLater(std::move(sizes), std::move(make)));
+    const size_t n = std::min<size_t>(job_count(threads), later->size());
+    for (size_t t = 0; t < n; ++t) later->threads_.emplace_back([p = later.get()] { p->work(); });
+    return later;
+}
+
+MadeLater::~MadeLater() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_at_ = 0;
+    }
+    for (std::thread& t : threads_) t.join();
+}
+
+void MadeLater::work() {
+    for (;;) {
+        size_t i;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (next_ >= stop_at_) return;
+            i = next_++;
+        }
+        Piece& p = pieces_[i];
+        make_(i, p);
+        const bool ok = p.error.empty() && (p.bytes || sizes_[i] == 0);
+        if (!ok && p.error.empty()) p.error = "internal: a piece made later was not made";
+        std::lock_guard<std::mutex> lock(mutex_);
+        states_[i] = ok ? State::made : State::failed;
+        if (!ok) stop_at_ = std::min(stop_at_, i + 1);
+        changed_.notify_all();
+    }
+}
+
+std::optional<std::string_view> MadeLater::wait(size_t i, std::string& error) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    // A piece at or past a failure is never made: the failure is what the writer reports.
+    changed_.wait(lock, [&] { return states_[i] != State::waiting || i >= stop_at_; });
+    switch (states_[i]) {
+        case State::made: return std::string_view(pieces_[i].bytes.get(), sizes_[i]);
+        case State::released: error = "internal: a piece made later was asked for after it was written"; break;
+        case State::failed: error = pieces_[i].error; break;
+        case State::waiting: {
+            auto failed = std::find(states_.begin(), states_.end(), State::failed);
+            error = failed != states_.end() ? pieces_[static_cast<size_t>(failed - states_.begin())].error
+                                            : "internal: a piece made later was stopped";
+            break;
+        }
+    }
+    return std::nullopt;
+}
+
+void MadeLater::release(size_t i) {
+    std::shared_ptr<char[]> bytes;  // freed outside the lock
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (states_[i] != State::made) return;
+    bytes = std::move(pieces_[i].bytes);
+    states_[i] = State::released;
+}
+
+std::shared_ptr<LateBytes> MadeLater::piece(size_t i) { return std::make_shared<Late>(shared_from_this(), i); }
+
+void MadeLater::finish() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] {
+        for (size_t i = 0; i < std::min(stop_at_, states_.size()); ++i)
+            if (states_[i] == State::waiting) return false;
+        return true;
+    });
+}
+
+std::optional<size_t> MadeLater::first_failure() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto failed = std::find(states_.begin(), states_.end(), State::failed);
+    if (failed == states_.end()) return std::nullopt;
+    return static_cast<size_t>(failed - states_.begin());
+}
+
+}  // namespace shrt
