@@ -67,14 +67,19 @@ ContainerFormat OutputWriter::format_for(const Document& doc, const std::string&
 
 int OutputWriter::write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
                         const JsonAsText& given) {
-    const std::string& output = output_for(args_, input);
-    const ContainerFormat format = format_for(doc, input);
-    SaveResult saved = save_document(doc, output, format, given);
-    if (!saved.ok) {
-        print_error(saved.write_failed ? "" : input, saved.error);
-        return saved.write_failed ? exit_write_failed : exit_bad_input;
+    return saved(save(doc, input, given), input, std::move(inputs));
+}
+
+SaveResult OutputWriter::save(const Document& doc, const std::string& input, const JsonAsText& given) const {
+    return save_document(doc, output_for(args_, input), format_for(doc, input), given);
+}
+
+int OutputWriter::saved(const SaveResult& result, const std::string& input, std::vector<std::string> inputs) {
+    if (!result.ok) {
+        print_error(result.write_failed ? "" : input, result.error);
+        return result.write_failed ? exit_write_failed : exit_bad_input;
     }
-    record(output, std::move(inputs));
+    record(output_for(args_, input), std::move(inputs));
     return exit_ok;
 }
 

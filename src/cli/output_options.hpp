@@ -46,6 +46,10 @@ public:
     // `given`: JSON as text, as save_document takes it.
     int write(const Document& doc, const std::string& input, std::vector<std::string> inputs,
               const JsonAsText& given = {});
+    // The same in two steps, for a caller with more to say before an error is printed:
+    // save() writes, printing nothing; saved() prints any error and returns the status.
+    SaveResult save(const Document& doc, const std::string& input, const JsonAsText& given) const;
+    int saved(const SaveResult& result, const std::string& input, std::vector<std::string> inputs);
     // The container `input`'s output is written in.
     ContainerFormat format_for(const Document& doc, const std::string& input) const;
     // Records an output written some other way.

@@ -12,6 +12,8 @@
 #include "cli/input_options.hpp"
 #include "cli/output_options.hpp"
 #include "cli/parallel_files.hpp"
+#include "gltf/save_document.hpp"
+#include "io/atomic_file.hpp"
 #include "ops/bake_document.hpp"
 #include "ops/run_in_order.hpp"
 #include "report/bake_report.hpp"
@@ -47,14 +49,23 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
         return exit_bad_input;
     }
     std::vector<std::string> inputs = inputs_of(loaded->doc, input);
-    DocumentBake baked = bake_document(*loaded, std::move(*read), options);
-    const BakeResult& r = baked.result;
-    report.push_back(bake_file_json(input, output_for(args.output, input), r));
+    const std::string& output = output_for(args.output, input);
+    // Vertex data made while the output is written needs an output that a failure of it
+    // can still leave unwritten, and more than one thread.
+    BakeOptions file_options = options;
+    file_options.make_later = job_count(args.jobs) > 1 && AtomicFileWriter::goes_through_temporary(output);
+    DocumentBake baked = bake_document(*loaded, std::move(*read), file_options);
+    BakeResult& r = baked.result;
+    SaveResult saved;
+    if (r.ok) {
+        JsonAsText given;
+        if (baked.nodes_text) given.members.push_back({"nodes", *baked.nodes_text});
+        saved = outputs.save(loaded->doc, input, given);
+        finish_later(r);  // a failure of the data made meanwhile is the bake's (the output is not there)
+    }
+    report.push_back(bake_file_json(input, output, r));
     print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);
-    if (!r.ok) return exit_bad_input;
-    JsonAsText given;
-    if (baked.nodes_text) given.members.push_back({"nodes", *baked.nodes_text});
-    int status = outputs.write(loaded->doc, input, std::move(inputs), given);
+    int status = r.ok ? outputs.saved(saved, input, std::move(inputs)) : exit_bad_input;
     free_later_value(std::make_pair(std::move(*loaded), std::move(baked)));
     return status;
 }

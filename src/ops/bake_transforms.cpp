@@ -22,9 +22,24 @@
 #include "math/triangle_winding.hpp"
 #include "math/vertex_transform.hpp"
 #include "ops/bake_plan.hpp"
+#include "ops/made_later.hpp"
 #include "ops/run_in_order.hpp"
 
 namespace shrt {
+
+// Data made later, and what the result was when the bake began to write accessors into
+// the document, with its counts where each piece of it was written: what a failure of the
+// piece makes of the result.
+class BakeLater {
+public:
+    std::shared_ptr<MadeLater> made;
+    BakeResult before;
+    struct Mark {
+        size_t warnings, promoted;
+    };
+    std::vector<Mark> marks;  // of each piece
+};
+
 namespace {
 
 using json = nlohmann::ordered_json;
@@ -146,6 +161,7 @@ struct Made {
     // written (40 MB written twice in a 1,000,000-vertex bake).
     std::shared_ptr<char[]> floats;
     size_t floats_size = 0;
+    bool later = false;  // made while the output is written (Baker::make_all)
     uint64_t stride = 0;
     int type = 5126;
     bool promoted = false;
@@ -153,10 +169,40 @@ struct Made {
     json min, max;
 };
 
+// A float attribute as the ranged path reads it: its layout, that of its base values (a
+// normal or tangent delta's; null for none), and how it transforms.
+struct FloatSource {
+    const AccessorLayout& layout;
+    const AccessorLayout* base;
+    const VertexTransform& transform;
+    Role role;
+    size_t accessor;  // named in messages
+};
+
+// The same held by value, for data made later: the Baker is gone by then.
+struct LaterJob {
+    AccessorLayout layout;
+    std::optional<AccessorLayout> base;
+    VertexTransform transform;
+    Role role;
+    size_t accessor;
+    std::string where;
+};
+
+// Float data of this many bytes or more may be made later: below it, handing a piece
+// between threads and writing it with a system call of its own cost more than its making.
+constexpr uint64_t kLaterAtLeast = 64 << 10;
+
 class Baker {
 public:
-    Baker(Document& doc, const NodeTable& table, BakeResult& result, bool whole_accessors)
-        : doc_(doc), table_(table), r_(result), buffers_(doc), views_(doc), whole_attributes_(whole_accessors) {}
+    Baker(Document& doc, const NodeTable& table, BakeResult& result, const BakeOptions& options)
+        : doc_(doc),
+          table_(table),
+          r_(result),
+          buffers_(doc),
+          views_(doc),
+          whole_attributes_(options.whole_accessors),
+          make_later_(options.make_later) {}
 
     // Walks every primitive of meshes[mesh] (a copy of meshes[original] or that mesh
     // itself) for transform group `group`, pointing it at the accessors it will have;
@@ -174,7 +220,12 @@ public:
     // not copied, so holding them costs nothing more). Small ones go in batches: a
     // 100,000-node file of one-triangle meshes would otherwise spend its time handing
     // single triangles between threads.
+    //
+    // Large float data without min/max (normals, tangents) can instead be made later
+    // (BakeOptions::make_later): its accessors and views are known before it is made, so
+    // it is made on threads of its own while the output is written, from take_later().
     bool make_all(unsigned jobs) {
+        std::vector<LaterJob> later = plan_later();
         constexpr size_t kBatchElements = 1 << 15;
         std::vector<size_t> starts;  // of each batch in made_
         size_t elements = kBatchElements;
@@ -189,16 +240,32 @@ public:
         run_in_order(
             starts.size() - 1, jobs,
             [&](size_t b) {
-                for (size_t i = starts[b]; i < starts[b + 1]; ++i) make(made_[i]);
+                for (size_t i = starts[b]; i < starts[b + 1]; ++i)
+                    if (!made_[i].later) make(made_[i]);
             },
             [](size_t) {});
+        const auto failed = std::find_if(made_.begin(), made_.end(), [](const Made& m) { return !m.error.empty(); });
+        if (failed != made_.end()) {
+            // What was to be made later is made now up to the failure, so that the first
+            // failure in plan order is reported, with the warnings before it.
+            for (auto m = made_.begin(); m != failed; ++m)
+                if (m->later) m->later = false, make(*m);
+            later.clear();
+        }
+        if (!later.empty()) start_later(std::move(later), jobs);
+        size_t piece = 0;
         for (Made& m : made_) {
             if (!m.error.empty()) return fail(m.error);
-            write(m);
+            if (m.later)
+                write_later(m, piece++);
+            else
+                write(m);
             m = Made();  // its bytes are in the views now
         }
         return true;
     }
+
+    std::shared_ptr<BakeLater> take_later() { return std::move(later_); }
 
     // Elements `m` is made of, an estimate of its work: its source accessor is checked
     // only when it is read.
@@ -382,59 +449,6 @@ private:
 
     std::optional<AccessorData> read(size_t index, Made& m) { return read_accessor(doc_, buffers_, index, m.error); }
 
-    // Float attributes that are not sparse, nearly every one, a few thousand elements at a
-    // time: the doubles stay in cache and each output byte is written once. False for any
-    // other accessor, or one whose base is sparse, of another shape or shorter, or that
-    // does not check out: make_attribute reads those whole, which also reports what is
-    // wrong with them in its own order. The bytes, warnings and bounds are those of the
-    // whole path exactly (tests/unit/bake_ranged_read_test.cpp compares the two).
-    bool make_float_attribute(Made& m) {
-        constexpr size_t kChunk = 4096;
-        const std::optional<AccessorLayout>& layout = layouts_.at(m.source);
-        if (!layout || layout->sparse || layout->component_type != 5126 ||
-            layout->components != expected_components(m.role))
-            return false;
-        const std::optional<AccessorLayout>* base = nullptr;
-        if (m.base >= 0) {
-            base = &layouts_.at(static_cast<size_t>(m.base));
-            if (!*base || (*base)->sparse || (*base)->count < layout->count ||
-                (*base)->components != (m.role == Role::normal_delta ? 3 : 4))
-                return false;
-        }
-        const size_t count = layout->count;
-        const size_t components = static_cast<size_t>(layout->components);
-        const bool bounds = wants_bounds(m);
-        Bounds range(components);
-        const size_t size = count * components * sizeof(float);
-        std::shared_ptr<char[]> bytes = std::make_shared_for_overwrite<char[]>(size);
-        std::vector<double> values, base_values;
-        size_t skipped = 0;
-        for (size_t first = 0; first < count; first += kChunk) {
-            const size_t n = std::min(kChunk, count - first);
-            if (!read_accessor_range(buffers_, *layout, first, n, values, m.error) ||
-                (base && !read_accessor_range(buffers_, **base, first, n, base_values, m.error)))
-                return true;
-            if (!all_finite(values)) {
-                m.error = non_finite_error(m, first + *first_element(values, components, non_finite));
-                return true;
-            }
-            skipped += transform_values(m, base_values, values);
-            char* out = bytes.get() + first * components * sizeof(float);
-            if (!encode_floats_into(values.data(), values.size(), out)) {
-                m.error = past_float_error(m, first + *first_element(values, components, past_float));
-                return true;
-            }
-            if (bounds) range.extend_floats(out, values.size());
-        }
-        warn_zero_length(m, skipped, count);
-        m.type = 5126;
-        m.floats = std::move(bytes);
-        m.floats_size = size;
-        m.elements = count;
-        if (bounds && count > 0) range.set(m);
-        return true;
-    }
-
     // Accessor min/max, per component, of the values as the buffer holds them (glTF 2.0
     // §5.1.1: the float32 value, or the integer code), gathered over one or more ranges.
     struct Bounds {
@@ -488,6 +502,84 @@ private:
         std::vector<double> lo, hi;
     };
 
+    // The layouts of float attributes that are not sparse, nearly every one, which are
+    // made a range at a time (make_floats); false for any other accessor, or one whose
+    // base is sparse, of another shape or shorter, or that does not check out:
+    // make_attribute reads those whole, which also reports what is wrong with them in its
+    // own order. `base` is null for no base.
+    bool float_layouts(const Made& m, const AccessorLayout*& layout, const AccessorLayout*& base) const {
+        const std::optional<AccessorLayout>& l = layouts_.at(m.source);
+        if (!l || l->sparse || l->component_type != 5126 || l->components != expected_components(m.role))
+            return false;
+        base = nullptr;
+        if (m.base >= 0) {
+            const std::optional<AccessorLayout>& b = layouts_.at(static_cast<size_t>(m.base));
+            if (!b || b->sparse || b->count < l->count || b->components != (m.role == Role::normal_delta ? 3 : 4))
+                return false;
+            base = &*b;
+        }
+        layout = &*l;
+        return true;
+    }
+
+    // The ranged path: bytes, warnings and bounds those of the whole path exactly
+    // (tests/unit/bake_ranged_read_test.cpp compares the two).
+    bool make_float_attribute(Made& m) {
+        const AccessorLayout *layout, *base;
+        if (!float_layouts(m, layout, base)) return false;
+        const bool bounds = wants_bounds(m);
+        Bounds range(static_cast<size_t>(layout->components));
+        const FloatSource source{*layout, base, transforms_[m.group], m.role, m.source};
+        if (!make_floats(buffers_, source, bounds ? &range : nullptr, [&m] { return m.where.text(); }, m.floats,
+                         m.error, m.warnings))
+            return true;
+        m.type = 5126;
+        m.floats_size = float_size(*layout);
+        m.elements = layout->count;
+        if (bounds && layout->count > 0) range.set(m);
+        return true;
+    }
+
+    static size_t float_size(const AccessorLayout& layout) {
+        return layout.count * static_cast<size_t>(layout.components) * sizeof(float);
+    }
+
+    // The float32 bytes of `s` transformed, a few thousand elements at a time: the doubles
+    // stay in cache and each output byte is written once. `bounds`, unless null, gathers
+    // their min/max. False, with `error`, for data that cannot be baked; `where()` names
+    // the attribute in messages. Reads only `buffers` and `s`: data made later
+    // (make_all) is made by it while the output is written.
+    template <typename WhereText>
+    static bool make_floats(BufferCache& buffers, const FloatSource& s, Bounds* bounds, WhereText where,
+                            std::shared_ptr<char[]>& out, std::string& error, std::vector<std::string>& warnings) {
+        constexpr size_t kChunk = 4096;
+        const size_t count = s.layout.count;
+        const size_t components = static_cast<size_t>(s.layout.components);
+        std::shared_ptr<char[]> bytes = std::make_shared_for_overwrite<char[]>(float_size(s.layout));
+        std::vector<double> values, base_values;
+        size_t skipped = 0;
+        for (size_t first = 0; first < count; first += kChunk) {
+            const size_t n = std::min(kChunk, count - first);
+            if (!read_accessor_range(buffers, s.layout, first, n, values, error) ||
+                (s.base && !read_accessor_range(buffers, *s.base, first, n, base_values, error)))
+                return false;
+            if (!all_finite(values)) {
+                error = non_finite_error(where(), s.accessor, first + *first_element(values, components, non_finite));
+                return false;
+            }
+            skipped += transform_values(s.transform, s.role, base_values, values);
+            char* at = bytes.get() + first * components * sizeof(float);
+            if (!encode_floats_into(values.data(), values.size(), at)) {
+                error = past_float_error(where(), s.accessor, first + *first_element(values, components, past_float));
+                return false;
+            }
+            if (bounds) bounds->extend_floats(at, values.size());
+        }
+        warn_zero_length(warnings, where, s.role, skipped, count);
+        out = std::move(bytes);
+        return true;
+    }
+
     // The first element of `values` (rows of `components`) with a component `bad` holds.
     template <typename Bad>
     static std::optional<size_t> first_element(const std::vector<double>& values, size_t components, Bad bad) {
@@ -513,21 +605,27 @@ private:
     // as float, so this is the limit for every type.
     static bool past_float(double v) { return !std::isfinite(static_cast<float>(v)); }
 
-    static std::string past_float_error(const Made& m, size_t element) {
-        return m.where.text() + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
+    static std::string past_float_error(const std::string& where, size_t accessor, size_t element) {
+        return where + ": " + accessor_label(accessor) + " element " + std::to_string(element) +
                " does not fit a float once transformed, which cannot be baked";
     }
-
-    static std::string non_finite_error(const Made& m, size_t element) {
-        return m.where.text() + ": " + accessor_label(m.source) + " element " + std::to_string(element) +
-               " holds NaN or infinity, which cannot be baked";
+    static std::string past_float_error(const Made& m, size_t element) {
+        return past_float_error(m.where.text(), m.source, element);
     }
 
-    // `values` transformed for m's role under m's group (`base`: the base vectors of a
-    // normal or tangent delta, empty for none); how many were left as they were.
-    size_t transform_values(const Made& m, const std::vector<double>& base, std::vector<double>& values) const {
-        const VertexTransform& t = transforms_[m.group];
-        switch (m.role) {
+    static std::string non_finite_error(const std::string& where, size_t accessor, size_t element) {
+        return where + ": " + accessor_label(accessor) + " element " + std::to_string(element) +
+               " holds NaN or infinity, which cannot be baked";
+    }
+    static std::string non_finite_error(const Made& m, size_t element) {
+        return non_finite_error(m.where.text(), m.source, element);
+    }
+
+    // `values` transformed for `role` under `t` (`base`: the base vectors of a normal or
+    // tangent delta, empty for none); how many were left as they were.
+    static size_t transform_values(const VertexTransform& t, Role role, const std::vector<double>& base,
+                                   std::vector<double>& values) {
+        switch (role) {
             case Role::position: transform_positions(t, values); return 0;
             case Role::position_delta: transform_position_deltas(t, values); return 0;
             case Role::normal: return transform_normals(t, values);
@@ -538,10 +636,12 @@ private:
         return 0;
     }
 
-    static void warn_zero_length(Made& m, size_t skipped, size_t count) {
+    template <typename WhereText>
+    static void warn_zero_length(std::vector<std::string>& warnings, WhereText where, Role role, size_t skipped,
+                                 size_t count) {
         if (skipped)
-            m.warnings.push_back(m.where.text() + ": " + std::to_string(skipped) + " of " + std::to_string(count) + " " +
-                                 role_name(m.role) + " values map to zero length and were left as they were");
+            warnings.push_back(where() + ": " + std::to_string(skipped) + " of " + std::to_string(count) + " " +
+                               role_name(role) + " values map to zero length and were left as they were");
     }
 
     // Positions always carry min/max (glTF §3.7.2.1), other data when the input gave them.
@@ -568,7 +668,7 @@ private:
         const bool delta = m.role == Role::normal_delta || m.role == Role::tangent_delta;
         if (delta && m.base >= 0 && !(b = read(static_cast<size_t>(m.base), m))) return;
         static const std::vector<double> none;
-        const size_t skipped = transform_values(m, b ? b->values : none, data->values);
+        const size_t skipped = transform_values(transforms_[m.group], m.role, b ? b->values : none, data->values);
         if (b && b->count < data->count) {
             m.error = m.where.text() + ": " + accessor_label(m.source) + " has more deltas than the primitive has vertices";
             return;
@@ -577,7 +677,7 @@ private:
             m.error = past_float_error(m, *bad);
             return;
         }
-        warn_zero_length(m, skipped, data->count);
+        warn_zero_length(m.warnings, [&m] { return m.where.text(); }, m.role, skipped, data->count);
         encode(m, *data, wants_bounds(m));
     }
 
@@ -656,6 +756,53 @@ private:
         m.elements = faces.size();
     }
 
+    // The float attributes to make later: large ones without min/max, read a range at a
+    // time from buffers located now (the bake replaces the document's buffers before the
+    // output is written), unless they are to be written as a data URI (which needs them
+    // all at once).
+    std::vector<LaterJob> plan_later() {
+        std::vector<LaterJob> jobs;
+        if (!make_later_ || whole_attributes_ || !doc_.held_buffers.empty() || repacks_as_data_uri(doc_)) return jobs;
+        later_buffers_ = std::make_shared<BufferCache>(doc_, BufferCache::Held::ignored);
+        std::string error;
+        for (Made& m : made_) {
+            const AccessorLayout *layout, *base;
+            if (m.indices || !float_layouts(m, layout, base) || wants_bounds(m) || !layout->has_view ||
+                (base && !base->has_view) || float_size(*layout) < kLaterAtLeast ||
+                !later_buffers_->size(layout->buffer, error) || (base && !later_buffers_->size(base->buffer, error)))
+                continue;
+            m.later = true;
+            jobs.push_back({*layout, base ? std::optional<AccessorLayout>(*base) : std::nullopt, transforms_[m.group],
+                            m.role, m.source, m.where.text()});
+        }
+        return jobs;
+    }
+
+    void start_later(std::vector<LaterJob> jobs, unsigned threads) {
+        std::vector<uint64_t> sizes;
+        for (const LaterJob& j : jobs) {
+            sizes.push_back(float_size(j.layout));
+            later_counts_.push_back(j.layout.count);
+        }
+        later_ = std::make_shared<BakeLater>();
+        later_->before = r_;
+        auto make = [jobs = std::move(jobs), buffers = later_buffers_](size_t i, MadeLater::Piece& p) {
+            const LaterJob& j = jobs[i];
+            const FloatSource source{j.layout, j.base ? &*j.base : nullptr, j.transform, j.role, j.accessor};
+            make_floats(*buffers, source, nullptr, [&j] { return j.where; }, p.bytes, p.error, p.warnings);
+        };
+        later_->made = MadeLater::start(std::move(sizes), threads, std::move(make));
+    }
+
+    // The members write() gives a float attribute, for one made later (piece `k`).
+    void write_later(const Made& m, size_t k) {
+        later_->marks.push_back({r_.warnings.size(), r_.accessors_promoted});
+        json& a = doc_.json["accessors"][m.accessor];
+        a["bufferView"] = views_.add(later_->made->piece(k), kArrayBuffer);
+        a["componentType"] = uint64_t{5126};
+        a["count"] = later_counts_[k];
+    }
+
     // Back on the calling thread: the accessor's view and members.
     void write(Made& m) {
         r_.warnings.insert(r_.warnings.end(), m.warnings.begin(), m.warnings.end());
@@ -687,6 +834,10 @@ private:
     BufferCache buffers_;
     NewBufferViews views_;
     const bool whole_attributes_;
+    const bool make_later_;
+    std::shared_ptr<BufferCache> later_buffers_;  // the input's, for data made later
+    std::vector<size_t> later_counts_;            // elements of each piece made later
+    std::shared_ptr<BakeLater> later_;
     // The maps below hold an entry or two for each of up to 100,000 transforms: taken from
     // one arena, they are given back at once rather than node by node (freeing them one
     // by one was 2% of a 100,000-node bake).
@@ -787,7 +938,7 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         for (const char* array : {"accessors", "bufferViews", "buffers"})
             if (!j.contains(array) || !j[array].is_array()) j[array] = json::array();
         const DataReferences before = count_data_references(j);
-        Baker baker(doc, table, r, options.whole_accessors);
+        Baker baker(doc, table, r, options);
         // Meshes drawn under several transforms: the first (or the untouched) users keep
         // the mesh, each further transform gets a copy. Copies are made before any
         // primitive is rewritten so that they start from the original data.
@@ -842,6 +993,7 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
             r.ok = false;
             return r;
         }
+        r.later = baker.take_later();
         r.meshes_baked = work.size();
         baker.finish();
         std::string why_not;
@@ -850,6 +1002,7 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         if (!repack_buffers(doc, baker.buffers(), error)) {
             r.ok = false;
             r.errors.push_back(error);
+            finish_later(r);  // a failure of the data made later comes first, as it would have
             return r;
         }
         for (const char* array : {"accessors", "bufferViews"})
@@ -874,6 +1027,30 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         if (change.mesh || change.transform != NodeChange::Transform::same) changes.nodes.push_back(change);
     }
     return r;
+}
+
+void finish_later(BakeResult& r) {
+    if (!r.later) return;
+    const std::shared_ptr<BakeLater> later = std::move(r.later);
+    r.later = nullptr;
+    MadeLater& made = *later->made;
+    made.finish();
+    const std::optional<size_t> failed = made.first_failure();
+    if (failed) {
+        const BakeLater::Mark& at = later->marks[*failed];
+        BakeResult out = later->before;
+        out.ok = false;
+        out.warnings.assign(r.warnings.begin(), r.warnings.begin() + static_cast<std::ptrdiff_t>(at.warnings));
+        out.accessors_promoted = at.promoted;
+        out.errors = {made.result(*failed).error};
+        r = std::move(out);
+    }
+    // Each piece's warnings where they would have been, the last first so that the marks
+    // before it still hold.
+    for (size_t k = failed.value_or(made.size()); k-- > 0;) {
+        const std::vector<std::string>& w = made.result(k).warnings;
+        r.warnings.insert(r.warnings.begin() + static_cast<std::ptrdiff_t>(later->marks[k].warnings), w.begin(), w.end());
+    }
 }
 
 BakeResult bake_transforms(Document& doc, const BakeOptions& options) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,7 +27,13 @@ struct BakeOptions {
     bool whole_accessors = false;  // read every accessor whole rather than float ones a
                                    // range at a time: the same output, slower (the
                                    // reference the tests hold the ranged path to)
+    // Large float data without min/max is made while the output is written: the new
+    // buffer holds it as late pieces (io/late_bytes.hpp), which only a writer of files
+    // through a temporary may take, and finish_later() completes the result.
+    bool make_later = false;
 };
+
+class BakeLater;
 
 struct KeptTransform {
     int node = 0;
@@ -45,9 +52,16 @@ struct BakeResult {
     size_t meshes_added = 0;            // copies for meshes drawn under different transforms
     size_t primitives_reversed = 0;     // winding reversed (negative determinant)
     size_t accessors_promoted = 0;      // integer data that no longer fit, written as float
+    std::shared_ptr<BakeLater> later;   // data still being made (BakeOptions::make_later)
 };
 
 BakeResult bake_transforms(Document& doc, const BakeOptions& options);
+
+// Once the output is written, or given up: waits for the data made later. Its warnings
+// join the result where they would have been; a failure of it (the first in plan order)
+// leaves the result as a failure to make it with the rest would have: not ok, that error,
+// the warnings before it. Nothing to do without data made later.
+void finish_later(BakeResult& r);
 
 // What the bake changes in a node: its mesh (a copy of the one it drew) and its transform
 // members (removed, or replaced by a matrix).

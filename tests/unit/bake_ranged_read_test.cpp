@@ -6,6 +6,10 @@
 #include <cstring>
 #include <random>
 
+#include <filesystem>
+#include <fstream>
+
+#include "gltf/save_document.hpp"
 #include "gltf/uri.hpp"
 #include "io/byte_source.hpp"
 #include "ops/bake_transforms.hpp"
@@ -170,6 +174,136 @@ TEST(BakeRangedRead, NamesTheFirstNonFiniteElementOfAnyRange) {
     EXPECT_NE(ranged.result.errors[0].find("accessors[0] element 4097 holds NaN or infinity"), std::string::npos)
         << ranged.result.errors[0];
     expect_same(ranged, whole, kSeed);
+}
+
+// Large float data without min/max (here NORMAL, TANGENT and the normal and tangent
+// deltas) is made while the output is written. From a GLB (data in a file, not a data URI)
+// to a GLB, as `shrt bake` does it: the file and the result must be those of making
+// everything first, for a success, and for failures in data made later, in data made
+// first, and in both.
+namespace fs = std::filesystem;
+
+struct Written {
+    bool made_later = false;  // the bake left data to make while writing
+    BakeResult result;
+    std::optional<std::string> bytes;  // of the output, if it exists
+    size_t files = 0;                  // in the output's folder, the input included
+};
+
+Written bake_to_file(Builder b, bool later, const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("shrt-later-" + std::to_string(::getpid()) + "-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string input = (dir / "in.glb").string(), output = (dir / "out.glb").string();
+    std::string error;
+    EXPECT_TRUE(save_document(b.document(), input, ContainerFormat::glb, {}).ok);
+    std::optional<Document> doc = load_document(input, LoadOptions{}, error);
+    EXPECT_TRUE(doc) << error;
+    BakeOptions options;
+    options.jobs = 2;
+    options.make_later = later;
+    Written w;
+    w.result = bake_transforms(*doc, options);
+    w.made_later = w.result.later != nullptr;
+    if (w.result.ok) {
+        const SaveResult saved = save_document(*doc, output, ContainerFormat::glb, {});
+        finish_later(w.result);
+        EXPECT_EQ(saved.ok, w.result.ok) << saved.error;
+    }
+    if (fs::exists(output)) {
+        std::ifstream in(output, std::ios::binary);
+        w.bytes = std::string(std::istreambuf_iterator<char>(in), {});
+    }
+    w.files = static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+    fs::remove_all(dir);
+    return w;
+}
+
+void expect_same(const Written& later, const Written& first, const std::string& what) {
+    EXPECT_EQ(later.result.ok, first.result.ok) << what;
+    EXPECT_EQ(later.result.errors, first.result.errors) << what;
+    EXPECT_EQ(later.result.warnings, first.result.warnings) << what;
+    EXPECT_EQ(later.result.meshes_baked, first.result.meshes_baked) << what;
+    EXPECT_EQ(later.result.primitives_reversed, first.result.primitives_reversed) << what;
+    EXPECT_EQ(later.result.accessors_promoted, first.result.accessors_promoted) << what;
+    EXPECT_EQ(later.result.kept.size(), first.result.kept.size()) << what;
+    EXPECT_EQ(later.bytes.has_value(), first.bytes.has_value()) << what;
+    EXPECT_TRUE(later.bytes == first.bytes) << what;  // not printed: megabytes
+    EXPECT_EQ(later.files, first.files) << what;
+}
+
+TEST(BakeLater, WritesWhatMakingAllFirstWrites) {
+    for (uint32_t seed = kSeed; seed < kSeed + 2; ++seed) {
+        std::mt19937 rng(seed);
+        const Builder b = big_mesh(rng, 4096 * 2 + 1000 + seed % 2);
+        const Written later = bake_to_file(b, true, "a"), first = bake_to_file(b, false, "b");
+        EXPECT_TRUE(later.made_later) << "seed " << seed;
+        EXPECT_FALSE(first.made_later) << "seed " << seed;
+        ASSERT_TRUE(first.result.ok) << "seed " << seed << ": " << first.result.errors[0];
+        EXPECT_EQ(later.files, 2u);
+        // The zero normals' warnings come from data made later, among others made first.
+        EXPECT_EQ(later.result.warnings.size(), 4u) << "seed " << seed;
+        expect_same(later, first, "seed " + std::to_string(seed));
+    }
+}
+
+TEST(BakeLater, FailsAsMakingAllFirstFails) {
+    std::mt19937 rng(kSeed);
+    Builder clean = big_mesh(rng, 4096 * 2 + 1000);
+    // And last, a triangle made first, with a zero normal: its warning comes after any
+    // failure in the meshes before it, and must not be reported with that failure.
+    const size_t p = clean.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+    const size_t n = clean.floats({0, 0, 1, 0, 0, 0, 0, 0, 1}, "VEC3", false);
+    clean.doc["meshes"].push_back({{"primitives", json::array({{{"attributes", {{"POSITION", p}, {"NORMAL", n}}}}})}});
+    clean.node({{"mesh", 2u}, {"scale", {-1.0, 1.0, 1.0}}});
+    // And first in mesh 0, a triangle of int8 positions (KHR_mesh_quantization), promoted
+    // to float under the scales: a count the result keeps up to a failure.
+    const int8_t q[] = {0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0};
+    clean.doc["accessors"].push_back({{"bufferView", clean.add_view(q, sizeof q)},
+                                      {"componentType", 5120u},
+                                      {"count", 3u},
+                                      {"type", "VEC3"},
+                                      {"min", {0, 0, 0}},
+                                      {"max", {1, 1, 0}}});
+    clean.doc["bufferViews"].back()["byteStride"] = 4u;
+    json& first_primitives = clean.doc["meshes"][0]["primitives"];
+    first_primitives.insert(first_primitives.begin(),
+                            json{{"attributes", {{"POSITION", clean.doc["accessors"].size() - 1}}}});
+    const float nan = std::nanf(""), inf = INFINITY;
+    // Accessors: 0 POSITION, 1 NORMAL, 2 TANGENT, 3 4 5 the target's. Planned after the
+    // int8 triangle, targets first: 3 (made first, with min/max), 4 and 5 (made later:
+    // their zero normals warn), then 0 (made first), 1 and 2 (later).
+    struct Damage {
+        const char* what;
+        std::vector<std::pair<size_t, size_t>> at;  // (accessor, float index)
+        bool made_later;                            // the failure is met while writing
+        std::string error;                          // what the failure names
+        size_t warnings;                            // before it (the promotion, zero normals)
+    };
+    const Damage cases[] = {
+        {"made later", {{2, 4 * 5000 + 1}}, true, "accessors[2] element 5000", 4},
+        {"made first, after data made later", {{0, 3 * 7}}, false, "accessors[0] element 7", 2},
+        {"made later, then made first", {{4, 3 * 9000}, {0, 3 * 10}}, false, "accessors[4] element 9000", 1},
+        {"made first, then made later", {{3, 3 * 6000}, {2, 4 * 5000 + 1}}, false, "accessors[3] element 6000", 1},
+    };
+    for (const Damage& d : cases) {
+        Builder b = clean;
+        for (auto [accessor, index] : d.at) {
+            const size_t view = b.doc["accessors"][accessor]["bufferView"].get<size_t>();
+            const size_t at = b.doc["bufferViews"][view]["byteOffset"].get<size_t>() + 4 * index;
+            std::memcpy(b.bin.data() + at, index % 2 ? &nan : &inf, 4);
+        }
+        const Written later = bake_to_file(b, true, "c"), first = bake_to_file(b, false, "d");
+        ASSERT_FALSE(first.result.ok) << d.what;
+        ASSERT_EQ(first.result.errors.size(), 1u) << d.what;
+        EXPECT_NE(first.result.errors[0].find(d.error), std::string::npos) << d.what << ": " << first.result.errors[0];
+        EXPECT_EQ(later.made_later, d.made_later) << d.what;
+        EXPECT_EQ(first.result.warnings.size(), d.warnings) << d.what;
+        EXPECT_EQ(first.result.accessors_promoted, 1u) << d.what;
+        EXPECT_FALSE(later.bytes) << d.what;
+        EXPECT_EQ(later.files, 1u) << d.what;  // the input alone: no output, no temporary file
+        expect_same(later, first, d.what);
+    }
 }
 
 }  // namespace
