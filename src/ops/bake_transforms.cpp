@@ -767,8 +767,9 @@ private:
         std::string error;
         for (Made& m : made_) {
             const AccessorLayout *layout, *base;
-            if (m.indices || !float_layouts(m, layout, base) || wants_bounds(m) || !layout->has_view ||
-                (base && !base->has_view) || float_size(*layout) < kLaterAtLeast ||
+            // The size first: most accessors of a file of many small meshes go no further.
+            if (m.indices || !float_layouts(m, layout, base) || float_size(*layout) < kLaterAtLeast ||
+                wants_bounds(m) || !layout->has_view || (base && !base->has_view) ||
                 !later_buffers_->size(layout->buffer, error) || (base && !later_buffers_->size(base->buffer, error)))
                 continue;
             m.later = true;
