@@ -106,8 +106,12 @@ bool encode_floats_into(const double* values, size_t n, char* out) {
 
 std::string encode_indices(const std::vector<uint32_t>& indices, int component_type) {
     std::string out(indices.size() * component_size(component_type), '\0');
-    encode_typed(indices, component_type, false, out.data());
+    encode_indices_into(indices, component_type, out.data());
     return out;
+}
+
+void encode_indices_into(const std::vector<uint32_t>& indices, int component_type, char* out) {
+    encode_typed(indices, component_type, false, out);
 }
 
 }  // namespace shrt

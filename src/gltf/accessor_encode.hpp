@@ -27,6 +27,8 @@ bool encode_floats_into(const double* values, size_t n, char* out);
 
 // Indices as unsigned bytes, shorts or ints (5121, 5123, 5125), each of which fits.
 std::string encode_indices(const std::vector<uint32_t>& indices, int component_type);
+// The same into `out`, which has room for them.
+void encode_indices_into(const std::vector<uint32_t>& indices, int component_type, char* out);
 
 // The component as the buffer holds it: the float32 value, or the integer code (for
 // normalized types too). Accessor min/max are stated in these terms (glTF 2.0 §5.1.1).

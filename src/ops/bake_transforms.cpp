@@ -187,6 +187,12 @@ struct LaterJob {
     Role role;
     size_t accessor;
     std::string where;
+    // Or a triangle list reversed: `count` indices of `type`, read with `layout` when
+    // `indexed`.
+    bool indices = false, indexed = false;
+    size_t count = 0;
+    int type = 5126;
+    uint64_t size = 0;  // of the bytes made
 };
 
 // Float data of this many bytes or more may be made later: below it, handing a piece
@@ -733,27 +739,52 @@ private:
                 return;
             }
             m.type = t;
-            if (sparse) {
+            if (sparse)
                 order.assign(sparse->values.begin(), sparse->values.end());
-            } else {
-                // A few thousand at a time, so that no index list is held as doubles.
-                order.reserve(layout->count);  // checked to fit its view
-                std::vector<double> chunk;
-                for (size_t first = 0; first < layout->count; first += 4096) {
-                    const size_t n = std::min<size_t>(4096, layout->count - first);
-                    if (!read_accessor_range(buffers_, *layout, first, n, chunk, m.error)) return;
-                    order.insert(order.end(), chunk.begin(), chunk.end());
-                }
-            }
+            else if (!read_indices(buffers_, &*layout, layout->count, order, m.error))
+                return;
         } else {
-            order.resize(m.count);
-            std::iota(order.begin(), order.end(), 0u);
-            // 65535 is the primitive restart value of 16-bit indices.
-            m.type = m.count < 65535 ? 5123 : 5125;
+            read_indices(buffers_, nullptr, m.count, order, m.error);
+            m.type = generated_index_type(m.count);
         }
         const std::vector<uint32_t> faces = reversed_triangle_list(m.mode, std::move(order));
         m.bytes = encode_indices(faces, m.type);
         m.elements = faces.size();
+    }
+
+    // 65535 is the primitive restart value of 16-bit indices.
+    static int generated_index_type(size_t count) { return count < 65535 ? 5123 : 5125; }
+
+    // The indices of a list that is not sparse, a few thousand at a time so that none is
+    // held as doubles; 0 … count - 1 for none (`layout` null).
+    static bool read_indices(BufferCache& buffers, const AccessorLayout* layout, size_t count,
+                             std::vector<uint32_t>& order, std::string& error) {
+        if (!layout) {
+            order.resize(count);
+            std::iota(order.begin(), order.end(), 0u);
+            return true;
+        }
+        order.reserve(count);  // checked to fit its view
+        std::vector<double> chunk;
+        for (size_t first = 0; first < count; first += 4096) {
+            const size_t n = std::min<size_t>(4096, count - first);
+            if (!read_accessor_range(buffers, *layout, first, n, chunk, error)) return false;
+            order.insert(order.end(), chunk.begin(), chunk.end());
+        }
+        return true;
+    }
+
+    // A triangle list's faces reversed, made later: as many indices as it had, of the
+    // same type (or the type generated_index_type gives a list that had none).
+    static bool make_reversed_list(BufferCache& buffers, const LaterJob& j, std::shared_ptr<char[]>& out,
+                                   std::string& error) {
+        std::vector<uint32_t> order;
+        if (!read_indices(buffers, j.indexed ? &j.layout : nullptr, j.count, order, error)) return false;
+        const std::vector<uint32_t> faces = reversed_triangle_list(kModeTriangles, std::move(order));
+        std::shared_ptr<char[]> bytes = std::make_shared_for_overwrite<char[]>(j.size);
+        encode_indices_into(faces, j.type, bytes.get());
+        out = std::move(bytes);
+        return true;
     }
 
     // The float attributes to make later: large ones without min/max, read a range at a
@@ -766,39 +797,90 @@ private:
         later_buffers_ = std::make_shared<BufferCache>(doc_, BufferCache::Held::ignored);
         std::string error;
         for (Made& m : made_) {
+            if (m.indices) {
+                if (std::optional<LaterJob> job = later_list(m)) {
+                    m.later = true;
+                    jobs.push_back(std::move(*job));
+                }
+                continue;
+            }
             const AccessorLayout *layout, *base;
             // The size first: most accessors of a file of many small meshes go no further.
-            if (m.indices || !float_layouts(m, layout, base) || float_size(*layout) < kLaterAtLeast ||
-                wants_bounds(m) || !layout->has_view || (base && !base->has_view) ||
-                !later_buffers_->size(layout->buffer, error) || (base && !later_buffers_->size(base->buffer, error)))
+            if (!float_layouts(m, layout, base) || float_size(*layout) < kLaterAtLeast || wants_bounds(m) ||
+                !layout->has_view || (base && !base->has_view) || !later_buffers_->size(layout->buffer, error) ||
+                (base && !later_buffers_->size(base->buffer, error)))
                 continue;
             m.later = true;
             jobs.push_back({*layout, base ? std::optional<AccessorLayout>(*base) : std::nullopt, transforms_[m.group],
                             m.role, m.source, m.where.text()});
+            jobs.back().size = float_size(*layout);
+            jobs.back().count = layout->count;
         }
         return jobs;
+    }
+
+    // A triangle list to reverse later: one whose indices make_indices would accept and
+    // reads a range at a time, or that has none, whose size is that of the input list.
+    // Strips and fans, whose size depends on the faces they join, are made first.
+    std::optional<LaterJob> later_list(const Made& m) {
+        if (m.mode != kModeTriangles) return std::nullopt;
+        LaterJob job{{}, std::nullopt, {}, Role::position, m.source, {}};
+        job.indices = true;
+        job.indexed = m.indexed;
+        if (!m.indexed) {
+            job.count = m.count;
+            job.type = generated_index_type(m.count);
+        } else {
+            // Its declared count first: looking at the accessor costs more than that.
+            const size_t declared = declared_count(std::as_const(doc_.json)["accessors"][m.source]);
+            if (declared * 4 < kLaterAtLeast) return std::nullopt;
+            std::string error;
+            std::optional<AccessorLayout> layout = accessor_layout(doc_, buffers_, m.source, error);
+            if (!layout || layout->sparse || !layout->has_view || layout->components != 1 || layout->normalized ||
+                (layout->component_type != 5121 && layout->component_type != 5123 && layout->component_type != 5125) ||
+                !later_buffers_->size(layout->buffer, error))
+                return std::nullopt;
+            job.layout = *layout;
+            job.count = layout->count;
+            job.type = layout->component_type;
+        }
+        job.size = job.count * static_cast<size_t>(component_size(job.type));
+        if (job.size < kLaterAtLeast) return std::nullopt;
+        return job;
     }
 
     void start_later(std::vector<LaterJob> jobs, unsigned threads) {
         std::vector<uint64_t> sizes;
         for (const LaterJob& j : jobs) {
-            sizes.push_back(float_size(j.layout));
-            later_counts_.push_back(j.layout.count);
+            sizes.push_back(j.size);
+            later_counts_.push_back(j.count);
+            later_types_.push_back(j.indices ? j.type : 0);
         }
         later_ = std::make_shared<BakeLater>();
         later_->before = r_;
         auto make = [jobs = std::move(jobs), buffers = later_buffers_](size_t i, MadeLater::Piece& p) {
             const LaterJob& j = jobs[i];
+            if (j.indices) {
+                make_reversed_list(*buffers, j, p.bytes, p.error);
+                return;
+            }
             const FloatSource source{j.layout, j.base ? &*j.base : nullptr, j.transform, j.role, j.accessor};
             make_floats(*buffers, source, nullptr, [&j] { return j.where; }, p.bytes, p.error, p.warnings);
         };
         later_->made = MadeLater::start(std::move(sizes), threads, std::move(make));
     }
 
-    // The members write() gives a float attribute, for one made later (piece `k`).
+    // The members write() gives, for data made later (piece `k`).
     void write_later(const Made& m, size_t k) {
         later_->marks.push_back({r_.warnings.size(), r_.accessors_promoted});
         json& a = doc_.json["accessors"][m.accessor];
+        if (m.indices) {
+            a["bufferView"] = views_.add(later_->made->piece(k), kElementArrayBuffer);
+            a["componentType"] = static_cast<uint64_t>(later_types_[k]);
+            a["count"] = later_counts_[k];
+            a["type"] = "SCALAR";
+            return;
+        }
         a["bufferView"] = views_.add(later_->made->piece(k), kArrayBuffer);
         a["componentType"] = uint64_t{5126};
         a["count"] = later_counts_[k];
@@ -838,6 +920,7 @@ private:
     const bool make_later_;
     std::shared_ptr<BufferCache> later_buffers_;  // the input's, for data made later
     std::vector<size_t> later_counts_;            // elements of each piece made later
+    std::vector<int> later_types_;                // and the component type of an index list
     std::shared_ptr<BakeLater> later_;
     // The maps below hold an entry or two for each of up to 100,000 transforms: taken from
     // one arena, they are given back at once rather than node by node (freeing them one

@@ -83,7 +83,8 @@ std::vector<float> random_floats(std::mt19937& rng, size_t n, float scale) {
 }
 
 // A mesh of `vertices` vertices (several ranges of 4096) with normals, tangents, morph
-// targets with normal and tangent deltas, and 16- and 32-bit indices, drawn under an
+// targets with normal and tangent deltas, and 16- and 32-bit indices (and a strip and a
+// list without any), drawn under an
 // identity, a mirror with non-uniform scale and a shear. Some normals are zero, in
 // different ranges, so the counts of those left as they were add up across ranges.
 Builder big_mesh(std::mt19937& rng, size_t vertices) {
@@ -107,7 +108,8 @@ Builder big_mesh(std::mt19937& rng, size_t vertices) {
     b.doc["meshes"] = json::array(
         {{{"primitives", json::array({{{"attributes", attributes}, {"targets", targets}, {"indices", b.indices(short_indices)}}})}},
          {{"primitives", json::array({{{"attributes", attributes}, {"indices", b.indices(int_indices)}},
-                                      {{"attributes", attributes}, {"mode", 5u}}})}}});
+                                      {{"attributes", attributes}, {"mode", 5u}},
+                                      {{"attributes", attributes}}})}}});
     for (size_t mesh : {0u, 1u}) {
         b.node({{"mesh", mesh}});
         b.node({{"mesh", mesh}, {"translation", {1.5, -2, 3}}, {"scale", {-1.0, 2.5, 0.25}}});
@@ -235,7 +237,8 @@ void expect_same(const Written& later, const Written& first, const std::string& 
 TEST(BakeLater, WritesWhatMakingAllFirstWrites) {
     for (uint32_t seed = kSeed; seed < kSeed + 2; ++seed) {
         std::mt19937 rng(seed);
-        const Builder b = big_mesh(rng, 4096 * 2 + 1000 + seed % 2);
+        // Large enough for the index lists to be made later too (64 KiB of 16-bit ones).
+        const Builder b = big_mesh(rng, 33000 + seed % 2);
         const Written later = bake_to_file(b, true, "a"), first = bake_to_file(b, false, "b");
         EXPECT_TRUE(later.made_later) << "seed " << seed;
         EXPECT_FALSE(first.made_later) << "seed " << seed;
