@@ -10,7 +10,8 @@
 // The mesh is one triangle, or with --vertices V, K meshes of V vertices each (a wavy grid
 // 100 vertices wide, with NORMAL, TANGENT, TEXCOORD_0 and indices), the mesh nodes taking
 // them in turn; --morph adds a target with POSITION and NORMAL deltas, --quantized stores
-// normals and tangents as normalized int8 (KHR_mesh_quantization).
+// normals and tangents as normalized int8 (KHR_mesh_quantization); --nan-normal puts a
+// NaN in the last mesh's normals (in the middle), data a bake must refuse.
 // With --format gltf, OUT is the JSON and the binary data goes beside it as OUT's stem + .bin.
 //
 // The bytes depend only on the arguments: the pseudo-random values come from SplitMix64
@@ -226,13 +227,14 @@ struct Options {
     long long vertices = 0;  // 0: the one triangle
     bool morph = false;
     bool quantized = false;
+    bool nan_normal = false;
     std::string out;
 };
 
 [[noreturn]] void usage(const std::string& message) {
     if (!message.empty()) std::cerr << "make_big_scene: " << message << "\n";
     std::cerr << "usage: make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf]\n"
-                 "                      [--meshes K --vertices V [--morph] [--quantized]] OUT\n";
+                 "                      [--meshes K --vertices V [--morph] [--quantized] [--nan-normal]] OUT\n";
     std::exit(2);
 }
 
@@ -254,6 +256,7 @@ Options parse(int argc, char** argv) {
             else if (a == "--vertices") o.vertices = std::stoll(value());
             else if (a == "--morph") o.morph = true;
             else if (a == "--quantized") o.quantized = true;
+            else if (a == "--nan-normal") o.nan_normal = true;
             else if (a == "-h" || a == "--help") usage("");
             else if (!a.empty() && a[0] == '-') usage("unknown option " + a);
             else if (o.out.empty()) o.out = a;
@@ -269,7 +272,9 @@ Options parse(int argc, char** argv) {
     if (o.format != "glb" && o.format != "gltf") usage("--format is glb or gltf");
     if (o.meshes < 1 || o.meshes > 1'000'000) usage("--meshes must be 1..1000000");
     if (o.vertices != 0 && (o.vertices < 200 || o.vertices > 100'000'000)) usage("--vertices must be 200..100000000");
-    if ((o.morph || o.quantized || o.meshes > 1) && o.vertices == 0) usage("--meshes, --morph, --quantized need --vertices");
+    if ((o.morph || o.quantized || o.nan_normal || o.meshes > 1) && o.vertices == 0)
+        usage("--meshes, --morph, --quantized, --nan-normal need --vertices");
+    if (o.nan_normal && o.quantized) usage("--nan-normal needs float normals (not --quantized)");
     return o;
 }
 
@@ -335,6 +340,10 @@ json make_grid_mesh(size_t index, size_t v, const Options& o, Random& rng, Blob&
             nrm.push_back('\0');
             for (double c : t) put_i8(tan, c);
             put_i8(tan, w);
+        } else if (o.nan_normal && index + 1 == static_cast<size_t>(o.meshes) && k == v / 2) {
+            for (int c = 0; c < 3; ++c) put_f32(nrm, std::nanf(""));
+            for (double c : t) put_f32(tan, static_cast<float>(c));
+            put_f32(tan, static_cast<float>(w));
         } else {
             for (double c : nv) put_f32(nrm, static_cast<float>(c));
             for (double c : t) put_f32(tan, static_cast<float>(c));

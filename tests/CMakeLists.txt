@@ -119,6 +119,12 @@ add_test(NAME cli.write-failures
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.man-matches-help
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_matches_help.sh $<TARGET_FILE:shrt> ${CMAKE_SOURCE_DIR}/man/shrt.1)
+# It generates its inputs with the benchmarks' make_big_scene, built with them.
+if(SHRT_BUILD_BENCH)
+  add_test(NAME cli.bake-later-same-as-j1
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_later.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
+  set_tests_properties(cli.bake-later-same-as-j1 PROPERTIES LABELS cli)
+endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
                      cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
                      cli.inspect-jobs-same-bytes cli.malformed-inputs cli.write-failures

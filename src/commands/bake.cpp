@@ -34,6 +34,14 @@ struct BakeArgs {
     InputArgs input;
 };
 
+// Vertex data made while the output is written needs outputs that a failure of it can
+// still leave unwritten: files written through temporary ones (not standard output, nor a
+// device or FIFO written to directly), a .gltf's .bin as well.
+bool can_make_later(const std::string& output, ContainerFormat format) {
+    return AtomicFileWriter::goes_through_temporary(output) &&
+           (format != ContainerFormat::gltf || AtomicFileWriter::goes_through_temporary(buffer_file_beside(output)));
+}
+
 int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& options, json& report,
              OutputWriter& outputs) {
     std::string error;
@@ -50,12 +58,18 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     }
     std::vector<std::string> inputs = inputs_of(loaded->doc, input);
     const std::string& output = output_for(args.output, input);
-    // Vertex data made while the output is written needs an output that a failure of it
-    // can still leave unwritten, and more than one thread.
     BakeOptions file_options = options;
-    file_options.make_later = job_count(args.jobs) > 1 && AtomicFileWriter::goes_through_temporary(output);
+    file_options.make_later = job_count(args.jobs) > 1 && can_make_later(output, outputs.format_for(loaded->doc, input));
     DocumentBake baked = bake_document(*loaded, std::move(*read), file_options);
     BakeResult& r = baked.result;
+    // With data still being made, what the bake says waits for the output; else it comes
+    // first, as it did before (on a terminal, or mixed with the output's own bytes).
+    const bool later = r.later != nullptr;
+    auto tell = [&] {
+        report.push_back(bake_file_json(input, output, r));
+        print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);
+    };
+    if (!later) tell();
     SaveResult saved;
     if (r.ok) {
         JsonAsText given;
@@ -63,8 +77,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
         saved = outputs.save(loaded->doc, input, given);
         finish_later(r);  // a failure of the data made meanwhile is the bake's (the output is not there)
     }
-    report.push_back(bake_file_json(input, output, r));
-    print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);
+    if (later) tell();
     int status = r.ok ? outputs.saved(saved, input, std::move(inputs)) : exit_bad_input;
     free_later_value(std::make_pair(std::move(*loaded), std::move(baked)));
     return status;

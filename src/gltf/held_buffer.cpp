@@ -1,6 +1,7 @@
 #include "gltf/held_buffer.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 namespace shrt {
 
@@ -96,6 +97,7 @@ std::string_view HeldBuffer::bytes() const {
             }
             std::string error;
             const std::optional<std::string_view> made = lates_[i]->wait(error);
+            assert(made && "late bytes failed where their failure cannot be reported");
             all += made ? *made : std::string(lates_[i]->size(), '\0');
         }
         joined_ = std::make_shared<const std::string>(std::move(all));

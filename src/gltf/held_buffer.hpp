@@ -39,8 +39,8 @@ public:
     const std::vector<FileRange>& origins() const { return origins_; }
     const std::vector<std::shared_ptr<LateBytes>>& lates() const { return lates_; }
     // All of it in one piece; joined (once) when it has several. Late pieces are waited
-    // for, and written as zeros if they fail: a writer that must not write them then
-    // (an output) takes the pieces instead.
+    // for; one that fails is a programming error (asserted; zeros without assertions):
+    // whoever may meet a failure (an output) takes the pieces instead.
     std::string_view bytes() const;
 
 private:

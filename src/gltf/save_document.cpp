@@ -134,6 +134,11 @@ std::optional<ContainerFormat> format_from_extension(const std::string& path) {
     }
 }
 
+fs::path buffer_file_beside(const fs::path& output) {
+    fs::path file = output;
+    return file.replace_filename(output.stem().string() + ".bin");
+}
+
 bool container_keeps_json(const Document& doc, ContainerFormat format) {
     auto buffers = doc.json.find("buffers");
     if (buffers == doc.json.end()) return true;
@@ -212,9 +217,9 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         if (to_stdout) {
             out["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(bytes.bytes());
         } else {
-            std::string name = out_path.stem().string() + ".bin";
-            out["buffers"][0]["uri"] = name;
-            files.push_back({out_dir / name, std::move(bytes)});
+            const fs::path file = buffer_file_beside(out_path);
+            out["buffers"][0]["uri"] = file.filename().string();
+            files.push_back({out_dir / file.filename(), std::move(bytes)});
         }
     }
     if (moved && !copy_external_files(doc, format == ContainerFormat::gltf, out_dir, files, r.error)) {

@@ -47,4 +47,7 @@ bool container_keeps_json(const Document& doc, ContainerFormat format);
 // The format a file name asks for: .glb → glb, .gltf → gltf, anything else nothing.
 std::optional<ContainerFormat> format_from_extension(const std::string& path);
 
+// The file beside a .gltf output that holds its binary buffer: OUT's stem + ".bin".
+std::filesystem::path buffer_file_beside(const std::filesystem::path& output);
+
 }  // namespace shrt

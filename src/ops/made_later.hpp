@@ -29,8 +29,9 @@ public:
     using Make = std::function<void(size_t, Piece&)>;
 
     // make(i) for every i in [0, sizes.size()), in order of i on up to `threads` threads,
-    // started at once. make(i) must touch only what belongs to i. Once a piece fails, none
-    // after it is begun: the first failure is what the operation reports.
+    // started at once. make(i) must touch only what belongs to i. Once a piece has failed,
+    // no piece after it is begun (those begun meanwhile are finished): the first failure
+    // is what the operation reports.
     static std::shared_ptr<MadeLater> start(std::vector<uint64_t> sizes, unsigned threads, Make make);
     ~MadeLater();  // stops the threads (pieces not begun are not made) and joins them
 

@@ -10,18 +10,18 @@
 namespace shrt {
 namespace {
 
-// Piece i: sizes[i] bytes of value i, in memory that counts its frees.
+// Piece i: 3i + 1 bytes (or `size`) of value i, in memory that counts its frees.
 struct Counted {
     std::atomic<int> made{0}, freed{0};
-    MadeLater::Make make(size_t fail_at = SIZE_MAX) {
-        return [this, fail_at](size_t i, MadeLater::Piece& p) {
+    MadeLater::Make make(size_t fail_at = SIZE_MAX, size_t size = 0) {  // 0: 3i + 1 bytes
+        return [this, fail_at, size](size_t i, MadeLater::Piece& p) {
             ++made;
             p.warnings = {"piece " + std::to_string(i)};
             if (i == fail_at) {
                 p.error = "piece " + std::to_string(i) + " cannot be made";
                 return;
             }
-            const size_t n = 3 * i + 1;
+            const size_t n = size ? size : 3 * i + 1;
             p.bytes = std::shared_ptr<char[]>(new char[n], [this](char* b) {
                 delete[] b;
                 ++freed;
@@ -60,6 +60,15 @@ TEST(MadeLater, GivesEachPieceInOrderAndFreesItOnceWritten) {
 }
 
 TEST(MadeLater, BeginsNoPiecePastTheFirstFailure) {
+    // One thread, so that which pieces are begun does not depend on timing: those up to
+    // the failure, none after it.
+    Counted one;
+    {
+        std::shared_ptr<MadeLater> later = MadeLater::start(sizes(400), 1, one.make(5));
+        later->finish();
+        EXPECT_EQ(later->first_failure(), std::optional<size_t>(5));
+    }
+    EXPECT_EQ(one.made, 6);
     Counted counted;
     std::shared_ptr<MadeLater> later = MadeLater::start(sizes(400), 2, counted.make(5));
     std::string error;
@@ -72,14 +81,14 @@ TEST(MadeLater, BeginsNoPiecePastTheFirstFailure) {
     EXPECT_EQ(error, "piece 5 cannot be made");
     later->finish();
     EXPECT_EQ(later->first_failure(), std::optional<size_t>(5));
-    EXPECT_LE(counted.made, 7);  // 0..5, and the one the other thread may have begun
     EXPECT_EQ(later->result(4).warnings, std::vector<std::string>{"piece 4"});
 }
 
 TEST(MadeLater, GoesWithoutBeingWaitedFor) {
     Counted counted;
     {
-        std::shared_ptr<MadeLater> later = MadeLater::start(sizes(100000), 2, counted.make());
+        std::shared_ptr<MadeLater> later =
+            MadeLater::start(std::vector<uint64_t>(100000, 1), 2, counted.make(SIZE_MAX, 1));
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }  // stops the threads and frees what was made
     EXPECT_LT(counted.made, 100000);
