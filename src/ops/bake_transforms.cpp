@@ -258,7 +258,9 @@ public:
                 if (m->later) m->later = false, make(*m);
             later.clear();
         }
-        if (!later.empty()) start_later(std::move(later), jobs);
+        // One thread fewer than -j gives: the writer needs a core of its own (with both
+        // of two cores making, a 1,000,000-vertex bake took 61 ms instead of 51).
+        if (!later.empty()) start_later(std::move(later), std::max(1u, job_count(jobs) - 1));
         size_t piece = 0;
         for (Made& m : made_) {
             if (!m.error.empty()) return fail(m.error);
