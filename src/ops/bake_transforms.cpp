@@ -195,7 +195,7 @@ struct LaterJob {
     uint64_t size = 0;  // of the bytes made
 };
 
-// Float data of this many bytes or more may be made later: below it, handing a piece
+// Data of this many bytes or more may be made later: below it, handing a piece
 // between threads and writing it with a system call of its own cost more than its making.
 constexpr uint64_t kLaterAtLeast = 64 << 10;
 
@@ -227,9 +227,10 @@ public:
     // 100,000-node file of one-triangle meshes would otherwise spend its time handing
     // single triangles between threads.
     //
-    // Large float data without min/max (normals, tangents) can instead be made later
-    // (BakeOptions::make_later): its accessors and views are known before it is made, so
-    // it is made on threads of its own while the output is written, from take_later().
+    // Large float data without min/max (normals, tangents) and reversed triangle lists
+    // can instead be made later (BakeOptions::make_later): their accessors and views are
+    // known before they are made, so they are made on threads of their own while the
+    // output is written, from take_later().
     bool make_all(unsigned jobs) {
         std::vector<LaterJob> later = plan_later();
         constexpr size_t kBatchElements = 1 << 15;
@@ -732,15 +733,12 @@ private:
                 m.error = m.where.text() + ".indices: " + accessor_label(m.source) + " is not SCALAR";
                 return;
             }
-            // glTF §3.7.2.1: unsigned byte, short or int, not normalized (a float or signed
-            // index would not even convert to an index).
-            const int t = layout->component_type;
-            if ((t != 5121 && t != 5123 && t != 5125) || layout->normalized) {
+            if (!is_index_layout(*layout)) {
                 m.error = m.where.text() + ".indices: " + accessor_label(m.source) +
                           " is not of unsigned integers (componentType 5121, 5123 or 5125, not normalized)";
                 return;
             }
-            m.type = t;
+            m.type = layout->component_type;
             if (sparse)
                 order.assign(sparse->values.begin(), sparse->values.end());
             else if (!read_indices(buffers_, &*layout, layout->count, order, m.error))
@@ -752,6 +750,13 @@ private:
         const std::vector<uint32_t> faces = reversed_triangle_list(m.mode, std::move(order));
         m.bytes = encode_indices(faces, m.type);
         m.elements = faces.size();
+    }
+
+    // glTF §3.7.2.1: unsigned byte, short or int, not normalized (a float or signed index
+    // would not even convert to an index).
+    static bool is_index_layout(const AccessorLayout& layout) {
+        const int t = layout.component_type;
+        return (t == 5121 || t == 5123 || t == 5125) && !layout.normalized;
     }
 
     // 65535 is the primitive restart value of 16-bit indices.
@@ -789,8 +794,8 @@ private:
         return true;
     }
 
-    // The float attributes to make later: large ones without min/max, read a range at a
-    // time from buffers located now (the bake replaces the document's buffers before the
+    // What to make later: large float attributes without min/max and triangle lists
+    // (later_list), read a range at a time from buffers located now (the bake replaces the document's buffers before the
     // output is written), unless they are to be written as a data URI (which needs them
     // all at once).
     std::vector<LaterJob> plan_later() {
@@ -838,8 +843,7 @@ private:
             if (declared * 4 < kLaterAtLeast) return std::nullopt;
             std::string error;
             std::optional<AccessorLayout> layout = accessor_layout(doc_, buffers_, m.source, error);
-            if (!layout || layout->sparse || !layout->has_view || layout->components != 1 || layout->normalized ||
-                (layout->component_type != 5121 && layout->component_type != 5123 && layout->component_type != 5125) ||
+            if (!layout || layout->sparse || !layout->has_view || layout->components != 1 || !is_index_layout(*layout) ||
                 !later_buffers_->size(layout->buffer, error))
                 return std::nullopt;
             job.layout = *layout;
@@ -853,15 +857,12 @@ private:
 
     void start_later(std::vector<LaterJob> jobs, unsigned threads) {
         std::vector<uint64_t> sizes;
-        for (const LaterJob& j : jobs) {
-            sizes.push_back(j.size);
-            later_counts_.push_back(j.count);
-            later_types_.push_back(j.indices ? j.type : 0);
-        }
+        for (const LaterJob& j : jobs) sizes.push_back(j.size);
+        later_jobs_ = std::make_shared<const std::vector<LaterJob>>(std::move(jobs));
         later_ = std::make_shared<BakeLater>();
         later_->before = r_;
-        auto make = [jobs = std::move(jobs), buffers = later_buffers_](size_t i, MadeLater::Piece& p) {
-            const LaterJob& j = jobs[i];
+        auto make = [jobs = later_jobs_, buffers = later_buffers_](size_t i, MadeLater::Piece& p) {
+            const LaterJob& j = (*jobs)[i];
             if (j.indices) {
                 make_reversed_list(*buffers, j, p.bytes, p.error);
                 return;
@@ -878,14 +879,14 @@ private:
         json& a = doc_.json["accessors"][m.accessor];
         if (m.indices) {
             a["bufferView"] = views_.add(later_->made->piece(k), kElementArrayBuffer);
-            a["componentType"] = static_cast<uint64_t>(later_types_[k]);
-            a["count"] = later_counts_[k];
+            a["componentType"] = static_cast<uint64_t>((*later_jobs_)[k].type);
+            a["count"] = (*later_jobs_)[k].count;
             a["type"] = "SCALAR";
             return;
         }
         a["bufferView"] = views_.add(later_->made->piece(k), kArrayBuffer);
         a["componentType"] = uint64_t{5126};
-        a["count"] = later_counts_[k];
+        a["count"] = (*later_jobs_)[k].count;
     }
 
     // Back on the calling thread: the accessor's view and members.
@@ -921,8 +922,7 @@ private:
     const bool whole_attributes_;
     const bool make_later_;
     std::shared_ptr<BufferCache> later_buffers_;  // the input's, for data made later
-    std::vector<size_t> later_counts_;            // elements of each piece made later
-    std::vector<int> later_types_;                // and the component type of an index list
+    std::shared_ptr<const std::vector<LaterJob>> later_jobs_;  // shared with the threads making them
     std::shared_ptr<BakeLater> later_;
     // The maps below hold an entry or two for each of up to 100,000 transforms: taken from
     // one arena, they are given back at once rather than node by node (freeing them one
