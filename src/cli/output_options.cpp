@@ -71,7 +71,7 @@ int OutputWriter::write(const Document& doc, const std::string& input, std::vect
 }
 
 SaveResult OutputWriter::save(const Document& doc, const std::string& input, const JsonAsText& given) const {
-    return save_document(doc, output_for(args_, input), format_for(doc, input), given);
+    return save_document(doc, output_for(args_, input), format_for(doc, input), given, threads_);
 }
 
 int OutputWriter::saved(const SaveResult& result, const std::string& input, std::vector<std::string> inputs) {

@@ -40,7 +40,8 @@ std::vector<std::string> inputs_of(const Document& doc, const std::string& input
 // Writes the results of one run and, at its end, the depfile.
 class OutputWriter {
 public:
-    explicit OutputWriter(const OutputArgs& args) : args_(args) {}
+    // `threads`: how many may write a document's JSON (save_document).
+    explicit OutputWriter(const OutputArgs& args, unsigned threads = 1) : args_(args), threads_(threads) {}
     // Saves `doc` for `input` (format by --output-format, else -o's extension, else the
     // input's); prints any error and returns the exit status.
     // `given`: JSON as text, as save_document takes it.
@@ -62,6 +63,7 @@ public:
 
 private:
     const OutputArgs& args_;
+    unsigned threads_;
     std::vector<DepRule> rules_;
 };
 

@@ -103,7 +103,7 @@ int run_bake(const BakeArgs& args) {
     } else if (!args.scene.empty()) {
         options.scene = std::stoi(args.scene);  // checked by the option's validator
     }
-    OutputWriter outputs(args.output);
+    OutputWriter outputs(args.output, job_count(args.jobs));
     json report = json::array();
     const int status =
         outputs.for_each(args.files, [&](const std::string& file) { return bake_one(file, args, options, report, outputs); });

@@ -161,7 +161,7 @@ bool container_keeps_json(const Document& doc, ContainerFormat format) {
 }
 
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const JsonAsText& given) {
+                         const JsonAsText& given, unsigned threads) {
     SaveResult r;
     const std::string* json_text = given.whole;
     const bool to_stdout = output == "-";
@@ -247,7 +247,8 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     if (json_text) {
         json_pieces = {*json_text};
     } else {
-        dumped = dump_json_pieces(doc.json, replaced(), format == ContainerFormat::glb ? -1 : 2, JsonZero::keep_sign);
+        dumped = dump_json_pieces(doc.json, replaced(), format == ContainerFormat::glb ? -1 : 2, JsonZero::keep_sign,
+                                  threads);
         if (format == ContainerFormat::gltf) dumped.text += '\n';
         json_pieces = dumped.pieces();
     }

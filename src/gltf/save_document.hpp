@@ -37,8 +37,9 @@ struct JsonAsText {
     std::vector<std::pair<std::string, std::string_view>> members;
 };
 
+// `threads`: how many may write the JSON (text/json_text.hpp).
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const JsonAsText& given = {});
+                         const JsonAsText& given = {}, unsigned threads = 1);
 
 // True when writing `doc` as `format` leaves its JSON as it is: no buffers merged into a
 // GLB's BIN chunk, and no BIN chunk moved to a .bin file beside a .gltf.

@@ -1,7 +1,11 @@
 #include "text/json_text.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <system_error>
+#include <thread>
 
 #include "text/json_writer.hpp"
 #include "text/number_text.hpp"
@@ -45,19 +49,56 @@ void write_scalar(std::string& out, const json& v, const Style& style) {
     }
 }
 
-void write_array(std::string& out, const json& v, const Style& style, int depth) {
-    const int indent = style.indent;
-    bool flat = indent < 0 || std::none_of(v.begin(), v.end(), is_container);
-    out += '[';
-    bool first = true;
-    for (const json& item : v) {
-        if (!first) out += flat && indent >= 0 ? ", " : ",";
-        if (!flat) newline(out, indent, depth + 1);
-        write(out, item, style, depth + 1);
-        first = false;
+// Arrays of plain values stay on one line.
+bool is_flat(const json& array, const Style& style) {
+    return style.indent < 0 || std::none_of(array.begin(), array.end(), is_container);
+}
+
+// Elements [from, to) of `array` as write_array writes them, each but the array's first
+// after its separator.
+void write_elements(std::string& out, const json& array, size_t from, size_t to, bool flat, const Style& style,
+                    int depth) {
+    const json::array_t& items = array.get_ref<const json::array_t&>();
+    for (size_t i = from; i < to; ++i) {
+        if (i > 0) out += flat && style.indent >= 0 ? ", " : ",";
+        if (!flat) newline(out, style.indent, depth + 1);
+        write(out, items[i], style, depth + 1);
     }
-    if (!flat && !v.empty()) newline(out, indent, depth);
+}
+
+void write_array_end(std::string& out, const json& array, bool flat, const Style& style, int depth) {
+    if (!flat && !array.empty()) newline(out, style.indent, depth);
     out += ']';
+}
+
+void write_array(std::string& out, const json& v, const Style& style, int depth) {
+    const bool flat = is_flat(v, style);
+    out += '[';
+    write_elements(out, v, 0, v.size(), flat, style, depth);
+    write_array_end(out, v, flat, style, depth);
+}
+
+// Elements [from, to) of a member's array, written apart from the rest (dump_json_pieces).
+struct Part {
+    const json* array;
+    size_t from, to;
+    bool flat;
+};
+// An array of this many elements or more is written in parts of this many: a part of a
+// bake's accessors is some 300 KB of text, enough to be worth a thread's turn.
+constexpr size_t kPartElements = 2048;
+
+// A member's value; a long array as parts of it, each where it goes among `cuts`.
+void write_member_value(std::string& out, const json& v, const Style& style, int depth,
+                        std::vector<JsonPieces::Cut>* cuts, std::vector<Part>* parts) {
+    if (!parts || !cuts || !v.is_array() || v.size() < 2 * kPartElements) return write(out, v, style, depth);
+    const bool flat = is_flat(v, style);
+    out += '[';
+    for (size_t from = 0; from < v.size(); from += kPartElements) {
+        cuts->push_back({out.size(), {}, parts->size()});
+        parts->push_back({&v, from, std::min(v.size(), from + kPartElements), flat});
+    }
+    write_array_end(out, v, flat, style, depth);
 }
 
 const JsonReplacement* replacement(const JsonReplacements* replaced, const std::string& key) {
@@ -67,9 +108,11 @@ const JsonReplacement* replacement(const JsonReplacements* replaced, const std::
     return nullptr;
 }
 
-// `cuts`, when given, gets where each member given as text goes instead of that text.
+// `cuts`, when given, gets where each member given as text goes instead of that text, and
+// `parts`, when given too, the parts of long arrays.
 void write_object(std::string& out, const json& v, const Style& style, int depth,
-                  const JsonReplacements* replaced = nullptr, std::vector<JsonPieces::Cut>* cuts = nullptr) {
+                  const JsonReplacements* replaced = nullptr, std::vector<JsonPieces::Cut>* cuts = nullptr,
+                  std::vector<Part>* parts = nullptr) {
     const int indent = style.indent;
     out += '{';
     bool first = true;
@@ -89,7 +132,7 @@ void write_object(std::string& out, const json& v, const Style& style, int depth
                 out += *instead->text;
         } else if (value) {
             key(name);
-            write(out, *value, style, depth + 1);
+            write_member_value(out, *value, style, depth + 1, cuts, parts);
         }
     };
     for (auto it = v.begin(); it != v.end(); ++it) {
@@ -126,9 +169,42 @@ std::string dump_json(const json& object, const JsonReplacements& replaced, int 
     return out;
 }
 
-JsonPieces dump_json_pieces(const json& object, const JsonReplacements& replaced, int indent, JsonZero zero) {
+JsonPieces dump_json_pieces(const json& object, const JsonReplacements& replaced, int indent, JsonZero zero,
+                            unsigned threads) {
     JsonPieces out;
-    write_object(out.text, object, Style{indent, zero}, 0, &replaced, &out.cuts);
+    const Style style{indent, zero};
+    std::vector<Part> parts;
+    write_object(out.text, object, style, 0, &replaced, &out.cuts, threads > 1 ? &parts : nullptr);
+    out.parts.resize(parts.size());
+    // Each thread takes the next part not yet taken; the calling thread is one of them.
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+        for (size_t k; (k = next.fetch_add(1)) < parts.size();)
+            write_elements(out.parts[k], *parts[k].array, parts[k].from, parts[k].to, parts[k].flat, style, 1);
+    };
+    std::vector<std::thread> helpers;
+    std::vector<std::exception_ptr> failed(std::min<size_t>(threads, parts.size()));
+    for (size_t t = 1; t < failed.size(); ++t) {
+        try {
+            helpers.emplace_back([&work, &failure = failed[t]] {
+                try {
+                    work();
+                } catch (...) {  // out of memory: rethrown on the calling thread
+                    failure = std::current_exception();
+                }
+            });
+        } catch (const std::system_error&) {  // no thread to be had: the others do its share
+            break;
+        }
+    }
+    try {
+        work();
+    } catch (...) {
+        if (!failed.empty()) failed[0] = std::current_exception();
+    }
+    for (std::thread& t : helpers) t.join();
+    for (const std::exception_ptr& e : failed)
+        if (e) std::rethrow_exception(e);
     return out;
 }
 
@@ -140,7 +216,7 @@ std::vector<std::string_view> JsonPieces::pieces() const {
     };
     for (const Cut& c : cuts) {
         add(std::string_view(text).substr(at, c.at - at));
-        add(c.given);
+        add(c.part == kNoPart ? c.given : std::string_view(parts[c.part]));
         at = c.at;
     }
     add(std::string_view(text).substr(at));
@@ -149,7 +225,7 @@ std::vector<std::string_view> JsonPieces::pieces() const {
 
 size_t JsonPieces::size() const {
     size_t n = text.size();
-    for (const Cut& c : cuts) n += c.given.size();
+    for (const Cut& c : cuts) n += c.part == kNoPart ? c.given.size() : parts[c.part].size();
     return n;
 }
 

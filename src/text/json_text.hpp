@@ -37,19 +37,24 @@ std::string dump_json(const nlohmann::ordered_json& object, const JsonReplacemen
 
 // The same written in pieces, the members given as text referred to rather than copied in:
 // a bake's 25 MB of edited nodes are written from where they are. The texts given must
-// outlive the pieces.
+// outlive the pieces. With `threads` > 1, long arrays among the object's members are
+// written in parts on up to that many threads (a bake's 50,000 accessors, bufferViews and
+// meshes); the text is the same.
 struct JsonPieces {
+    static constexpr size_t kNoPart = static_cast<size_t>(-1);
     struct Cut {
-        size_t at;               // where in `text` a given text goes
-        std::string_view given;
+        size_t at;                // where in `text` a given text or a part goes
+        std::string_view given;   // a given text, or
+        size_t part = kNoPart;    // parts[part]
     };
-    std::string text;  // all but the given texts
+    std::string text;  // all but the given texts and the parts
+    std::vector<std::string> parts;
     std::vector<Cut> cuts;
 
-    std::vector<std::string_view> pieces() const;  // in order, views of `text` and the given (none empty)
+    std::vector<std::string_view> pieces() const;  // in order, views of `text`, the parts and the given (none empty)
     size_t size() const;
 };
 JsonPieces dump_json_pieces(const nlohmann::ordered_json& object, const JsonReplacements& replaced, int indent,
-                            JsonZero zero);
+                            JsonZero zero, unsigned threads = 1);
 
 }  // namespace shrt

@@ -110,5 +110,33 @@ TEST(JsonText, MembersGivenAsTextAreNotCopiedIntoPieces) {
     }
 }
 
+// Long arrays are written in parts on several threads, and the text is the same as written
+// on one: separators and line breaks at every edge of a part, flat and nested arrays, a
+// member given as text between them, with and without indentation.
+TEST(JsonText, ArraysWrittenInPartsOnThreadsAreTheSameText) {
+    json doc = json::object();
+    doc["asset"] = {{"version", "2.0"}};
+    json& accessors = doc["accessors"] = json::array();
+    for (int i = 0; i < 10000; ++i)  // 4 full parts and one of 1,808 elements
+        accessors.push_back({{"count", i}, {"min", {i * 0.5, -i, 1e-7 * i}}, {"name", "a" + std::to_string(i)}});
+    json& flat = doc["weights"] = json::array();
+    for (int i = 0; i < 4096; ++i) flat.push_back(i * 0.25);  // exactly two parts
+    doc["nodes"] = nullptr;
+    doc["short"] = json::array({1, 2, 3});
+    const std::string nodes_text = "[{\"mesh\":0}]";
+    const JsonReplacements given = {{"nodes", nullptr, nodes_text}};
+    for (int indent : {-1, 2}) {
+        const std::string expected = dump_json(doc, given, indent, JsonZero::keep_sign);
+        for (unsigned threads : {1u, 2u, 3u, 16u}) {
+            const JsonPieces pieces = dump_json_pieces(doc, given, indent, JsonZero::keep_sign, threads);
+            std::string joined;
+            for (std::string_view piece : pieces.pieces()) joined += piece;
+            EXPECT_EQ(joined, expected) << "indent " << indent << ", threads " << threads;
+            EXPECT_EQ(pieces.size(), expected.size());
+            EXPECT_EQ(pieces.parts.size(), threads > 1 ? 7u : 0u) << "indent " << indent << ", threads " << threads;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace shrt
