@@ -1,9 +1,12 @@
 #include "ops/bake_document.hpp"
 
 #include <algorithm>
+#include <system_error>
+#include <thread>
 
 #include "gltf/node_transform.hpp"
 #include "ops/node_text_edit.hpp"
+#include "ops/run_in_order.hpp"
 
 namespace shrt {
 namespace {
@@ -73,10 +76,36 @@ DocumentBake bake_document(UnparsedDocument& loaded, BakeInput input, const Bake
         return out;
     }
     NodeChanges changes;
-    out.result = bake_transforms(loaded.doc, input.table, options, changes);
-    if (out.result.ok)
-        if (const MemberSpan* nodes = input.spans.top_level_member("nodes"))
-            out.nodes_text = edited_nodes(without_bom(loaded.text), input.spans, nodes->value, changes);
+    const MemberSpan* nodes = input.spans.top_level_member("nodes");
+    const std::string_view text = without_bom(loaded.text);
+    // With more than one thread the nodes are edited while the vertex data is made: for
+    // 100,000 one-triangle nodes, 35 ms of a 450 ms bake otherwise spent after it.
+    BakeOptions with = options;
+    std::thread editor;
+    std::optional<std::string> edited;
+    struct JoinedAtEnd {
+        std::thread& thread;
+        ~JoinedAtEnd() {
+            if (thread.joinable()) thread.join();
+        }
+    } joined{editor};  // also when the bake throws
+    if (nodes && job_count(options.jobs) > 1)
+        with.node_changes_known = [&](const NodeChanges& known) {
+            try {
+                editor = std::thread([&, known = &known] {
+                    try {
+                        edited = edited_nodes(text, input.spans, nodes->value, *known);
+                    } catch (...) {  // out of memory: edited below, once the bake's is free
+                        edited.reset();
+                    }
+                });
+            } catch (const std::system_error&) {  // no thread to be had: edited below
+            }
+        };
+    out.result = bake_transforms(loaded.doc, input.table, with, changes);
+    if (editor.joinable()) editor.join();
+    if (out.result.ok && nodes)
+        out.nodes_text = edited ? std::move(edited) : edited_nodes(text, input.spans, nodes->value, changes);
     // Writing reads neither the text nor the node table: freed now (a few large blocks),
     // their memory serves the output instead of fresh pages.
     loaded.text = std::string();

@@ -963,6 +963,26 @@ bool uses_compressed_data(const json& doc) {
     return false;
 }
 
+// What changes in each node, `new_mesh` its copy of the mesh it draws, told to
+// options.node_changes_known.
+void node_changes_known(const BakePlan& plan, const std::vector<std::optional<size_t>>& new_mesh,
+                        const BakeOptions& options, NodeChanges& changes) {
+    for (size_t i = 0; i < plan.nodes.size(); ++i) {
+        const NodeBake& b = plan.nodes[i];
+        NodeChange change{i, new_mesh[i], NodeChange::Transform::same, 0};
+        if ((b.role == BakeRole::cleared && b.rewrite_local) ||
+            (b.role == BakeRole::absorbed && b.rewrite_local && b.local < 0)) {
+            change.transform = NodeChange::Transform::cleared;
+        } else if (b.role == BakeRole::absorbed && b.rewrite_local) {
+            change.transform = NodeChange::Transform::matrix;
+            change.matrix = changes.matrices.size();
+            changes.matrices.push_back(plan.local_of(b));
+        }
+        if (change.mesh || change.transform != NodeChange::Transform::same) changes.nodes.push_back(change);
+    }
+    if (options.node_changes_known) options.node_changes_known(changes);
+}
+
 }  // namespace
 
 BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOptions& options, NodeChanges& changes) {
@@ -1070,6 +1090,7 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
                 work.push_back({target, m, group, users[0]});
             }
         }
+        node_changes_known(plan, new_mesh, options, changes);
         for (const Work& w : work)
             if (!baker.plan_mesh(w.mesh, w.original, w.user, w.group)) {
                 r.ok = false;
@@ -1095,22 +1116,13 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
             if (j[array].empty()) j.erase(array);
     }
 
+    if (!any_data) node_changes_known(plan, new_mesh, options, changes);
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
         const NodeBake& b = plan.nodes[i];
-        NodeChange change{i, new_mesh[i], NodeChange::Transform::same, 0};
-        const bool cleared = b.role == BakeRole::cleared && b.rewrite_local;
-        if (cleared || (b.role == BakeRole::absorbed && b.rewrite_local && b.local < 0)) {
-            change.transform = NodeChange::Transform::cleared;
-        } else if (b.role == BakeRole::absorbed && b.rewrite_local) {
-            change.transform = NodeChange::Transform::matrix;
-            change.matrix = changes.matrices.size();
-            changes.matrices.push_back(plan.local_of(b));
-        }
-        r.nodes_cleared += cleared;
+        r.nodes_cleared += b.role == BakeRole::cleared && b.rewrite_local;
         if ((b.role == BakeRole::kept || b.role == BakeRole::absorbed) && b.local >= 0)
             r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), table.nodes[i].name, LabelStyle::prose),
                               b.reasons});
-        if (change.mesh || change.transform != NodeChange::Transform::same) changes.nodes.push_back(change);
     }
     return r;
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,19 @@
 #include "math/types.hpp"
 
 namespace shrt {
+
+// What the bake changes in a node: its mesh (a copy of the one it drew) and its transform
+// members (removed, or replaced by a matrix).
+struct NodeChange {
+    size_t node = 0;
+    std::optional<size_t> mesh;
+    enum class Transform : uint8_t { same, cleared, matrix } transform = Transform::same;
+    size_t matrix = 0;  // for Transform::matrix: its index in NodeChanges::matrices
+};
+struct NodeChanges {
+    std::vector<NodeChange> nodes;  // in node order
+    std::vector<mat4> matrices;
+};
 
 struct BakeOptions {
     std::optional<int> scene;  // one scene; else `all_scenes`, else the default scene (or all)
@@ -31,6 +45,10 @@ struct BakeOptions {
     // buffer holds it as late pieces (io/late_bytes.hpp), which only a writer of files
     // through a temporary may take, and finish_later() completes the result.
     bool make_later = false;
+    // For a bake with a node table: called once what changes in the nodes is known,
+    // before the vertex data is made, so that the caller may write the nodes meanwhile
+    // (the changes stay as they are until the bake returns). The bake may still fail.
+    std::function<void(const NodeChanges&)> node_changes_known;
 };
 
 class BakeLater;
@@ -62,19 +80,6 @@ BakeResult bake_transforms(Document& doc, const BakeOptions& options);
 // leaves the result as a failure to make it with the rest would have: not ok, that error,
 // the warnings before it. Nothing to do without data made later.
 void finish_later(BakeResult& r);
-
-// What the bake changes in a node: its mesh (a copy of the one it drew) and its transform
-// members (removed, or replaced by a matrix).
-struct NodeChange {
-    size_t node = 0;
-    std::optional<size_t> mesh;
-    enum class Transform : uint8_t { same, cleared, matrix } transform = Transform::same;
-    size_t matrix = 0;  // for Transform::matrix: its index in NodeChanges::matrices
-};
-struct NodeChanges {
-    std::vector<NodeChange> nodes;  // in node order
-    std::vector<mat4> matrices;
-};
 
 // The same for a document whose nodes are read from `table` (node_table_from_json or
 // scan_node_table) and written by the caller: doc.json's "nodes", if any, is neither read

@@ -80,11 +80,14 @@ std::string bake_scene_text(const json& nodes = json()) {
     return dump_json(s.json, 2, JsonZero::keep_sign);
 }
 
+// Default, all scenes, one scene; one thread, and two (the nodes then edited while the
+// vertex data is made, whatever the machine's cores).
 std::vector<BakeOptions> option_sets() {
-    std::vector<BakeOptions> out(4);
+    std::vector<BakeOptions> out(5);
     out[1].all_scenes = true;
     out[2].scene = 1;
     out[3].jobs = 1;
+    out[4].jobs = 2;
     return out;
 }
 
@@ -252,6 +255,44 @@ TEST(BakeDocument, LeavesToTheTreeWhatItCannotEditInPlace) {
     EXPECT_FALSE(load_document_from(memory_source(R"({"asset": {"version": "1.0"}})"), "t.gltf", ".", LoadOptions{},
                                     tree_error));
     EXPECT_EQ(error, tree_error);
+}
+
+// The node changes are told once, before the vertex data is made (the accessors are
+// still the input's), and are then the ones the bake returns; a bake refused before it
+// knows them tells nothing.
+TEST(BakeDocument, NodeChangesAreToldOnceBeforeTheDataIsMade) {
+    test::BuiltScene s = test::build_bake_scene();
+    s.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(s.bin);
+    Document doc;
+    doc.json = json::parse(dump_json(s.json));  // indices as a file has them: unsigned
+    const json input_accessors = doc.json["accessors"];
+    const NodeTable table = node_table_from_json(doc.json);
+    NodeChanges changes;
+    int told = 0;
+    bool same_object = false, accessors_as_input = false;
+    size_t nodes_told = 0;
+    BakeOptions options;
+    options.node_changes_known = [&](const NodeChanges& known) {
+        ++told;
+        same_object = &known == &changes;
+        nodes_told = known.nodes.size();
+        accessors_as_input = doc.json["accessors"] == input_accessors;
+    };
+    const BakeResult r = bake_transforms(doc, table, options, changes);
+    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
+    EXPECT_EQ(told, 1);
+    EXPECT_TRUE(same_object);
+    EXPECT_EQ(nodes_told, changes.nodes.size());
+    EXPECT_GE(changes.nodes.size(), 10u);
+    EXPECT_TRUE(accessors_as_input);
+    EXPECT_NE(doc.json["accessors"], input_accessors);  // made after
+
+    told = 0;
+    options.scene = 7;  // no such scene
+    Document refused;
+    refused.json = json::parse(dump_json(s.json));
+    EXPECT_FALSE(bake_transforms(refused, table, options, changes).ok);
+    EXPECT_EQ(told, 0);
 }
 
 }  // namespace
