@@ -393,6 +393,7 @@ private:
         member.open(peek() == '[');
         if (peek() != '[') return skip(3);
         size_t count = array([&](size_t i) {
+            if (double v; plain_number(v)) return member.element(i, v);
             const char* start = p_;
             if (!number()) {
                 skip(4);
@@ -403,6 +404,29 @@ private:
         member.close(count);
     }
 
+
+    // A number read by from_chars alone, when what it took is a JSON number that ends
+    // there; false (nothing consumed) for anything else, which number() and to_double then
+    // read, check and word. Checking the grammar first cost as much as the conversion: a
+    // matrix is 16 numbers of some 19 characters, 100,000 matrices in a large file.
+    // from_chars also takes "1.", ".5", "01", "1.e5", inf and nan, which JSON does not;
+    // where it stops short of number() ("1e" read as 1, "1.5e+" as 1.5), what follows is no "," or
+    // "]", which the array refuses as it would have.
+    bool plain_number(double& v) {
+        const char* s = p_;
+        auto [ptr, ec] = std::from_chars(s, end_, v);
+        if (ec != std::errc() || ptr == s) return false;
+        auto digit = [](char c) { return c >= '0' && c <= '9'; };
+        const char* d = s + (*s == '-');
+        if (d == ptr || !digit(*d) || (*d == '0' && d + 1 < ptr && digit(d[1]))) return false;
+        if (const void* dot = std::memchr(d, '.', static_cast<size_t>(ptr - d))) {
+            const char* after = static_cast<const char*>(dot) + 1;
+            if (after == ptr || !digit(*after)) return false;
+        }
+        if (ptr - s == 2 && s[0] == '-' && s[1] == '0') v = 0.0;  // as to_double reads it
+        p_ = ptr;
+        return true;
+    }
 
     // A number as nlohmann reads it: "-0" is the integer 0, so +0.
     double to_double(const char* start, const char* stop) const {
