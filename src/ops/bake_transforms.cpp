@@ -374,14 +374,22 @@ private:
         json made = json::object();
         auto& members = made.get_ref<json::object_t&>();
         members.reserve(like.size());
-        for (auto it = like.begin(); it != like.end(); ++it) {
-            const std::string& k = it.key();
-            if (k != "bufferView" && k != "byteOffset" && k != "sparse" && k != "min" && k != "max")
-                members.emplace_back(k, it.value());  // keys of an object: no repeats
-        }
+        for (auto it = like.begin(); it != like.end(); ++it)
+            if (!is_data_member(it.key())) members.emplace_back(it.key(), it.value());  // keys of an object: no repeats
         json& accessors = doc_.json["accessors"];
         accessors.push_back(std::move(made));
         return accessors.size() - 1;
+    }
+
+    // The members reserve_accessor leaves out, told apart by length first: compared with
+    // each name in turn, they were a third of the call.
+    static bool is_data_member(std::string_view k) {
+        switch (k.size()) {
+            case 3: return k == "min" || k == "max";
+            case 6: return k == "sparse";
+            case 10: return k == "bufferView" || k == "byteOffset";
+            default: return false;
+        }
     }
 
     // The accessor that will hold `source` transformed for `role` under group `group`;
@@ -1058,14 +1066,24 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         for (const auto& users : uses)
             for (const auto& use : users) transformed_uses += use.second != nullptr;
         baker.expect_groups(transformed_uses);
-        // Each group's place in the current mesh's `distinct`, valid where its stamp is
-        // that mesh (groups are numbered densely, across meshes).
+        // Each group's place among the current mesh's distinct transforms, valid where its
+        // stamp is that mesh (groups are numbered densely, across meshes).
         std::vector<std::pair<size_t, size_t>> slot;  // group → (mesh + 1, place)
+        // The current mesh's distinct transforms (transform groups) in order of first use,
+        // with the first user and the mesh baked for them, and each use's place among them:
+        // flat and kept from mesh to mesh, where a list of users for each was 50,000
+        // allocations in a 100,000-node bake.
+        struct Distinct {
+            size_t group, user, target;
+        };
+        std::vector<Distinct> distinct;
+        std::vector<size_t> place;
         for (size_t m = 0; m < mesh_count; ++m) {
-            // The users of each distinct transform (a transform group), in order of first use.
-            std::vector<std::pair<size_t, std::vector<size_t>>> distinct;
+            distinct.clear();
+            place.assign(uses[m].size(), 0);
             bool original_taken = false;  // by a user that leaves the mesh as it is
-            for (const auto& [node, transform] : uses[m]) {
+            for (size_t u = 0; u < uses[m].size(); ++u) {
+                const auto& [node, transform] = uses[m][u];
                 if (!transform) {
                     original_taken = true;
                     continue;
@@ -1074,21 +1092,21 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
                 if (group >= slot.size()) slot.resize(group + 1, {0, 0});
                 if (slot[group].first != m + 1) {
                     slot[group] = {m + 1, distinct.size()};
-                    distinct.push_back({group, {}});
+                    distinct.push_back({group, node, m});
                 }
-                distinct[slot[group].second].second.push_back(node);
+                place[u] = slot[group].second;
             }
-            for (const auto& [group, users] : distinct) {
-                size_t target = m;
+            for (Distinct& d : distinct) {
                 if (original_taken) {
                     meshes.push_back(meshes[m]);
-                    target = meshes.size() - 1;
+                    d.target = meshes.size() - 1;
                     ++r.meshes_added;
-                    for (size_t node : users) new_mesh[node] = target;
                 }
                 original_taken = true;
-                work.push_back({target, m, group, users[0]});
+                work.push_back({d.target, m, d.group, d.user});
             }
+            for (size_t u = 0; u < uses[m].size(); ++u)
+                if (uses[m][u].second && distinct[place[u]].target != m) new_mesh[uses[m][u].first] = distinct[place[u]].target;
         }
         node_changes_known(plan, new_mesh, options, changes);
         for (const Work& w : work)
