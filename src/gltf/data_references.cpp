@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <set>
+#include <string_view>
 
 namespace shrt {
 namespace {
@@ -31,7 +32,8 @@ int64_t index_of(const json& v) {
     return -1;
 }
 
-void visit_member(json& obj, const char* key, const Visit& visit) {
+// Keys as string_views: compared by length first, not measured again for every member.
+void visit_member(json& obj, std::string_view key, const Visit& visit) {
     if (obj.is_object()) {
         auto it = obj.find(key);
         if (it != obj.end()) visit(*it);
@@ -44,7 +46,7 @@ void visit_values(json& obj, const Visit& visit) {
 }
 
 template <typename F>
-void for_each_in(json& doc, const char* array, F f) {
+void for_each_in(json& doc, std::string_view array, F f) {
     auto it = doc.find(array);
     if (it != doc.end() && it->is_array())
         for (json& item : *it) f(item);
@@ -56,7 +58,8 @@ void visit_accessor_references(json& doc, const Visit& visit) {
         for_each_in(mesh, "primitives", [&](json& p) {
             if (!p.is_object()) return;
             visit_member(p, "indices", visit);
-            if (p.contains("attributes")) visit_values(p["attributes"], visit);
+            if (auto attributes = p.find(std::string_view("attributes")); attributes != p.end())
+                visit_values(*attributes, visit);
             for_each_in(p, "targets", [&](json& t) { visit_values(t, visit); });
         });
     });
@@ -79,10 +82,12 @@ void visit_accessor_references(json& doc, const Visit& visit) {
 
 void visit_view_references(json& doc, const Visit& visit) {
     for_each_in(doc, "accessors", [&](json& a) {
+        if (!a.is_object()) return;
         visit_member(a, "bufferView", visit);
-        if (a.is_object() && a.contains("sparse") && a["sparse"].is_object())
-            for (const char* part : {"indices", "values"})
-                if (a["sparse"].contains(part)) visit_member(a["sparse"][part], "bufferView", visit);
+        auto sparse = a.find(std::string_view("sparse"));
+        if (sparse != a.end() && sparse->is_object())
+            for (std::string_view part : {"indices", "values"})
+                if (auto it = sparse->find(part); it != sparse->end()) visit_member(*it, "bufferView", visit);
     });
     for_each_in(doc, "images", [&](json& i) { visit_member(i, "bufferView", visit); });
 }

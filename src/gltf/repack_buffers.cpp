@@ -1,6 +1,7 @@
 #include "gltf/repack_buffers.hpp"
 
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "gltf/resources.hpp"
@@ -11,9 +12,11 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json& array_member(json& doc, const char* key) {
-    if (!doc.contains(key) || !doc[key].is_array()) doc[key] = json::array();
-    return doc[key];
+// Looked up once, by a key compared by length first: a bake adds 50,000 views one by one.
+json& array_member(json& doc, std::string_view key) {
+    json& member = doc[key];
+    if (!member.is_array()) member = json::array();
+    return member;
 }
 
 }  // namespace
@@ -86,31 +89,43 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
     HeldBuffer packed;
     if (doc.json.contains("bufferViews") && doc.json["bufferViews"].is_array()) {
         size_t k = 0;
+        // Each member looked up once, and the view named only in a message: for 50,000
+        // views, a dozen lookups and a name each were most of the repack.
         for (json& view : doc.json["bufferViews"]) {
-            const std::string where = "bufferViews[" + std::to_string(k++) + "]";
-            if (!view.is_object() || !view.contains("buffer") || !view["buffer"].is_number_unsigned() ||
-                view["buffer"].get<uint64_t>() >= buffers.size() || !view.contains("byteLength") ||
-                !view["byteLength"].is_number_unsigned()) {
-                error = where + ": needs a buffer index and a byteLength";
+            auto where = [k] { return "bufferViews[" + std::to_string(k) + "]"; };
+            ++k;
+            if (!view.is_object()) {
+                error = where() + ": needs a buffer index and a byteLength";
                 return false;
             }
-            const size_t b = view["buffer"].get<size_t>();
+            const auto end = view.end(), buffer = view.find(std::string_view("buffer")),
+                       byte_length = view.find(std::string_view("byteLength"));
+            if (buffer == end || !buffer->is_number_unsigned() ||
+                buffer->get<uint64_t>() >= buffers.size() || byte_length == end || !byte_length->is_number_unsigned()) {
+                error = where() + ": needs a buffer index and a byteLength";
+                return false;
+            }
+            const size_t b = buffer->get<size_t>();
             const std::optional<uint64_t> size = cache.size(b, error);
             if (!size) return false;
-            if (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()) {
-                error = where + ".byteOffset: not a non-negative integer";
+            const auto byte_offset = view.find(std::string_view("byteOffset"));
+            if (byte_offset != end && !byte_offset->is_number_unsigned()) {
+                error = where() + ".byteOffset: not a non-negative integer";
                 return false;
             }
-            const uint64_t offset = view.value("byteOffset", uint64_t{0});
-            const uint64_t length = view["byteLength"].get<uint64_t>();
+            const uint64_t offset = byte_offset == end ? 0 : byte_offset->get<uint64_t>();
+            const uint64_t length = byte_length->get<uint64_t>();
             if (offset > *size || length > *size - offset) {
-                error = where + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
+                error = where() + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
                         std::to_string(b) + " (" + std::to_string(*size) + " bytes)";
                 return false;
             }
             packed.pad_to(4);
-            view["buffer"] = uint64_t{0};
-            if (packed.size() || view.contains("byteOffset")) view["byteOffset"] = packed.size();
+            *buffer = uint64_t{0};
+            if (byte_offset != end)
+                *byte_offset = packed.size();
+            else if (packed.size())
+                view["byteOffset"] = packed.size();
             if (!cache.share(b, offset, length, packed, error)) return false;
         }
     }

@@ -43,6 +43,9 @@ public:
 namespace {
 
 using json = nlohmann::ordered_json;
+// Keys as string_views where a lookup is hot: compared by length first, not measured
+// again against every member.
+using namespace std::string_view_literals;
 
 // What an accessor holds for a primitive, which decides how it transforms.
 enum class Role { position, normal, tangent, position_delta, normal_delta, tangent_delta };
@@ -328,12 +331,12 @@ private:
     }
 
     bool plan_primitive(json& prim, size_t group, const Where& where) {
-        if (!prim.is_object() || !prim.contains("attributes") || !prim["attributes"].is_object())
+        if (!prim.is_object() || !prim.contains("attributes"sv) || !prim["attributes"sv].is_object())
             return fail(where.text() + ": attributes are required");
-        if (prim.contains("extensions") && prim["extensions"].is_object() &&
-            prim["extensions"].contains("KHR_draco_mesh_compression"))
+        if (prim.contains("extensions"sv) && prim["extensions"sv].is_object() &&
+            prim["extensions"sv].contains("KHR_draco_mesh_compression"sv))
             return fail(where.text() + ": Draco-compressed geometry cannot be baked");
-        json& attributes = prim["attributes"];
+        json& attributes = prim["attributes"sv];
         // Bases of the target deltas, as the primitive had them before this bake.
         std::optional<size_t> base_normal, base_tangent, position;
         for (auto it = attributes.begin(); it != attributes.end(); ++it) {
@@ -342,10 +345,10 @@ private:
             if (!index) return false;
             (it.key() == "NORMAL" ? base_normal : it.key() == "TANGENT" ? base_tangent : position) = index;
         }
-        if (prim.contains("targets")) {
-            if (!prim["targets"].is_array()) return fail(where.member("targets").text() + ": not an array");
-            for (size_t k = 0; k < prim["targets"].size(); ++k) {
-                json& target = prim["targets"][k];
+        if (prim.contains("targets"sv)) {
+            if (!prim["targets"sv].is_array()) return fail(where.member("targets").text() + ": not an array");
+            for (size_t k = 0; k < prim["targets"sv].size(); ++k) {
+                json& target = prim["targets"sv][k];
                 if (!target.is_object()) return fail(where.in_target(k).text() + ": not an object");
                 for (auto it = target.begin(); it != target.end(); ++it) {
                     Role role;
@@ -422,7 +425,7 @@ private:
 
     // Under a negative determinant every face turns inside out: reverse it in the data.
     bool reverse_faces(json& prim, std::optional<size_t> position, const Where& where) {
-        auto mode_it = prim.find("mode");
+        auto mode_it = prim.find("mode"sv);
         if (mode_it != prim.end() && !mode_it->is_number_integer())
             return fail(where.member("mode").text() + ": not an integer");
         const int mode = mode_it == prim.end()
@@ -433,7 +436,7 @@ private:
         m.indices = true;
         m.mode = mode;
         m.where = where;
-        if (prim.contains("indices")) {
+        if (prim.contains("indices"sv)) {
             std::optional<size_t> indices = index_member(prim, "indices", where.member("indices"));
             if (!indices) return false;
             m.indexed = true;
@@ -450,8 +453,8 @@ private:
             it = planned_indices_.emplace(key, m.accessor).first;
             made_.push_back(std::move(m));
         }
-        prim["indices"] = it->second;
-        if (prim.contains("mode")) prim["mode"] = static_cast<uint64_t>(kModeTriangles);
+        prim["indices"sv] = it->second;
+        if (prim.contains("mode"sv)) prim["mode"sv] = static_cast<uint64_t>(kModeTriangles);
         ++r_.primitives_reversed;
         return true;
     }
@@ -900,25 +903,25 @@ private:
     // Back on the calling thread: the accessor's view and members.
     void write(Made& m) {
         r_.warnings.insert(r_.warnings.end(), m.warnings.begin(), m.warnings.end());
-        json& a = doc_.json["accessors"][m.accessor];
+        json& a = doc_.json["accessors"sv][m.accessor];
         if (m.indices) {
-            a["bufferView"] = views_.add(std::move(m.bytes), kElementArrayBuffer);
-            a["componentType"] = static_cast<uint64_t>(m.type);
-            a["count"] = m.elements;
-            a["type"] = "SCALAR";
+            a["bufferView"sv] = views_.add(std::move(m.bytes), kElementArrayBuffer);
+            a["componentType"sv] = static_cast<uint64_t>(m.type);
+            a["count"sv] = m.elements;
+            a["type"sv] = "SCALAR";
             return;
         }
         if (m.promoted) {
             ++r_.accessors_promoted;
             a.erase("normalized");
         }
-        a["bufferView"] = m.floats ? views_.add(std::move(m.floats), m.floats_size, kArrayBuffer, m.stride)
+        a["bufferView"sv] = m.floats ? views_.add(std::move(m.floats), m.floats_size, kArrayBuffer, m.stride)
                                    : views_.add(std::move(m.bytes), kArrayBuffer, m.stride);
-        a["componentType"] = static_cast<uint64_t>(m.type);
-        a["count"] = m.elements;
+        a["componentType"sv] = static_cast<uint64_t>(m.type);
+        a["count"sv] = m.elements;
         if (!m.min.is_null()) {
-            a["min"] = std::move(m.min);
-            a["max"] = std::move(m.max);
+            a["min"sv] = std::move(m.min);
+            a["max"sv] = std::move(m.max);
         }
     }
 

@@ -139,5 +139,32 @@ TEST(RepackBuffers, ReadsOnlyTheViewsItKeepsOnce) {
     EXPECT_EQ(packed.bytes().substr(at, 10), "0123456789");
 }
 
+// A view that cannot be repacked is named by its index, with what is wrong with it.
+TEST(RepackBuffers, NamesTheViewItCannotRepack) {
+    std::string error;
+    std::optional<Document> loaded = load_document(SHRT_TEST_DATA_DIR "/scene.glb", {}, error);
+    ASSERT_TRUE(loaded) << error;
+    ASSERT_GE(loaded->json["bufferViews"].size(), 2u);
+    const uint64_t size = loaded->json["buffers"][0]["byteLength"].get<uint64_t>();
+    using json = nlohmann::ordered_json;
+    const std::vector<std::pair<json, std::string>> cases = {
+        {json::array(), "bufferViews[1]: needs a buffer index and a byteLength"},
+        {json{{"byteLength", 4u}}, "bufferViews[1]: needs a buffer index and a byteLength"},
+        {json{{"buffer", 7u}, {"byteLength", 4u}}, "bufferViews[1]: needs a buffer index and a byteLength"},
+        {json{{"buffer", 0u}, {"byteLength", -4}}, "bufferViews[1]: needs a buffer index and a byteLength"},
+        {json{{"buffer", 0u}, {"byteLength", 4u}, {"byteOffset", "4"}}, "bufferViews[1].byteOffset: not a non-negative integer"},
+        {json{{"buffer", 0u}, {"byteLength", 8u}, {"byteOffset", size - 4}},
+         "bufferViews[1]: bytes " + std::to_string(size - 4) + " + 8 exceed buffer 0 (" + std::to_string(size) + " bytes)"},
+    };
+    for (const auto& [view, message] : cases) {
+        Document doc = *loaded;
+        doc.json["bufferViews"][1] = view;
+        BufferCache cache(doc);
+        error.clear();
+        EXPECT_FALSE(repack_buffers(doc, cache, error)) << view.dump();
+        EXPECT_EQ(error, message) << view.dump();
+    }
+}
+
 }  // namespace
 }  // namespace shrt
