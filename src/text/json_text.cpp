@@ -42,8 +42,8 @@ void write_scalar(std::string& out, const json& v, const Style& style) {
                     out += "null";
             break;
         }
-        case json::value_t::number_integer: out += std::to_string(v.get<int64_t>()); break;
-        case json::value_t::number_unsigned: out += std::to_string(v.get<uint64_t>()); break;
+        case json::value_t::number_integer: append_integer(out, v.get<int64_t>()); break;
+        case json::value_t::number_unsigned: append_unsigned(out, v.get<uint64_t>()); break;
         case json::value_t::string: append_json_string(out, v.get_ref<const std::string&>()); break;
         default: out += v.dump(); break;  // booleans, null
     }

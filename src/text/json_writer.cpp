@@ -1,6 +1,7 @@
 #include "text/json_writer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 
@@ -10,17 +11,27 @@
 
 namespace shrt {
 
+namespace {
+// Bytes a JSON string cannot hold as they are (control characters, quote, backslash), and
+// those past ASCII, which must be checked to be UTF-8: a table, as every key of a large
+// document goes through here.
+constexpr std::array<bool, 256> kNotPlain = [] {
+    std::array<bool, 256> t{};
+    for (int c = 0; c < 256; ++c) t[static_cast<size_t>(c)] = c < 0x20 || c == '"' || c == '\\' || c >= 0x80;
+    return t;
+}();
+}  // namespace
+
 void append_json_string(std::string& out, std::string_view text) {
-    bool plain = std::none_of(text.begin(), text.end(), [](char c) {
-        auto u = static_cast<unsigned char>(c);
-        return u < 0x20 || u == '"' || u == '\\' || u >= 0x80;
-    });
+    bool plain = std::none_of(text.begin(), text.end(),
+                              [](char c) { return kNotPlain[static_cast<unsigned char>(c)]; });
     if (!plain) {
         // nlohmann's escaper; bytes that are not UTF-8 (in a file name, or quoted from an
         // OBJ line in a message) become U+FFFD, so the output stays valid JSON.
         out += nlohmann::ordered_json(std::string(text)).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
         return;
     }
+    out.reserve(out.size() + text.size() + 2);
     out += '"';
     out += text;
     out += '"';

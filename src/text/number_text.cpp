@@ -55,10 +55,17 @@ void append_shortest(std::string& out, double value) { append_text(out, value, s
 
 void append_significant(std::string& out, double value, int digits) { append_text(out, value, digits); }
 
-void append_integer(std::string& out, int64_t value) {
+namespace {
+template <class Integer>
+void append_decimal(std::string& out, Integer value) {
     char buf[24];
     out.append(buf, std::to_chars(buf, buf + sizeof buf, value).ptr);
 }
+}  // namespace
+
+void append_integer(std::string& out, int64_t value) { append_decimal(out, value); }
+
+void append_unsigned(std::string& out, uint64_t value) { append_decimal(out, value); }
 
 std::string format_shortest(double value) {
     std::string s;

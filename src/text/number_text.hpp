@@ -23,6 +23,7 @@ std::string format_significant(double value, int digits);
 void append_shortest(std::string& out, double value);
 void append_significant(std::string& out, double value, int digits);
 void append_integer(std::string& out, int64_t value);
+void append_unsigned(std::string& out, uint64_t value);
 
 // Values to `digits` significant digits, separated by single spaces: "1 0.5 -2".
 std::string join_significant(std::initializer_list<double> values, int digits);
