@@ -1175,7 +1175,7 @@ void finish_later(BakeResult& r) {
 BakeResult bake_transforms(Document& doc, const BakeOptions& options) {
     NodeChanges changes;
     BakeResult r = bake_transforms(doc, node_table_from_json(doc.json), options, changes);
-    if (changes.nodes.empty()) return r;
+    if (!r.ok || changes.nodes.empty()) return r;  // the changes are known before a late failure
     json& nodes = doc.json["nodes"];
     for (const NodeChange& c : changes.nodes) {
         json& node = nodes[c.node];

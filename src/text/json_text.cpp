@@ -45,7 +45,9 @@ void write_scalar(std::string& out, const json& v, const Style& style) {
         case json::value_t::number_integer: append_integer(out, v.get<int64_t>()); break;
         case json::value_t::number_unsigned: append_unsigned(out, v.get<uint64_t>()); break;
         case json::value_t::string: append_json_string(out, v.get_ref<const std::string&>()); break;
-        default: out += v.dump(); break;  // booleans, null
+        case json::value_t::boolean: out += v.get<bool>() ? "true" : "false"; break;
+        case json::value_t::null: out += "null"; break;
+        default: out += v.dump(); break;  // binary, discarded: never in a parsed document
     }
 }
 
@@ -83,6 +85,7 @@ struct Part {
     const json* array;
     size_t from, to;
     bool flat;
+    int depth;  // the array's
 };
 // An array of this many elements or more is written in parts of this many: a part of a
 // bake's accessors is some 300 KB of text, enough to be worth a thread's turn.
@@ -96,7 +99,7 @@ void write_member_value(std::string& out, const json& v, const Style& style, int
     out += '[';
     for (size_t from = 0; from < v.size(); from += kPartElements) {
         cuts->push_back({out.size(), {}, parts->size()});
-        parts->push_back({&v, from, std::min(v.size(), from + kPartElements), flat});
+        parts->push_back({&v, from, std::min(v.size(), from + kPartElements), flat, depth});
     }
     write_array_end(out, v, flat, style, depth);
 }
@@ -180,10 +183,11 @@ JsonPieces dump_json_pieces(const json& object, const JsonReplacements& replaced
     std::atomic<size_t> next{0};
     auto work = [&] {
         for (size_t k; (k = next.fetch_add(1)) < parts.size();)
-            write_elements(out.parts[k], *parts[k].array, parts[k].from, parts[k].to, parts[k].flat, style, 1);
+            write_elements(out.parts[k], *parts[k].array, parts[k].from, parts[k].to, parts[k].flat, style, parts[k].depth);
     };
-    std::vector<std::thread> helpers;
     std::vector<std::exception_ptr> failed(std::min<size_t>(threads, parts.size()));
+    std::vector<std::thread> helpers;
+    helpers.reserve(failed.size());  // no growth to fail once threads run
     for (size_t t = 1; t < failed.size(); ++t) {
         try {
             helpers.emplace_back([&work, &failure = failed[t]] {
@@ -193,7 +197,7 @@ JsonPieces dump_json_pieces(const json& object, const JsonReplacements& replaced
                     failure = std::current_exception();
                 }
             });
-        } catch (const std::system_error&) {  // no thread to be had: the others do its share
+        } catch (...) {  // no thread to be had: the others do its share
             break;
         }
     }

@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <mutex>
 
 #include <nlohmann/json.hpp>
 
@@ -27,11 +28,14 @@ void append_json_string(std::string& out, std::string_view text) {
                               [](char c) { return kNotPlain[static_cast<unsigned char>(c)]; });
     if (!plain) {
         // nlohmann's escaper; bytes that are not UTF-8 (in a file name, or quoted from an
-        // OBJ line in a message) become U+FFFD, so the output stays valid JSON.
+        // OBJ line in a message) become U+FFFD, so the output stays valid JSON. One at a
+        // time: its serializer reads std::localeconv(), which is not safe on two threads
+        // at once, and documents are written on several (text/json_text.hpp).
+        static std::mutex one_at_a_time;
+        const std::lock_guard<std::mutex> lock(one_at_a_time);
         out += nlohmann::ordered_json(std::string(text)).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
         return;
     }
-    out.reserve(out.size() + text.size() + 2);
     out += '"';
     out += text;
     out += '"';
