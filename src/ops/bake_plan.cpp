@@ -70,15 +70,21 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
     // once it is walked, which is what its children take (parents are walked first).
     std::vector<mat4> local(count, mat4(1.0));
     std::vector<bool> has_transform(count, false);
+    // What the walk below asks of each node, read here in node order: the walk goes in
+    // tree order, where each record (352 bytes) is a cache miss.
+    std::vector<bool> has_mesh(count, false), may_keep(count, false);
     for (size_t i = 0; i < count; ++i) {
+        const NodeRecord& node = nodes[i];
         std::string error;
-        std::optional<NodeTransform> t = nodes[i].is_object ? read_node_transform(nodes[i], error) : std::nullopt;
+        std::optional<NodeTransform> t = node.is_object ? read_node_transform(node, error) : std::nullopt;
         if (!t) {
-            plan.errors.push_back("nodes[" + std::to_string(i) + "]" + (nodes[i].is_object ? "." + error : ": not an object"));
+            plan.errors.push_back("nodes[" + std::to_string(i) + "]" + (node.is_object ? "." + error : ": not an object"));
             continue;
         }
         has_transform[i] = t->has_matrix || t->has_trs;
         local[i] = t->matrix;
+        has_mesh[i] = node.mesh.shape != IndexMember::Shape::absent;
+        may_keep[i] = node.has_skin || node.has_camera || !node.extensions.empty();
     }
     if (!plan.errors.empty()) return plan;
     auto keep = [&plan](const mat4& m) {
@@ -106,7 +112,8 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
             b.reasons.push_back("animated");
             b.local = keep(local[i]);
         } else {
-            b.reasons = own_reasons(nodes[i], joints.count(i) > 0);
+            const bool joint = joints.count(i) > 0;
+            if (joint || may_keep[i]) b.reasons = own_reasons(nodes[i], joint);
             if (animated_child[i] >= 0)
                 b.reasons.push_back("parent of animated " +
                                     node_label(animated_child[i], nodes[animated_child[i]].name, LabelStyle::prose));
@@ -125,7 +132,7 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
             } else {
                 b.role = BakeRole::cleared;
                 b.rewrite_local = has_transform[i];
-                if (nodes[i].mesh.shape != IndexMember::Shape::absent) b.mesh = keep(e);
+                if (has_mesh[i]) b.mesh = keep(e);
                 local[i] = e;
             }
         }
