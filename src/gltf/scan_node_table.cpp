@@ -423,14 +423,19 @@ private:
             const char* after = static_cast<const char*>(dot) + 1;
             if (after == ptr || !digit(*after)) return false;
         }
-        if (ptr - s == 2 && s[0] == '-' && s[1] == '0') v = 0.0;  // as to_double reads it
+        if (integer_minus_zero(s, ptr)) v = 0.0;
         p_ = ptr;
         return true;
     }
 
-    // A number as nlohmann reads it: "-0" is the integer 0, so +0.
+    // "-0", which nlohmann reads as the integer 0, so +0 (not -0.0 as from_chars has it).
+    static bool integer_minus_zero(const char* start, const char* stop) {
+        return stop - start == 2 && start[0] == '-' && start[1] == '0';
+    }
+
+    // A number as nlohmann reads it.
     double to_double(const char* start, const char* stop) const {
-        if (stop - start == 2 && start[0] == '-' && start[1] == '0') return 0.0;
+        if (integer_minus_zero(start, stop)) return 0.0;
         double v = 0.0;
         auto [ptr, ec] = std::from_chars(start, stop, v);
         if (ec != std::errc() || ptr != stop) throw Defer{};  // out of range: the parser's message

@@ -72,7 +72,8 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
     std::vector<bool> has_transform(count, false);
     // What the walk below asks of each node, read here in node order: the walk goes in
     // tree order, where each record (352 bytes) is a cache miss.
-    std::vector<bool> has_mesh(count, false), may_keep(count, false);
+    std::vector<bool> has_mesh(count, false);
+    std::vector<std::vector<std::string>> reasons(count);  // own_reasons, empty for most
     for (size_t i = 0; i < count; ++i) {
         const NodeRecord& node = nodes[i];
         std::string error;
@@ -84,7 +85,7 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
         has_transform[i] = t->has_matrix || t->has_trs;
         local[i] = t->matrix;
         has_mesh[i] = node.mesh.shape != IndexMember::Shape::absent;
-        may_keep[i] = node.has_skin || node.has_camera || !node.extensions.empty();
+        reasons[i] = own_reasons(node, joints.count(static_cast<int>(i)) > 0);
     }
     if (!plan.errors.empty()) return plan;
     auto keep = [&plan](const mat4& m) {
@@ -112,8 +113,7 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
             b.reasons.push_back("animated");
             b.local = keep(local[i]);
         } else {
-            const bool joint = joints.count(i) > 0;
-            if (joint || may_keep[i]) b.reasons = own_reasons(nodes[i], joint);
+            b.reasons = std::move(reasons[i]);
             if (animated_child[i] >= 0)
                 b.reasons.push_back("parent of animated " +
                                     node_label(animated_child[i], nodes[animated_child[i]].name, LabelStyle::prose));

@@ -331,12 +331,14 @@ private:
     }
 
     bool plan_primitive(json& prim, size_t group, const Where& where) {
-        if (!prim.is_object() || !prim.contains("attributes"sv) || !prim["attributes"sv].is_object())
+        // Each member looked up once: the accessors planned below touch no primitive.
+        const auto attributes_it = prim.is_object() ? prim.find("attributes"sv) : prim.end();
+        if (attributes_it == prim.end() || !attributes_it->is_object())
             return fail(where.text() + ": attributes are required");
-        if (prim.contains("extensions"sv) && prim["extensions"sv].is_object() &&
-            prim["extensions"sv].contains("KHR_draco_mesh_compression"sv))
+        if (const auto ext = prim.find("extensions"sv);
+            ext != prim.end() && ext->is_object() && ext->contains("KHR_draco_mesh_compression"sv))
             return fail(where.text() + ": Draco-compressed geometry cannot be baked");
-        json& attributes = prim["attributes"sv];
+        json& attributes = *attributes_it;
         // Bases of the target deltas, as the primitive had them before this bake.
         std::optional<size_t> base_normal, base_tangent, position;
         for (auto it = attributes.begin(); it != attributes.end(); ++it) {
@@ -345,10 +347,10 @@ private:
             if (!index) return false;
             (it.key() == "NORMAL" ? base_normal : it.key() == "TANGENT" ? base_tangent : position) = index;
         }
-        if (prim.contains("targets"sv)) {
-            if (!prim["targets"sv].is_array()) return fail(where.member("targets").text() + ": not an array");
-            for (size_t k = 0; k < prim["targets"sv].size(); ++k) {
-                json& target = prim["targets"sv][k];
+        if (const auto targets = prim.find("targets"sv); targets != prim.end()) {
+            if (!targets->is_array()) return fail(where.member("targets").text() + ": not an array");
+            for (size_t k = 0; k < targets->size(); ++k) {
+                json& target = (*targets)[k];
                 if (!target.is_object()) return fail(where.in_target(k).text() + ": not an object");
                 for (auto it = target.begin(); it != target.end(); ++it) {
                     Role role;
@@ -887,30 +889,29 @@ private:
     // The members write() gives, for data made later (piece `k`).
     void write_later(const Made& m, size_t k) {
         later_->marks.push_back({r_.warnings.size(), r_.accessors_promoted});
-        json& a = doc_.json["accessors"][m.accessor];
-        if (m.indices) {
-            a["bufferView"] = views_.add(later_->made->piece(k), kElementArrayBuffer);
-            a["componentType"] = static_cast<uint64_t>((*later_jobs_)[k].type);
-            a["count"] = (*later_jobs_)[k].count;
-            a["type"] = "SCALAR";
-            return;
-        }
-        a["bufferView"] = views_.add(later_->made->piece(k), kArrayBuffer);
-        a["componentType"] = uint64_t{5126};
-        a["count"] = (*later_jobs_)[k].count;
+        json& a = doc_.json["accessors"sv][m.accessor];
+        const LaterJob& job = (*later_jobs_)[k];
+        if (m.indices)
+            return set_index_members(a, views_.add(later_->made->piece(k), kElementArrayBuffer), job.type, job.count);
+        a["bufferView"sv] = views_.add(later_->made->piece(k), kArrayBuffer);
+        a["componentType"sv] = uint64_t{5126};
+        a["count"sv] = job.count;
+    }
+
+    // An index accessor's members but for those it was planned with (name, extras).
+    static void set_index_members(json& a, size_t view, int type, size_t count) {
+        a["bufferView"sv] = view;
+        a["componentType"sv] = static_cast<uint64_t>(type);
+        a["count"sv] = count;
+        a["type"sv] = "SCALAR";
     }
 
     // Back on the calling thread: the accessor's view and members.
     void write(Made& m) {
         r_.warnings.insert(r_.warnings.end(), m.warnings.begin(), m.warnings.end());
         json& a = doc_.json["accessors"sv][m.accessor];
-        if (m.indices) {
-            a["bufferView"sv] = views_.add(std::move(m.bytes), kElementArrayBuffer);
-            a["componentType"sv] = static_cast<uint64_t>(m.type);
-            a["count"sv] = m.elements;
-            a["type"sv] = "SCALAR";
-            return;
-        }
+        if (m.indices)
+            return set_index_members(a, views_.add(std::move(m.bytes), kElementArrayBuffer), m.type, m.elements);
         if (m.promoted) {
             ++r_.accessors_promoted;
             a.erase("normalized");
