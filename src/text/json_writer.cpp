@@ -41,7 +41,7 @@ void append_json_string(std::string& out, std::string_view text) {
     out += '"';
 }
 
-JsonWriter::JsonWriter(std::string& out, int indent) : out_(out), indent_(indent) { stack_.reserve(8); }
+JsonWriter::JsonWriter(std::string& out, int indent) : out_(out), indent_(indent), breaks_(",\n") { stack_.reserve(8); }
 
 JsonWriter::JsonWriter(std::string& out, int indent, size_t depth, size_t written) : JsonWriter(out, indent) {
     // Only the innermost level is read before this writer closes it, which it never does.
@@ -49,24 +49,48 @@ JsonWriter::JsonWriter(std::string& out, int indent, size_t depth, size_t writte
     if (depth > 0) stack_.back() = Level{false, false, written};
 }
 
-void JsonWriter::newline(size_t depth) {
-    out_ += '\n';
-    out_.append(static_cast<size_t>(indent_) * depth, ' ');
+// "," when `comma`, then with indentation a line break and the indentation of `depth`,
+// in one append from breaks_ (",\n" and spaces, grown to the deepest level yet): a report
+// of 100,000 nodes writes 2.5 million of these. Its length stays unknown to the compiler,
+// which otherwise inlines the copy of a bounded length as `rep movsq`, slower for these
+// few bytes than a call to memcpy.
+void JsonWriter::separator(bool comma, size_t depth) {
+    if (indent_ < 0) {
+        if (comma) out_ += ',';
+        return;
+    }
+    const size_t n = 2 + static_cast<size_t>(indent_) * depth;
+    if (breaks_.size() < n) breaks_.resize(n, ' ');
+    out_.append(breaks_.data() + (comma ? 0 : 1), comma ? n : n - 1);
 }
 
+void JsonWriter::newline(size_t depth) { separator(false, depth); }
+
+// ", " in a flat array (with indentation), else "," and a line break; nothing at the top
+// level or after key().
 void JsonWriter::before_value() {
-    if (stack_.empty() || stack_.back().object) return;  // top level, or after key()
+    if (stack_.empty() || stack_.back().object) return;
     Level& top = stack_.back();
-    if (top.count++ > 0) out_ += top.flat && indent_ >= 0 ? ", " : ",";
-    if (!top.flat && indent_ >= 0) newline(stack_.size());
+    const bool comma = top.count++ > 0;
+    if (!top.flat && indent_ >= 0)
+        separator(comma, stack_.size());
+    else if (comma)
+        out_.append(", ", top.flat && indent_ >= 0 ? 2 : 1);
 }
 
 JsonWriter& JsonWriter::key(std::string_view name) {
     Level& top = stack_.back();
-    if (top.count++ > 0) out_ += ',';
-    if (indent_ >= 0) newline(stack_.size());
-    append_json_string(out_, name);
-    out_ += indent_ >= 0 ? ": " : ":";
+    separator(top.count++ > 0, stack_.size());
+    // Appended piece by piece: a key put together on the stack first is read back by the
+    // append before its bytes are stored, a stall each time.
+    if (std::any_of(name.begin(), name.end(), [](char c) { return kNotPlain[static_cast<unsigned char>(c)]; })) {
+        append_json_string(out_, name);
+    } else {
+        out_ += '"';
+        out_ += name;
+        out_ += '"';
+    }
+    out_.append(": ", indent_ >= 0 ? 2 : 1);
     return *this;
 }
 

@@ -52,12 +52,14 @@ private:
         bool flat;
         size_t count;
     };
+    void separator(bool comma, size_t depth);
     void before_value();
     void newline(size_t depth);
     void close(char bracket);
 
     std::string& out_;
     int indent_;
+    std::string breaks_;
     std::vector<Level> stack_;
 };
 

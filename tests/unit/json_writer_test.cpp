@@ -56,6 +56,38 @@ TEST(JsonWriter, LaysOutExactlyAsDumpJson) {
     }
 }
 
+// Separators come from a string of spaces grown to the deepest level yet (40 levels of 7
+// here); keys to escape take the longer way. The text is dump_json's.
+TEST(JsonWriter, DeepNestingLongAndEscapedKeysLaidOutAsDumpJson) {
+    const std::string long_key(300, 'k');
+    for (int indent : {-1, 0, 2, 7}) {
+        std::string text;
+        JsonWriter w(text, indent);
+        json tree = json::object();
+        json* at = &tree;
+        w.begin_object();
+        for (int depth = 0; depth < 40; ++depth) {  // 40 levels of 7 spaces: past any buffer
+            const std::string name = depth % 3 == 0 ? long_key : depth % 3 == 1 ? "q\"uote\n" : "d" + std::to_string(depth);
+            w.key(name).begin_object();
+            w.key("n").value(0.25 * depth);
+            (*at)[name] = json::object();
+            at = &(*at)[name];
+            (*at)["n"] = 0.25 * depth;
+        }
+        w.key("items").begin_array(false);
+        for (double v : {1.5, -2.0}) w.value(v);
+        w.begin_array(true);
+        w.value(3.0);
+        w.value(-0.0);
+        w.end_array();
+        w.end_array();
+        (*at)["items"] = {1.5, -2.0, {3.0, -0.0}};
+        for (int depth = 0; depth < 40; ++depth) w.end_object();
+        w.end_object();
+        EXPECT_EQ(text, dump_json(tree, indent)) << "indent " << indent;
+    }
+}
+
 TEST(JsonWriter, NumbersShortestUnsignedZeroAndNullForNonFinite) {
     std::string text;
     JsonWriter w(text);
