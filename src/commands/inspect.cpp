@@ -70,11 +70,44 @@ Inspected inspect_one(const std::string& path, const InspectArgs& args, const In
     return out;
 }
 
+constexpr size_t kBlock = 1024;  // nodes: about 1 MB of JSON, 300 KB of text
+
+// A table's blocks formatted on several threads, with the widths begin_text() found, and
+// written in order.
+void write_text_rows(InspectReport& report, const std::vector<InspectReport::TextBlock>& blocks, bool world,
+                     OutputBuffer& out, unsigned threads) {
+    std::vector<std::string> text(blocks.size());
+    run_in_order(
+        blocks.size(), threads, [&](size_t b) { report.text_rows(blocks[b], world, text[b]); },
+        [&](size_t b) {
+            out.append(text[b]);
+            std::string().swap(text[b]);
+        },
+        2 * threads);
+}
+
+// --format text: every block's cells first (the columns are as wide as the widest of all),
+// then the formatting, each on several threads.
+void write_text_report(InspectReport& report, const InspectedFile& file, OutputBuffer& out, unsigned threads) {
+    const size_t n = file.result->size();
+    std::vector<InspectReport::TextBlock> blocks((n + kBlock - 1) / kBlock);
+    run_in_order(
+        blocks.size(), threads,
+        [&](size_t b) { blocks[b] = report.text_block(file, b * kBlock, std::min(n, (b + 1) * kBlock)); },
+        [](size_t) {}, 0);
+    if (!report.begin_text(file, blocks)) return;
+    write_text_rows(report, blocks, false, out, threads);
+    if (!report.world()) return;
+    report.world_header();
+    write_text_rows(report, blocks, true, out, threads);
+}
+
 // A large file's rows are made on several threads, in blocks, and written in order.
 void write_report(InspectReport& report, const InspectedFile& file, OutputBuffer& out, unsigned jobs) {
-    constexpr size_t kBlock = 1024;  // nodes: about 1 MB of JSON
     const unsigned threads = job_count(jobs);
-    if (threads < 2 || !report.has_rows(file) || file.result->size() < 2 * kBlock) return report.add(file);
+    if (threads < 2 || !file.result || file.result->size() < 2 * kBlock) return report.add(file);
+    if (report.is_text()) return write_text_report(report, file, out, threads);
+    if (!report.has_rows(file)) return report.add(file);
     const size_t n = file.result->size();
     std::vector<std::string> blocks((n + kBlock - 1) / kBlock);
     report.begin_rows(file);

@@ -44,6 +44,10 @@ void NodeSummary::count(const NodeEntry& e, const Convention& c) {
     if (e.local.decomposition.reflection) ++mirrored;
 }
 
+void NodeSummary::add(const NodeSummary& o) {
+    nodes += o.nodes, with_matrix += o.with_matrix, with_shear += o.with_shear, mirrored += o.mirrored;
+}
+
 InspectResult::InspectResult(NodeTable table, const InspectOptions& opt)
     : table_(std::move(table)), convention_(opt.convention), graph_(build_node_graph(table_)) {
     const size_t n = table_.nodes.size();

@@ -27,6 +27,7 @@ struct NodeEntry {
 struct NodeSummary {
     size_t nodes = 0, with_matrix = 0, with_shear = 0, mirrored = 0;
     void count(const NodeEntry& e, const Convention& c);
+    void add(const NodeSummary& other);  // the counts of another range of nodes
 };
 
 struct InspectOptions {

@@ -297,29 +297,58 @@ void InspectReport::finish() {
     out_.text() += '\n';
 }
 
-void InspectReport::add_text(const InspectedFile& file) {
-    if (!file.result) return;
+InspectReport::TextBlock InspectReport::text_block(const InspectedFile& file, size_t first, size_t last) const {
     const InspectResult& r = *file.result;
-    NodeSummary s;
-    Table local = node_table(settings_.convention), world = node_table(settings_.convention);
-    for (size_t k = 0; k < r.size(); ++k) {
-        r.entry(k, entry_);
-        s.count(entry_, settings_.convention);
-        node_row(local, entry_, entry_.local, settings_);
-        if (settings_.world && entry_.has_world) node_row(world, entry_, entry_.world, settings_);
+    TextBlock b{node_table(settings_.convention), node_table(settings_.convention), {}};
+    NodeEntry e;
+    for (size_t k = first; k < last; ++k) {
+        r.entry(k, e);
+        b.summary.count(e, settings_.convention);
+        node_row(b.local, e, e.local, settings_);
+        if (settings_.world && e.has_world) node_row(b.world, e, e.world, settings_);
     }
+    return b;
+}
+
+bool InspectReport::begin_text(const InspectedFile& file, const std::vector<TextBlock>& blocks) {
+    NodeSummary s;
+    for (const TextBlock& b : blocks) s.add(b.summary);
     std::string& text = out_.text();
     if (!first_text_) text += '\n';
     first_text_ = false;
     text += file.file + " (" + file.format + "): " + std::to_string(s.nodes) + " node" + (s.nodes == 1 ? "" : "s") +
             ", " + std::to_string(s.with_matrix) + " with matrices, " + std::to_string(s.with_shear) + " with shear, " +
             std::to_string(s.mirrored) + " mirrored\n";
-    if (r.size() == 0) return;
-    local.format(text, "  ");
-    if (settings_.world) {
-        text += "  world transforms:\n";
-        world.format(text, "  ");
+    if (s.nodes == 0) return false;
+    const Table header = node_table(settings_.convention);
+    local_widths_ = world_widths_ = header.header_widths();
+    for (const TextBlock& b : blocks) {
+        b.local.widen(local_widths_);
+        b.world.widen(world_widths_);
     }
+    header.format_header(text, "  ", local_widths_);
+    return true;
+}
+
+void InspectReport::text_rows(const TextBlock& block, bool world, std::string& text) const {
+    (world ? block.world : block.local).format_rows(text, "  ", world ? world_widths_ : local_widths_);
+}
+
+void InspectReport::world_header() {
+    std::string& text = out_.text();
+    text += "  world transforms:\n";
+    node_table(settings_.convention).format_header(text, "  ", world_widths_);
+}
+
+void InspectReport::add_text(const InspectedFile& file) {
+    if (!file.result) return;
+    std::vector<TextBlock> blocks;
+    blocks.push_back(text_block(file, 0, file.result->size()));
+    if (!begin_text(file, blocks)) return;
+    text_rows(blocks[0], false, out_.text());
+    if (!settings_.world) return;
+    world_header();
+    text_rows(blocks[0], true, out_.text());
 }
 
 void InspectReport::add_json(const InspectedFile& file) {

@@ -10,6 +10,7 @@
 #include "ops/inspect_obj.hpp"
 #include "text/json_writer.hpp"
 #include "text/output_buffer.hpp"
+#include "text/table.hpp"
 
 namespace shrt {
 
@@ -51,9 +52,25 @@ public:
     // each made into a string of its own on any thread and appended to the output in
     // order, then end_rows().
     bool has_rows(const InspectedFile& file) const;
+    bool is_text() const { return settings_.format == InspectFormat::text; }
+    bool world() const { return settings_.world; }
     void begin_rows(const InspectedFile& file);
     void rows(const InspectedFile& file, size_t first, size_t last, std::string& text) const;
     void end_rows(const InspectedFile& file);
+
+    // --format text in parts, the same way for a file with result: text_block() for
+    // consecutive ranges from 0 to the result's size, on any thread; then begin_text() with
+    // all of them (the summary line and the header, the columns as wide as the widest cell
+    // of any block); if it returns true, text_rows(block, false, ...) for each block in
+    // order, and with --world world_header() and text_rows(block, true, ...) again.
+    struct TextBlock {
+        Table local, world;
+        NodeSummary summary;
+    };
+    TextBlock text_block(const InspectedFile& file, size_t first, size_t last) const;
+    bool begin_text(const InspectedFile& file, const std::vector<TextBlock>& blocks);
+    void text_rows(const TextBlock& block, bool world, std::string& text) const;
+    void world_header();
 
 private:
     void add_text(const InspectedFile& file);
@@ -69,8 +86,8 @@ private:
     JsonWriter document_;  // --format json: open across add() calls
     bool first_text_ = true;
     enum class CsvTable { none, nodes, obj } csv_table_ = CsvTable::none;
-    NodeEntry entry_;  // one for every node written, so that its lists are reused
     std::string row_prefix_;  // jsonl: the convention; csv: the file field
+    std::vector<size_t> local_widths_, world_widths_;  // text: of the file being written
 };
 
 }  // namespace shrt

@@ -15,41 +15,60 @@ size_t width(std::string_view s) {
 Table::Table(std::vector<std::string> header, std::vector<bool> right_aligned)
     : header_(std::move(header)), right_aligned_(std::move(right_aligned)) {}
 
-void Table::format(std::string& out, std::string_view indent) const {
-    // Row r holds cells [row_ends_[r-1], row_ends_[r]); cell k is text_[cell_ends_[k-1], cell_ends_[k]).
-    auto cell_at = [&](size_t k) {
-        size_t begin = k == 0 ? 0 : cell_ends_[k - 1];
-        return std::string_view(text_).substr(begin, cell_ends_[k] - begin);
-    };
-    std::vector<size_t> w(header_.size(), 0);
-    auto measure = [&](size_t column, std::string_view s) {
-        if (column >= w.size()) w.resize(column + 1, 0);
-        w[column] = std::max(w[column], width(s));
-    };
-    for (size_t c = 0; c < header_.size(); ++c) measure(c, header_[c]);
-    for (size_t r = 0, k = 0; r < row_ends_.size(); ++r)
-        for (size_t c = 0; k < row_ends_[r]; ++k, ++c) measure(c, cell_at(k));
+// Row r holds cells [row_ends_[r-1], row_ends_[r]); cell k is text_[cell_ends_[k-1], cell_ends_[k]).
+std::string_view Table::cell_at(size_t k) const {
+    size_t begin = k == 0 ? 0 : cell_ends_[k - 1];
+    return std::string_view(text_).substr(begin, cell_ends_[k] - begin);
+}
 
-    auto emit = [&](size_t count, auto&& cell) {
-        size_t start = out.size();
-        out += indent;
-        for (size_t c = 0; c < count; ++c) {
-            std::string_view s = cell(c);
-            size_t pad = w[c] - width(s);
-            bool right = c < right_aligned_.size() && right_aligned_[c];
-            if (c > 0) out += "  ";
-            if (right) out.append(pad, ' ');
-            out += s;
-            if (!right && c + 1 < count) out.append(pad, ' ');
+std::vector<size_t> Table::header_widths() const {
+    std::vector<size_t> w(header_.size(), 0);
+    for (size_t c = 0; c < header_.size(); ++c) w[c] = width(header_[c]);
+    return w;
+}
+
+void Table::widen(std::vector<size_t>& w) const {
+    for (size_t r = 0, k = 0; r < row_ends_.size(); ++r)
+        for (size_t c = 0; k < row_ends_[r]; ++k, ++c) {
+            if (c >= w.size()) w.resize(c + 1, 0);
+            w[c] = std::max(w[c], width(cell_at(k)));
         }
-        while (out.size() > start && out.back() == ' ') out.pop_back();
-        out += '\n';
-    };
-    if (!header_.empty()) emit(header_.size(), [&](size_t c) { return std::string_view(header_[c]); });
+}
+
+template <class Cell>
+void Table::emit(std::string& out, std::string_view indent, const std::vector<size_t>& w, size_t count,
+                 Cell&& cell) const {
+    size_t start = out.size();
+    out += indent;
+    for (size_t c = 0; c < count; ++c) {
+        std::string_view s = cell(c);
+        size_t pad = w[c] - width(s);
+        bool right = c < right_aligned_.size() && right_aligned_[c];
+        if (c > 0) out += "  ";
+        if (right) out.append(pad, ' ');
+        out += s;
+        if (!right && c + 1 < count) out.append(pad, ' ');
+    }
+    while (out.size() > start && out.back() == ' ') out.pop_back();
+    out += '\n';
+}
+
+void Table::format_header(std::string& out, std::string_view indent, const std::vector<size_t>& w) const {
+    if (!header_.empty()) emit(out, indent, w, header_.size(), [&](size_t c) { return std::string_view(header_[c]); });
+}
+
+void Table::format_rows(std::string& out, std::string_view indent, const std::vector<size_t>& w) const {
     for (size_t r = 0; r < row_ends_.size(); ++r) {
         size_t first = r == 0 ? 0 : row_ends_[r - 1];
-        emit(row_ends_[r] - first, [&](size_t c) { return cell_at(first + c); });
+        emit(out, indent, w, row_ends_[r] - first, [&](size_t c) { return cell_at(first + c); });
     }
+}
+
+void Table::format(std::string& out, std::string_view indent) const {
+    std::vector<size_t> w = header_widths();
+    widen(w);
+    format_header(out, indent, w);
+    format_rows(out, indent, w);
 }
 
 void append_csv_field(std::string& out, std::string_view value) {

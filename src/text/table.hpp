@@ -11,6 +11,7 @@ namespace shrt {
 // per cell.
 class Table {
 public:
+    Table() = default;  // no header, no rows
     Table(std::vector<std::string> header, std::vector<bool> right_aligned);
 
     // Append a cell's text to cell_text(), then end_cell(); end_row() after the last.
@@ -28,7 +29,20 @@ public:
     // spaces.
     void format(std::string& out, std::string_view indent) const;
 
+    // format() in parts, for a table made in blocks (tables of the same header) on several
+    // threads: widths start at the header's and are widened by every block, then the
+    // header and each block's rows are formatted with them.
+    std::vector<size_t> header_widths() const;
+    void widen(std::vector<size_t>& widths) const;
+    void format_header(std::string& out, std::string_view indent, const std::vector<size_t>& widths) const;
+    void format_rows(std::string& out, std::string_view indent, const std::vector<size_t>& widths) const;
+
 private:
+    std::string_view cell_at(size_t k) const;
+    template <class Cell>
+    void emit(std::string& out, std::string_view indent, const std::vector<size_t>& widths, size_t count,
+              Cell&& cell) const;
+
     std::vector<std::string> header_;
     std::vector<bool> right_aligned_;  // per column; missing entries mean left
     std::string text_;

@@ -42,7 +42,8 @@ awk 'BEGIN {
   }
   print "]}"
 }' >"$out/big.gltf"
-for format in json jsonl csv; do
+# text: the table's columns as wide as the widest cell of any block (n4999, in the last).
+for format in text json jsonl csv; do
   for jobs in 1 2 3; do
     "$shrt" inspect -j $jobs --world --format $format "$out/big.gltf" >"$out/big.$jobs" 2>&1 ||
       { echo "big.gltf --format $format -j $jobs failed"; failed=1; }

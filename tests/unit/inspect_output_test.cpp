@@ -10,10 +10,11 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-InspectedFile chain_file(int n) {
+// A chain of n nodes, n0 to n<n-1>, the last named `last_name` when it is given.
+InspectedFile chain_file(int n, const std::string& last_name = "") {
     json doc = {{"asset", {{"version", "2.0"}}}};
     for (int i = 0; i < n; ++i) {
-        json node = {{"name", "n" + std::to_string(i)}};
+        json node = {{"name", i + 1 == n && !last_name.empty() ? last_name : "n" + std::to_string(i)}};
         if (i + 1 < n) node["children"] = {i + 1};
         if (i % 3 == 0) node["matrix"] = {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, -1, 0, i, 1, 2, 1};
         if (i % 3 == 1) node["rotation"] = {0, 0, 0.6, 0.8};
@@ -71,6 +72,44 @@ TEST(InspectReport, RowsMadeApartGiveTheBytesOfTheWhole) {
             EXPECT_EQ(doc["files"][0]["nodes"][699]["name"], "n699");
         }
     }
+}
+
+std::string text_in_parts(const InspectOutput& settings, const InspectedFile& f, const std::vector<size_t>& cuts) {
+    OutputBuffer out;
+    InspectReport report(settings, out);
+    report.begin();
+    std::vector<InspectReport::TextBlock> blocks;
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) blocks.push_back(report.text_block(f, cuts[i], cuts[i + 1]));
+    if (report.begin_text(f, blocks)) {
+        for (const InspectReport::TextBlock& b : blocks) report.text_rows(b, false, out.text());
+        if (settings.world) {
+            report.world_header();
+            for (const InspectReport::TextBlock& b : blocks) report.text_rows(b, true, out.text());
+        }
+    }
+    report.finish();
+    return out.text();
+}
+
+// The widest name is the last node's, in the last block: every block is formatted with the
+// widths of them all.
+TEST(InspectReport, TextTableMadeInBlocksGivesTheBytesOfTheWhole) {
+    const InspectedFile f = chain_file(700, "the last node of the chain");
+    for (bool world : {false, true}) {
+        InspectOutput settings;
+        settings.world = world;
+        const std::string expected = whole(settings, f);
+        EXPECT_EQ(text_in_parts(settings, f, {0, 1, 2, 300, 699, 700}), expected) << world;
+        EXPECT_EQ(text_in_parts(settings, f, {0, 700}), expected) << world;
+        // name 26 wide, then two spaces, then parent right-aligned in 6
+        EXPECT_NE(expected.find("\n     0  n0" + std::string(24 + 2 + 5, ' ') + "-  matrix  0 1 2 "), std::string::npos);
+        EXPECT_NE(expected.find("\n   699  the last node of the chain" + std::string(2 + 3, ' ') + "698  matrix  699 1 2 "),
+                  std::string::npos);
+        EXPECT_EQ(expected.find("world transforms:") != std::string::npos, world);
+    }
+    const InspectedFile none = chain_file(0);
+    EXPECT_EQ(text_in_parts(InspectOutput{}, none, {0, 0}), whole(InspectOutput{}, none));
+    EXPECT_EQ(whole(InspectOutput{}, none), "chain, \"big\".gltf (gltf): 0 nodes, 0 with matrices, 0 with shear, 0 mirrored\n");
 }
 
 TEST(InspectReport, TextAndUnreadableFilesHaveNoRowParts) {
