@@ -29,6 +29,7 @@ shrt_unit_test(test_text
   unit/matrix_text_test.cpp
   unit/number_text_test.cpp
   unit/printable_test.cpp
+  unit/run_in_order_test.cpp
   unit/transform_options_test.cpp)
 target_compile_definitions(test_text PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
