@@ -1,6 +1,7 @@
 # Layers, each knowing only the ones above it in this list:
 #   math/    pure mathematics on GLM types
-#   io/      bytes in (files, standard input) and out (atomic writes), line streams
+#   io/      bytes in (files, standard input) and out (atomic writes), line streams,
+#            the memory set aside for running out of it
 #   text/    numbers, matrices, tables and JSON as text
 #   obj/     OBJ files rewritten as streams
 #   gltf/    the glTF document model: GLB container, JSON, URIs, node graph
@@ -39,6 +40,7 @@ add_library(shrt_io STATIC
   io/atomic_file.cpp
   io/byte_source.cpp
   io/mapped_file.cpp
+  io/memory_reserve.cpp
   io/byte_stream.cpp
   io/find_assets.cpp
   io/line_scanner.cpp

@@ -125,6 +125,12 @@ if(SHRT_BUILD_BENCH)
   add_test(NAME cli.bake-later-same-as-j1
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_later.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
   set_tests_properties(cli.bake-later-same-as-j1 PROPERTIES LABELS cli)
+  # The sanitizers reserve terabytes of address space: no address-space limit leaves room.
+  if(NOT SHRT_SANITIZE)
+    add_test(NAME cli.out-of-memory
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_of_memory.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
+    set_tests_properties(cli.out-of-memory PROPERTIES LABELS cli TIMEOUT 300)
+  endif()
 endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
                      cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help

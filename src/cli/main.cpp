@@ -1,7 +1,9 @@
 // shrt: exact node transforms for glTF and OBJ scenes.
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <iostream>
+#include <new>
 #include <string_view>
 #include <vector>
 
@@ -10,6 +12,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/free_later.hpp"
 #include "io/mapped_file.hpp"
+#include "io/memory_reserve.hpp"
 
 // A mapped input that shrinks ends the process with the status of an unreadable input.
 static_assert(shrt::kMappedFileShrankStatus == shrt::exit_bad_input);
@@ -47,6 +50,7 @@ std::string command_list(const CLI::App& app) {
 
 int main(int argc, char** argv) {
     std::ios::sync_with_stdio(false);
+    shrt::keep_memory_reserve();
     CLI::App app{"shrt: exact node transforms for glTF and OBJ scenes", "shrt"};
     app.set_version_flag("--version", "shrt " SHRT_VERSION);
     app.require_subcommand(1, 1);
@@ -73,8 +77,19 @@ int main(int argc, char** argv) {
         return report_parse_error(app, e);
     }
     int status = shrt::exit_usage;
-    for (const shrt::Command& command : commands)
-        if (command.app->parsed()) status = command.run();
+    // Commands report bad inputs themselves; what reaches here is a lack of memory (or a
+    // thread) for an input, met where no one file can be blamed. The stack is unwound, so
+    // no output is left half-written: one line and status 3 instead of an abort.
+    try {
+        for (const shrt::Command& command : commands)
+            if (command.app->parsed()) status = command.run();
+    } catch (const std::bad_alloc&) {
+        shrt::print_error("", shrt::kOutOfMemory);
+        status = shrt::exit_bad_input;
+    } catch (const std::exception& e) {
+        shrt::print_error("", e.what());
+        status = shrt::exit_bad_input;
+    }
 #if defined(__SANITIZE_ADDRESS__)
     // The leak checker runs at exit: it should see every block freed or at rest.
     shrt::free_all_now();

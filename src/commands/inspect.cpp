@@ -1,6 +1,7 @@
 // shrt inspect: every node's transform in glTF files, every object and group of OBJ files.
 #include <iostream>
 #include <memory>
+#include <new>
 
 #include "cli/command.hpp"
 #include "cli/convention_options.hpp"
@@ -10,6 +11,7 @@
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
 #include "gltf/load_node_table.hpp"
+#include "io/memory_reserve.hpp"
 #include "report/inspect_output.hpp"
 
 namespace shrt {
@@ -150,8 +152,16 @@ int run_inspect(const InspectArgs& args) {
     run_in_order(
         files.size(), args.jobs,
         [&](size_t i) {
-            files[i] = inspect_one(args.files[i], args, options, std::move(stdin_sources[i]),
-                                   args.files[i] == "-" ? stdin_error : std::string());
+            try {
+                files[i] = inspect_one(args.files[i], args, options, std::move(stdin_sources[i]),
+                                       args.files[i] == "-" ? stdin_error : std::string());
+            } catch (const std::bad_alloc&) {  // this file is too large here; the others are still read
+                files[i] = Inspected{};
+                files[i].file.file = args.files[i];
+                files[i].file.error = kOutOfMemory;
+                files[i].errors.push_back(kOutOfMemory);
+                keep_memory_reserve();  // given back when the allocation failed
+            }
         },
         [&](size_t i) {
             Inspected done = std::move(files[i]);

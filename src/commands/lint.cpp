@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <new>
 
 #include "cli/command.hpp"
 #include "cli/diagnostics.hpp"
@@ -12,6 +13,7 @@
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
 #include "io/find_assets.hpp"
+#include "io/memory_reserve.hpp"
 #include "report/lint_output.hpp"
 #include "text/json_text.hpp"
 
@@ -74,7 +76,15 @@ int run_lint(const LintArgs& args) {
         n, args.jobs,
         [&](size_t i) {
             bool bad = false;
-            results[i] = lint_one(found.files[i], policy->policy, resolve_input(args.input), bad);
+            try {
+                results[i] = lint_one(found.files[i], policy->policy, resolve_input(args.input), bad);
+            } catch (const std::bad_alloc&) {  // this file is too large here; the others are still read
+                results[i] = LintedFile{};
+                results[i].file = found.files[i];
+                results[i].findings.push_back({"unreadable", Severity::error, kOutOfMemory, "", "", ""});
+                bad = true;
+                keep_memory_reserve();  // given back when the allocation failed
+            }
             unreadable[i] = bad;
         },
         [&](size_t i) {

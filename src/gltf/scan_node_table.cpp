@@ -7,6 +7,7 @@
 #include <memory>
 #include <thread>
 
+#include "io/memory_reserve.hpp"
 #include "text/json_parse.hpp"
 #include "text/json_string.hpp"
 
@@ -323,6 +324,7 @@ private:
             spans->first_member.reserve(spans->first_member.size() + n);
             spans->members.reserve(spans->members.size() + n * node.members);
         } catch (const std::bad_alloc&) {  // they grow as they go instead
+            keep_memory_reserve();
         }
     }
     static constexpr size_t kSampled = 32;
@@ -614,6 +616,7 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& samp
                 a->ok = true;
             } catch (...) {  // Defer, or out of memory: this thread's scan goes on alone
                 a->ok = false;
+                keep_memory_reserve();
             }
         });
     } catch (const std::system_error&) {  // no thread to be had

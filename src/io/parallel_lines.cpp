@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <condition_variable>
 #include <cstring>
+#include <exception>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <thread>
 #include <vector>
+
+#include "io/memory_reserve.hpp"
 
 namespace shrt {
 namespace {
@@ -42,14 +46,21 @@ public:
 
     LinePipelineResult run() {
         std::vector<std::thread> workers;
-        for (unsigned w = 0; w < options_.threads; ++w) workers.emplace_back([this, w] { work(w); });
-        io_loop();
+        workers.reserve(options_.threads);
+        std::exception_ptr error;
+        try {
+            for (unsigned w = 0; w < options_.threads; ++w) workers.emplace_back([this, w] { work(w); });
+            io_loop();
+        } catch (...) {  // no thread to be had, or out of memory: the workers are stopped first
+            error = std::current_exception();
+        }
         {
             std::lock_guard lock(mutex_);
             shutdown_ = true;
         }
         work_ready_.notify_all();
         for (std::thread& t : workers) t.join();
+        if (error) std::rethrow_exception(error);
         return result_;
     }
 
@@ -145,7 +156,13 @@ private:
             if (shutdown_) return;
             s->state = Slot::State::working;
             lock.unlock();
-            process(*s, worker);
+            try {
+                process(*s, worker);
+            } catch (const std::bad_alloc&) {  // a failed chunk, reported in order; not an abort
+                s->failure = Failure::read;
+                s->error = kOutOfMemory;
+                keep_memory_reserve();
+            }
             lock.lock();
             s->state = Slot::State::done;
             io_ready_.notify_one();

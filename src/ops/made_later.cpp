@@ -1,7 +1,9 @@
 #include "ops/made_later.hpp"
 
 #include <algorithm>
+#include <new>
 
+#include "io/memory_reserve.hpp"
 #include "ops/run_in_order.hpp"
 
 namespace shrt {
@@ -49,7 +51,13 @@ void MadeLater::work() {
             i = next_++;
         }
         Piece& p = pieces_[i];
-        make_(i, p);
+        try {
+            make_(i, p);
+        } catch (const std::bad_alloc&) {  // a failed piece, reported by the writer; not an abort
+            p.bytes.reset();
+            p.error = kOutOfMemory;
+            keep_memory_reserve();
+        }
         const bool ok = p.error.empty() && (p.bytes || sizes_[i] == 0);
         if (!ok && p.error.empty()) p.error = "internal: a piece made later was not made";
         std::lock_guard<std::mutex> lock(mutex_);
