@@ -1,5 +1,6 @@
 # Layers, each knowing only the ones above it in this list:
 #   math/    pure mathematics on GLM types
+#   parallel/  work on several threads, its results handed on in order
 #   io/      bytes in (files, standard input) and out (atomic writes), line streams,
 #            the memory set aside for running out of it
 #   text/    numbers, matrices, tables and JSON as text
@@ -22,6 +23,12 @@ add_library(shrt_math STATIC
 target_include_directories(shrt_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_math PUBLIC shrt_flags glm::glm)
 
+add_library(shrt_parallel STATIC
+  parallel/run_in_order.cpp)
+target_include_directories(shrt_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(shrt_parallel PUBLIC shrt_flags Threads::Threads)
+
 add_library(shrt_text STATIC
   text/depfile.cpp
   text/json_parse.cpp
@@ -33,7 +40,7 @@ add_library(shrt_text STATIC
   text/obj_statement.cpp
   text/printable.cpp
   text/table.cpp)
-target_link_libraries(shrt_text PUBLIC shrt_math nlohmann_json::nlohmann_json)
+target_link_libraries(shrt_text PUBLIC shrt_math shrt_parallel nlohmann_json::nlohmann_json)
 
 add_library(shrt_io STATIC
   io/asset_kind.cpp
@@ -46,7 +53,6 @@ add_library(shrt_io STATIC
   io/line_scanner.cpp
   io/parallel_lines.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(Threads REQUIRED)
 target_link_libraries(shrt_io PUBLIC shrt_flags Threads::Threads)
 
 # OBJ files rewritten as streams: knows math, io and text, nothing of glTF.
@@ -93,8 +99,7 @@ add_library(shrt_report STATIC
   ops/rewrite_document.cpp
   ops/rewrite_nodes.cpp
   ops/rewrite_nodes_in_text.cpp
-  ops/made_later.cpp
-  ops/run_in_order.cpp)
+  ops/made_later.cpp)
 target_link_libraries(shrt_report PUBLIC shrt_text shrt_gltf)
 
 add_library(shrt_cli STATIC

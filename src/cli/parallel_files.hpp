@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "ops/run_in_order.hpp"
+#include "parallel/run_in_order.hpp"
 
 namespace shrt {
 

@@ -15,7 +15,7 @@
 #include "gltf/save_document.hpp"
 #include "io/atomic_file.hpp"
 #include "ops/bake_document.hpp"
-#include "ops/run_in_order.hpp"
+#include "parallel/run_in_order.hpp"
 #include "report/bake_report.hpp"
 #include "text/json_text.hpp"
 

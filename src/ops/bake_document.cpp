@@ -6,7 +6,7 @@
 
 #include "gltf/node_transform.hpp"
 #include "ops/node_text_edit.hpp"
-#include "ops/run_in_order.hpp"
+#include "parallel/run_in_order.hpp"
 
 namespace shrt {
 namespace {

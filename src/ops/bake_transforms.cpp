@@ -23,7 +23,7 @@
 #include "math/vertex_transform.hpp"
 #include "ops/bake_plan.hpp"
 #include "ops/made_later.hpp"
-#include "ops/run_in_order.hpp"
+#include "parallel/run_in_order.hpp"
 
 namespace shrt {
 

@@ -4,7 +4,7 @@
 #include <new>
 
 #include "io/memory_reserve.hpp"
-#include "ops/run_in_order.hpp"
+#include "parallel/run_in_order.hpp"
 
 namespace shrt {
 

@@ -1,12 +1,9 @@
 #include "text/json_text.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <system_error>
-#include <thread>
 
+#include "parallel/run_in_order.hpp"
 #include "text/json_writer.hpp"
 #include "text/number_text.hpp"
 
@@ -179,36 +176,12 @@ JsonPieces dump_json_pieces(const json& object, const JsonReplacements& replaced
     std::vector<Part> parts;
     write_object(out.text, object, style, 0, &replaced, &out.cuts, threads > 1 ? &parts : nullptr);
     out.parts.resize(parts.size());
-    // Each thread takes the next part not yet taken; the calling thread is one of them.
-    std::atomic<size_t> next{0};
-    auto work = [&] {
-        for (size_t k; (k = next.fetch_add(1)) < parts.size();)
+    run_in_order(
+        parts.size(), threads,
+        [&](size_t k) {
             write_elements(out.parts[k], *parts[k].array, parts[k].from, parts[k].to, parts[k].flat, style, parts[k].depth);
-    };
-    std::vector<std::exception_ptr> failed(std::min<size_t>(threads, parts.size()));
-    std::vector<std::thread> helpers;
-    helpers.reserve(failed.size());  // no growth to fail once threads run
-    for (size_t t = 1; t < failed.size(); ++t) {
-        try {
-            helpers.emplace_back([&work, &failure = failed[t]] {
-                try {
-                    work();
-                } catch (...) {  // out of memory: rethrown on the calling thread
-                    failure = std::current_exception();
-                }
-            });
-        } catch (...) {  // no thread to be had: the others do its share
-            break;
-        }
-    }
-    try {
-        work();
-    } catch (...) {
-        if (!failed.empty()) failed[0] = std::current_exception();
-    }
-    for (std::thread& t : helpers) t.join();
-    for (const std::exception_ptr& e : failed)
-        if (e) std::rethrow_exception(e);
+        },
+        [](size_t) {});
     return out;
 }
 

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "ops/run_in_order.hpp"
+#include "parallel/run_in_order.hpp"
 
 namespace shrt {
 namespace {

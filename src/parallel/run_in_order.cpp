@@ -1,4 +1,4 @@
-#include "ops/run_in_order.hpp"
+#include "parallel/run_in_order.hpp"
 
 #include <algorithm>
 #include <atomic>
