@@ -46,11 +46,8 @@ std::string command_list(const CLI::App& app) {
     return list;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    std::ios::sync_with_stdio(false);
-    shrt::keep_memory_reserve();
+// Parses the command line and runs the command named; its exit status.
+int parse_and_run(int argc, char** argv) {
     CLI::App app{"shrt: exact node transforms for glTF and OBJ scenes", "shrt"};
     app.set_version_flag("--version", "shrt " SHRT_VERSION);
     app.require_subcommand(1, 1);
@@ -77,12 +74,23 @@ int main(int argc, char** argv) {
         return report_parse_error(app, e);
     }
     int status = shrt::exit_usage;
-    // Commands report bad inputs themselves; what reaches here is a lack of memory (or a
-    // thread) for an input, met where no one file can be blamed. The stack is unwound, so
-    // no output is left half-written: one line and status 3 instead of an abort.
+    for (const shrt::Command& command : commands)
+        if (command.app->parsed()) status = command.run();
+    return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::ios::sync_with_stdio(false);
+    shrt::keep_memory_reserve();
+    int status = shrt::exit_usage;
+    // Commands report bad inputs themselves; what reaches here is a lack of memory (or of a
+    // thread) met where no one input can be blamed. Written files are removed as the stack
+    // unwinds; a report on standard output may end short. One line and status 3 instead of
+    // an abort.
     try {
-        for (const shrt::Command& command : commands)
-            if (command.app->parsed()) status = command.run();
+        status = parse_and_run(argc, argv);
     } catch (const std::bad_alloc&) {
         shrt::print_error("", shrt::kOutOfMemory);
         status = shrt::exit_bad_input;

@@ -1,22 +1,26 @@
 #include "io/memory_reserve.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <exception>
 #include <new>
 
 #include <sys/mman.h>
+#include <sys/resource.h>
 
 namespace shrt {
 namespace {
 
-// Blocks of 4 MiB, so that each can serve any allocation up to its size once given back
-// (nlohmann's destructor flattening an array of 100,000 values takes 2 then 4 MiB, its
-// stack growing by doubling), six of them whatever the number of cores: threads failing at
-// once need one each only to unwind. Mapped and never touched, they cost address space
-// (24 MiB), not memory; the first time in one mapping, so that start-up pays one call.
-constexpr size_t kBlock = size_t{4} << 20;
+// Six blocks of 4 MiB, so that each can serve any allocation up to its size once given
+// back (nlohmann's destructor flattening an array of 100,000 values takes 2 then 4 MiB, its
+// stack growing by doubling), whatever the number of cores: threads failing at once need
+// one each only to unwind. Under an address-space limit (ulimit -v) they are smaller, an
+// eighth of the limit in all. Mapped and never touched, they cost address space, not
+// memory; the first time in one mapping, so that start-up pays one call.
+constexpr size_t kMaxBlock = size_t{4} << 20;
 std::array<std::atomic<void*>, 6> blocks{};
+size_t block_size = kMaxBlock;  // set once, before any block is mapped
 
 void* map(size_t bytes) {
     void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
@@ -31,8 +35,7 @@ void give_back_and_fail() {
     bool freed = false;
     for (std::atomic<void*>& b : blocks)
         if (void* block = b.exchange(nullptr)) {
-            ::munmap(block, kBlock);
-            freed = true;
+            freed = ::munmap(block, block_size) == 0;
             break;
         }
     if (freed && std::uncaught_exceptions() > 0) return;
@@ -42,18 +45,29 @@ void give_back_and_fail() {
 }  // namespace
 
 void keep_memory_reserve() {
-    static std::atomic<bool> mapped_once{false};
-    char* const first = mapped_once.exchange(true) ? nullptr : static_cast<char*>(map(blocks.size() * kBlock));
-    for (size_t i = 0; i < blocks.size(); ++i) {
-        if (blocks[i].load()) continue;
-        void* block = nullptr;
-        if (first) {
-            block = first + i * kBlock;
-        } else if (!(block = map(kBlock))) {
-            continue;
+    // At start, the whole reserve in one mapping or none: under a limit too tight for it,
+    // blocks mapped one by one would take the room the command needs.
+    // Refilled only if it was set at start.
+    static std::atomic<bool> started{false}, reserved{false};
+    if (!started.exchange(true)) {
+        rlimit limit{};
+        if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+            const size_t page = 4096;
+            block_size = std::min(kMaxBlock, static_cast<size_t>(limit.rlim_cur) / 8 / blocks.size() / page * page);
         }
-        void* none = nullptr;
-        if (!blocks[i].compare_exchange_strong(none, block)) ::munmap(block, kBlock);
+        char* first = block_size > 0 ? static_cast<char*>(map(blocks.size() * block_size)) : nullptr;
+        if (first) {
+            for (size_t i = 0; i < blocks.size(); ++i) blocks[i] = first + i * block_size;
+            reserved = true;
+        }
+    } else if (reserved) {
+        for (std::atomic<void*>& b : blocks) {
+            if (b.load()) continue;
+            void* block = map(block_size);
+            if (!block) break;
+            void* none = nullptr;
+            if (!b.compare_exchange_strong(none, block)) ::munmap(block, block_size);
+        }
     }
     std::set_new_handler(give_back_and_fail);
 }

@@ -7,6 +7,8 @@
 #include <mutex>
 #include <new>
 #include <optional>
+#include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -48,10 +50,19 @@ public:
         std::vector<std::thread> workers;
         workers.reserve(options_.threads);
         std::exception_ptr error;
+        for (unsigned w = 0; w < options_.threads; ++w) {
+            try {
+                workers.emplace_back([this, w] { work(w); });
+            } catch (const std::system_error& e) {  // no thread to be had: those started do its share
+                if (!workers.empty()) break;
+                result_.failure = Failure::read;
+                result_.error = std::string("cannot start a thread: ") + e.what();
+                return result_;
+            }
+        }
         try {
-            for (unsigned w = 0; w < options_.threads; ++w) workers.emplace_back([this, w] { work(w); });
             io_loop();
-        } catch (...) {  // no thread to be had, or out of memory: the workers are stopped first
+        } catch (...) {  // out of memory: the workers are stopped first
             error = std::current_exception();
         }
         {

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "gltf/node_transform.hpp"
+#include "io/memory_reserve.hpp"
 #include "ops/node_text_edit.hpp"
 #include "parallel/run_in_order.hpp"
 
@@ -97,6 +98,7 @@ DocumentBake bake_document(UnparsedDocument& loaded, BakeInput input, const Bake
                         edited = edited_nodes(text, input.spans, nodes->value, *known);
                     } catch (...) {  // out of memory: edited below, once the bake's is free
                         edited.reset();
+                        keep_memory_reserve();
                     }
                 });
             } catch (const std::system_error&) {  // no thread to be had: edited below

@@ -2,6 +2,7 @@
 // report never needs a buffer of its own size. Without a stream the text accumulates (tests).
 #pragma once
 
+#include <exception>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -10,8 +11,11 @@ namespace shrt {
 
 class OutputBuffer {
 public:
-    explicit OutputBuffer(std::ostream* stream = nullptr) : stream_(stream) {}
-    ~OutputBuffer() { flush(); }
+    explicit OutputBuffer(std::ostream* stream = nullptr) : stream_(stream), exceptions_(std::uncaught_exceptions()) {}
+    // Not when the report was given up (out of memory): a part cut anywhere would follow.
+    ~OutputBuffer() {
+        if (std::uncaught_exceptions() == exceptions_) flush();
+    }
     OutputBuffer(const OutputBuffer&) = delete;
     OutputBuffer& operator=(const OutputBuffer&) = delete;
 
@@ -39,6 +43,7 @@ public:
 private:
     static constexpr size_t kPiece = 64 << 10;
     std::ostream* stream_;
+    int exceptions_;
     std::string text_;
 };
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Out of memory is a bad input, not a crash: under an address-space limit (ulimit -v) swept
-# from 40 to 400 MiB, every command that reads a whole document either gives the result
+# from 25 to 400 MiB, every command that reads a whole document either gives the result
 # it gives without a limit, or exits 3 with every line of its standard error saying "out
-# of memory". Never an abort, never an output written in part, never a temporary file
-# left. Run on a 30,000-node GLB (a document of many small JSON values, whose tree is
+# of memory". Never an abort, never an output file written in part, never a temporary
+# file left (a report on standard output may end short: it is streamed). Run on a 30,000-node GLB (a document of many small JSON values, whose tree is
 # freed while unwinding) and on one of 1 M vertices. Not under the sanitizers, which
 # reserve terabytes of address space.
 # usage: out_of_memory.sh SHRT MAKE_BIG_SCENE
@@ -39,7 +39,7 @@ for c in "${cases[@]}"; do
   [ "$status" -le 1 ] || { echo "$name: status $status without a limit"; failed=1; continue; }
   [ "$output" = - ] || { mv "$output" "$name.expected-file"; rm -f run/*.bin; }
   met_limit=0
-  for mib in $(seq 40 30 400); do
+  for mib in $(seq 25 25 400); do
     rm -rf run/* run/.[!.]* 2>/dev/null || true
     status=0
     # shellcheck disable=SC2086
@@ -64,7 +64,24 @@ for c in "${cases[@]}"; do
       echo "$name at $mib MiB: refused but wrote $(ls -A run | tr '\n' ' ')"; failed=1
     fi
   done
-  [ $met_limit = 1 ] || { echo "$name: never out of memory from 40 MiB up: the sweep tests nothing"; failed=1; }
+  [ $met_limit = 1 ] || { echo "$name: never out of memory from 25 MiB up: the sweep tests nothing"; failed=1; }
+done
+# Tight limits, where even the command line's parsing may not fit: a one-node file from 8
+# to 40 MiB, status 0 or 3, never an abort (the reserve takes at most an eighth of the limit).
+"$gen" --nodes 1 --bin-mb 0 one.glb 2>/dev/null
+for mib in $(seq 8 2 40); do
+  for command in "inspect -j 1 one.glb" "bake -j 1 one.glb -o run/one.glb" "compose --translate 1,2,3"; do
+    rm -rf run/* run/.[!.]* 2>/dev/null || true
+    status=0
+    # shellcheck disable=SC2086
+    (ulimit -v $((mib * 1024)) && exec "$shrt" $command) >tight.out 2>tight.err || status=$?
+    case $status in
+      0) ;;
+      3) grep -qv "out of memory" tight.err && { echo "$command at $mib MiB: status 3 but:"; head -3 tight.err; failed=1; } ;;
+      *) echo "$command at $mib MiB: status $status"; head -3 tight.err; failed=1 ;;
+    esac
+    if ls -A run | grep -q '^\.'; then echo "$command at $mib MiB: temporary file left"; failed=1; fi
+  done
 done
 [ $failed = 0 ] && echo "out of memory: status 3 and one kind of line, or the full result, at every limit"
 exit $failed
