@@ -1,4 +1,5 @@
 // shrt inspect: every node's transform in glTF files, every object and group of OBJ files.
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <new>
@@ -74,13 +75,13 @@ Inspected inspect_one(const std::string& path, const InspectArgs& args, const In
 
 constexpr size_t kBlock = 1024;  // nodes: about 1 MB of JSON, 300 KB of text
 
-// A table's blocks formatted on several threads, with the widths begin_text() found, and
-// written in order.
-void write_text_rows(InspectReport& report, const std::vector<InspectReport::TextBlock>& blocks, bool world,
-                     OutputBuffer& out, unsigned threads) {
-    std::vector<std::string> text(blocks.size());
+// `count` blocks of text made by make(b, text) on several threads and appended to the
+// output in order, each freed once written, so that only a few are held at once.
+void write_blocks(size_t count, unsigned threads, OutputBuffer& out,
+                  const std::function<void(size_t, std::string&)>& make) {
+    std::vector<std::string> text(count);
     run_in_order(
-        blocks.size(), threads, [&](size_t b) { report.text_rows(blocks[b], world, text[b]); },
+        count, threads, [&](size_t b) { make(b, text[b]); },
         [&](size_t b) {
             out.append(text[b]);
             std::string().swap(text[b]);
@@ -98,10 +99,14 @@ void write_text_report(InspectReport& report, const InspectedFile& file, OutputB
         [&](size_t b) { blocks[b] = report.text_block(file, b * kBlock, std::min(n, (b + 1) * kBlock)); },
         [](size_t) {}, 0);
     if (!report.begin_text(file, blocks)) return;
-    write_text_rows(report, blocks, false, out, threads);
+    auto rows = [&](bool world) {
+        write_blocks(blocks.size(), threads, out,
+                     [&](size_t b, std::string& text) { report.text_rows(blocks[b], world, text); });
+    };
+    rows(false);
     if (!report.world()) return;
     report.world_header();
-    write_text_rows(report, blocks, true, out, threads);
+    rows(true);
 }
 
 // A large file's rows are made on several threads, in blocks, and written in order.
@@ -111,16 +116,10 @@ void write_report(InspectReport& report, const InspectedFile& file, OutputBuffer
     if (report.is_text()) return write_text_report(report, file, out, threads);
     if (!report.has_rows(file)) return report.add(file);
     const size_t n = file.result->size();
-    std::vector<std::string> blocks((n + kBlock - 1) / kBlock);
     report.begin_rows(file);
-    run_in_order(
-        blocks.size(), threads,
-        [&](size_t b) { report.rows(file, b * kBlock, std::min(n, (b + 1) * kBlock), blocks[b]); },
-        [&](size_t b) {
-            out.append(blocks[b]);
-            std::string().swap(blocks[b]);
-        },
-        2 * threads);
+    write_blocks((n + kBlock - 1) / kBlock, threads, out, [&](size_t b, std::string& text) {
+        report.rows(file, b * kBlock, std::min(n, (b + 1) * kBlock), text);
+    });
     report.end_rows(file);
 }
 
