@@ -178,8 +178,10 @@ JsonPieces dump_json_pieces(const json& object, const JsonReplacements& replaced
     out.parts.resize(parts.size());
     run_in_order(
         parts.size(), threads,
-        [&](size_t k) {
-            write_elements(out.parts[k], *parts[k].array, parts[k].from, parts[k].to, parts[k].flat, style, parts[k].depth);
+        [&](size_t k) {  // into a string of the thread's own: neighbours in out.parts share cache lines
+            std::string part;
+            write_elements(part, *parts[k].array, parts[k].from, parts[k].to, parts[k].flat, style, parts[k].depth);
+            out.parts[k] = std::move(part);
         },
         [](size_t) {});
     return out;
