@@ -82,7 +82,6 @@ int parse_and_run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::ios::sync_with_stdio(false);
     shrt::keep_memory_reserve();
     int status = shrt::exit_usage;
     // Commands report bad inputs themselves; what reaches here is a lack of memory (or of a
@@ -90,6 +89,7 @@ int main(int argc, char** argv) {
     // unwinds; a report on standard output may end short. One line and status 3 instead of
     // an abort.
     try {
+        std::ios::sync_with_stdio(false);  // allocates the streams' buffers
         status = parse_and_run(argc, argv);
     } catch (const std::bad_alloc&) {
         shrt::print_error("", shrt::kOutOfMemory);
