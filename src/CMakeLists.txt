@@ -91,6 +91,7 @@ add_library(shrt_report STATIC
   ops/bake_transforms.cpp
   ops/apply_root.cpp
   ops/inspect_nodes.cpp
+  ops/node_outline.cpp
   ops/inspect_obj.cpp
   ops/lint_checks.cpp
   ops/lint_obj.cpp

@@ -52,6 +52,7 @@ shrt_unit_test(test_gltf
   unit/document_test.cpp
   unit/glb_test.cpp
   unit/held_buffer_test.cpp
+  unit/inspect_gltf_test.cpp
   unit/inspect_obj_test.cpp
   unit/inspect_output_test.cpp
   unit/lint_test.cpp

@@ -11,7 +11,6 @@
 #include "cli/input_options.hpp"
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
-#include "gltf/load_node_table.hpp"
 #include "io/memory_reserve.hpp"
 #include "report/inspect_output.hpp"
 
@@ -56,12 +55,11 @@ Inspected inspect_one(const std::string& path, const InspectArgs& args, const In
         out.errors = file.obj->errors;
         return out;
     }
-    std::optional<LoadedNodes> doc;
-    if (source) doc = load_node_table(*source, path, resolve_input(args.input), error, ScanOptions{job_count(args.jobs)});
-    if (doc) {
-        file.format = std::string(container_name(doc->format));
-        file.result = inspect_nodes(std::move(doc->table), options, error);
-    }
+    std::optional<ContainerFormat> format;
+    if (source)
+        file.result =
+            inspect_gltf(source, path, resolve_input(args.input), ScanOptions{job_count(args.jobs)}, options, format, error);
+    if (format) file.format = std::string(container_name(*format));
     if (!file.result) {
         file.error = error;
         out.errors.push_back(error);

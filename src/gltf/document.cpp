@@ -108,16 +108,20 @@ bool parse_gltf_json(std::string_view text, nlohmann::ordered_json& out, std::st
     return parse_json(without_bom(text), out, error) && check_asset_version(asset_version_of(out), error);
 }
 
-bool read_json_text(const ByteSource& source, std::string_view name, const LoadOptions& options,
-                    ContainerFormat& format, std::optional<ByteRange>& bin, std::string& text, std::string& error) {
+namespace {
+
+// read_json_text with `fetch(offset, length)` giving the bytes as `text`.
+template <class Fetch>
+bool json_text(const ByteSource& source, std::string_view name, const LoadOptions& options, ContainerFormat& format,
+               std::optional<ByteRange>& bin, std::string_view& text, std::string& error, Fetch&& fetch) {
     format = options.format.value_or(looks_like_glb(source) ? ContainerFormat::glb : ContainerFormat::gltf);
     if (format == ContainerFormat::glb) {
         std::optional<GlbLayout> layout = read_glb_layout(source, error);
         if (!layout) return false;
         bin = layout->bin;
-        return source.read(layout->json.offset, layout->json.length, text, error);
+        return fetch(layout->json.offset, layout->json.length);
     }
-    if (!source.read(0, source.size(), text, error)) return false;
+    if (!fetch(0, source.size())) return false;
     if (!options.format && !starts_like_json_object(text)) {
         if (refuse_utf16(text, error)) return false;
         // A file named .glb is held to the container, so its message says what is wrong with it.
@@ -126,6 +130,32 @@ bool read_json_text(const ByteSource& source, std::string_view name, const LoadO
         return false;
     }
     return true;
+}
+
+}  // namespace
+
+bool read_json_text(const ByteSource& source, std::string_view name, const LoadOptions& options,
+                    ContainerFormat& format, std::optional<ByteRange>& bin, std::string& text, std::string& error) {
+    std::string_view view;
+    return json_text(source, name, options, format, bin, view, error, [&](uint64_t offset, uint64_t length) {
+        if (!source.read(offset, length, text, error)) return false;
+        view = text;
+        return true;
+    });
+}
+
+bool view_json_text(const ByteSource& source, std::string_view name, const LoadOptions& options,
+                    ContainerFormat& format, std::optional<ByteRange>& bin, std::string& held, std::string_view& text,
+                    std::string& error) {
+    return json_text(source, name, options, format, bin, text, error, [&](uint64_t offset, uint64_t length) {
+        if (std::optional<std::string_view> bytes = source.view(offset, length)) {
+            text = *bytes;
+            return true;
+        }
+        if (!source.read(offset, length, held, error)) return false;
+        text = held;
+        return true;
+    });
 }
 
 bool starts_like_json_object(std::string_view text) {

@@ -34,19 +34,16 @@ void check_scene_roots(const NodeTable& table, NodeGraph& g) {
     }
 }
 
-}  // namespace
-
-NodeGraph build_node_graph(const nlohmann::ordered_json& doc) { return build_node_graph(node_table_from_json(doc)); }
-
-NodeGraph build_node_graph(const NodeTable& table) {
-    const size_t n = table.nodes.size();
+// `node(i)` gives node i's NodeRecord or NodeLinks (is_object, children).
+template <class Node>
+NodeGraph graph_of(size_t n, Node&& node_at, const NodeTable& table) {
     NodeGraph g;
     g.parent.assign(n, -1);
     g.in_cycle.assign(n, false);
     // Children as a flat list per parent (first_child/next_sibling): no vector per node.
     std::vector<int> first_child(n, -1), last_child(n, -1), next_sibling(n, -1);
     for (size_t i = 0; i < n; ++i) {
-        const NodeRecord& node = table.nodes[i];
+        const auto& node = node_at(i);
         // Built only for a message: most nodes never need it.
         auto where = [i] { return "nodes[" + std::to_string(i) + "]"; };
         if (!node.is_object) {
@@ -106,6 +103,18 @@ NodeGraph build_node_graph(const NodeTable& table) {
     }
     check_scene_roots(table, g);
     return g;
+}
+
+}  // namespace
+
+NodeGraph build_node_graph(const nlohmann::ordered_json& doc) { return build_node_graph(node_table_from_json(doc)); }
+
+NodeGraph build_node_graph(const NodeTable& table) {
+    return graph_of(table.nodes.size(), [&](size_t i) -> const NodeRecord& { return table.nodes[i]; }, table);
+}
+
+NodeGraph build_node_graph(const std::vector<NodeLinks>& nodes, const NodeTable& table) {
+    return graph_of(nodes.size(), [&](size_t i) -> const NodeLinks& { return nodes[i]; }, table);
 }
 
 }  // namespace shrt

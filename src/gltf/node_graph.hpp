@@ -21,6 +21,15 @@ struct NodeGraph {
 // Reads nodes[].children (index checks included) and checks that scenes list roots;
 // never loops, whatever the input.
 NodeGraph build_node_graph(const NodeTable& table);
+
+// What the graph reads of a node.
+struct NodeLinks {
+    bool is_object = false;
+    IndexList children;  // a range of the table's items
+};
+// The same from each node's links, for a table that does not keep its nodes' records: the
+// scenes and the lists' entries are `table`'s, its `nodes` are not read.
+NodeGraph build_node_graph(const std::vector<NodeLinks>& nodes, const NodeTable& table);
 NodeGraph build_node_graph(const nlohmann::ordered_json& doc);
 
 // Number of nodes: the size of `nodes`, 0 if absent.

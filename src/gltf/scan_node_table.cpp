@@ -28,18 +28,17 @@ public:
         : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()), spans_(spans), options_(options) {}
 
     // The second thread's part: the nodes array from `from`, an element's first byte, to
-    // its end. Fails (Defer) once `abandon` is set, checked at every container's element,
-    // and when its tables outgrow the room reserved for them: a start that was inside a
-    // string of "{},{},..." would otherwise turn each 3 bytes into a 352-byte record until
-    // the first thread got past it.
-    const char* rest_of_nodes(const char* from, NodeTable& table, const std::atomic<bool>& abandon) {
+    // its end; `count` the nodes read. Fails (Defer) once `abandon` is set, checked at
+    // every container's element, and past `max_nodes` or the room reserved for its
+    // tables: a start that was inside a string of "{},{},..." would otherwise turn each 3
+    // bytes into a 352-byte record until the first thread got past it.
+    const char* rest_of_nodes(const char* from, NodeTable& table, const std::atomic<bool>& abandon, size_t max_nodes,
+                              size_t& count) {
         p_ = from;
         abandon_ = &abandon;
-        const size_t nodes = table.nodes.capacity(), items = table.items.capacity(),
-                     members = spans_ ? spans_->members.capacity() : 0;
-        for (;;) {
-            if (table.nodes.size() == nodes || table.items.size() > items ||
-                (spans_ && spans_->members.size() > members))
+        const size_t items = table.items.capacity(), members = spans_ ? spans_->members.capacity() : 0;
+        for (count = 0;; ++count) {
+            if (count == max_nodes || table.items.size() > items || (spans_ && spans_->members.size() > members))
                 throw Defer{};
             node(table);
             space();
@@ -72,6 +71,18 @@ public:
         if (spans_) check_plain(spans_->top_level, 0);
         out.nodes_aside = nodes_aside_;
         return out;
+    }
+
+    // The text is one element of "nodes", read into `out` but for its children.
+    void single_node(NodeRecord& out) {
+        read_children_ = false;
+        NodeTable unused;
+        out = NodeRecord{};
+        space();
+        element(out, [](NodeRecord& r) { r.is_object = true; },
+                [&](NodeRecord& r, std::string_view key) { node_member(r, key, unused); }, false);
+        space();
+        if (p_ != end_) throw Defer{};
     }
 
 private:
@@ -182,13 +193,12 @@ private:
     void elements(std::vector<T>& out, Opened&& opened, Member&& member) {
         out.clear();
         if (peek() != '[') return skip(1);
-        array([&](size_t) { element(out, opened, member, false); });
+        array([&](size_t) { element(out.emplace_back(), opened, member, false); });
     }
-    // One element of such an array. `record`: its span and its members' go to spans_
-    // (nodes, members).
+    // One element of such an array, into `t`. `record`: its span and its members' go to
+    // spans_ (nodes, members).
     template <class T, class Opened, class Member>
-    void element(std::vector<T>& out, Opened&& opened, Member&& member, bool record) {
-        T& t = out.emplace_back();
+    void element(T& t, Opened&& opened, Member&& member, bool record) {
         const char* start = p_;
         if (peek() != '{') {
             skip(2);
@@ -230,6 +240,7 @@ private:
             spans_->members.clear();
         }
         table.nodes.clear();
+        if (visitor()) visitor()->restart();
         if (peek() != '[') return skip(1);
         const Sample sample{p_, table.items.size()};
         std::unique_ptr<Aside> aside;
@@ -242,12 +253,17 @@ private:
               });
     }
 
-    // One element of "nodes".
+    // One element of "nodes": into the table, or to the visitor.
     void node(NodeTable& table) {
-        element(
-            table.nodes, [](NodeRecord& r) { r.is_object = true; },
-            [&](NodeRecord& r, std::string_view key) { node_member(r, key, table); }, spans_ != nullptr);
+        auto opened = [](NodeRecord& r) { r.is_object = true; };
+        auto member = [&](NodeRecord& r, std::string_view key) { node_member(r, key, table); };
+        if (!visitor()) return element(table.nodes.emplace_back(), opened, member, spans_ != nullptr);
+        visited_ = NodeRecord{};
+        const char* start = p_;
+        element(visited_, opened, member, false);
+        visitor()->visit(visited_, {offset(start), offset(p_)});
     }
+    NodeVisitor* visitor() const { return options_.visitor; }
 
     void node_member(NodeRecord& r, std::string_view key, NodeTable& table) {
         if (key == "name") {
@@ -256,6 +272,7 @@ private:
             else
                 r.name.reset(), skip(3);
         } else if (key == "children") {
+            if (!read_children_) return skip(3);
             r.children = indices(table);
         } else if (key == "matrix") {
             numbers(r.matrix);
@@ -312,12 +329,13 @@ private:
     // Nodes with names and transforms take 2.5 to 5 times their text.
     static constexpr size_t kMaxTableRatio = 8;
 
-    // Room in `table` (and `spans`) for `n` more nodes of `node`'s size, if it can be had.
-    // Grown by doubling instead, a table of 100,000 nodes touched some 90 MB of fresh pages
-    // for 35 MB of records; what is reserved but not used is never touched.
-    static void reserve_for(NodeTable& table, NodeSpans* spans, const NodeSize& node, size_t n) {
+    // Room in `table` (its records unless a visitor takes them, and `spans`) for `n` more
+    // nodes of `node`'s size, if it can be had. Grown by doubling instead, a table of
+    // 100,000 nodes touched some 90 MB of fresh pages for 35 MB of records; what is
+    // reserved but not used is never touched.
+    static void reserve_for(NodeTable& table, bool records, NodeSpans* spans, const NodeSize& node, size_t n) {
         try {
-            table.nodes.reserve(table.nodes.size() + n);
+            if (records) table.nodes.reserve(table.nodes.size() + n);
             table.items.reserve(table.items.size() + n * node.items);
             if (!spans) return;
             spans->nodes.reserve(spans->nodes.size() + n);
@@ -556,6 +574,8 @@ private:
     ScanOptions options_;
     const std::atomic<bool>* abandon_ = nullptr;  // the second thread's stop
     size_t nodes_aside_ = 0;
+    bool read_children_ = true;
+    NodeRecord visited_;       // the node being read for the visitor
     std::string key_, value_;  // decoded strings with escapes
 };
 
@@ -565,8 +585,10 @@ struct Aside {
     const char* end = nullptr;   // past the array's `]`, once read
     bool ok = false;
     std::atomic<bool> abandon{false};
+    size_t max_nodes = 0, count = 0;  // it may read, and it read
     NodeTable table;
     NodeSpans spans;
+    std::unique_ptr<NodeVisitor> visitor;  // the part of the scan's visitor, if it has one
     std::thread thread;
 
     ~Aside() {
@@ -602,17 +624,23 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& samp
     // fresh pages were taken for the rest of the work. Its room is all it may take
     // (rest_of_nodes).
     const NodeSize node = sampled_node(table, sample);
-    reserve_for(table, spans_, node, nodes_in(node, spans_, static_cast<size_t>(end_ - p_)));
-    reserve_for(aside->table, spans_ ? &aside->spans : nullptr, node,
-                nodes_in(node, spans_, static_cast<size_t>(end_ - from)));
+    const bool records = !visitor();
+    aside->max_nodes = nodes_in(node, spans_, static_cast<size_t>(end_ - from));
+    reserve_for(table, records, spans_, node, nodes_in(node, spans_, static_cast<size_t>(end_ - p_)));
+    reserve_for(aside->table, records, spans_ ? &aside->spans : nullptr, node, aside->max_nodes);
+    ScanOptions options;
+    if (visitor()) {
+        aside->visitor = visitor()->part();
+        options.visitor = aside->visitor.get();
+    }
     Aside* a = aside.get();
     const std::string_view text(begin_, static_cast<size_t>(end_ - begin_));
     NodeSpans* spans = spans_ ? &a->spans : nullptr;
     try {
-        a->thread = std::thread([a, text, spans] {
+        a->thread = std::thread([a, text, spans, options] {
             try {
-                Scanner scanner(text, spans);
-                a->end = scanner.rest_of_nodes(a->from, a->table, a->abandon);
+                Scanner scanner(text, spans, options);
+                a->end = scanner.rest_of_nodes(a->from, a->table, a->abandon, a->max_nodes, a->count);
                 a->ok = true;
             } catch (...) {  // Defer, or out of memory: this thread's scan goes on alone
                 a->ok = false;
@@ -635,6 +663,7 @@ bool Scanner::joined_aside(std::unique_ptr<Aside>& aside, NodeTable& table) {
     }
     const auto items = static_cast<uint32_t>(table.items.size());
     table.items.insert(table.items.end(), aside->table.items.begin(), aside->table.items.end());
+    if (visitor()) visitor()->append(*aside->visitor, items);
     table.nodes.reserve(table.nodes.size() + aside->table.nodes.size());
     for (NodeRecord& r : aside->table.nodes) {
         if (r.children.shape == IndexList::Shape::items) {
@@ -651,7 +680,7 @@ bool Scanner::joined_aside(std::unique_ptr<Aside>& aside, NodeTable& table) {
         for (size_t i = 1; i < s.first_member.size(); ++i) spans_->first_member.push_back(members + s.first_member[i]);
         spans_->plain = spans_->plain && s.plain;
     }
-    nodes_aside_ = aside->table.nodes.size();
+    nodes_aside_ = aside->count;
     p_ = aside->end;
     aside.reset();
     return true;
@@ -667,11 +696,22 @@ std::optional<ScannedNodes> scan_node_table(std::string_view text, const ScanOpt
     }
 }
 
+bool scan_node(std::string_view element, NodeRecord& out) {
+    try {
+        Scanner(element, nullptr).single_node(out);
+        return true;
+    } catch (const Defer&) {
+        return false;
+    }
+}
+
 std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans, const ScanOptions& options) {
     spans = NodeSpans{};
     spans.first_member.assign(1, 0);
+    ScanOptions recorded = options;
+    recorded.visitor = nullptr;  // spans are of a table's records
     try {
-        return Scanner(text, &spans, options).document();
+        return Scanner(text, &spans, recorded).document();
     } catch (const Defer&) {
         return std::nullopt;
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -19,18 +20,37 @@ struct ScannedNodes {
     size_t nodes_aside = 0;  // of the nodes, how many a second thread read
 };
 
+// Where things are in the text scanned, as byte offsets, for rewriting nodes in place.
+struct TextSpan {
+    size_t begin = 0, end = 0;
+    friend bool operator==(const TextSpan&, const TextSpan&) = default;
+};
+
+// Takes each element of "nodes" as the scan reads it, for a reader that keeps less than a
+// table of records (inspect keeps where each node is, and reads it again as it writes it).
+// With one, the table's `nodes` stay empty; its scenes and items are kept.
+class NodeVisitor {
+public:
+    virtual ~NodeVisitor() = default;
+    // The next element: its record (children a range of the table's items), and where it
+    // is in the text.
+    virtual void visit(const NodeRecord& record, TextSpan text) = 0;
+    // The array begins again: "nodes" is repeated, and the last is the one read.
+    virtual void restart() = 0;
+    // A visitor for the part of the array a second thread reads, empty, and the appending
+    // of that part's nodes after these once it is read, their children's ranges moved by
+    // `items` entries.
+    virtual std::unique_ptr<NodeVisitor> part() const = 0;
+    virtual void append(NodeVisitor& part, uint32_t items) = 0;
+};
+
 struct ScanOptions {
     // Threads the scan may use (a command's -j): two or more read a nodes array on two,
     // when the text from its start on is at least `split_at_least` bytes (the thread costs
     // what some 50 KB of scanning does).
     unsigned threads = 1;
     size_t split_at_least = size_t{1} << 20;
-};
-
-// Where things are in the text scanned, as byte offsets, for rewriting nodes in place.
-struct TextSpan {
-    size_t begin = 0, end = 0;
-    friend bool operator==(const TextSpan&, const TextSpan&) = default;
+    NodeVisitor* visitor = nullptr;  // not with NodeSpans
 };
 struct MemberSpan {
     std::string_view key;  // a view of the text
@@ -65,6 +85,11 @@ std::optional<ScannedNodes> scan_node_table(std::string_view text, const ScanOpt
 
 // The same, recording where the document's members, the nodes and their members are.
 std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans, const ScanOptions& options = {});
+
+// One element of "nodes" (`element`, the text of its span) read again as scan_node_table
+// read it, into `out`, but for its children (absent here). False if it is not one the
+// scan would have read.
+bool scan_node(std::string_view element, NodeRecord& out);
 
 // The document's members named in `keys`, parsed from the text scanned into `out` (an
 // object), for what needs a few of them as a tree (saving needs buffers, bufferViews and

@@ -48,42 +48,50 @@ void NodeSummary::add(const NodeSummary& o) {
     nodes += o.nodes, with_matrix += o.with_matrix, with_shear += o.with_shear, mirrored += o.mirrored;
 }
 
-InspectResult::InspectResult(NodeTable table, const InspectOptions& opt)
-    : table_(std::move(table)), convention_(opt.convention), graph_(build_node_graph(table_)) {
-    const size_t n = table_.nodes.size();
-    for (std::string& p : graph_.problems) errors.push_back("node-graph: " + p);
-    std::vector<std::optional<mat4>> local(opt.world ? n : 0);
-    std::vector<bool> readable(n, false), both(n, false);
+InspectResult::InspectResult(NodeTable table, const InspectOptions& opt) : convention_(opt.convention) {
+    NodeOutline outline(opt.world);
+    for (const NodeRecord& r : table.nodes) outline.visit(r, {});
+    check(table, outline, opt);
+    records_ = std::move(table.nodes);
+}
+
+InspectResult::InspectResult(LoadedNodes loaded, NodeOutline outline, const InspectOptions& opt)
+    : convention_(opt.convention), text_(loaded.text), text_owner_(std::move(loaded.text_owner)) {
+    check(loaded.table, outline, opt);
+    spans_ = std::move(outline.spans);
+}
+
+void InspectResult::check(const NodeTable& table, NodeOutline& outline, const InspectOptions& opt) {
+    const size_t n = outline.size();
+    NodeGraph graph = build_node_graph(outline.links, table);
+    for (std::string& p : graph.problems) errors.push_back("node-graph: " + p);
+    for (auto& [i, why] : outline.errors) errors.push_back("nodes[" + std::to_string(i) + "]." + why);
+    if (opt.world) world_ = world_matrices(graph, outline.local);
+    std::vector<bool> members = opt.scene ? scene_members(table, *opt.scene, graph) : std::vector<bool>(n, true);
     for (size_t i = 0; i < n; ++i) {
-        const NodeRecord& node = table_.nodes[i];
-        if (!node.is_object) continue;
-        std::string why;
-        std::optional<NodeTransform> t = read_node_transform(node, why);
-        if (!t) {
-            errors.push_back("nodes[" + std::to_string(i) + "]." + why);
-            continue;
-        }
-        readable[i] = true;
-        both[i] = t->has_matrix && t->has_trs;
-        if (opt.world) local[i] = t->matrix;
-    }
-    if (opt.world) world_ = world_matrices(graph_, local);
-    std::vector<bool> members = opt.scene ? scene_members(table_, *opt.scene, graph_) : std::vector<bool>(n, true);
-    for (size_t i = 0; i < n; ++i) {
-        if (!members[i] || !readable[i]) continue;
+        const NodeOutline::Transform t = outline.transform[i];
+        if (!members[i] || t == NodeOutline::Transform::none || t == NodeOutline::Transform::unreadable) continue;
         reported_.push_back(static_cast<int>(i));
-        if (both[i]) matrix_and_trs.push_back(static_cast<int>(i));
+        if (t == NodeOutline::Transform::matrix_and_trs) matrix_and_trs.push_back(static_cast<int>(i));
     }
+    parent_ = std::move(graph.parent);
+}
+
+const NodeRecord& InspectResult::record(int i, NodeRecord& scratch) const {
+    if (!records_.empty()) return records_[i];
+    const TextSpan& at = spans_[i];
+    if (!scan_node(text_.substr(at.begin, at.end - at.begin), scratch)) scratch = NodeRecord{};  // read before: never
+    return scratch;
 }
 
 void InspectResult::entry(size_t k, NodeEntry& e) const {
     const int i = reported_[k];
-    const NodeRecord& node = table_.nodes[i];
+    const NodeRecord& node = record(i, e.record);
     std::string unused;
     const NodeTransform t = *read_node_transform(node, unused);  // read before, without error
     e.index = i;
     e.name = node.name ? std::optional<std::string_view>(*node.name) : std::nullopt;
-    e.parent = graph_.parent[i];
+    e.parent = parent_[i];
     e.source = t.source;
     e.matrix_and_trs = t.has_matrix && t.has_trs;
     if (t.source == TransformSource::trs)
@@ -94,16 +102,36 @@ void InspectResult::entry(size_t k, NodeEntry& e) const {
     if (e.has_world) report_transform(*world_[i], convention_, e.world);
 }
 
+namespace {
+
+// The message for a --scene the table does not have.
+bool has_scene(const NodeTable& table, const InspectOptions& opt, std::string& error) {
+    if (!opt.scene) return true;
+    const size_t scenes = table.scenes.size();
+    if (*opt.scene >= 0 && static_cast<size_t>(*opt.scene) < scenes) return true;
+    error = "--scene " + std::to_string(*opt.scene) + ": the file has " + std::to_string(scenes) + " scene" +
+            (scenes == 1 ? "" : "s");
+    return false;
+}
+
+}  // namespace
+
 std::optional<InspectResult> inspect_nodes(NodeTable table, const InspectOptions& opt, std::string& error) {
-    if (opt.scene) {
-        size_t scenes = table.scenes.size();
-        if (*opt.scene < 0 || static_cast<size_t>(*opt.scene) >= scenes) {
-            error = "--scene " + std::to_string(*opt.scene) + ": the file has " + std::to_string(scenes) + " scene" +
-                    (scenes == 1 ? "" : "s");
-            return std::nullopt;
-        }
-    }
+    if (!has_scene(table, opt, error)) return std::nullopt;
     return InspectResult(std::move(table), opt);
+}
+
+std::optional<InspectResult> inspect_gltf(const std::shared_ptr<const ByteSource>& source, std::string_view name,
+                                          const LoadOptions& load, ScanOptions scan, const InspectOptions& options,
+                                          std::optional<ContainerFormat>& format, std::string& error) {
+    NodeOutline outline(options.world);
+    scan.visitor = &outline;
+    std::optional<LoadedNodes> loaded = load_node_table(source, name, load, error, scan);
+    if (!loaded) return std::nullopt;
+    format = loaded->format;
+    if (!loaded->visited) return inspect_nodes(std::move(loaded->table), options, error);
+    if (!has_scene(loaded->table, options, error)) return std::nullopt;
+    return InspectResult(std::move(*loaded), std::move(outline), options);
 }
 
 }  // namespace shrt

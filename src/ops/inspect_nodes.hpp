@@ -6,22 +6,28 @@
 #include <string_view>
 #include <vector>
 
-#include "gltf/node_graph.hpp"
+#include "gltf/load_node_table.hpp"
 #include "gltf/node_table.hpp"
 #include "gltf/node_transform.hpp"
+#include "ops/node_outline.hpp"
 #include "report/transform_report.hpp"
 
 namespace shrt {
 
 struct NodeEntry {
+    NodeEntry() = default;
+    NodeEntry(const NodeEntry&) = delete;  // `name` may view `record`
+    NodeEntry& operator=(const NodeEntry&) = delete;
+
     int index = 0;
-    std::optional<std::string_view> name;  // into the result's table
+    std::optional<std::string_view> name;  // into the result's table, or `record`
     int parent = -1;
     TransformSource source = TransformSource::none;
     bool matrix_and_trs = false;
     TransformReport local;
     bool has_world = false;  // with --world, for nodes not in a cycle
     TransformReport world;
+    NodeRecord record;  // the node as read again from the text, when the result has no records
 };
 
 struct NodeSummary {
@@ -37,10 +43,14 @@ struct InspectOptions {
 };
 
 // The nodes to report, checked. Entries are made as they are written, not kept: a report
-// of 100,000 nodes holds no decomposition per node.
+// of 100,000 nodes holds no decomposition per node, and, made from a scan's outline, no
+// record either (each node is read again from the text as it is written).
 class InspectResult {
 public:
     InspectResult(NodeTable table, const InspectOptions& options);
+    // From what `outline` saw of the text's nodes: `loaded` keeps the text, its table the
+    // scenes and the children's entries.
+    InspectResult(LoadedNodes loaded, NodeOutline outline, const InspectOptions& options);
 
     std::vector<std::string> errors;  // node-graph problems and bad members, with JSON paths
     std::vector<int> matrix_and_trs;  // reported nodes with matrix and TRS, for a warning each
@@ -51,14 +61,27 @@ public:
     void entry(size_t k, NodeEntry& out) const;
 
 private:
-    NodeTable table_;
+    void check(const NodeTable& table, NodeOutline& outline, const InspectOptions& options);
+    const NodeRecord& record(int i, NodeRecord& scratch) const;
+
     Convention convention_;
-    NodeGraph graph_;
+    std::vector<NodeRecord> records_;  // when made from a table; else read from the text:
+    std::string_view text_;
+    std::shared_ptr<const void> text_owner_;
+    std::vector<TextSpan> spans_;
+    std::vector<int> parent_;
     std::vector<int> reported_;
     std::vector<std::optional<mat4>> world_;  // with --world
 };
 
 // Fails (nullopt, `error`) only for a --scene that does not exist.
 std::optional<InspectResult> inspect_nodes(NodeTable table, const InspectOptions& options, std::string& error);
+
+// A glTF file's nodes for inspect, scanned as `scan` says (its visitor is the outline's)
+// and kept as an outline; nullopt with `error` for a file that cannot be loaded or a
+// --scene it lacks. `format` is set once the container is read.
+std::optional<InspectResult> inspect_gltf(const std::shared_ptr<const ByteSource>& source, std::string_view name,
+                                          const LoadOptions& load, ScanOptions scan, const InspectOptions& options,
+                                          std::optional<ContainerFormat>& format, std::string& error);
 
 }  // namespace shrt

@@ -45,7 +45,7 @@ json resolved(const NodeTable& t) {
 // "table: ..." or "error: ..." from either loader.
 std::string through_node_table(const std::string& text) {
     std::string error;
-    std::optional<LoadedNodes> n = load_node_table(*memory_source(text), "mem", LoadOptions{}, error);
+    std::optional<LoadedNodes> n = load_node_table(memory_source(text), "mem", LoadOptions{}, error);
     return n ? "table: " + resolved(n->table).dump() : "error: " + error;
 }
 std::string through_document(const std::string& text) {
@@ -388,6 +388,105 @@ TEST(ScanNodeTable, SplitsOnlyWhenAskedAndLargeEnough) {
     EXPECT_EQ(aside, 0u);
     scan_said(text, ScanOptions{2, text.size()}, &aside);
     EXPECT_EQ(aside, 0u);
+}
+
+// A visitor that keeps every record it is given, and where it was.
+struct Recorder final : NodeVisitor {
+    std::vector<NodeRecord> records;
+    std::vector<TextSpan> spans;
+    void visit(const NodeRecord& record, TextSpan text) override {
+        records.push_back(record);
+        spans.push_back(text);
+    }
+    void restart() override { records.clear(), spans.clear(); }
+    std::unique_ptr<NodeVisitor> part() const override { return std::make_unique<Recorder>(); }
+    void append(NodeVisitor& visitor, uint32_t items) override {
+        auto& part = static_cast<Recorder&>(visitor);
+        for (NodeRecord& r : part.records) {
+            if (r.children.shape == IndexList::Shape::items) r.children.begin += items, r.children.end += items;
+            records.push_back(r);
+        }
+        spans.insert(spans.end(), part.spans.begin(), part.spans.end());
+    }
+};
+
+// What a scan with a visitor said: the table it kept (no records) with the visitor's
+// records put in, and the spans, as scan_said has them; each span read again by
+// scan_node must give its record but for the children.
+std::string visited_said(const std::string& text, ScanOptions options, size_t* aside = nullptr) {
+    Recorder recorder;
+    options.visitor = &recorder;
+    std::optional<ScannedNodes> s = scan_node_table(text, options);
+    if (!s) return "deferred";
+    if (aside) *aside = s->nodes_aside;
+    EXPECT_TRUE(s->table.nodes.empty());
+    for (size_t i = 0; i < recorder.spans.size(); ++i) {
+        NodeRecord again, expected = recorder.records[i];
+        const TextSpan at = recorder.spans[i];
+        EXPECT_TRUE(scan_node(std::string_view(text).substr(at.begin, at.end - at.begin), again));
+        expected.children = IndexList{};
+        EXPECT_EQ(again, expected) << "node " << i << " of " << text;
+    }
+    s->table.nodes = recorder.records;
+    json nodes = json::array();
+    for (TextSpan t : recorder.spans) nodes.push_back({t.begin, t.end});
+    return json{resolved(s->table), s->asset.is_object, s->asset.version ? *s->asset.version : "-", nodes}.dump();
+}
+// The same parts of scan_said's text.
+std::string recorded_said(const std::string& text, const ScanOptions& options) {
+    const std::string said = scan_said(text, options);
+    if (said == "deferred") return said;
+    const json j = json::parse(said);
+    return json{j[0], j[1], j[2], j[4]}.dump();
+}
+
+// A visitor is given what the table would hold, in order, with each element's span, on
+// one thread or two: the same records, the same deferrals, and every node read again
+// from its span alone as it was read in the whole.
+TEST(ScanNodeTable, AVisitorIsGivenWhatTheTableWouldHold) {
+    for (const std::string& text : kScanned) {
+        const std::string t(without_bom(text));
+        EXPECT_EQ(visited_said(t, ScanOptions{1}), recorded_said(t, ScanOptions{1})) << text;
+    }
+    for (const std::string& text : kDeferred) EXPECT_EQ(visited_said(text, ScanOptions{1}), "deferred") << text;
+    const ScanOptions one{1}, two{2, 0};
+    size_t split = 0;
+    for (uint64_t seed = 1; seed <= 300; ++seed) {
+        std::string text = many_nodes(seed);
+        if (seed % 4 == 0) text[text.size() / 2 + seed * 7919 % (text.size() / 2)] = "\"[]{},:-.e\\x"[seed % 12];
+        size_t aside = 0;
+        const std::string alone = recorded_said(text, one);
+        ASSERT_EQ(visited_said(text, one), alone) << "seed " << seed;
+        ASSERT_EQ(visited_said(text, two, &aside), alone) << "seed " << seed;
+        split += aside > 0;
+    }
+    EXPECT_GT(split, 100u);
+}
+
+// A text the scan leaves to the parser after its visitor saw some nodes: the visitor is
+// restarted (it holds none), and the table has the records.
+TEST(ScanNodeTable, ALoadTheParserFinishesLeavesTheVisitorEmpty) {
+    const std::string text = "{" + kAsset + R"(, "nodes": [{"name": "a"}, {"children": [1.5]}, {}]})";
+    Recorder recorder;
+    ScanOptions options;
+    options.visitor = &recorder;
+    std::string error;
+    std::optional<LoadedNodes> n = load_node_table(memory_source(text), "mem", LoadOptions{}, error, options);
+    ASSERT_TRUE(n) << error;
+    EXPECT_FALSE(n->visited);
+    EXPECT_EQ(n->table.nodes.size(), 3u);
+    EXPECT_TRUE(recorder.records.empty());
+
+    const std::string scanned = "{" + kAsset + R"(, "nodes": [{"name": "a"}, {"children": [0]}]})";
+    n = load_node_table(memory_source(scanned), "mem", LoadOptions{}, error, options);
+    ASSERT_TRUE(n) << error;
+    EXPECT_TRUE(n->visited);
+    EXPECT_TRUE(n->table.nodes.empty());
+    ASSERT_EQ(recorder.records.size(), 2u);
+    // The source is gone: text_owner keeps its bytes (AddressSanitizer would see them freed).
+    ASSERT_TRUE(n->text_owner);
+    EXPECT_EQ(n->text.substr(recorder.spans[1].begin, recorder.spans[1].end - recorder.spans[1].begin),
+              R"({"children": [0]})");
 }
 
 }  // namespace

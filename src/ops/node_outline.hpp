@@ -1,0 +1,43 @@
+// What inspect keeps of each node while the file is scanned, in place of its record: its
+// links for the graph, where it is in the text (to read it again as it is written),
+// whether its transform members can be read, and its local matrix for --world. Some 33
+// bytes a node (169 with --world), where a record is 352: inspect of 100,000 nodes then
+// holds little more than the text.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gltf/node_graph.hpp"
+#include "gltf/scan_node_table.hpp"
+#include "math/types.hpp"
+
+namespace shrt {
+
+class NodeOutline final : public NodeVisitor {
+public:
+    enum class Transform : uint8_t { none, unreadable, readable, matrix_and_trs };  // none: not an object
+
+    explicit NodeOutline(bool world) : world_(world) {}
+
+    void visit(const NodeRecord& record, TextSpan text) override;
+    void restart() override;
+    std::unique_ptr<NodeVisitor> part() const override;
+    void append(NodeVisitor& part, uint32_t items) override;
+
+    size_t size() const { return links.size(); }
+
+    std::vector<NodeLinks> links;
+    std::vector<TextSpan> spans;
+    std::vector<Transform> transform;
+    std::vector<std::pair<size_t, std::string>> errors;  // node, what read_node_transform said
+    std::vector<std::optional<mat4>> local;              // with --world, for readable nodes
+
+private:
+    bool world_;
+};
+
+}  // namespace shrt

@@ -1,0 +1,135 @@
+// inspect's nodes kept as an outline of the scanned text (each node read again as it is
+// written) against the same nodes kept as records of a parsed document: the same report,
+// errors and warnings, on one thread or two, with and without --world and --scene.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "io/byte_source.hpp"
+#include "ops/inspect_nodes.hpp"
+#include "report/inspect_output.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// A random document: names (some escaped), matrices, TRS, both, members that cannot be
+// read, nodes that are no objects, children that make cycles or second parents, scenes.
+std::string random_document(uint64_t seed) {
+    uint64_t state = seed;
+    auto next = [&state] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 33; };
+    auto number = [&] {
+        const char* forms[] = {"1", "-0", "0.5", "2", "-2.25E-3", "3.0", "0.6", "0.8", "-1"};
+        return std::string(forms[next() % 9]);
+    };
+    auto numbers = [&](int n) {
+        std::string a = "[";
+        for (int i = 0; i < n; ++i) a += (i ? ", " : "") + number();
+        return a + "]";
+    };
+    auto matrix = [&] {  // affine but now and then: its bottom row (3, 7, 11, 15) 0, 0, 0, 1
+        std::string a = "[";
+        for (int i = 0; i < 16; ++i) a += (i ? ", " : "") + (i % 4 == 3 && next() % 8 ? (i == 15 ? "1" : "0") : number());
+        return a + "]";
+    };
+    const size_t count = 30 + next() % 200;
+    std::string text = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0, 1]}, {"nodes": [2]}], "nodes": [)";
+    for (size_t i = 0; i < count; ++i) {
+        if (i) text += ", ";
+        if (next() % 40 == 0) {
+            text += "[]";
+            continue;
+        }
+        std::vector<std::string> members;
+        if (next() % 4) members.push_back(R"("name": ")" + std::string(next() % 5 ? "n" : "\\u00e9\\\"") +
+                                          std::to_string(i) + "\"");
+        if (next() % 3 == 0 && i + 1 < count) {
+            std::string c = "[" + std::to_string(i + 1 + next() % std::min<size_t>(3, count - i - 1));
+            if (next() % 10 == 0) c += ", " + std::to_string(next() % count);  // a cycle or a second parent
+            members.push_back("\"children\": " + c + "]");
+        }
+        switch (next() % 6) {
+            case 0: members.push_back("\"matrix\": " + matrix()); break;
+            case 1: members.push_back("\"matrix\": " + (next() % 10 ? matrix() : numbers(12))); break;
+            case 2: members.push_back("\"translation\": " + numbers(3) + ", \"scale\": " + numbers(3)); break;
+            case 3: members.push_back("\"rotation\": [0, 0, 0.6, 0.8]"); break;
+            case 4: members.push_back("\"matrix\": " + matrix() + ", \"rotation\": [0, 0.6, 0, 0.8]"); break;
+            default: break;
+        }
+        if (next() % 20 == 0) members.push_back(R"("scale": [1, "x", 1])");
+        std::string o = "{";
+        for (size_t k = 0; k < members.size(); ++k) o += (k ? ", " : "") + members[k];
+        text += o + "}";
+    }
+    return text + "]}";
+}
+
+// Everything inspect says of a result: its errors, warnings and JSON report.
+std::string said(const std::optional<InspectResult>& result, const InspectOptions& options, const std::string& error) {
+    if (!result) return "error: " + error;
+    InspectedFile f;
+    f.file = "t.gltf";
+    f.format = "gltf";
+    f.result = result;
+    OutputBuffer out;
+    const InspectOutput settings{options.convention, options.world, 17, InspectFormat::json};
+    InspectReport report(settings, out);
+    report.begin();
+    report.add(f);
+    report.finish();
+    return json{result->errors, result->matrix_and_trs}.dump() + out.text();
+}
+
+TEST(InspectGltf, AnOutlineOfTheTextSaysWhatRecordsSay) {
+    size_t visited = 0, with_errors = 0;
+    for (uint64_t seed = 1; seed <= 120; ++seed) {
+        const std::string text = random_document(seed);
+        const json doc = json::parse(text);
+        for (int variant = 0; variant < 4; ++variant) {
+            InspectOptions options;
+            options.world = variant & 1;
+            if (variant & 2) options.scene = static_cast<int>(seed % 3);  // scene 2 does not exist
+            std::string error, outline_error;
+            const std::string expected = said(inspect_nodes(node_table_from_json(doc), options, error), options, error);
+            for (const ScanOptions& scan : {ScanOptions{1}, ScanOptions{2, 0}}) {
+                std::optional<ContainerFormat> format;
+                std::optional<InspectResult> r =
+                    inspect_gltf(memory_source(text), "t.gltf", LoadOptions{}, scan, options, format, outline_error);
+                const std::string got = said(r, options, outline_error);
+                if (got != expected) {  // where they part, not two reports of 100 KB
+                    const size_t at = std::mismatch(got.begin(), got.end(), expected.begin(), expected.end()).first - got.begin();
+                    const size_t from = at < 200 ? 0 : at - 200;
+                    FAIL() << "seed " << seed << " variant " << variant << " threads " << scan.threads << ", at " << at
+                           << ":\n" << got.substr(from, 400) << "\n-- expected --\n" << expected.substr(from, 400);
+                }
+                EXPECT_EQ(format, ContainerFormat::gltf);
+                visited += r.has_value();
+                with_errors += r && !r->errors.empty();
+            }
+        }
+    }
+    // The test means something only if most documents were read, many with errors.
+    EXPECT_GT(visited, 600u);
+    EXPECT_GT(with_errors, 300u);
+}
+
+// A text the scanner leaves to the parser (a child index of 1.0) is inspected from the
+// parsed records, with the same report.
+TEST(InspectGltf, ATextLeftToTheParserIsInspectedFromItsRecords) {
+    const std::string text =
+        R"({"asset": {"version": "2.0"}, "nodes": [{"name": "a", "children": [1.0], "matrix": [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1]}, {"name": "b"}]})";
+    InspectOptions options;
+    options.world = true;
+    std::string error;
+    std::optional<ContainerFormat> format;
+    std::optional<InspectResult> r = inspect_gltf(memory_source(text), "t.gltf", LoadOptions{}, {}, options, format, error);
+    ASSERT_TRUE(r) << error;
+    const std::string report = said(r, options, error);
+    EXPECT_EQ(r->errors, std::vector<std::string>{"node-graph: nodes[0].children[0]: 1.0 is not a node index"});
+    EXPECT_NE(report.find(R"("name": "b")"), std::string::npos) << report;
+    EXPECT_NE(report.find(R"("translation": [1, 2, 3])"), std::string::npos) << report;
+}
+
+}  // namespace
+}  // namespace shrt
