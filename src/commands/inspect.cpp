@@ -78,7 +78,7 @@ constexpr size_t kBlock = 1024;  // nodes: about 1 MB of JSON, 300 KB of text
 // made in a string of the thread's own and moved in when done: appending to neighbours in
 // one vector, two threads rewrote the same cache line at every append (18% of the run).
 void write_blocks(size_t count, unsigned threads, OutputBuffer& out,
-                  const std::function<void(size_t, std::string&)>& make) {
+                  const std::function<void(size_t, std::string&)>& make, const std::function<void(size_t)>& written) {
     std::vector<std::string> text(count);
     run_in_order(
         count, threads,
@@ -90,8 +90,14 @@ void write_blocks(size_t count, unsigned threads, OutputBuffer& out,
         [&](size_t b) {
             out.append(text[b]);
             std::string().swap(text[b]);
+            written(b);
         },
         2 * threads);
+}
+
+// The rows of blocks before b + 1 are made: the text they were read from can go.
+void made_through(const InspectedFile& file, size_t b) {
+    file.result->done_before(std::min(file.result->size(), (b + 1) * kBlock));
 }
 
 // --format text: every block's cells first (the columns are as wide as the widest of all),
@@ -102,11 +108,12 @@ void write_text_report(InspectReport& report, const InspectedFile& file, OutputB
     run_in_order(
         blocks.size(), threads,
         [&](size_t b) { blocks[b] = report.text_block(file, b * kBlock, std::min(n, (b + 1) * kBlock)); },
-        [](size_t) {}, 0);
+        [&](size_t b) { made_through(file, b); }, 0);
     if (!report.begin_text(file, blocks)) return;
     auto rows = [&](bool world) {
-        write_blocks(blocks.size(), threads, out,
-                     [&](size_t b, std::string& text) { report.text_rows(blocks[b], world, text); });
+        write_blocks(
+            blocks.size(), threads, out, [&](size_t b, std::string& text) { report.text_rows(blocks[b], world, text); },
+            [](size_t) {});
     };
     rows(false);
     if (!report.world()) return;
@@ -114,17 +121,20 @@ void write_text_report(InspectReport& report, const InspectedFile& file, OutputB
     rows(true);
 }
 
-// A large file's rows are made on several threads, in blocks, and written in order.
+// A large file's rows are made in blocks, on several threads, and written in order; on
+// one thread too, so that the text each block was read from is given back once it is
+// written (and the text table, made whole, was held whole).
 void write_report(InspectReport& report, const InspectedFile& file, OutputBuffer& out, unsigned jobs) {
     const unsigned threads = job_count(jobs);
-    if (threads < 2 || !file.result || file.result->size() < 2 * kBlock) return report.add(file);
+    if (!file.result || file.result->size() < 2 * kBlock) return report.add(file);
     if (report.is_text()) return write_text_report(report, file, out, threads);
     if (!report.has_rows(file)) return report.add(file);
     const size_t n = file.result->size();
     report.begin_rows(file);
-    write_blocks((n + kBlock - 1) / kBlock, threads, out, [&](size_t b, std::string& text) {
-        report.rows(file, b * kBlock, std::min(n, (b + 1) * kBlock), text);
-    });
+    write_blocks(
+        (n + kBlock - 1) / kBlock, threads, out,
+        [&](size_t b, std::string& text) { report.rows(file, b * kBlock, std::min(n, (b + 1) * kBlock), text); },
+        [&](size_t b) { made_through(file, b); });
     report.end_rows(file);
 }
 

@@ -146,10 +146,11 @@ bool read_json_text(const ByteSource& source, std::string_view name, const LoadO
 
 bool view_json_text(const ByteSource& source, std::string_view name, const LoadOptions& options,
                     ContainerFormat& format, std::optional<ByteRange>& bin, std::string& held, std::string_view& text,
-                    std::string& error) {
+                    std::optional<uint64_t>& viewed_at, std::string& error) {
     return json_text(source, name, options, format, bin, text, error, [&](uint64_t offset, uint64_t length) {
         if (std::optional<std::string_view> bytes = source.view(offset, length)) {
             text = *bytes;
+            viewed_at = offset;
             return true;
         }
         if (!source.read(offset, length, held, error)) return false;

@@ -14,15 +14,26 @@
 
 namespace shrt {
 
+// JSON text kept readable: a view of a mapped file, or bytes read from the source.
+struct HeldText {
+    std::string_view text;
+    std::shared_ptr<const void> owner;   // the source, or the bytes read
+    const ByteSource* source = nullptr;  // when the text is a view of it (`owner`), at `offset`
+    uint64_t offset = 0;
+    // Text [begin, end) will not be read for a while: a mapped file gives back its pages.
+    void release(size_t begin, size_t end) const {
+        if (source && begin < end) source->release(offset + begin, end - begin);
+    }
+};
+
 struct LoadedNodes {
     ContainerFormat format = ContainerFormat::gltf;
     NodeTable table;
     // True when the scan's visitor took the nodes, and the table has none: their spans are
-    // of `text`, which `text_owner` (the source, or the bytes read from it) keeps. False
-    // when the text went to the full parser: the visitor saw nothing, the table has them.
+    // of `text`. False when the text went to the full parser: the visitor saw nothing, the
+    // table has them.
     bool visited = false;
-    std::string_view text;
-    std::shared_ptr<const void> text_owner;
+    HeldText text;
 };
 
 std::optional<LoadedNodes> load_node_table(const std::shared_ptr<const ByteSource>& source, std::string_view name,

@@ -35,12 +35,14 @@ public:
     const char* rest_of_nodes(const char* from, NodeTable& table, const std::atomic<bool>& abandon, size_t max_nodes,
                               size_t& count) {
         p_ = from;
+        released_ = from;
         abandon_ = &abandon;
         const size_t items = table.items.capacity(), members = spans_ ? spans_->members.capacity() : 0;
         for (count = 0;; ++count) {
             if (count == max_nodes || table.items.size() > items || (spans_ && spans_->members.size() > members))
                 throw Defer{};
             node(table);
+            done_up_to(kReleaseEvery);
             space();
             if (peek() == ',') {
                 ++p_;
@@ -65,6 +67,7 @@ public:
                 scenes(out.table);
             else
                 skip(1);
+            done_up_to(0);
         });
         space();
         if (p_ != end_) throw Defer{};
@@ -87,6 +90,14 @@ public:
 
 private:
     char peek() const { return p_ < end_ ? *p_ : '\0'; }
+
+    // Tells done_with of the text read since it was last told, once it is `at_least` bytes.
+    void done_up_to(size_t at_least) {
+        if (!options_.done_with || static_cast<size_t>(p_ - released_) < at_least || p_ == released_) return;
+        options_.done_with(offset(released_), offset(p_));
+        released_ = p_;
+    }
+    static constexpr size_t kReleaseEvery = size_t{4} << 20;
     void check_abandon() const {
         if (abandon_ && abandon_->load(std::memory_order_relaxed)) throw Defer{};
     }
@@ -244,13 +255,17 @@ private:
         if (peek() != '[') return skip(1);
         const Sample sample{p_, table.items.size()};
         std::unique_ptr<Aside> aside;
-        array([&](size_t) { node(table); },
-              [&](size_t i) {
-                  if (i == kSampled && options_.threads >= 2 &&
-                      static_cast<size_t>(end_ - sample.start) >= options_.split_at_least)
-                      aside = start_aside(table, sample);
-                  return aside && joined_aside(aside, table);
-              });
+        array(
+            [&](size_t) {
+                node(table);
+                done_up_to(kReleaseEvery);
+            },
+            [&](size_t i) {
+                if (i == kSampled && options_.threads >= 2 &&
+                    static_cast<size_t>(end_ - sample.start) >= options_.split_at_least)
+                    aside = start_aside(table, sample);
+                return aside && joined_aside(aside, table);
+            });
     }
 
     // One element of "nodes": into the table, or to the visitor.
@@ -570,6 +585,7 @@ private:
     const char* begin_;
     const char* p_;
     const char* end_;
+    const char* released_ = begin_;  // done_with has been told of the text before it
     NodeSpans* spans_;  // null: nothing recorded
     ScanOptions options_;
     const std::atomic<bool>* abandon_ = nullptr;  // the second thread's stop
@@ -629,6 +645,7 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& samp
     reserve_for(table, records, spans_, node, nodes_in(node, spans_, static_cast<size_t>(end_ - p_)));
     reserve_for(aside->table, records, spans_ ? &aside->spans : nullptr, node, aside->max_nodes);
     ScanOptions options;
+    options.done_with = options_.done_with;
     if (visitor()) {
         aside->visitor = visitor()->part();
         options.visitor = aside->visitor.get();

@@ -3,6 +3,7 @@
 // translation, rotation and scale, and checks but skips everything else.
 #pragma once
 
+#include <functional>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -51,6 +52,9 @@ struct ScanOptions {
     unsigned threads = 1;
     size_t split_at_least = size_t{1} << 20;
     NodeVisitor* visitor = nullptr;  // not with NodeSpans
+    // Told, now and then, of text [begin, end) that the scan has read and will not read
+    // again (a mapped file's pages can be given back), from either thread.
+    std::function<void(size_t begin, size_t end)> done_with = nullptr;
 };
 struct MemberSpan {
     std::string_view key;  // a view of the text

@@ -30,6 +30,10 @@ public:
         return map_->bytes().substr(static_cast<size_t>(offset), static_cast<size_t>(length));
     }
 
+    void release(uint64_t offset, uint64_t length) const override {
+        if (map_) map_->release(offset, length);
+    }
+
     FileRange file_range(uint64_t offset, uint64_t length) const override {
         if (offset > size_ || length > size_ - offset) return {};
         return {fd_, offset};

@@ -32,6 +32,12 @@ public:
         (void)length;
         return std::nullopt;
     }
+    // Bytes of a view() that will not be read for a while: a mapped file gives back their
+    // pages (io/mapped_file.hpp). The view stays valid.
+    virtual void release(uint64_t offset, uint64_t length) const {
+        (void)offset;
+        (void)length;
+    }
     // Where those bytes lie in an open file that lives as long as the source; fd -1 when
     // they are not in one.
     virtual FileRange file_range(uint64_t offset, uint64_t length) const {

@@ -116,6 +116,14 @@ std::unique_ptr<MappedFile> MappedFile::map(int fd, uint64_t size, const std::st
     return std::unique_ptr<MappedFile>(new MappedFile(static_cast<const char*>(p), size, slot));
 }
 
+void MappedFile::release(uint64_t offset, uint64_t length) const {
+    if (offset > size_ || length > size_ - offset) return;
+    const auto page = static_cast<uint64_t>(::sysconf(_SC_PAGESIZE));
+    const auto base = reinterpret_cast<uintptr_t>(data_);  // page-aligned, as mmap gives it
+    const uint64_t first = (offset + page - 1) / page * page, last = (offset + length) / page * page;
+    if (first < last) ::madvise(reinterpret_cast<void*>(base + first), static_cast<size_t>(last - first), MADV_DONTNEED);
+}
+
 MappedFile::~MappedFile() {
     slots[slot_].start.store(0);
     slots[slot_].end.store(0);

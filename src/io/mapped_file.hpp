@@ -25,6 +25,10 @@ public:
     MappedFile& operator=(const MappedFile&) = delete;
 
     std::string_view bytes() const { return {data_, size_}; }
+    // The whole pages within [offset, offset + length) are dropped from this process's
+    // memory: the page cache keeps them, and a touch maps them again. For what will not
+    // be read for a while, so that a file read through once is not held whole.
+    void release(uint64_t offset, uint64_t length) const;
 
 private:
     MappedFile(const char* data, uint64_t size, int slot) : data_(data), size_(size), slot_(slot) {}

@@ -9,6 +9,8 @@
 namespace shrt {
 namespace {
 
+constexpr size_t kReleaseAtLeast = size_t{1} << 20;  // bytes of text given back at once
+
 // The node's TRS as written, reported without a round trip through a matrix: a node
 // scaled (1, −1, −1) stays that, not "rotated 180° about x".
 void report_authored_trs(const NodeTransform& t, const Convention& c, TransformReport& out) {
@@ -56,7 +58,7 @@ InspectResult::InspectResult(NodeTable table, const InspectOptions& opt) : conve
 }
 
 InspectResult::InspectResult(LoadedNodes loaded, NodeOutline outline, const InspectOptions& opt)
-    : convention_(opt.convention), text_(loaded.text), text_owner_(std::move(loaded.text_owner)) {
+    : convention_(opt.convention), text_(std::move(loaded.text)) {
     check(loaded.table, outline, opt);
     spans_ = std::move(outline.spans);
 }
@@ -80,15 +82,25 @@ void InspectResult::check(const NodeTable& table, NodeOutline& outline, const In
 const NodeRecord& InspectResult::record(int i, NodeRecord& scratch) const {
     if (!records_.empty()) return records_[i];
     const TextSpan& at = spans_[i];
-    if (!scan_node(text_.substr(at.begin, at.end - at.begin), scratch)) scratch = NodeRecord{};  // read before: never
+    // It was read before; if it reads differently now, the file changed as it was read.
+    if (!scan_node(text_.text.substr(at.begin, at.end - at.begin), scratch)) scratch = NodeRecord{};
     return scratch;
+}
+
+void InspectResult::done_before(size_t k) const {
+    if (spans_.empty()) return;
+    const size_t end = k < reported_.size() ? spans_[reported_[k]].begin : text_.text.size();
+    if (end < released_ + kReleaseAtLeast) return;
+    text_.release(released_, end);
+    released_ = end;
 }
 
 void InspectResult::entry(size_t k, NodeEntry& e) const {
     const int i = reported_[k];
     const NodeRecord& node = record(i, e.record);
     std::string unused;
-    const NodeTransform t = *read_node_transform(node, unused);  // read before, without error
+    // Read before without error (only a file changed as it was read reads otherwise now).
+    const NodeTransform t = read_node_transform(node, unused).value_or(NodeTransform{});
     e.index = i;
     e.name = node.name ? std::optional<std::string_view>(*node.name) : std::nullopt;
     e.parent = parent_[i];

@@ -59,6 +59,10 @@ public:
     // The k-th node reported (in node order), decomposed now into `out`, whose lists are
     // reused.
     void entry(size_t k, NodeEntry& out) const;
+    // The entries before the k-th are made and will not be asked for again: the text they
+    // were read from can be given back (a mapped file's pages). Called in order, from one
+    // thread at a time.
+    void done_before(size_t k) const;
 
 private:
     void check(const NodeTable& table, NodeOutline& outline, const InspectOptions& options);
@@ -66,9 +70,9 @@ private:
 
     Convention convention_;
     std::vector<NodeRecord> records_;  // when made from a table; else read from the text:
-    std::string_view text_;
-    std::shared_ptr<const void> text_owner_;
+    HeldText text_;
     std::vector<TextSpan> spans_;
+    mutable size_t released_ = 0;  // text before it given back
     std::vector<int> parent_;
     std::vector<int> reported_;
     std::vector<std::optional<mat4>> world_;  // with --world

@@ -3,11 +3,16 @@
 // errors and warnings, on one thread or two, with and without --world and --scene.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "io/byte_source.hpp"
 #include "ops/inspect_nodes.hpp"
 #include "report/inspect_output.hpp"
+#include "resident_memory.hpp"
 
 namespace shrt {
 namespace {
@@ -129,6 +134,42 @@ TEST(InspectGltf, ATextLeftToTheParserIsInspectedFromItsRecords) {
     EXPECT_EQ(r->errors, std::vector<std::string>{"node-graph: nodes[0].children[0]: 1.0 is not a node index"});
     EXPECT_NE(report.find(R"("name": "b")"), std::string::npos) << report;
     EXPECT_NE(report.find(R"("translation": [1, 2, 3])"), std::string::npos) << report;
+}
+
+// Inspect of a mapped file gives its pages back as it goes: the scan those it has read,
+// the report those of the nodes it has written (done_before). Either way the file is
+// never held whole once read through.
+TEST(InspectGltf, TheTextOfAMappedFileIsGivenBackOnceUsed) {
+    const auto path = std::filesystem::temp_directory_path() / ("shrt-inspect-" + std::to_string(::getpid()) + ".gltf");
+    std::string text = R"({"asset": {"version": "2.0"}, "nodes": [)";
+    for (int i = 0; i < 60000; ++i)
+        text += std::string(i ? ", " : "") + R"({"name": "node )" + std::to_string(i) +
+                R"(", "translation": [1.25, 2.5, 3], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476]})";
+    text += "]}";
+    std::ofstream(path, std::ios::binary) << text;
+    std::string error;
+    std::shared_ptr<ByteSource> source = open_file_source(path.string(), error);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(source) << error;
+    const std::string_view mapped = *source->view(0, text.size());  // some 6 MB
+    const long whole = static_cast<long>(text.size() >> 10);
+    std::optional<ContainerFormat> format;
+    std::optional<InspectResult> r = inspect_gltf(source, "t.gltf", LoadOptions{}, {}, InspectOptions{}, format, error);
+    ASSERT_TRUE(r) << error;
+    EXPECT_LT(test::resident_kb(mapped.data()), whole / 4);
+    NodeEntry e;
+    long most = 0;
+    for (size_t k = 0; k < r->size(); ++k) {
+        r->entry(k, e);
+        if (k % 1024 == 1023) {
+            r->done_before(k + 1);
+            most = std::max(most, test::resident_kb(mapped.data()));
+        }
+    }
+    EXPECT_EQ(e.name, "node 59999");
+    EXPECT_LT(most, whole / 2);
+    r->done_before(r->size());
+    EXPECT_LT(test::resident_kb(mapped.data()), whole / 4);
 }
 
 }  // namespace

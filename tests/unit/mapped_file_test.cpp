@@ -10,11 +10,13 @@
 #include "io/atomic_file.hpp"
 #include "io/byte_source.hpp"
 #include "io/mapped_file.hpp"
+#include "resident_memory.hpp"
 
 namespace shrt {
 namespace {
 
 namespace fs = std::filesystem;
+using test::resident_kb;
 
 struct Folder {
     fs::path path = fs::temp_directory_path() / ("shrt-mapped-" + std::to_string(::getpid()));
@@ -36,6 +38,30 @@ std::string pattern(size_t size) {
 fs::path write_file(const fs::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
     return path;
+}
+
+// Released, a range's whole pages leave the process, and its bytes read the same as before
+// when touched again. (Where the kernel maps the file in huge pages, the huge pages the
+// range touches leave whole.)
+TEST(MappedFile, ReleasedPagesLeaveTheProcessAndReadTheSame) {
+    Folder dir;
+    const std::string bytes = pattern(8 << 20);
+    std::string error;
+    std::shared_ptr<ByteSource> source = open_file_source(write_file(dir.path / "big.bin", bytes).string(), error);
+    ASSERT_TRUE(source) << error;
+    const std::string_view view = *source->view(0, bytes.size());
+    ASSERT_EQ(view, bytes);  // every page touched
+    const long before = resident_kb(view.data());
+    ASSERT_GE(before, 8 << 10);
+    const long page_kb = ::sysconf(_SC_PAGESIZE) / 1024;
+    source->release((1 << 20) + 10, 6 << 20);  // [1 MiB + 10, 7 MiB + 10): 6 MiB less a page
+    const long after = resident_kb(view.data());
+    EXPECT_LE(after, before - (6 << 10) + page_kb);
+    source->release(bytes.size() - 10, 11);  // past the end: nothing
+    source->release(0, 100);                 // no whole page: nothing
+    EXPECT_EQ(resident_kb(view.data()), after);
+    EXPECT_EQ(view, bytes);
+    memory_source("abcdef")->release(0, 6);  // bytes in memory: nothing to give back
 }
 
 TEST(MappedFile, LargeFilesAreViewedWhereTheyLieSmallOnesRead) {

@@ -2,7 +2,9 @@
 // loader: the same table, or the same error, for every text.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <mutex>
 
 #include "gltf/load_node_table.hpp"
 #include "gltf/scan_node_table.hpp"
@@ -483,10 +485,52 @@ TEST(ScanNodeTable, ALoadTheParserFinishesLeavesTheVisitorEmpty) {
     EXPECT_TRUE(n->visited);
     EXPECT_TRUE(n->table.nodes.empty());
     ASSERT_EQ(recorder.records.size(), 2u);
-    // The source is gone: text_owner keeps its bytes (AddressSanitizer would see them freed).
-    ASSERT_TRUE(n->text_owner);
-    EXPECT_EQ(n->text.substr(recorder.spans[1].begin, recorder.spans[1].end - recorder.spans[1].begin),
+    // The source is gone: the held text's owner keeps its bytes (AddressSanitizer would
+    // see them freed).
+    ASSERT_TRUE(n->text.owner);
+    EXPECT_EQ(n->text.text.substr(recorder.spans[1].begin, recorder.spans[1].end - recorder.spans[1].begin),
               R"({"children": [0]})");
+}
+
+// The scan tells done_with of what it has read as it goes: on one thread, ranges in order,
+// each after the last, of 4 MiB or more within the nodes, the last ending where the
+// document's last member does; on two, ranges within the text that cover it all.
+TEST(ScanNodeTable, TellsWhatTextItIsDoneWith) {
+    std::string text = "{" + kAsset + R"(, "nodes": [{})";
+    for (int i = 1; i < 150000; ++i) text += "," + named_trs_node(i, "");  // some 16 MB
+    text += R"(], "extras": {"x": 1} })";
+    const size_t last_member_end = text.size() - 2;
+    for (unsigned threads : {1u, 2u}) {
+        std::vector<std::pair<size_t, size_t>> told;
+        ScanOptions options{threads, 0};
+        std::mutex m;
+        options.done_with = [&](size_t begin, size_t end) {
+            std::lock_guard<std::mutex> lock(m);
+            told.emplace_back(begin, end);
+        };
+        std::optional<ScannedNodes> s = scan_node_table(text, options);
+        ASSERT_TRUE(s);
+        ASSERT_GE(told.size(), 4u);
+        for (auto [begin, end] : told) {
+            EXPECT_LT(begin, end);
+            EXPECT_LE(end, last_member_end);
+        }
+        if (threads == 1) {
+            EXPECT_EQ(told.front().first, 0u);
+            EXPECT_EQ(told.back().second, last_member_end);
+            for (size_t i = 1; i < told.size(); ++i) EXPECT_EQ(told[i].first, told[i - 1].second) << i;
+            EXPECT_GE(told[1].second - told[1].first, size_t{4} << 20);
+        } else {
+            EXPECT_GT(s->nodes_aside, 0u);
+            std::sort(told.begin(), told.end());
+            size_t covered = 0;
+            for (auto [begin, end] : told) {
+                EXPECT_LE(begin, covered);  // no gap
+                covered = std::max(covered, end);
+            }
+            EXPECT_EQ(covered, last_member_end);
+        }
+    }
 }
 
 }  // namespace
