@@ -121,14 +121,13 @@ void write_text_report(InspectReport& report, const InspectedFile& file, OutputB
     rows(true);
 }
 
-// A large file's rows are made in blocks, on several threads, and written in order; on
-// one thread too, so that the text each block was read from is given back once it is
-// written (and the text table, made whole, was held whole).
+// A large file's rows are made in blocks on several threads and written in order. The
+// text table goes by blocks on one thread too: made whole, its text was held whole.
 void write_report(InspectReport& report, const InspectedFile& file, OutputBuffer& out, unsigned jobs) {
     const unsigned threads = job_count(jobs);
     if (!file.result || file.result->size() < 2 * kBlock) return report.add(file);
     if (report.is_text()) return write_text_report(report, file, out, threads);
-    if (!report.has_rows(file)) return report.add(file);
+    if (threads < 2 || !report.has_rows(file)) return report.add(file);
     const size_t n = file.result->size();
     report.begin_rows(file);
     write_blocks(

@@ -644,8 +644,8 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& samp
     aside->max_nodes = nodes_in(node, spans_, static_cast<size_t>(end_ - from));
     reserve_for(table, records, spans_, node, nodes_in(node, spans_, static_cast<size_t>(end_ - p_)));
     reserve_for(aside->table, records, spans_ ? &aside->spans : nullptr, node, aside->max_nodes);
-    ScanOptions options;
-    options.done_with = options_.done_with;
+    ScanOptions options = options_;  // but one thread, and the visitor's part
+    options.threads = 1;
     if (visitor()) {
         aside->visitor = visitor()->part();
         options.visitor = aside->visitor.get();

@@ -197,7 +197,9 @@ void InspectReport::add(const InspectedFile& file) {
         constexpr size_t kPiece = 256;
         begin_rows(file);
         for (size_t first = 0; first < file.result->size(); first += kPiece) {
-            rows(file, first, std::min(first + kPiece, file.result->size()), out_.text());
+            const size_t last = std::min(first + kPiece, file.result->size());
+            rows(file, first, last, out_.text());
+            file.result->done_before(last);
             out_.flush_if_full();
         }
         end_rows(file);
