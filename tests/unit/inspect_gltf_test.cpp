@@ -172,5 +172,34 @@ TEST(InspectGltf, TheTextOfAMappedFileIsGivenBackOnceUsed) {
     EXPECT_LT(test::resident_kb(mapped.data()), whole / 4);
 }
 
+// A report written whole (InspectReport::add, as inspect -j 1 writes JSON) gives the text
+// back as it goes too.
+TEST(InspectGltf, AReportWrittenWholeGivesTheTextBack) {
+    const auto path = std::filesystem::temp_directory_path() / ("shrt-inspect-add-" + std::to_string(::getpid()) + ".gltf");
+    std::string text = R"({"asset": {"version": "2.0"}, "nodes": [)";
+    for (int i = 0; i < 60000; ++i)
+        text += std::string(i ? ", " : "") + R"({"name": "node )" + std::to_string(i) + R"(", "scale": [1, 2, 3]})";
+    text += "]}";
+    std::ofstream(path, std::ios::binary) << text;
+    std::string error;
+    std::shared_ptr<ByteSource> source = open_file_source(path.string(), error);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(source) << error;
+    const std::string_view mapped = *source->view(0, text.size());  // some 3 MB
+    std::optional<ContainerFormat> format;
+    InspectedFile f;
+    f.file = "t.gltf";
+    f.result = inspect_gltf(source, "t.gltf", LoadOptions{}, {}, InspectOptions{}, format, error);
+    ASSERT_TRUE(f.result) << error;
+    OutputBuffer out;
+    const InspectOutput settings{Convention{}, false, 6, InspectFormat::json};
+    InspectReport report(settings, out);
+    report.begin();
+    report.add(f);
+    report.finish();
+    EXPECT_NE(out.text().find(R"("name": "node 59999")"), std::string::npos);
+    EXPECT_LT(test::resident_kb(mapped.data()), static_cast<long>(text.size() >> 10) / 4);
+}
+
 }  // namespace
 }  // namespace shrt
