@@ -114,6 +114,8 @@ add_test(NAME cli.apply-outputs
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
 add_test(NAME cli.inspect-jobs-same-bytes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_jobs.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.inspect-changed-file
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_changed_file.sh $<TARGET_FILE:shrt>)
 add_test(NAME cli.malformed-inputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed_inputs.sh $<TARGET_FILE:shrt>)
 add_test(NAME cli.write-failures
@@ -135,5 +137,5 @@ if(SHRT_BUILD_BENCH)
 endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
                      cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
-                     cli.inspect-jobs-same-bytes cli.malformed-inputs cli.write-failures
+                     cli.inspect-jobs-same-bytes cli.inspect-changed-file cli.malformed-inputs cli.write-failures
                      PROPERTIES LABELS cli)

@@ -191,6 +191,11 @@ int run_inspect(const InspectArgs& args) {
             }
             write_report(report, done.file, out, args.jobs);
             out.flush();  // before the next file's diagnostics, so a terminal shows them in order
+            // Its rows were read again from the file as they were written.
+            if (done.file.result && done.file.result->source_changed()) {
+                print_error(done.file.file, "the file changed while it was being read: its report may be wrong");
+                status = std::max(status, static_cast<int>(exit_bad_input));
+            }
         },
         2 * job_count(args.jobs));  // files read ahead of the one being written: memory stays bounded
     report.finish();

@@ -148,7 +148,12 @@ bool view_json_text(const ByteSource& source, std::string_view name, const LoadO
                     ContainerFormat& format, std::optional<ByteRange>& bin, std::string& held, std::string_view& text,
                     std::optional<uint64_t>& viewed_at, std::string& error) {
     return json_text(source, name, options, format, bin, text, error, [&](uint64_t offset, uint64_t length) {
-        if (std::optional<std::string_view> bytes = source.view(offset, length)) {
+        // A small text is copied: viewed, it would map a page of the file (a huge page
+        // where the kernel maps files so) for a few kilobytes.
+        constexpr uint64_t kViewAtLeast = uint64_t{1} << 20;
+        std::optional<std::string_view> bytes;
+        if (length >= kViewAtLeast) bytes = source.view(offset, length);
+        if (bytes) {
             text = *bytes;
             viewed_at = offset;
             return true;

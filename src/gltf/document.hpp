@@ -68,8 +68,9 @@ std::string_view container_name(ContainerFormat format);
 // (as given) only shapes the message for a file that is neither.
 bool read_json_text(const ByteSource& source, std::string_view name, const LoadOptions& options,
                     ContainerFormat& format, std::optional<ByteRange>& bin, std::string& text, std::string& error);
-// The same as a view: of the source's bytes where it holds them (a mapped file), at
-// `viewed_at` in it, else of `held`, into which they are read; valid while both live.
+// The same as a view: of the source's bytes where it holds them (a mapped file) and the
+// text is 1 MiB or more, at `viewed_at` in it, else of `held`, into which they are read;
+// valid while both live.
 bool view_json_text(const ByteSource& source, std::string_view name, const LoadOptions& options,
                     ContainerFormat& format, std::optional<ByteRange>& bin, std::string& held, std::string_view& text,
                     std::optional<uint64_t>& viewed_at, std::string& error);

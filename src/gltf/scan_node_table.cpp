@@ -38,10 +38,11 @@ public:
         released_ = from;
         abandon_ = &abandon;
         const size_t items = table.items.capacity(), members = spans_ ? spans_->members.capacity() : 0;
-        for (count = 0;; ++count) {
+        for (count = 0;;) {
             if (count == max_nodes || table.items.size() > items || (spans_ && spans_->members.size() > members))
                 throw Defer{};
             node(table);
+            ++count;
             done_up_to(kReleaseEvery);
             space();
             if (peek() == ',') {
@@ -98,6 +99,11 @@ private:
         released_ = p_;
     }
     static constexpr size_t kReleaseEvery = size_t{4} << 20;
+
+public:
+    const char* released() const { return released_; }
+
+private:
     void check_abandon() const {
         if (abandon_ && abandon_->load(std::memory_order_relaxed)) throw Defer{};
     }
@@ -602,6 +608,7 @@ struct Aside {
     bool ok = false;
     std::atomic<bool> abandon{false};
     size_t max_nodes = 0, count = 0;  // it may read, and it read
+    const char* released = nullptr;   // done_with was told of its text before this
     NodeTable table;
     NodeSpans spans;
     std::unique_ptr<NodeVisitor> visitor;  // the part of the scan's visitor, if it has one
@@ -658,6 +665,7 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& samp
             try {
                 Scanner scanner(text, spans, options);
                 a->end = scanner.rest_of_nodes(a->from, a->table, a->abandon, a->max_nodes, a->count);
+                a->released = scanner.released();
                 a->ok = true;
             } catch (...) {  // Defer, or out of memory: this thread's scan goes on alone
                 a->ok = false;
@@ -698,6 +706,8 @@ bool Scanner::joined_aside(std::unique_ptr<Aside>& aside, NodeTable& table) {
         spans_->plain = spans_->plain && s.plain;
     }
     nodes_aside_ = aside->count;
+    done_up_to(0);  // this thread's part; the other's was told of by it, up to `released`
+    released_ = aside->released;
     p_ = aside->end;
     aside.reset();
     return true;

@@ -15,9 +15,22 @@ namespace {
 
 std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
 
+// What says a file was written to: its size and its modification and change times (the
+// change time is set by the kernel on every write, and cannot be set back).
+struct FileStamp {
+    off_t size = 0;
+    timespec modified{}, changed{};
+    explicit FileStamp(const struct stat& st) : size(st.st_size), modified(st.st_mtim), changed(st.st_ctim) {}
+    bool operator==(const FileStamp& o) const {
+        auto same = [](const timespec& a, const timespec& b) { return a.tv_sec == b.tv_sec && a.tv_nsec == b.tv_nsec; };
+        return size == o.size && same(modified, o.modified) && same(changed, o.changed);
+    }
+};
+
 class FileSource final : public ByteSource {
 public:
-    FileSource(int fd, uint64_t size, const std::string& path) : fd_(fd), size_(size) {
+    FileSource(int fd, const struct stat& st, const std::string& path)
+        : fd_(fd), size_(static_cast<uint64_t>(st.st_size)), stamp_(st) {
         // Small files are read as they are used: mapping one costs more than reading it.
         if (size_ >= kMapAtLeast) map_ = MappedFile::map(fd_, size_, path);
     }
@@ -32,6 +45,11 @@ public:
 
     void release(uint64_t offset, uint64_t length) const override {
         if (map_) map_->release(offset, length);
+    }
+
+    bool changed() const override {
+        struct stat st {};
+        return ::fstat(fd_, &st) != 0 || !(FileStamp(st) == stamp_);
     }
 
     FileRange file_range(uint64_t offset, uint64_t length) const override {
@@ -64,6 +82,7 @@ private:
     static constexpr uint64_t kMapAtLeast = 1 << 20;
     int fd_;
     uint64_t size_;
+    FileStamp stamp_;
     std::unique_ptr<MappedFile> map_;
 };
 
@@ -107,7 +126,7 @@ std::shared_ptr<ByteSource> open_file_source(const std::string& path, std::strin
         ::close(fd);
         return nullptr;
     }
-    return std::make_shared<FileSource>(fd, static_cast<uint64_t>(st.st_size), path);
+    return std::make_shared<FileSource>(fd, st, path);
 }
 
 std::shared_ptr<ByteSource> read_stdin_source(std::string& error) {

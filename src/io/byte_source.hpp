@@ -32,6 +32,10 @@ public:
         (void)length;
         return std::nullopt;
     }
+    // True when the file was written to since it was opened (its size, modification or
+    // change time differ): what was read of a mapped file may then have come from both
+    // the old and the new bytes. False for bytes held in memory.
+    virtual bool changed() const { return false; }
     // Bytes of a view() that will not be read for a while: a mapped file gives back their
     // pages (io/mapped_file.hpp). The view stays valid.
     virtual void release(uint64_t offset, uint64_t length) const {

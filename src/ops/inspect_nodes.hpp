@@ -63,6 +63,9 @@ public:
     // were read from can be given back (a mapped file's pages). Called in order, from one
     // thread at a time.
     void done_before(size_t k) const;
+    // True when the text was a view of a file that has been written to since it was
+    // opened: the rows, read from it again, may mix old and new bytes.
+    bool source_changed() const { return text_.source && text_.source->changed(); }
 
 private:
     void check(const NodeTable& table, NodeOutline& outline, const InspectOptions& options);

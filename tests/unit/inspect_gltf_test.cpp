@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "io/byte_source.hpp"
 #include "ops/inspect_nodes.hpp"
@@ -199,6 +201,42 @@ TEST(InspectGltf, AReportWrittenWholeGivesTheTextBack) {
     report.finish();
     EXPECT_NE(out.text().find(R"("name": "node 59999")"), std::string::npos);
     EXPECT_LT(test::resident_kb(mapped.data()), static_cast<long>(text.size() >> 10) / 4);
+}
+
+// A file written to while its rows are read again says so (the command then reports it);
+// a small JSON text is copied, not viewed (a GLB of 20 nodes and a 3 MB BIN), so what is
+// written to the file afterwards cannot reach its rows.
+TEST(InspectGltf, AFileChangedAfterItsScanIsToldOf) {
+    const auto dir = std::filesystem::temp_directory_path();
+    const auto gltf = dir / ("shrt-changed-" + std::to_string(::getpid()) + ".gltf");
+    std::string text = R"({"asset": {"version": "2.0"}, "nodes": [)";
+    for (int i = 0; i < 40000; ++i)  // some 2 MB
+        text += std::string(i ? ", " : "") + R"({"name": "node )" + std::to_string(i) + R"(", "scale": [1, 2, 3]})";
+    text += "]}";
+    std::string json = R"({"asset": {"version": "2.0"}, "nodes": [{"scale": [1, 2, 3]}], "buffers": [{"byteLength": 3145728}]})";
+    json.resize((json.size() + 3) / 4 * 4, ' ');
+    auto u32 = [](uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const std::string glb = "glTF" + u32(2) + u32(static_cast<uint32_t>(12 + 8 + json.size() + 8 + (3 << 20))) +
+                            u32(static_cast<uint32_t>(json.size())) + "JSON" + json + u32(3 << 20) + std::string("BIN\0", 4) +
+                            std::string(3 << 20, '\0');
+    const auto glb_path = dir / ("shrt-changed-" + std::to_string(::getpid()) + ".glb");
+    for (const auto& [path, bytes, viewed] : {std::tuple{gltf, text, true}, std::tuple{glb_path, glb, false}}) {
+        std::ofstream(path, std::ios::binary) << bytes;
+        std::string error;
+        std::shared_ptr<ByteSource> source = open_file_source(path.string(), error);
+        ASSERT_TRUE(source) << error;
+        std::optional<ContainerFormat> format;
+        std::optional<InspectResult> r = inspect_gltf(source, path.string(), LoadOptions{}, {}, InspectOptions{}, format, error);
+        ASSERT_TRUE(r) << error;
+        EXPECT_FALSE(r->source_changed());
+        {
+            std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+            f.seekp(static_cast<std::streamoff>(bytes.size() - 10));
+            f.put(' ');
+        }
+        EXPECT_EQ(r->source_changed(), viewed) << path;
+        std::filesystem::remove(path);
+    }
 }
 
 }  // namespace

@@ -64,6 +64,25 @@ TEST(MappedFile, ReleasedPagesLeaveTheProcessAndReadTheSame) {
     memory_source("abcdef")->release(0, 6);  // bytes in memory: nothing to give back
 }
 
+// A file written to after it was opened says so, whatever its size; bytes in memory never.
+TEST(MappedFile, AFileWrittenToSinceItWasOpenedHasChanged) {
+    Folder dir;
+    for (size_t size : {size_t{1000}, size_t{3} << 20}) {
+        const fs::path path = write_file(dir.path / "f.bin", pattern(size));
+        std::string error;
+        std::shared_ptr<ByteSource> source = open_file_source(path.string(), error);
+        ASSERT_TRUE(source) << error;
+        EXPECT_FALSE(source->changed());
+        {
+            std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+            f.seekp(static_cast<std::streamoff>(size / 2));
+            f.put('x');  // same size, one byte other
+        }
+        EXPECT_TRUE(source->changed()) << size;
+    }
+    EXPECT_FALSE(memory_source("abc")->changed());
+}
+
 TEST(MappedFile, LargeFilesAreViewedWhereTheyLieSmallOnesRead) {
     Folder dir;
     const std::string big = pattern(3 << 20), small = pattern(1000);

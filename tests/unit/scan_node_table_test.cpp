@@ -396,6 +396,7 @@ TEST(ScanNodeTable, SplitsOnlyWhenAskedAndLargeEnough) {
 struct Recorder final : NodeVisitor {
     std::vector<NodeRecord> records;
     std::vector<TextSpan> spans;
+    size_t appended = 0;  // of the records, those of a part
     void visit(const NodeRecord& record, TextSpan text) override {
         records.push_back(record);
         spans.push_back(text);
@@ -404,6 +405,7 @@ struct Recorder final : NodeVisitor {
     std::unique_ptr<NodeVisitor> part() const override { return std::make_unique<Recorder>(); }
     void append(NodeVisitor& visitor, uint32_t items) override {
         auto& part = static_cast<Recorder&>(visitor);
+        appended += part.records.size();
         for (NodeRecord& r : part.records) {
             if (r.children.shape == IndexList::Shape::items) r.children.begin += items, r.children.end += items;
             records.push_back(r);
@@ -421,6 +423,7 @@ std::string visited_said(const std::string& text, ScanOptions options, size_t* a
     std::optional<ScannedNodes> s = scan_node_table(text, options);
     if (!s) return "deferred";
     if (aside) *aside = s->nodes_aside;
+    EXPECT_EQ(s->nodes_aside, recorder.appended);
     EXPECT_TRUE(s->table.nodes.empty());
     for (size_t i = 0; i < recorder.spans.size(); ++i) {
         NodeRecord again, expected = recorder.records[i];
@@ -494,7 +497,7 @@ TEST(ScanNodeTable, ALoadTheParserFinishesLeavesTheVisitorEmpty) {
 
 // The scan tells done_with of what it has read as it goes: on one thread, ranges in order,
 // each after the last, of 4 MiB or more within the nodes, the last ending where the
-// document's last member does; on two, ranges within the text that cover it all.
+// document's last member does; on two, ranges that tile the text, each byte told once.
 TEST(ScanNodeTable, TellsWhatTextItIsDoneWith) {
     std::string text = "{" + kAsset + R"(, "nodes": [{})";
     for (int i = 1; i < 150000; ++i) text += "," + named_trs_node(i, "");  // some 16 MB
@@ -525,7 +528,7 @@ TEST(ScanNodeTable, TellsWhatTextItIsDoneWith) {
             std::sort(told.begin(), told.end());
             size_t covered = 0;
             for (auto [begin, end] : told) {
-                EXPECT_LE(begin, covered);  // no gap
+                EXPECT_EQ(begin, covered);  // no gap, no overlap
                 covered = std::max(covered, end);
             }
             EXPECT_EQ(covered, last_member_end);
