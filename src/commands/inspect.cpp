@@ -110,9 +110,21 @@ void write_text_report(InspectReport& report, const InspectedFile& file, OutputB
         [&](size_t b) { blocks[b] = report.text_block(file, b * kBlock, std::min(n, (b + 1) * kBlock)); },
         [&](size_t b) { made_through(file, b); }, 0);
     if (!report.begin_text(file, blocks)) return;
+    // Written in pieces of rows, not blocks: a piece's size is bounded in bytes.
+    struct Piece {
+        size_t block, first, last;
+    };
     auto rows = [&](bool world) {
+        std::vector<Piece> pieces;
+        const size_t step = report.text_piece_rows(world);
+        for (size_t b = 0; b < blocks.size(); ++b)
+            for (size_t r = 0, n = (world ? blocks[b].world : blocks[b].local).rows(); r < n; r += step)
+                pieces.push_back({b, r, std::min(n, r + step)});
         write_blocks(
-            blocks.size(), threads, out, [&](size_t b, std::string& text) { report.text_rows(blocks[b], world, text); },
+            pieces.size(), threads, out,
+            [&](size_t p, std::string& text) {
+                report.text_rows(blocks[pieces[p].block], world, text, pieces[p].first, pieces[p].last);
+            },
             [](size_t) {});
     };
     rows(false);

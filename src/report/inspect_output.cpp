@@ -332,8 +332,14 @@ bool InspectReport::begin_text(const InspectedFile& file, const std::vector<Text
     return true;
 }
 
-void InspectReport::text_rows(const TextBlock& block, bool world, std::string& text) const {
-    (world ? block.world : block.local).format_rows(text, "  ", world ? world_widths_ : local_widths_);
+void InspectReport::text_rows(const TextBlock& block, bool world, std::string& text, size_t first,
+                              size_t last) const {
+    (world ? block.world : block.local).format_rows(text, "  ", world ? world_widths_ : local_widths_, first, last);
+}
+
+size_t InspectReport::text_piece_rows(bool world) const {
+    constexpr size_t kPieceBytes = size_t{4} << 20;
+    return std::max<size_t>(1, kPieceBytes / Table::row_bytes("  ", world ? world_widths_ : local_widths_));
 }
 
 void InspectReport::world_header() {
@@ -347,10 +353,17 @@ void InspectReport::add_text(const InspectedFile& file) {
     std::vector<TextBlock> blocks;
     blocks.push_back(text_block(file, 0, file.result->size()));
     if (!begin_text(file, blocks)) return;
-    text_rows(blocks[0], false, out_.text());
+    auto rows = [&](bool world) {
+        const size_t n = (world ? blocks[0].world : blocks[0].local).rows(), step = text_piece_rows(world);
+        for (size_t r = 0; r < n; r += step) {
+            text_rows(blocks[0], world, out_.text(), r, r + step);
+            out_.flush_if_full();
+        }
+    };
+    rows(false);
     if (!settings_.world) return;
     world_header();
-    text_rows(blocks[0], true, out_.text());
+    rows(true);
 }
 
 void InspectReport::add_json(const InspectedFile& file) {

@@ -2,6 +2,7 @@
 // file after file straight into an OutputBuffer.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,14 +63,19 @@ public:
     // consecutive ranges from 0 to the result's size, on any thread; then begin_text() with
     // all of them (the summary line and the header, the columns as wide as the widest cell
     // of any block); if it returns true, text_rows(block, false, ...) for each block in
-    // order, and with --world world_header() and text_rows(block, true, ...) again.
+    // order, and with --world world_header() and text_rows(block, true, ...) again. A
+    // block's rows may be written in pieces of text_piece_rows() rows.
     struct TextBlock {
         Table local, world;
         NodeSummary summary;
     };
     TextBlock text_block(const InspectedFile& file, size_t first, size_t last) const;
     bool begin_text(const InspectedFile& file, const std::vector<TextBlock>& blocks);
-    void text_rows(const TextBlock& block, bool world, std::string& text) const;
+    void text_rows(const TextBlock& block, bool world, std::string& text, size_t first = 0,
+                   size_t last = SIZE_MAX) const;
+    // Rows of a piece, that it be some 4 MB at most: every row is padded to the widest
+    // cell, and one name of a megabyte would make a block of rows a gigabyte.
+    size_t text_piece_rows(bool world) const;
     void world_header();
 
 private:

@@ -58,10 +58,21 @@ void Table::format_header(std::string& out, std::string_view indent, const std::
 }
 
 void Table::format_rows(std::string& out, std::string_view indent, const std::vector<size_t>& w) const {
-    for (size_t r = 0; r < row_ends_.size(); ++r) {
+    format_rows(out, indent, w, 0, row_ends_.size());
+}
+
+void Table::format_rows(std::string& out, std::string_view indent, const std::vector<size_t>& w, size_t first_row,
+                        size_t last_row) const {
+    for (size_t r = first_row; r < std::min(last_row, row_ends_.size()); ++r) {
         size_t first = r == 0 ? 0 : row_ends_[r - 1];
         emit(out, indent, w, row_ends_[r] - first, [&](size_t c) { return cell_at(first + c); });
     }
+}
+
+size_t Table::row_bytes(std::string_view indent, const std::vector<size_t>& w) {
+    size_t bytes = indent.size() + 1;
+    for (size_t c = 0; c < w.size(); ++c) bytes += w[c] * 4 + (c ? 2 : 0);  // a code point is up to 4 bytes
+    return bytes;
 }
 
 void Table::format(std::string& out, std::string_view indent) const {

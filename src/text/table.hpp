@@ -36,6 +36,11 @@ public:
     void widen(std::vector<size_t>& widths) const;
     void format_header(std::string& out, std::string_view indent, const std::vector<size_t>& widths) const;
     void format_rows(std::string& out, std::string_view indent, const std::vector<size_t>& widths) const;
+    // Rows [first, last) only.
+    void format_rows(std::string& out, std::string_view indent, const std::vector<size_t>& widths, size_t first,
+                     size_t last) const;
+    // Bytes of a row formatted with `widths` at most (its line break included).
+    static size_t row_bytes(std::string_view indent, const std::vector<size_t>& widths);
 
 private:
     std::string_view cell_at(size_t k) const;

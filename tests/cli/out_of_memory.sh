@@ -83,5 +83,18 @@ for mib in $(seq 8 2 40); do
     if ls -A run | grep -q '^\.'; then echo "$command at $mib MiB: temporary file left"; failed=1; fi
   done
 done
+# A text table whose widest cell is 200,000 bytes (one node's name among 3,000): every row
+# is padded to it, 600 MB of output, written in pieces of some 4 MB: it fits in 120 MiB,
+# where rows formatted a block of 1,024 at once took 800 MiB.
+awk 'BEGIN { printf "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [";
+             for (i = 0; i < 3000; i++) { name = "n" i; if (i == 1500) { name = ""; for (k = 0; k < 200000; k++) name = name "L" }
+                                          printf "%s{\"name\": \"%s\"}", (i ? ", " : ""), name }
+             print "]}" }' >wide.gltf
+for jobs in 1 2; do
+  expected=$("$shrt" inspect -j $jobs wide.gltf | md5sum)
+  status=0
+  got=$( (ulimit -v $((120 * 1024)) && exec "$shrt" inspect -j $jobs wide.gltf) | md5sum) || status=$?
+  [ "$got" = "$expected" ] || { echo "inspect -j $jobs of a 200,000-byte name under 120 MiB: other bytes"; failed=1; }
+done
 [ $failed = 0 ] && echo "out of memory: status 3 and one kind of line, or the full result, at every limit"
 exit $failed

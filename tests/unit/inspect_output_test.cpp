@@ -112,6 +112,39 @@ TEST(InspectReport, TextTableMadeInBlocksGivesTheBytesOfTheWhole) {
     EXPECT_EQ(whole(InspectOutput{}, none), "chain, \"big\".gltf (gltf): 0 nodes, 0 with matrices, 0 with shear, 0 mirrored\n");
 }
 
+// A block's rows written in pieces (of 1, 2 and 7 rows) give the same bytes; pieces are
+// bounded in bytes: a name of 300,000 bytes pads every row to it, so a piece is a few rows,
+// and of a table of plain rows a piece is more rows than a block.
+TEST(InspectReport, TextRowsInPiecesGiveTheBytesOfTheBlock) {
+    const InspectedFile f = chain_file(60, std::string(300000, 'L'));
+    for (bool world : {false, true}) {
+        InspectOutput settings;
+        settings.world = world;
+        OutputBuffer out;
+        InspectReport report(settings, out);
+        report.begin();
+        const std::vector<InspectReport::TextBlock> blocks{report.text_block(f, 0, 60)};
+        ASSERT_TRUE(report.begin_text(f, blocks));
+        std::string whole_block;
+        report.text_rows(blocks[0], world, whole_block);
+        for (size_t step : {1, 2, 7}) {
+            std::string pieces;
+            for (size_t r = 0; r < 60; r += step) report.text_rows(blocks[0], world, pieces, r, r + step);
+            EXPECT_EQ(pieces, whole_block) << step;
+        }
+        const size_t rows = report.text_piece_rows(world);
+        EXPECT_GE(rows, 1u);
+        EXPECT_LE(rows * 300000, size_t{4} << 20);
+    }
+    OutputBuffer out;
+    const InspectOutput defaults;
+    InspectReport plain(defaults, out);
+    const InspectedFile small = chain_file(10);
+    const std::vector<InspectReport::TextBlock> blocks{plain.text_block(small, 0, 10)};
+    ASSERT_TRUE(plain.begin_text(small, blocks));
+    EXPECT_GT(plain.text_piece_rows(false), 1024u);
+}
+
 TEST(InspectReport, TextAndUnreadableFilesHaveNoRowParts) {
     InspectOutput text, csv;
     csv.format = InspectFormat::csv;
