@@ -78,7 +78,8 @@ constexpr size_t kBlock = 1024;  // nodes: about 1 MB of JSON, 300 KB of text
 // made in a string of the thread's own and moved in when done: appending to neighbours in
 // one vector, two threads rewrote the same cache line at every append (18% of the run).
 void write_blocks(size_t count, unsigned threads, OutputBuffer& out,
-                  const std::function<void(size_t, std::string&)>& make, const std::function<void(size_t)>& written) {
+                  const std::function<void(size_t, std::string&)>& make,
+                  const std::function<void(size_t)>& written = {}) {
     std::vector<std::string> text(count);
     run_in_order(
         count, threads,
@@ -90,7 +91,7 @@ void write_blocks(size_t count, unsigned threads, OutputBuffer& out,
         [&](size_t b) {
             out.append(text[b]);
             std::string().swap(text[b]);
-            written(b);
+            if (written) written(b);
         },
         2 * threads);
 }
@@ -124,8 +125,7 @@ void write_text_report(InspectReport& report, const InspectedFile& file, OutputB
             pieces.size(), threads, out,
             [&](size_t p, std::string& text) {
                 report.text_rows(blocks[pieces[p].block], world, text, pieces[p].first, pieces[p].last);
-            },
-            [](size_t) {});
+            });
     };
     rows(false);
     if (!report.world()) return;

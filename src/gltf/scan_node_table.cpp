@@ -77,6 +77,9 @@ public:
         return out;
     }
 
+    // Where done_with has been told of the text up to.
+    const char* released() const { return released_; }
+
     // The text is one element of "nodes", read into `out` but for its children.
     void single_node(NodeRecord& out) {
         read_children_ = false;
@@ -99,11 +102,6 @@ private:
         released_ = p_;
     }
     static constexpr size_t kReleaseEvery = size_t{4} << 20;
-
-public:
-    const char* released() const { return released_; }
-
-private:
     void check_abandon() const {
         if (abandon_ && abandon_->load(std::memory_order_relaxed)) throw Defer{};
     }

@@ -138,21 +138,39 @@ TEST(InspectGltf, ATextLeftToTheParserIsInspectedFromItsRecords) {
     EXPECT_NE(report.find(R"("translation": [1, 2, 3])"), std::string::npos) << report;
 }
 
+// A .gltf of `count` nodes, node i {"name": "node i", <members>}.
+std::string gltf_of_nodes(int count, const std::string& members) {
+    std::string text = R"({"asset": {"version": "2.0"}, "nodes": [)";
+    for (int i = 0; i < count; ++i)
+        text += std::string(i ? ", " : "") + R"({"name": "node )" + std::to_string(i) + "\", " + members + "}";
+    return text + "]}";
+}
+
+// A path for a temporary file of this test process.
+std::filesystem::path temporary(const std::string& name) {
+    return std::filesystem::temp_directory_path() / ("shrt-" + std::to_string(::getpid()) + "-" + name);
+}
+
+// `bytes` written to `path` and opened as a source.
+std::shared_ptr<ByteSource> written_and_opened(const std::filesystem::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+    std::string error;
+    std::shared_ptr<ByteSource> source = open_file_source(path.string(), error);
+    EXPECT_TRUE(source) << error;
+    return source;
+}
+
 // Inspect of a mapped file gives its pages back as it goes: the scan those it has read,
 // the report those of the nodes it has written (done_before). Either way the file is
 // never held whole once read through.
 TEST(InspectGltf, TheTextOfAMappedFileIsGivenBackOnceUsed) {
-    const auto path = std::filesystem::temp_directory_path() / ("shrt-inspect-" + std::to_string(::getpid()) + ".gltf");
-    std::string text = R"({"asset": {"version": "2.0"}, "nodes": [)";
-    for (int i = 0; i < 60000; ++i)
-        text += std::string(i ? ", " : "") + R"({"name": "node )" + std::to_string(i) +
-                R"(", "translation": [1.25, 2.5, 3], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476]})";
-    text += "]}";
-    std::ofstream(path, std::ios::binary) << text;
-    std::string error;
-    std::shared_ptr<ByteSource> source = open_file_source(path.string(), error);
+    const auto path = temporary("given-back.gltf");
+    const std::string text =
+        gltf_of_nodes(60000, R"("translation": [1.25, 2.5, 3], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476])");
+    std::shared_ptr<ByteSource> source = written_and_opened(path, text);
     std::filesystem::remove(path);
-    ASSERT_TRUE(source) << error;
+    ASSERT_TRUE(source);
+    std::string error;
     const std::string_view mapped = *source->view(0, text.size());  // some 6 MB
     const long whole = static_cast<long>(text.size() >> 10);
     std::optional<ContainerFormat> format;
@@ -177,16 +195,12 @@ TEST(InspectGltf, TheTextOfAMappedFileIsGivenBackOnceUsed) {
 // A report written whole (InspectReport::add, as inspect -j 1 writes JSON) gives the text
 // back as it goes too.
 TEST(InspectGltf, AReportWrittenWholeGivesTheTextBack) {
-    const auto path = std::filesystem::temp_directory_path() / ("shrt-inspect-add-" + std::to_string(::getpid()) + ".gltf");
-    std::string text = R"({"asset": {"version": "2.0"}, "nodes": [)";
-    for (int i = 0; i < 60000; ++i)
-        text += std::string(i ? ", " : "") + R"({"name": "node )" + std::to_string(i) + R"(", "scale": [1, 2, 3]})";
-    text += "]}";
-    std::ofstream(path, std::ios::binary) << text;
-    std::string error;
-    std::shared_ptr<ByteSource> source = open_file_source(path.string(), error);
+    const auto path = temporary("whole.gltf");
+    const std::string text = gltf_of_nodes(60000, R"("scale": [1, 2, 3])");
+    std::shared_ptr<ByteSource> source = written_and_opened(path, text);
     std::filesystem::remove(path);
-    ASSERT_TRUE(source) << error;
+    ASSERT_TRUE(source);
+    std::string error;
     const std::string_view mapped = *source->view(0, text.size());  // some 3 MB
     std::optional<ContainerFormat> format;
     InspectedFile f;
@@ -207,24 +221,18 @@ TEST(InspectGltf, AReportWrittenWholeGivesTheTextBack) {
 // a small JSON text is copied, not viewed (a GLB of 20 nodes and a 3 MB BIN), so what is
 // written to the file afterwards cannot reach its rows.
 TEST(InspectGltf, AFileChangedAfterItsScanIsToldOf) {
-    const auto dir = std::filesystem::temp_directory_path();
-    const auto gltf = dir / ("shrt-changed-" + std::to_string(::getpid()) + ".gltf");
-    std::string text = R"({"asset": {"version": "2.0"}, "nodes": [)";
-    for (int i = 0; i < 40000; ++i)  // some 2 MB
-        text += std::string(i ? ", " : "") + R"({"name": "node )" + std::to_string(i) + R"(", "scale": [1, 2, 3]})";
-    text += "]}";
+    const std::string text = gltf_of_nodes(40000, R"("scale": [1, 2, 3])");  // some 2 MB
     std::string json = R"({"asset": {"version": "2.0"}, "nodes": [{"scale": [1, 2, 3]}], "buffers": [{"byteLength": 3145728}]})";
     json.resize((json.size() + 3) / 4 * 4, ' ');
     auto u32 = [](uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
     const std::string glb = "glTF" + u32(2) + u32(static_cast<uint32_t>(12 + 8 + json.size() + 8 + (3 << 20))) +
                             u32(static_cast<uint32_t>(json.size())) + "JSON" + json + u32(3 << 20) + std::string("BIN\0", 4) +
                             std::string(3 << 20, '\0');
-    const auto glb_path = dir / ("shrt-changed-" + std::to_string(::getpid()) + ".glb");
-    for (const auto& [path, bytes, viewed] : {std::tuple{gltf, text, true}, std::tuple{glb_path, glb, false}}) {
-        std::ofstream(path, std::ios::binary) << bytes;
+    for (const auto& [path, bytes, viewed] :
+         {std::tuple{temporary("changed.gltf"), text, true}, std::tuple{temporary("changed.glb"), glb, false}}) {
+        std::shared_ptr<ByteSource> source = written_and_opened(path, bytes);
+        ASSERT_TRUE(source);
         std::string error;
-        std::shared_ptr<ByteSource> source = open_file_source(path.string(), error);
-        ASSERT_TRUE(source) << error;
         std::optional<ContainerFormat> format;
         std::optional<InspectResult> r = inspect_gltf(source, path.string(), LoadOptions{}, {}, InspectOptions{}, format, error);
         ASSERT_TRUE(r) << error;
