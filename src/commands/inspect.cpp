@@ -102,29 +102,33 @@ void made_through(const InspectedFile& file, size_t b) {
 }
 
 // --format text: every block's cells first (the columns are as wide as the widest of all),
-// then the formatting, each on several threads.
+// then the formatting, each on several threads. Past a budget, blocks keep only their
+// columns' widths, and their cells are made again as they are written.
 void write_text_report(InspectReport& report, const InspectedFile& file, OutputBuffer& out, unsigned threads) {
     const size_t n = file.result->size();
     std::vector<InspectReport::TextBlock> blocks((n + kBlock - 1) / kBlock);
+    size_t held = 0;
     run_in_order(
         blocks.size(), threads,
         [&](size_t b) { blocks[b] = report.text_block(file, b * kBlock, std::min(n, (b + 1) * kBlock)); },
-        [&](size_t b) { made_through(file, b); }, 0);
+        [&](size_t b) {
+            report.keep(blocks[b], held);
+            made_through(file, b);  // a block let go reads its text again from the file
+        },
+        2 * threads);
     if (!report.begin_text(file, blocks)) return;
-    // Written in pieces of rows, not blocks: a piece's size is bounded in bytes.
-    struct Piece {
-        size_t block, first, last;
-    };
     auto rows = [&](bool world) {
-        std::vector<Piece> pieces;
-        const size_t step = report.text_piece_rows(world);
-        for (size_t b = 0; b < blocks.size(); ++b)
-            for (size_t r = 0, n = (world ? blocks[b].world : blocks[b].local).rows(); r < n; r += step)
-                pieces.push_back({b, r, std::min(n, r + step)});
+        const std::vector<InspectReport::TextPiece> pieces = report.text_pieces(blocks, world);
+        for (const InspectReport::TextPiece& p : pieces)
+            if (p.made_again) {
+                file.result->again_from(p.first);
+                break;
+            }
         write_blocks(
             pieces.size(), threads, out,
-            [&](size_t p, std::string& text) {
-                report.text_rows(blocks[pieces[p].block], world, text, pieces[p].first, pieces[p].last);
+            [&](size_t p, std::string& text) { report.text_piece(file, blocks, pieces[p], world, text); },
+            [&](size_t p) {
+                if (pieces[p].made_again) file.result->done_before(pieces[p].last);
             });
     };
     rows(false);

@@ -95,7 +95,11 @@ void InspectResult::done_before(size_t k) const {
     released_ = end;
 }
 
-void InspectResult::entry(size_t k, NodeEntry& e) const {
+void InspectResult::again_from(size_t k) const {
+    if (!spans_.empty() && k < reported_.size()) released_ = std::min(released_, spans_[reported_[k]].begin);
+}
+
+void InspectResult::entry(size_t k, NodeEntry& e, Transforms transforms) const {
     const int i = reported_[k];
     const NodeRecord& node = record(i, e.record);
     std::string unused;
@@ -106,12 +110,14 @@ void InspectResult::entry(size_t k, NodeEntry& e) const {
     e.parent = parent_[i];
     e.source = t.source;
     e.matrix_and_trs = t.has_matrix && t.has_trs;
-    if (t.source == TransformSource::trs)
-        report_authored_trs(t, convention_, e.local);
-    else
-        report_transform(t.matrix, convention_, e.local);
+    if (transforms != Transforms::world) {
+        if (t.source == TransformSource::trs)
+            report_authored_trs(t, convention_, e.local);
+        else
+            report_transform(t.matrix, convention_, e.local);
+    }
     e.has_world = !world_.empty() && world_[i].has_value();
-    if (e.has_world) report_transform(*world_[i], convention_, e.world);
+    if (e.has_world && transforms != Transforms::local) report_transform(*world_[i], convention_, e.world);
 }
 
 namespace {

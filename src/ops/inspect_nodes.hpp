@@ -57,12 +57,17 @@ public:
 
     size_t size() const { return reported_.size(); }
     // The k-th node reported (in node order), decomposed now into `out`, whose lists are
-    // reused.
-    void entry(size_t k, NodeEntry& out) const;
-    // The entries before the k-th are made and will not be asked for again: the text they
-    // were read from can be given back (a mapped file's pages). Called in order, from one
-    // thread at a time.
+    // reused; of its transforms, only the local or the world one when asked (the other is
+    // left as it was).
+    enum class Transforms { both, local, world };
+    void entry(size_t k, NodeEntry& out, Transforms transforms = Transforms::both) const;
+    // The entries before the k-th are made and will not be asked for for a while: the text
+    // they were read from can be given back (a mapped file's pages, read again from the
+    // file if they are). Called in order, from one thread at a time.
     void done_before(size_t k) const;
+    // The entries from the k-th are to be made again, in order: done_before() gives their
+    // text back again.
+    void again_from(size_t k) const;
     // True when the text was a view of a file that has been written to since it was
     // opened: the rows, read from it again, may mix old and new bytes.
     bool source_changed() const { return text_.source && text_.source->changed(); }

@@ -299,17 +299,39 @@ void InspectReport::finish() {
     out_.text() += '\n';
 }
 
-InspectReport::TextBlock InspectReport::text_block(const InspectedFile& file, size_t first, size_t last) const {
-    const InspectResult& r = *file.result;
-    TextBlock b{node_table(settings_.convention), node_table(settings_.convention), {}};
+void InspectReport::cells(const InspectedFile& file, size_t first, size_t last, Table* local, Table* world,
+                          NodeSummary* summary) const {
+    using Transforms = InspectResult::Transforms;
+    const Transforms transforms = !world ? Transforms::local : !local ? Transforms::world : Transforms::both;
     NodeEntry e;
     for (size_t k = first; k < last; ++k) {
-        r.entry(k, e);
-        b.summary.count(e, settings_.convention);
-        node_row(b.local, e, e.local, settings_);
-        if (settings_.world && e.has_world) node_row(b.world, e, e.world, settings_);
+        file.result->entry(k, e, transforms);
+        if (summary) summary->count(e, settings_.convention);
+        if (local) node_row(*local, e, e.local, settings_);
+        if (world && e.has_world) node_row(*world, e, e.world, settings_);
     }
+}
+
+InspectReport::TextBlock InspectReport::text_block(const InspectedFile& file, size_t first, size_t last) const {
+    TextBlock b{first, last, node_table(settings_.convention), node_table(settings_.convention), {}, {}, {}, true};
+    cells(file, first, last, &b.local, settings_.world ? &b.world : nullptr, &b.summary);
+    b.local_widths = b.local.header_widths();
+    b.local.widen(b.local_widths);
+    b.world_widths = b.world.header_widths();
+    b.world.widen(b.world_widths);
     return b;
+}
+
+bool InspectReport::keep(TextBlock& block, size_t& held) const {
+    block.local.shrink_to_fit(), block.world.shrink_to_fit();  // held until the rows are written
+    held += block.local.bytes() + block.world.bytes();
+    if (held <= settings_.text_cells_held) return true;
+    for (Table* t : {&block.local, &block.world}) {
+        Table gone = std::move(*t);  // freed: assigning an empty table would keep its text's buffer
+        *t = Table();
+    }
+    block.held = false;
+    return false;
 }
 
 bool InspectReport::begin_text(const InspectedFile& file, const std::vector<TextBlock>& blocks) {
@@ -324,22 +346,43 @@ bool InspectReport::begin_text(const InspectedFile& file, const std::vector<Text
     if (s.nodes == 0) return false;
     const Table header = node_table(settings_.convention);
     local_widths_ = world_widths_ = header.header_widths();
+    auto widen = [](std::vector<size_t>& widths, const std::vector<size_t>& by) {
+        for (size_t c = 0; c < by.size() && c < widths.size(); ++c) widths[c] = std::max(widths[c], by[c]);
+    };
     for (const TextBlock& b : blocks) {
-        b.local.widen(local_widths_);
-        b.world.widen(world_widths_);
+        widen(local_widths_, b.local_widths);
+        widen(world_widths_, b.world_widths);
     }
     header.format_header(text, "  ", local_widths_);
     return true;
 }
 
-void InspectReport::text_rows(const TextBlock& block, bool world, std::string& text, size_t first,
-                              size_t last) const {
-    (world ? block.world : block.local).format_rows(text, "  ", world ? world_widths_ : local_widths_, first, last);
-}
-
 size_t InspectReport::text_piece_rows(bool world) const {
     constexpr size_t kPieceBytes = size_t{4} << 20;
     return std::max<size_t>(1, kPieceBytes / Table::row_bytes("  ", world ? world_widths_ : local_widths_));
+}
+
+std::vector<InspectReport::TextPiece> InspectReport::text_pieces(const std::vector<TextBlock>& blocks,
+                                                                 bool world) const {
+    std::vector<TextPiece> pieces;
+    const size_t step = text_piece_rows(world);
+    for (size_t b = 0; b < blocks.size(); ++b) {
+        const TextBlock& block = blocks[b];
+        // A block let go is cut by entries: a piece has at most as many rows.
+        const size_t first = block.held ? 0 : block.first, last = block.held ? block.rows(world) : block.last;
+        for (size_t r = first; r < last; r += step) pieces.push_back({b, r, std::min(last, r + step), !block.held});
+    }
+    return pieces;
+}
+
+void InspectReport::text_piece(const InspectedFile& file, const std::vector<TextBlock>& blocks,
+                               const TextPiece& piece, bool world, std::string& text) const {
+    const std::vector<size_t>& widths = world ? world_widths_ : local_widths_;
+    const TextBlock& block = blocks[piece.block];
+    if (!piece.made_again) return (world ? block.world : block.local).format_rows(text, "  ", widths, piece.first, piece.last);
+    Table t = node_table(settings_.convention);
+    cells(file, piece.first, piece.last, world ? nullptr : &t, world ? &t : nullptr, nullptr);
+    t.format_rows(text, "  ", widths);
 }
 
 void InspectReport::world_header() {
@@ -354,9 +397,8 @@ void InspectReport::add_text(const InspectedFile& file) {
     blocks.push_back(text_block(file, 0, file.result->size()));
     if (!begin_text(file, blocks)) return;
     auto rows = [&](bool world) {
-        const size_t n = (world ? blocks[0].world : blocks[0].local).rows(), step = text_piece_rows(world);
-        for (size_t r = 0; r < n; r += step) {
-            text_rows(blocks[0], world, out_.text(), r, r + step);
+        for (const TextPiece& piece : text_pieces(blocks, world)) {
+            text_piece(file, blocks, piece, world, out_.text());
             out_.flush_if_full();
         }
     };

@@ -30,6 +30,9 @@ struct InspectOutput {
     bool world = false;
     int digits = 6;  // text only
     InspectFormat format = InspectFormat::text;
+    // Bytes of text cells held until the columns' widths are known (text of a large file;
+    // see InspectReport::keep).
+    size_t text_cells_held = size_t{64} << 20;
 };
 
 // begin(), add() for each file in order, finish().
@@ -60,25 +63,43 @@ public:
     void end_rows(const InspectedFile& file);
 
     // --format text in parts, the same way for a file with result: text_block() for
-    // consecutive ranges from 0 to the result's size, on any thread; then begin_text() with
-    // all of them (the summary line and the header, the columns as wide as the widest cell
-    // of any block); if it returns true, text_rows(block, false, ...) for each block in
-    // order, and with --world world_header() and text_rows(block, true, ...) again. A
-    // block's rows may be written in pieces of text_piece_rows() rows.
+    // consecutive ranges of its entries from 0 to the result's size, on any thread, and
+    // keep() for each block in order as it is made; then begin_text() with all of them (the
+    // summary line and the header, the columns as wide as the widest cell of any block); if
+    // it returns true, text_piece() for each of text_pieces(blocks, false) in order, and
+    // with --world world_header() and the pieces of text_pieces(blocks, true).
     struct TextBlock {
-        Table local, world;
+        size_t first = 0, last = 0;  // entries
+        Table local, world;          // the cells, while held
+        std::vector<size_t> local_widths, world_widths;  // of the widest cell of each column
         NodeSummary summary;
+        bool held = true;
+        size_t rows(bool world_rows) const { return (world_rows ? world : local).rows(); }
     };
     TextBlock text_block(const InspectedFile& file, size_t first, size_t last) const;
+    // The cells of a block are held until the rows are written, as long as those of the
+    // blocks kept before it, counted in `held`, take at most text_cells_held bytes; past
+    // that, a block lets them go (and so does every later one) and its cells are made again
+    // as its rows are written, so that a table of millions of rows takes bounded memory.
+    // False when let go.
+    bool keep(TextBlock& block, size_t& held) const;
     bool begin_text(const InspectedFile& file, const std::vector<TextBlock>& blocks);
-    void text_rows(const TextBlock& block, bool world, std::string& text, size_t first = 0,
-                   size_t last = SIZE_MAX) const;
-    // Rows of a piece, that it be some 4 MB at most: every row is padded to the widest
-    // cell, and one name of a megabyte would make a block of rows a gigabyte.
-    size_t text_piece_rows(bool world) const;
+    // A piece of rows, some 4 MB at most: every row is padded to the widest cell, and one
+    // name of a megabyte would make a block of rows a gigabyte.
+    struct TextPiece {
+        size_t block;
+        size_t first, last;  // rows of a held block; entries of one let go
+        bool made_again;     // its entries read again: done with once written
+    };
+    std::vector<TextPiece> text_pieces(const std::vector<TextBlock>& blocks, bool world) const;
+    void text_piece(const InspectedFile& file, const std::vector<TextBlock>& blocks, const TextPiece& piece,
+                    bool world, std::string& text) const;
     void world_header();
 
 private:
+    size_t text_piece_rows(bool world) const;
+    void cells(const InspectedFile& file, size_t first, size_t last, Table* local, Table* world,
+               NodeSummary* summary) const;
     void add_text(const InspectedFile& file);
     void add_json(const InspectedFile& file);
     void add_jsonl(const InspectedFile& file);

@@ -24,6 +24,13 @@ public:
     void end_row() { row_ends_.push_back(cell_ends_.size()); }
 
     size_t rows() const { return row_ends_.size(); }
+    size_t bytes() const { return text_.capacity() + (cell_ends_.capacity() + row_ends_.capacity()) * sizeof(size_t); }
+    // Gives back what the buffers took beyond their size, for a table held long.
+    void shrink_to_fit() {
+        text_.shrink_to_fit();
+        cell_ends_.shrink_to_fit();
+        row_ends_.shrink_to_fit();
+    }
 
     // Appends the header and the rows, each line starting with `indent`, no trailing
     // spaces.

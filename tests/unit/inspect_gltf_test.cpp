@@ -161,35 +161,39 @@ std::shared_ptr<ByteSource> written_and_opened(const std::filesystem::path& path
 }
 
 // Inspect of a mapped file gives its pages back as it goes: the scan those it has read,
-// the report those of the nodes it has written (done_before). Either way the file is
-// never held whole once read through.
+// the report those of the nodes it has written (done_before), and again when they are
+// made again. Either way the file is never held whole once read through.
 TEST(InspectGltf, TheTextOfAMappedFileIsGivenBackOnceUsed) {
     const auto path = temporary("given-back.gltf");
     const std::string text =
-        gltf_of_nodes(60000, R"("translation": [1.25, 2.5, 3], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476])");
+        gltf_of_nodes(120000, R"("translation": [1.25, 2.5, 3], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476])");
     std::shared_ptr<ByteSource> source = written_and_opened(path, text);
     std::filesystem::remove(path);
     ASSERT_TRUE(source);
     std::string error;
-    const std::string_view mapped = *source->view(0, text.size());  // some 6 MB
+    const std::string_view mapped = *source->view(0, text.size());  // some 13 MB
     const long whole = static_cast<long>(text.size() >> 10);
     std::optional<ContainerFormat> format;
     std::optional<InspectResult> r = inspect_gltf(source, "t.gltf", LoadOptions{}, {}, InspectOptions{}, format, error);
     ASSERT_TRUE(r) << error;
     EXPECT_LT(test::resident_kb(mapped.data()), whole / 4);
-    NodeEntry e;
-    long most = 0;
-    for (size_t k = 0; k < r->size(); ++k) {
-        r->entry(k, e);
-        if (k % 1024 == 1023) {
-            r->done_before(k + 1);
-            most = std::max(most, test::resident_kb(mapped.data()));
+    // The second time through as the text table's rows made again past its budget are.
+    for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1) r->again_from(0);
+        NodeEntry e;
+        long most = 0;
+        for (size_t k = 0; k < r->size(); ++k) {
+            r->entry(k, e);
+            if (k % 1024 == 1023) {
+                r->done_before(k + 1);
+                most = std::max(most, test::resident_kb(mapped.data()));
+            }
         }
+        EXPECT_EQ(e.name, "node 119999");
+        EXPECT_LT(most, whole / 2) << pass;
+        r->done_before(r->size());
+        EXPECT_LT(test::resident_kb(mapped.data()), whole / 4) << pass;
     }
-    EXPECT_EQ(e.name, "node 59999");
-    EXPECT_LT(most, whole / 2);
-    r->done_before(r->size());
-    EXPECT_LT(test::resident_kb(mapped.data()), whole / 4);
 }
 
 // A report written whole (InspectReport::add, as inspect -j 1 writes JSON) gives the text

@@ -2,6 +2,8 @@
 // does on several threads for a large file): the same bytes in every format.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "gltf/node_table.hpp"
 #include "report/inspect_output.hpp"
 
@@ -74,17 +76,29 @@ TEST(InspectReport, RowsMadeApartGiveTheBytesOfTheWhole) {
     }
 }
 
-std::string text_in_parts(const InspectOutput& settings, const InspectedFile& f, const std::vector<size_t>& cuts) {
+// The text table as the command makes it: blocks kept or let go by the budget of
+// `settings`, then written piece by piece. `let_go` counts the blocks let go.
+std::string text_in_parts(const InspectOutput& settings, const InspectedFile& f, const std::vector<size_t>& cuts,
+                          size_t* let_go = nullptr) {
     OutputBuffer out;
     InspectReport report(settings, out);
     report.begin();
     std::vector<InspectReport::TextBlock> blocks;
-    for (size_t i = 0; i + 1 < cuts.size(); ++i) blocks.push_back(report.text_block(f, cuts[i], cuts[i + 1]));
+    size_t held = 0;
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+        blocks.push_back(report.text_block(f, cuts[i], cuts[i + 1]));
+        if (report.keep(blocks.back(), held)) continue;
+        // freed, not emptied (an empty string has room for a few bytes in itself)
+        EXPECT_LE(blocks.back().local.bytes() + blocks.back().world.bytes(), 2 * std::string().capacity());
+        if (let_go) ++*let_go;
+    }
     if (report.begin_text(f, blocks)) {
-        for (const InspectReport::TextBlock& b : blocks) report.text_rows(b, false, out.text());
+        for (const InspectReport::TextPiece& p : report.text_pieces(blocks, false))
+            report.text_piece(f, blocks, p, false, out.text());
         if (settings.world) {
             report.world_header();
-            for (const InspectReport::TextBlock& b : blocks) report.text_rows(b, true, out.text());
+            for (const InspectReport::TextPiece& p : report.text_pieces(blocks, true))
+                report.text_piece(f, blocks, p, true, out.text());
         }
     }
     report.finish();
@@ -112,37 +126,85 @@ TEST(InspectReport, TextTableMadeInBlocksGivesTheBytesOfTheWhole) {
     EXPECT_EQ(whole(InspectOutput{}, none), "chain, \"big\".gltf (gltf): 0 nodes, 0 with matrices, 0 with shear, 0 mirrored\n");
 }
 
-// A block's rows written in pieces (of 1, 2 and 7 rows) give the same bytes; pieces are
-// bounded in bytes: a name of 300,000 bytes pads every row to it, so a piece is a few rows,
-// and of a table of plain rows a piece is more rows than a block.
-TEST(InspectReport, TextRowsInPiecesGiveTheBytesOfTheBlock) {
-    const InspectedFile f = chain_file(60, std::string(300000, 'L'));
+// Blocks whose cells are let go, past the budget, are made again as they are written: the
+// same bytes, whether none, some or all are held. 100 rows take some 16 KB of cells and
+// their offsets, 40 KB with the world table's: 40 KB hold two blocks, or one with --world;
+// 100 KB four, or two.
+TEST(InspectReport, TextBlocksLetGoGiveTheBytesOfThoseHeld) {
+    const InspectedFile f = chain_file(700, "the last node of the chain");
+    const std::vector<size_t> cuts = {0, 100, 200, 300, 400, 699, 700};
     for (bool world : {false, true}) {
         InspectOutput settings;
         settings.world = world;
-        OutputBuffer out;
-        InspectReport report(settings, out);
-        report.begin();
-        const std::vector<InspectReport::TextBlock> blocks{report.text_block(f, 0, 60)};
-        ASSERT_TRUE(report.begin_text(f, blocks));
-        std::string whole_block;
-        report.text_rows(blocks[0], world, whole_block);
-        for (size_t step : {1, 2, 7}) {
-            std::string pieces;
-            for (size_t r = 0; r < 60; r += step) report.text_rows(blocks[0], world, pieces, r, r + step);
-            EXPECT_EQ(pieces, whole_block) << step;
+        const std::string expected = whole(settings, f);
+        // the budget, and the blocks let go without and with --world
+        for (auto [budget, plain, with_world] : std::vector<std::array<size_t, 3>>{
+                 {0, 6, 6}, {40000, 4, 5}, {100000, 2, 4}, {size_t{1} << 30, 0, 0}}) {
+            settings.text_cells_held = budget;
+            size_t let_go = 0;
+            EXPECT_EQ(text_in_parts(settings, f, cuts, &let_go), expected) << world << " " << budget;
+            const size_t expected_let_go = world ? with_world : plain;
+            EXPECT_EQ(let_go, expected_let_go) << world << " " << budget;
         }
-        const size_t rows = report.text_piece_rows(world);
-        EXPECT_GE(rows, 1u);
-        EXPECT_LE(rows * 300000, size_t{4} << 20);
     }
+}
+
+// Pieces are bounded in bytes: a name of 300,000 bytes pads every row to it, so a piece is
+// a few rows, of a held block or one let go; of a table of plain rows a piece is more rows
+// than a block.
+TEST(InspectReport, TextPiecesAreBoundedInBytes) {
+    const InspectedFile f = chain_file(60, std::string(300000, 'L'));
+    for (bool world : {false, true})
+        for (size_t budget : {size_t{0}, size_t{1} << 30}) {
+            InspectOutput settings;
+            settings.world = world;
+            settings.text_cells_held = budget;
+            OutputBuffer out;
+            InspectReport report(settings, out);
+            report.begin();
+            std::vector<InspectReport::TextBlock> blocks{report.text_block(f, 0, 60)};
+            size_t held = 0;
+            EXPECT_EQ(report.keep(blocks[0], held), budget != 0);
+            ASSERT_TRUE(report.begin_text(f, blocks));
+            const std::vector<InspectReport::TextPiece> pieces = report.text_pieces(blocks, world);
+            ASSERT_GT(pieces.size(), 4u);
+            size_t next = 0;
+            for (const InspectReport::TextPiece& p : pieces) {
+                EXPECT_EQ(p.first, next);
+                EXPECT_GE(p.last, p.first + 1);
+                EXPECT_LE((p.last - p.first) * 300000, size_t{4} << 20);
+                EXPECT_EQ(p.made_again, budget == 0);
+                next = p.last;
+            }
+            EXPECT_EQ(next, 60u);
+        }
     OutputBuffer out;
     const InspectOutput defaults;
     InspectReport plain(defaults, out);
-    const InspectedFile small = chain_file(10);
-    const std::vector<InspectReport::TextBlock> blocks{plain.text_block(small, 0, 10)};
-    ASSERT_TRUE(plain.begin_text(small, blocks));
-    EXPECT_GT(plain.text_piece_rows(false), 1024u);
+    const InspectedFile plain_file = chain_file(2000);
+    const std::vector<InspectReport::TextBlock> blocks{plain.text_block(plain_file, 0, 2000)};
+    ASSERT_TRUE(plain.begin_text(plain_file, blocks));
+    EXPECT_EQ(plain.text_pieces(blocks, false).size(), 1u);
+}
+
+// A row made again asks for one of a node's transforms: the other is left as it was.
+TEST(InspectResult, AnEntryOfOneTransformLeavesTheOther) {
+    const InspectedFile f = chain_file(5);
+    using Transforms = InspectResult::Transforms;
+    for (size_t k = 0; k < 5; ++k) {
+        NodeEntry both;
+        f.result->entry(k, both);
+        ASSERT_TRUE(both.has_world);
+        for (Transforms one : {Transforms::local, Transforms::world}) {
+            NodeEntry e;
+            e.local.decomposition.determinant = e.world.decomposition.determinant = 42;
+            f.result->entry(k, e, one);
+            EXPECT_TRUE(e.has_world);
+            EXPECT_EQ(e.local.decomposition.determinant, one == Transforms::local ? both.local.decomposition.determinant : 42);
+            EXPECT_EQ(e.world.decomposition.determinant, one == Transforms::world ? both.world.decomposition.determinant : 42);
+            EXPECT_EQ(e.name, both.name);
+        }
+    }
 }
 
 TEST(InspectReport, TextAndUnreadableFilesHaveNoRowParts) {
