@@ -26,6 +26,7 @@ NodeGraph build_node_graph(const NodeTable& table);
 struct NodeLinks {
     bool is_object = false;
     IndexList children;  // a range of the table's items
+    friend bool operator==(const NodeLinks&, const NodeLinks&) = default;
 };
 // The same from each node's links, for a table that does not keep its nodes' records: the
 // scenes and the lists' entries are `table`'s, its `nodes` are not read.

@@ -279,7 +279,7 @@ private:
         if (!visitor()) return element(table.nodes.emplace_back(), opened, member, spans_ != nullptr);
         visited_ = NodeRecord{};
         const char* start = p_;
-        element(visited_, opened, member, false);
+        element(visited_, opened, member, spans_ != nullptr);
         visitor()->visit(visited_, {offset(start), offset(p_)});
     }
     NodeVisitor* visitor() const { return options_.visitor; }
@@ -733,10 +733,8 @@ bool scan_node(std::string_view element, NodeRecord& out) {
 std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans, const ScanOptions& options) {
     spans = NodeSpans{};
     spans.first_member.assign(1, 0);
-    ScanOptions recorded = options;
-    recorded.visitor = nullptr;  // spans are of a table's records
     try {
-        return Scanner(text, &spans, recorded).document();
+        return Scanner(text, &spans, options).document();
     } catch (const Defer&) {
         return std::nullopt;
     }

@@ -51,7 +51,7 @@ struct ScanOptions {
     // what some 50 KB of scanning does).
     unsigned threads = 1;
     size_t split_at_least = size_t{1} << 20;
-    NodeVisitor* visitor = nullptr;  // not with NodeSpans
+    NodeVisitor* visitor = nullptr;
     // Told, now and then, of text [begin, end) that the scan has read and will not read
     // again (a mapped file's pages can be given back), from either thread.
     std::function<void(size_t begin, size_t end)> done_with = nullptr;

@@ -18,7 +18,8 @@ void NodeOutline::visit(const NodeRecord& record, TextSpan text) {
         errors.emplace_back(i, std::move(why));
         return;
     }
-    t = read->has_matrix && read->has_trs ? Transform::matrix_and_trs : Transform::readable;
+    t = read->has_matrix ? (read->has_trs ? Transform::matrix_and_trs : Transform::matrix)
+                         : (read->has_trs ? Transform::trs : Transform::neither);
     if (matrix) *matrix = read->matrix;
 }
 

@@ -1,8 +1,8 @@
-// What inspect keeps of each node while the file is scanned, in place of its record: its
-// links for the graph, where it is in the text (to read it again as it is written),
-// whether its transform members can be read, and its local matrix for --world. Some 33
-// bytes a node (169 with --world), where a record is 352: inspect of 100,000 nodes then
-// holds little more than the text.
+// What inspect and rewrite keep of each node while the file is scanned, in place of its
+// record: its links for the graph, where it is in the text (to read it again as it is
+// written), whether its transform members can be read and which it has, and for inspect
+// --world its local matrix. Some 33 bytes a node (169 with --world), where a record is
+// 352: inspect of 100,000 nodes then holds little more than the text.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +19,8 @@ namespace shrt {
 
 class NodeOutline final : public NodeVisitor {
 public:
-    enum class Transform : uint8_t { none, unreadable, readable, matrix_and_trs };  // none: not an object
+    // none: not an object; neither: an object without matrix or TRS members.
+    enum class Transform : uint8_t { none, unreadable, neither, matrix, trs, matrix_and_trs };
 
     explicit NodeOutline(bool world) : world_(world) {}
 

@@ -11,12 +11,16 @@ std::optional<DocumentRewrite> rewrite_document(UnparsedDocument& loaded, Contai
     Document& doc = loaded.doc;
     const std::string_view text = without_bom(loaded.text);
     NodeSpans spans;
-    if (std::optional<ScannedNodes> scanned = scan_node_table(text, spans, ScanOptions{2}); scanned && spans.plain) {
+    NodeOutline outline(false);  // the nodes are read again from their spans as they are rewritten
+    ScanOptions scan{2};
+    scan.visitor = &outline;
+    if (std::optional<ScannedNodes> scanned = scan_node_table(text, spans, scan); scanned && spans.plain) {
         if (!check_asset_version(scanned->asset, error)) return std::nullopt;
         if (parse_top_level_members(text, spans, {"buffers", "bufferViews", "images", "animations", "skins"}, doc.json) &&
             container_keeps_json(doc, output)) {
-            if (std::optional<TextRewrite> r = rewrite_nodes_in_text(text, scanned->table, spans, doc.json, options,
-                                                                     output == ContainerFormat::glb ? -1 : 2))
+            const int indent = output == ContainerFormat::glb ? -1 : 2;
+            if (std::optional<TextRewrite> r =
+                    rewrite_nodes_in_text(text, scanned->table, outline, spans, doc.json, options, indent))
                 return DocumentRewrite{std::move(r->result), std::move(r->text)};
         }
     }

@@ -46,15 +46,24 @@ void append_children(std::string& out, size_t& at, std::string_view text, const 
     }
 }
 
+// False when a node whose transform reads so is left as it is without --extras (below:
+// a matrix to TRS, TRS to a matrix); an unreadable one has an error to give.
+bool may_change(NodeOutline::Transform t, RewriteTarget to) {
+    using T = NodeOutline::Transform;
+    return t == T::none || t == T::unreadable || t == T::matrix_and_trs ||
+           t == (to == RewriteTarget::trs ? T::matrix : T::trs);
+}
+
 }  // namespace
 
-std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const NodeTable& table, const NodeSpans& spans,
+std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const NodeTable& table,
+                                                 const NodeOutline& outline, const NodeSpans& spans,
                                                  const json& members, const RewriteOptions& options, int indent) {
-    if (!spans.plain) return std::nullopt;
+    if (!spans.plain || outline.size() != spans.nodes.size()) return std::nullopt;
     TextRewrite out;
     RewriteResult& result = out.result;
-    const size_t n = table.nodes.size();
-    if (n > 0 && !graph_is_sound(build_node_graph(table), result)) return out;
+    const size_t n = outline.size();
+    if (n > 0 && !graph_is_sound(build_node_graph(outline.links, table), result)) return out;
     const std::set<int> animated = animated_nodes(members);
     const std::set<int> joints = joint_nodes(members);
     const Convention& c = options.convention;
@@ -64,8 +73,12 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
     // turns up, as nothing is written then).
     out.text.reserve(text.size() + text.size() / 8);
     size_t at = 0;
+    NodeRecord node;
     for (size_t i = 0; i < n; ++i) {
-        const NodeRecord& node = table.nodes[i];
+        if (!options.extras && !may_change(outline.transform[i], options.to)) continue;
+        // Read again from its text, as the scan read it (but for its children, which the
+        // graph has).
+        if (!scan_node(slice(text, spans.nodes[i].begin, spans.nodes[i].end), node)) return std::nullopt;
         std::optional<NodeTransform> t = rewritable_transform(node, i, result);
         if (!t) continue;
         const bool changes = options.to == RewriteTarget::trs ? t->has_matrix : t->has_trs;

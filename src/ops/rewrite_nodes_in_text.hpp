@@ -11,6 +11,7 @@
 
 #include "gltf/node_table.hpp"
 #include "gltf/scan_node_table.hpp"
+#include "ops/node_outline.hpp"
 #include "ops/rewrite_nodes.hpp"
 
 namespace shrt {
@@ -20,11 +21,14 @@ struct TextRewrite {
     std::string text;  // the rewritten text, when result.ok
 };
 
-// `table` and `spans` are scan_node_table's of `text`; `members` holds the document's
+// `table`, `outline` and `spans` are scan_node_table's of `text`, scanned with `outline`
+// as its visitor: each node that may change is read again from its span as it is
+// rewritten, so that no record a node is held. `members` holds the document's
 // "animations" and "skins" (parse_top_level_members), which say which nodes must not
 // change. New members follow their node's layout (a node that was {}: dump_json's with
 // `indent`, -1 for one line). nullopt: a text that is not plain (NodeSpans::plain).
-std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const NodeTable& table, const NodeSpans& spans,
+std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const NodeTable& table,
+                                                 const NodeOutline& outline, const NodeSpans& spans,
                                                  const nlohmann::ordered_json& members, const RewriteOptions& options,
                                                  int indent);
 

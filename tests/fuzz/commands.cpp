@@ -9,6 +9,7 @@
 
 #include "fuzz_support.hpp"
 #include "gltf/node_table.hpp"
+#include "gltf/node_transform.hpp"
 #include "gltf/save_document.hpp"
 #include "gltf/scan_node_table.hpp"
 #include "ops/bake_document.hpp"
@@ -49,9 +50,32 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
     std::optional<ScannedNodes> two = scan_node_table(body, spans_two, ScanOptions{2, 0});
     if (scanned.has_value() != two.has_value() || (scanned && (scanned->table != two->table || spans != spans_two)))
         fuzz::invariant_failed("the nodes read on two threads are not those read on one");
+    // Scanned as rewrite scans, into an outline of the nodes: the same spans, and each
+    // node's links and transform state those of its record.
+    NodeSpans spans_outlined;
+    NodeOutline outline(false);
+    ScanOptions outlined{2, 0};
+    outlined.visitor = &outline;
+    std::optional<ScannedNodes> visited = scan_node_table(body, spans_outlined, outlined);
+    if (scanned.has_value() != visited.has_value() ||
+        (scanned && (spans_outlined != spans || visited->table.items != scanned->table.items ||
+                     visited->table.scenes != scanned->table.scenes || outline.size() != scanned->table.nodes.size())))
+        fuzz::invariant_failed("a scan into an outline records other spans");
+    for (size_t i = 0; scanned && i < outline.size(); ++i) {
+        const NodeRecord& r = scanned->table.nodes[i];
+        std::string why;
+        const std::optional<NodeTransform> t = r.is_object ? read_node_transform(r, why) : std::nullopt;
+        using T = NodeOutline::Transform;
+        const T expected = !r.is_object ? T::none
+                           : !t         ? T::unreadable
+                                        : (t->has_matrix ? (t->has_trs ? T::matrix_and_trs : T::matrix)
+                                                         : (t->has_trs ? T::trs : T::neither));
+        if (outline.links[i] != NodeLinks{r.is_object, r.children} || outline.transform[i] != expected)
+            fuzz::invariant_failed("a scan into an outline tells other links or transforms than the records");
+    }
     nlohmann::ordered_json members;
     if (!scanned || !parse_top_level_members(body, spans, {"animations", "skins"}, members)) return;
-    std::optional<TextRewrite> t = rewrite_nodes_in_text(body, scanned->table, spans, members, options, -1);
+    std::optional<TextRewrite> t = rewrite_nodes_in_text(body, scanned->table, outline, spans, members, options, -1);
     if (!t) return;
     if (t->result.ok != tree.ok || t->result.warnings != tree.warnings || t->result.errors != tree.errors ||
         t->result.changed != tree.changed)

@@ -37,12 +37,34 @@ std::vector<RewriteOptions> every_option_set() {
     return out;
 }
 
+// Scanned as rewrite_document scans: the nodes' links kept, on two threads where the text
+// is long enough.
 std::optional<TextRewrite> in_text(const std::string& text, const RewriteOptions& o, int indent = -1) {
     NodeSpans spans;
-    std::optional<ScannedNodes> scanned = scan_node_table(text, spans);
+    NodeOutline outline(false);
+    ScanOptions scan{2};
+    scan.visitor = &outline;
+    std::optional<ScannedNodes> scanned = scan_node_table(text, spans, scan);
     json members;
     if (!scanned || !parse_top_level_members(text, spans, {"animations", "skins"}, members)) return std::nullopt;
-    return rewrite_nodes_in_text(text, scanned->table, spans, members, o, indent);
+    return rewrite_nodes_in_text(text, scanned->table, outline, spans, members, o, indent);
+}
+
+// The outline rewrite scans into says which transform members each node has: nodes that
+// cannot change are not read again (a matrix has no TRS to become, TRS no matrix).
+TEST(RewriteNodesInText, TheOutlineTellsWhichTransformMembersANodeHas) {
+    const std::string text = R"({"asset": {"version": "2.0"}, "nodes": [{}, {"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]},
+        {"translation": [1, 2, 3]}, {"scale": [1, 2, 3], "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]},
+        {"rotation": [0, 0, 0]}, 7, {"name": "x"}]})";
+    NodeSpans spans;
+    NodeOutline outline(false);
+    ScanOptions scan;
+    scan.visitor = &outline;
+    ASSERT_TRUE(scan_node_table(text, spans, scan));
+    using T = NodeOutline::Transform;
+    EXPECT_EQ(outline.transform,
+              (std::vector<T>{T::neither, T::matrix, T::trs, T::matrix_and_trs, T::unreadable, T::none, T::neither}));
+    EXPECT_EQ(spans.nodes.size(), 7u);
 }
 
 // Both ways agree; returns the tree's result document.
@@ -87,6 +109,8 @@ TEST(RewriteNodesInText, AgreesWithTheTreeOnHandWrittenNodes) {
             {"extras": {"shrt": 1, "other": [1.50]}, "translation": [0, 0, 1]}, {"extras": null},
             {"rotation": [0, 0, 0.70710678118654761e308, 0.7071067811865476]}]})",
         "{" + kAsset + R"(, "nodes": [{"matrix": [1,0,0]}, {"matrix": "x"}, {"scale": [1, null, 1]}, 7]})",
+        // unreadable members in a sound graph: errors, whether the node would change or not
+        "{" + kAsset + R"(, "nodes": [{"matrix": [1,0,0]}, {"scale": [1, null, 1]}, {"rotation": [0, 0, 0]}, {}]})",
         "{" + kAsset + R"(, "nodes": [{"children": [1]}, {"children": [0]}]})",
         "{" + kAsset + R"(, "nodes": [{"children": [5]}]})",
         "{" + kAsset + R"(, "nodes": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 1,0,0,1]}})",

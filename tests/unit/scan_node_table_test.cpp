@@ -417,10 +417,24 @@ struct Recorder final : NodeVisitor {
 // What a scan with a visitor said: the table it kept (no records) with the visitor's
 // records put in, and the spans, as scan_said has them; each span read again by
 // scan_node must give its record but for the children.
-std::string visited_said(const std::string& text, ScanOptions options, size_t* aside = nullptr) {
+// `spans_too`: scanned recording spans as well (as rewrite scans), which must be those of
+// a scan without a visitor.
+std::string visited_said(const std::string& text, ScanOptions options, size_t* aside = nullptr, bool spans_too = false) {
     Recorder recorder;
-    options.visitor = &recorder;
-    std::optional<ScannedNodes> s = scan_node_table(text, options);
+    std::optional<ScannedNodes> s;
+    if (spans_too) {
+        NodeSpans spans, alone;
+        const bool scanned_alone = scan_node_table(text, alone, options).has_value();
+        options.visitor = &recorder;
+        s = scan_node_table(text, spans, options);
+        EXPECT_EQ(s.has_value(), scanned_alone);
+        if (s && scanned_alone) {
+            EXPECT_EQ(spans, alone) << text;
+        }
+    } else {
+        options.visitor = &recorder;
+        s = scan_node_table(text, options);
+    }
     if (!s) return "deferred";
     if (aside) *aside = s->nodes_aside;
     EXPECT_EQ(s->nodes_aside, recorder.appended);
@@ -447,11 +461,13 @@ std::string recorded_said(const std::string& text, const ScanOptions& options) {
 
 // A visitor is given what the table would hold, in order, with each element's span, on
 // one thread or two: the same records, the same deferrals, and every node read again
-// from its span alone as it was read in the whole.
+// from its span alone as it was read in the whole; the spans recorded beside it are those
+// recorded without it.
 TEST(ScanNodeTable, AVisitorIsGivenWhatTheTableWouldHold) {
     for (const std::string& text : kScanned) {
         const std::string t(without_bom(text));
         EXPECT_EQ(visited_said(t, ScanOptions{1}), recorded_said(t, ScanOptions{1})) << text;
+        EXPECT_EQ(visited_said(t, ScanOptions{1}, nullptr, true), recorded_said(t, ScanOptions{1})) << text;
     }
     for (const std::string& text : kDeferred) EXPECT_EQ(visited_said(text, ScanOptions{1}), "deferred") << text;
     const ScanOptions one{1}, two{2, 0};
@@ -464,6 +480,7 @@ TEST(ScanNodeTable, AVisitorIsGivenWhatTheTableWouldHold) {
         ASSERT_EQ(visited_said(text, one), alone) << "seed " << seed;
         ASSERT_EQ(visited_said(text, two, &aside), alone) << "seed " << seed;
         split += aside > 0;
+        ASSERT_EQ(visited_said(text, two, nullptr, true), alone) << "seed " << seed;
     }
     EXPECT_GT(split, 100u);
 }
