@@ -80,6 +80,28 @@ public:
     // Where done_with has been told of the text up to.
     const char* released() const { return released_; }
 
+    // Text [at] is one element of "nodes", read into `out` but for its children, and its
+    // members' spans into `members` (offsets in the whole text).
+    void single_node(TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members) {
+        if (at.begin > at.end || at.end > static_cast<size_t>(end_ - begin_)) throw Defer{};
+        p_ = begin_ + at.begin;
+        end_ = begin_ + at.end;
+        read_children_ = false;
+        NodeTable unused;
+        out = NodeRecord{};
+        members.clear();
+        space();
+        if (peek() != '{') {
+            skip(2);
+        } else {
+            out.is_object = true;
+            object(&members, [&](std::string_view key) { node_member(out, key, unused); });
+            check_plain(members, 0);
+        }
+        space();
+        if (p_ != end_) throw Defer{};
+    }
+
     // The text is one element of "nodes", read into `out` but for its children.
     void single_node(NodeRecord& out) {
         read_children_ = false;
@@ -219,13 +241,17 @@ private:
             skip(2);
         } else {
             opened(t);
-            const size_t from = record ? spans_->members.size() : 0;
-            object(record ? &spans_->members : nullptr, [&](std::string_view key) { member(t, key); });
-            if (record) check_plain(spans_->members, from);
+            // Without node_members, its members are recorded only to be checked for plainness.
+            std::vector<MemberSpan>* members = !record ? nullptr : options_.node_members ? &spans_->members : &checked_;
+            if (members == &checked_) checked_.clear();
+            const size_t from = members ? members->size() : 0;
+            object(members, [&](std::string_view key) { member(t, key); });
+            if (members) check_plain(*members, from);
         }
         if (record) {
             spans_->nodes.push_back({offset(start), offset(p_)});
-            spans_->first_member.push_back(static_cast<uint32_t>(spans_->members.size()));
+            if (options_.node_members)
+                spans_->first_member.push_back(static_cast<uint32_t>(spans_->members.size()));
         }
     }
 
@@ -251,7 +277,7 @@ private:
     void nodes(NodeTable& table) {
         if (spans_) {
             spans_->nodes.clear();
-            spans_->first_member.assign(1, 0);
+            spans_->first_member.assign(options_.node_members ? 1 : 0, 0);
             spans_->members.clear();
         }
         table.nodes.clear();
@@ -596,6 +622,7 @@ private:
     size_t nodes_aside_ = 0;
     bool read_children_ = true;
     NodeRecord visited_;       // the node being read for the visitor
+    std::vector<MemberSpan> checked_;  // its members, without node_members
     std::string key_, value_;  // decoded strings with escapes
 };
 
@@ -639,7 +666,7 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& samp
     if (!from) return nullptr;
     auto aside = std::make_unique<Aside>();
     aside->from = from;
-    if (spans_) aside->spans.first_member.assign(1, 0);
+    if (spans_ && options_.node_members) aside->spans.first_member.assign(1, 0);
     // Reserved here, the second thread's tables come from this thread's malloc arena, to
     // which they return once merged: from its own, they would stay there, unused, as
     // fresh pages were taken for the rest of the work. Its room is all it may take
@@ -730,9 +757,19 @@ bool scan_node(std::string_view element, NodeRecord& out) {
     }
 }
 
+bool scan_node(std::string_view text, TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members) {
+    NodeSpans plain;  // its `plain` only: whether a key repeats or has escapes
+    try {
+        Scanner(text, &plain).single_node(at, out, members);
+    } catch (const Defer&) {
+        return false;
+    }
+    return plain.plain;
+}
+
 std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans, const ScanOptions& options) {
     spans = NodeSpans{};
-    spans.first_member.assign(1, 0);
+    spans.first_member.assign(options.node_members ? 1 : 0, 0);
     try {
         return Scanner(text, &spans, options).document();
     } catch (const Defer&) {

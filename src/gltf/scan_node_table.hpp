@@ -52,6 +52,9 @@ struct ScanOptions {
     unsigned threads = 1;
     size_t split_at_least = size_t{1} << 20;
     NodeVisitor* visitor = nullptr;
+    // With NodeSpans: record each node's members (NodeSpans::members and first_member). A
+    // reader that reads a node again as it edits it (scan_node with members) does without.
+    bool node_members = true;
     // Told, now and then, of text [begin, end) that the scan has read and will not read
     // again (a mapped file's pages can be given back), from either thread.
     std::function<void(size_t begin, size_t end)> done_with = nullptr;
@@ -65,6 +68,7 @@ struct MemberSpan {
 struct NodeSpans {
     std::vector<MemberSpan> top_level;    // the document's members, in order
     std::vector<TextSpan> nodes;          // each element of "nodes"
+    // Unless the scan was told not to (ScanOptions::node_members; both empty then):
     std::vector<uint32_t> first_member;   // node i's members: members[first_member[i], first_member[i + 1])
     std::vector<MemberSpan> members;      // of the nodes that are objects, in order
     // False when a key of the top level or of a node repeats or has an escape: the text
@@ -94,6 +98,11 @@ std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& sp
 // read it, into `out`, but for its children (absent here). False if it is not one the
 // scan would have read.
 bool scan_node(std::string_view element, NodeRecord& out);
+
+// The same for the element at `at` of the whole `text`, with its members' spans (offsets
+// in `text`, as NodeSpans has them) in `members`; false too when a key of it repeats or has
+// an escape (it is not plain).
+bool scan_node(std::string_view text, TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members);
 
 // The document's members named in `keys`, parsed from the text scanned into `out` (an
 // object), for what needs a few of them as a tree (saving needs buffers, bufferViews and

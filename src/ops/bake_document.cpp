@@ -39,7 +39,7 @@ std::string edited_nodes(std::string_view text, const NodeSpans& spans, const Te
         out += slice(text, at, spans.nodes[c.node].begin);
         // -1: a node that was {} (a joint under a cleared parent, given a matrix) is
         // written on one line, whatever the file's layout.
-        append_node(out, text, spans, c.node, edit, -1);
+        append_node(out, text, node_text(spans, c.node), edit, -1);
         at = spans.nodes[c.node].end;
     }
     out += slice(text, at, value.end);

@@ -61,18 +61,17 @@ std::string value_text(const json& value, int indent, std::string_view base) {
     return out;
 }
 
-// Node `i`'s text with `edit` made: the new transform members where the first old one was
+// The node's text with `edit` made: the new transform members where the first old one was
 // (at the end if it had none, as with_transform places them in a tree), "extras" in its
 // place (at the end if new), every other member as written. Members are joined by the
 // node's first separator (",\n      " in an indented file, "," in a one-line one), or for a
 // node of one member by a comma and the white space before it. New values follow the
 // node's layout: arrays spaced ([1, 2, 3]) where the member replaced was, objects across
 // lines where the node is; a node that was {} takes dump_json's with `indent`.
-void append_node(std::string& out, std::string_view text, const NodeSpans& spans, size_t i, const NodeEdit& edit,
-                 int indent) {
-    const TextSpan node = spans.nodes[i];
-    const MemberSpan* first = spans.members.data() + spans.first_member[i];
-    const MemberSpan* last = spans.members.data() + spans.first_member[i + 1];
+void append_node(std::string& out, std::string_view text, const NodeText& at, const NodeEdit& edit, int indent) {
+    const TextSpan node = at.node;
+    const MemberSpan* first = at.members.data();
+    const MemberSpan* last = first + at.members.size();
     // Views of the text, or of `made` for what the text does not hold: copied, the layout
     // cost a few allocations a node, 100,000 times in a bake of as many nodes.
     std::string_view separator, prefix, suffix, base, colon;
@@ -156,10 +155,14 @@ void append_node(std::string& out, std::string_view text, const NodeSpans& spans
     out += suffix;
 }
 
-// The value of node `i`'s member `key`, as written; empty when it has none.
-std::string_view member_value(std::string_view text, const NodeSpans& spans, size_t i, std::string_view key) {
-    for (uint32_t k = spans.first_member[i]; k < spans.first_member[i + 1]; ++k)
-        if (spans.members[k].key == key) return slice(text, spans.members[k].value.begin, spans.members[k].value.end);
+NodeText node_text(const NodeSpans& spans, size_t i) {
+    const uint32_t first = spans.first_member[i], last = spans.first_member[i + 1];
+    return {spans.nodes[i], std::span<const MemberSpan>(spans.members).subspan(first, last - first)};
+}
+
+std::string_view member_value(std::string_view text, const NodeText& node, std::string_view key) {
+    for (const MemberSpan& m : node.members)
+        if (m.key == key) return slice(text, m.value.begin, m.value.end);
     return {};
 }
 

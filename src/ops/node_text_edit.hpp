@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -36,12 +37,19 @@ struct NodeEdit {
     std::vector<std::pair<std::string_view, std::string>> values;
 };
 
-// Appends node `i` of `text` (spans: scan_node_table's) with `edit` made. The new
-// transform members go where the first old one was (at the end if it had none), "extras"
-// in its place (at the end if new), every other member as written; see the definition for
-// how the node's layout is followed. `indent`: dump_json's, for a node that was {}.
-void append_node(std::string& out, std::string_view text, const NodeSpans& spans, size_t i, const NodeEdit& edit,
-                 int indent);
+// Where a node and its members are in the text: of NodeSpans, or of scan_node.
+struct NodeText {
+    TextSpan node;
+    std::span<const MemberSpan> members;
+};
+// Node `i` of `spans` (scanned with node_members).
+NodeText node_text(const NodeSpans& spans, size_t i);
+
+// Appends `node` of `text` with `edit` made. The new transform members go where the first
+// old one was (at the end if it had none), "extras" in its place (at the end if new), every
+// other member as written; see the definition for how the node's layout is followed.
+// `indent`: dump_json's, for a node that was {}.
+void append_node(std::string& out, std::string_view text, const NodeText& node, const NodeEdit& edit, int indent);
 
 // The white space that starts the line `at` is on (empty when no line start is near).
 std::string_view line_indent(std::string_view text, size_t at);
@@ -50,8 +58,8 @@ std::string_view line_indent(std::string_view text, size_t at);
 // `base`, as it would be in the whole document.
 std::string value_text(const nlohmann::ordered_json& value, int indent, std::string_view base);
 
-// The value of node `i`'s member `key`, as written; empty when it has none.
-std::string_view member_value(std::string_view text, const NodeSpans& spans, size_t i, std::string_view key);
+// The value of the node's member `key`, as written; empty when it has none.
+std::string_view member_value(std::string_view text, const NodeText& node, std::string_view key);
 
 std::string_view slice(std::string_view text, size_t begin, size_t end);
 

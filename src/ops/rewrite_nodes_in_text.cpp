@@ -74,11 +74,13 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
     out.text.reserve(text.size() + text.size() / 8);
     size_t at = 0;
     NodeRecord node;
+    std::vector<MemberSpan> node_members;
     for (size_t i = 0; i < n; ++i) {
         if (!options.extras && !may_change(outline.transform[i], options.to)) continue;
         // Read again from its text, as the scan read it (but for its children, which the
-        // graph has).
-        if (!scan_node(slice(text, spans.nodes[i].begin, spans.nodes[i].end), node)) return std::nullopt;
+        // graph has), with where its members are.
+        if (!scan_node(text, spans.nodes[i], node, node_members)) return std::nullopt;
+        const NodeText where{spans.nodes[i], node_members};
         std::optional<NodeTransform> t = rewritable_transform(node, i, result);
         if (!t) continue;
         const bool changes = options.to == RewriteTarget::trs ? t->has_matrix : t->has_trs;
@@ -88,7 +90,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         if (options.to == RewriteTarget::matrix) {
             MatrixFromTrs m = matrix_from_trs(*t, animated.count(static_cast<int>(i)) > 0, label, c, result);
             if (m.outcome == MatrixOutcome::drop_trs)
-                edit.transform.push_back({"matrix", json(), member_value(text, spans, i, "matrix")});
+                edit.transform.push_back({"matrix", json(), member_value(text, where, "matrix")});
             else if (m.outcome == MatrixOutcome::replace)
                 edit.transform.push_back({"matrix", std::move(m.matrix), {}});
             edit.transform_changed = m.outcome == MatrixOutcome::drop_trs || m.outcome == MatrixOutcome::replace;
@@ -113,7 +115,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
                 for (auto m = parts.inner.begin(); m != parts.inner.end(); ++m) child[m.key()] = m.value();
                 json payload = json::object();  // the members move_payload reads, parsed
                 for (const char* key : {"mesh", "camera", "skin", "weights", "children", "extensions"}) {
-                    if (std::string_view value = member_value(text, spans, i, key); !value.empty()) {
+                    if (std::string_view value = member_value(text, where, key); !value.empty()) {
                         std::optional<json> v = parsed(value);
                         if (!v) return std::nullopt;  // cannot happen for scanned text
                         payload[key] = std::move(*v);
@@ -135,7 +137,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         }
         if (options.extras) {
             std::optional<json> extras;
-            if (std::string_view value = member_value(text, spans, i, "extras"); !value.empty()) {
+            if (std::string_view value = member_value(text, where, "extras"); !value.empty()) {
                 extras = parsed(value);
                 if (!extras) return std::nullopt;  // cannot happen for scanned text: the tree path decides
             }
@@ -144,7 +146,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         }
         if ((!edit.transform_changed && !edit.extras) || !result.ok) continue;
         out.text += slice(text, at, spans.nodes[i].begin);
-        append_node(out.text, text, spans, i, edit, indent);
+        append_node(out.text, text, where, edit, indent);
         at = spans.nodes[i].end;
     }
     if (!result.ok) {

@@ -423,13 +423,35 @@ std::string visited_said(const std::string& text, ScanOptions options, size_t* a
     Recorder recorder;
     std::optional<ScannedNodes> s;
     if (spans_too) {
-        NodeSpans spans, alone;
+        NodeSpans spans, alone, without_members;
         const bool scanned_alone = scan_node_table(text, alone, options).has_value();
         options.visitor = &recorder;
         s = scan_node_table(text, spans, options);
         EXPECT_EQ(s.has_value(), scanned_alone);
         if (s && scanned_alone) {
             EXPECT_EQ(spans, alone) << text;
+        }
+        // Without the nodes' members (as rewrite scans): the same but for those, which each
+        // node read again alone gives.
+        ScanOptions no_members = options;
+        Recorder unused;
+        no_members.visitor = &unused;
+        no_members.node_members = false;
+        EXPECT_EQ(scan_node_table(text, without_members, no_members).has_value(), scanned_alone);
+        if (scanned_alone) {
+            EXPECT_TRUE(without_members.members.empty() && without_members.first_member.empty());
+            EXPECT_EQ(without_members.nodes, alone.nodes);
+            EXPECT_EQ(without_members.top_level, alone.top_level);
+            EXPECT_EQ(without_members.plain, alone.plain);
+            for (size_t i = 0; alone.plain && i < alone.nodes.size(); ++i) {
+                NodeRecord again;
+                std::vector<MemberSpan> members;
+                EXPECT_TRUE(scan_node(text, alone.nodes[i], again, members));
+                const auto whole = alone.members.begin() + alone.first_member[i];
+                EXPECT_TRUE(std::equal(members.begin(), members.end(), whole,
+                                       alone.members.begin() + alone.first_member[i + 1]))
+                    << "node " << i << " of " << text;
+            }
         }
     } else {
         options.visitor = &recorder;
