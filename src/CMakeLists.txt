@@ -38,6 +38,7 @@ add_library(shrt_text STATIC
   text/matrix_text.cpp
   text/number_text.cpp
   text/obj_statement.cpp
+  text/piece_text.cpp
   text/printable.cpp
   text/table.cpp)
 target_link_libraries(shrt_text PUBLIC shrt_math shrt_parallel nlohmann_json::nlohmann_json)

@@ -28,6 +28,7 @@ shrt_unit_test(test_text
   unit/json_writer_test.cpp
   unit/matrix_text_test.cpp
   unit/number_text_test.cpp
+  unit/piece_text_test.cpp
   unit/printable_test.cpp
   unit/run_in_order_test.cpp
   unit/transform_options_test.cpp)

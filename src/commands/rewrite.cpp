@@ -44,7 +44,7 @@ int rewrite_one(const std::string& input, const RewriteArgs& args, const Rewrite
     print_outcome(input, {}, r->result.warnings, r->result.errors, args.quiet);
     if (!r->result.ok) return exit_bad_input;
     int status = outputs.write(loaded->doc, input, inputs_of(loaded->doc, input),
-                               JsonAsText{r->text ? &*r->text : nullptr, {}});
+                               JsonAsText{r->text ? &r->text->pieces() : nullptr, {}});
     free_later_value(std::move(*loaded));
     return status;
 }

@@ -163,7 +163,7 @@ bool container_keeps_json(const Document& doc, ContainerFormat format) {
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
                          const JsonAsText& given, unsigned threads) {
     SaveResult r;
-    const std::string* json_text = given.whole;
+    const std::vector<std::string_view>* json_text = given.whole;
     const bool to_stdout = output == "-";
     fs::path out_path(output);
     fs::path out_dir = to_stdout || out_path.parent_path().empty() ? fs::path(".") : out_path.parent_path();
@@ -245,7 +245,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     JsonPieces dumped;
     std::vector<std::string_view> json_pieces;
     if (json_text) {
-        json_pieces = {*json_text};
+        json_pieces = *json_text;
     } else {
         dumped = dump_json_pieces(doc.json, replaced(), format == ContainerFormat::glb ? -1 : 2, JsonZero::keep_sign,
                                   threads);
@@ -253,7 +253,8 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         json_pieces = dumped.pieces();
     }
     if (format == ContainerFormat::glb) {
-        const uint64_t json_size = json_text ? json_text->size() : dumped.size();
+        uint64_t json_size = 0;
+        for (std::string_view piece : json_pieces) json_size += piece.size();
         if (20 + json_size + 8 + bin.size() + 8 > std::numeric_limits<uint32_t>::max()) {
             r.ok = false;
             r.error = "GLB output would exceed 4 GiB";

@@ -33,7 +33,7 @@ struct SaveResult {
 // - `members`: top-level members written as this text in place of doc.json's value, a
 //   placeholder (bake's edited "nodes").
 struct JsonAsText {
-    const std::string* whole = nullptr;
+    const std::vector<std::string_view>* whole = nullptr;  // the whole JSON, in pieces
     std::vector<std::pair<std::string, std::string_view>> members;
 };
 

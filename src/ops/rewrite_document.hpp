@@ -7,14 +7,16 @@
 
 #include "gltf/document.hpp"
 #include "ops/rewrite_nodes.hpp"
+#include "text/piece_text.hpp"
 
 namespace shrt {
 
 struct DocumentRewrite {
     RewriteResult result;
-    // The JSON to write, when the text path made it; else the document is written from
-    // its tree. Either way loaded.doc.json holds what saving reads.
-    std::optional<std::string> text;
+    // The JSON to write, when the text path made it (views of loaded.text among its
+    // pieces); else the document is written from its tree. Either way loaded.doc.json
+    // holds what saving reads.
+    std::optional<PieceText> text;
 };
 
 // `output` is the container the result will be written in. nullopt: the text is not a

@@ -23,10 +23,10 @@ std::optional<json> parsed(std::string_view value) {
     return slow;
 }
 
-// --shear split's new nodes after the last node (the text up to it copied from `at` on),
+// --shear split's new nodes after the last node (the text up to it kept from `at` on),
 // each after the separator the nodes have (",\n    " in an indented file) and laid out as
 // the last node is.
-void append_children(std::string& out, size_t& at, std::string_view text, const NodeSpans& spans,
+void append_children(PieceText& out, size_t& at, std::string_view text, const NodeSpans& spans,
                      const std::vector<json>& children) {
     const size_t n = spans.nodes.size();
     const TextSpan last = spans.nodes[n - 1];
@@ -38,11 +38,11 @@ void append_children(std::string& out, size_t& at, std::string_view text, const 
     }
     const int indent = slice(text, last.begin, last.end).find('\n') != std::string_view::npos ? 2 : -1;
     const std::string_view base = indent < 0 ? std::string_view() : line_indent(text, last.begin);
-    out += slice(text, at, last.end);
+    out.view(slice(text, at, last.end));
     at = last.end;
     for (const json& child : children) {
-        out += separator;
-        out += value_text(child, indent, base);
+        out.append(separator);
+        out.append(value_text(child, indent, base));
     }
 }
 
@@ -71,8 +71,8 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
 
     // One pass: the text up to each node rewritten, then the node (all dropped if an error
     // turns up, as nothing is written then).
-    out.text.reserve(text.size() + text.size() / 8);
     size_t at = 0;
+    std::string node_text;  // a node's, before it goes into the pieces
     NodeRecord node;
     std::vector<MemberSpan> node_members;
     for (size_t i = 0; i < n; ++i) {
@@ -145,16 +145,18 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
                                                     result.warnings, label);
         }
         if ((!edit.transform_changed && !edit.extras) || !result.ok) continue;
-        out.text += slice(text, at, spans.nodes[i].begin);
-        append_node(out.text, text, where, edit, indent);
+        out.text.view(slice(text, at, spans.nodes[i].begin));
+        node_text.clear();
+        append_node(node_text, text, where, edit, indent);
+        out.text.append(node_text);
         at = spans.nodes[i].end;
     }
     if (!result.ok) {
-        out.text = std::string();
+        out.text.clear();
         return out;
     }
     if (!children.empty()) append_children(out.text, at, text, spans, children);
-    out.text += text.substr(at);
+    out.text.view(text.substr(at));
     return out;
 }
 

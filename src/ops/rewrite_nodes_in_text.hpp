@@ -13,12 +13,15 @@
 #include "gltf/scan_node_table.hpp"
 #include "ops/node_outline.hpp"
 #include "ops/rewrite_nodes.hpp"
+#include "text/piece_text.hpp"
 
 namespace shrt {
 
 struct TextRewrite {
     RewriteResult result;
-    std::string text;  // the rewritten text, when result.ok
+    // The rewritten text, when result.ok: views of the input between the nodes rewritten,
+    // and their new text. The input must outlive it.
+    PieceText text;
 };
 
 // `table`, `outline` and `spans` are scan_node_table's of `text`, scanned with `outline`

@@ -96,7 +96,7 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
         fuzz::invariant_failed("the text rewrite says something else than the tree rewrite");
     // Compared as written: a non-finite number (an extras record of a degenerate matrix) is
     // null in both texts, while the tree holds it as NaN.
-    if (tree.ok && nlohmann::ordered_json::parse(t->text, nullptr, false) !=
+    if (tree.ok && nlohmann::ordered_json::parse(t->text.joined(), nullptr, false) !=
                        nlohmann::ordered_json::parse(dump_json(rewritten, -1, JsonZero::keep_sign), nullptr, false))
         fuzz::invariant_failed("the text rewrite makes another document than the tree rewrite");
 }

@@ -68,6 +68,27 @@ TEST(RewriteNodesInText, TheOutlineTellsWhichTransformMembersANodeHas) {
     EXPECT_EQ(spans.nodes.size(), 7u);
 }
 
+// The rewritten text is views of the input but for the nodes rewritten: of 2,000 nodes
+// one has a matrix, and only its new text is held.
+TEST(RewriteNodesInText, HoldsOnlyWhatItRewrites) {
+    std::string text = R"({"asset": {"version": "2.0"}, "nodes": [)";
+    for (int i = 0; i < 2000; ++i)
+        text += (i ? ", " : "") + std::string(i == 1000 ? R"({"matrix": [2,0,0,0, 0,2,0,0, 0,0,2,0, 1,2,3,1]})"
+                                                        : R"({"name": "n", "translation": [1, 2, 3]})");
+    text += "]}";
+    std::optional<TextRewrite> got = in_text(text, options(ShearPolicy::keep, RewriteTarget::trs, false));
+    ASSERT_TRUE(got && got->result.ok);
+    size_t made = 0;
+    for (std::string_view p : got->text.pieces())
+        if (p.data() < text.data() || p.data() >= text.data() + text.size()) made += p.size();
+    // (a node of one member joins new ones with a comma and the white space before it: none)
+    const std::string node = R"({"translation": [1, 2, 3],"scale": [2, 2, 2]})";
+    EXPECT_EQ(made, node.size());
+    ASSERT_EQ(got->text.pieces().size(), 3u);
+    EXPECT_EQ(got->text.pieces()[1], node);
+    EXPECT_EQ(got->text.pieces()[0].data(), text.data());
+}
+
 // Both ways agree; returns the tree's result document.
 json expect_same(const std::string& text, const RewriteOptions& o, int indent = -1) {
     json tree = json::parse(text);
@@ -80,9 +101,9 @@ json expect_same(const std::string& text, const RewriteOptions& o, int indent = 
     EXPECT_EQ(got->result.errors, expected.errors) << text;
     EXPECT_EQ(got->result.changed, expected.changed) << text;
     if (expected.ok) {
-        EXPECT_EQ(json::parse(got->text), tree) << text << "\nbecame\n" << got->text;
+        EXPECT_EQ(json::parse(got->text.joined()), tree) << text << "\nbecame\n" << got->text.joined();
     } else {
-        EXPECT_EQ(got->text, "");
+        EXPECT_EQ(got->text.joined(), "");
     }
     return tree;
 }
@@ -198,7 +219,7 @@ TEST(RewriteNodesInText, AgreesWithTheTreeOnRandomDocumentsInEveryLayout) {
             std::optional<TextRewrite> got = in_text(text, o, indent);
             ASSERT_TRUE(got);
             if (got->result.ok) {
-                EXPECT_EQ(got->text, dump_json(after, indent, JsonZero::keep_sign) + (indent < 0 ? "" : "\n"))
+                EXPECT_EQ(got->text.joined(), dump_json(after, indent, JsonZero::keep_sign) + (indent < 0 ? "" : "\n"))
                     << "document " << k;
             }
         }
@@ -230,7 +251,7 @@ TEST(RewriteNodesInText, KeepsEveryByteItDoesNotRewrite) {
   ]
 }
 )";
-    EXPECT_EQ(got->text, expected);
+    EXPECT_EQ(got->text.joined(), expected);
 }
 
 TEST(RewriteNodesInText, LeavesToTheTreeWhatItCannotEditInPlace) {
@@ -269,7 +290,7 @@ TEST(RewriteNodesInText, SplitAppendsTheNewNodesInTheFilesLayout) {
     const json& outer = tree["nodes"][1];
     const json& child = tree["nodes"][2];
     EXPECT_FALSE(outer.contains("translation"));  // zero: left out
-    EXPECT_EQ(got->text, "{\n  " + kAsset + R"(,
+    EXPECT_EQ(got->text.joined(), "{\n  " + kAsset + R"(,
   "nodes": [
     {"name": "keep", "mesh": 0},
     {
@@ -294,7 +315,7 @@ TEST(RewriteNodesInText, SplitAppendsTheNewNodesInTheFilesLayout) {
     }
   ]
 }
-)") << got->text;
+)") << got->text.joined();
 }
 
 TEST(RewriteNodesInText, ExtrasAndMatricesInAnIndentedFile) {
@@ -328,7 +349,7 @@ TEST(RewriteNodesInText, ExtrasAndMatricesInAnIndentedFile) {
     // Members stay where they were and as written (the three spaces too); a new or changed
     // one follows its node's layout (one line, or across lines from the indentation of its
     // line), and one added to {} the file's.
-    EXPECT_EQ(got->text, "{\n  " + kAsset + R"(,
+    EXPECT_EQ(got->text.joined(), "{\n  " + kAsset + R"(,
   "nodes": [
     {"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1.5, 2, 3, 1],   "extras": {"why":"kept","shrt":)" + compact + R"(}},
     {
