@@ -22,13 +22,16 @@ bool has_node_data_references(const NodeTable& table) {
     });
 }
 
-// The "nodes" value of `text` with `changes` made to the nodes they name.
-std::string edited_nodes(std::string_view text, const NodeSpans& spans, const TextSpan& value,
-                         const NodeChanges& changes) {
+// The "nodes" value of `text` with `changes` made to the nodes they name; nullopt should
+// a node not read as the scan read it (it cannot: the text is held, and was plain).
+std::optional<std::string> edited_nodes(std::string_view text, const NodeSpans& spans, const TextSpan& value,
+                                        const NodeChanges& changes) {
     std::string out;
     out.reserve(value.end - value.begin);
     size_t at = value.begin;
     NodeEdit edit;  // one for all, which keeps its vectors' room
+    NodeRecord unused;
+    std::vector<MemberSpan> members;
     for (const NodeChange& c : changes.nodes) {
         edit.values.clear();
         edit.transform.clear();
@@ -37,9 +40,11 @@ std::string edited_nodes(std::string_view text, const NodeSpans& spans, const Te
         if (c.transform == NodeChange::Transform::matrix)
             edit.transform.push_back({"matrix", matrix_json(changes.matrices[c.matrix]), {}});
         out += slice(text, at, spans.nodes[c.node].begin);
+        // Where its members are, read again: the scan did not keep them (read_for_bake).
+        if (!scan_node(text, spans.nodes[c.node], unused, members)) return std::nullopt;
         // -1: a node that was {} (a joint under a cleared parent, given a matrix) is
         // written on one line, whatever the file's layout.
-        append_node(out, text, node_text(spans, c.node), edit, -1);
+        append_node(out, text, NodeText{spans.nodes[c.node], members}, edit, -1);
         at = spans.nodes[c.node].end;
     }
     out += slice(text, at, value.end);
@@ -53,7 +58,9 @@ std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& er
     BakeInput input;
     const std::string_view text = without_bom(loaded.text);
     if (text_path) {
-        std::optional<ScannedNodes> scanned = scan_node_table(text, input.spans, scan);
+        ScanOptions nodes_only = scan;
+        nodes_only.node_members = false;  // read again for the nodes that change (edited_nodes)
+        std::optional<ScannedNodes> scanned = scan_node_table(text, input.spans, nodes_only);
         if (scanned && input.spans.plain) {
             if (!check_asset_version(scanned->asset, error)) return std::nullopt;
             if (!has_node_data_references(scanned->table) &&
@@ -106,8 +113,13 @@ DocumentBake bake_document(UnparsedDocument& loaded, BakeInput input, const Bake
         };
     out.result = bake_transforms(loaded.doc, input.table, with, changes);
     if (editor.joinable()) editor.join();
-    if (out.result.ok && nodes)
+    if (out.result.ok && nodes) {
         out.nodes_text = edited ? std::move(edited) : edited_nodes(text, input.spans, nodes->value, changes);
+        if (!out.nodes_text) {
+            out.result.ok = false;
+            out.result.errors.push_back("internal: a node of the text read otherwise the second time");
+        }
+    }
     // Writing reads neither the text nor the node table: freed now (a few large blocks),
     // their memory serves the output instead of fresh pages.
     loaded.text = std::string();
