@@ -37,10 +37,9 @@ public:
         p_ = from;
         released_ = from;
         abandon_ = &abandon;
-        const size_t items = table.items.capacity(), members = spans_ ? spans_->members.capacity() : 0;
+        const size_t items = table.items.capacity();
         for (count = 0;;) {
-            if (count == max_nodes || table.items.size() > items || (spans_ && spans_->members.size() > members))
-                throw Defer{};
+            if (count == max_nodes || table.items.size() > items) throw Defer{};
             node(table);
             ++count;
             done_up_to(kReleaseEvery);
@@ -232,8 +231,8 @@ private:
         if (peek() != '[') return skip(1);
         array([&](size_t) { element(out.emplace_back(), opened, member, false); });
     }
-    // One element of such an array, into `t`. `record`: its span and its members' go to
-    // spans_ (nodes, members).
+    // One element of such an array, into `t`. `record`: its span goes to spans_->nodes, and
+    // its keys are checked to be plain.
     template <class T, class Opened, class Member>
     void element(T& t, Opened&& opened, Member&& member, bool record) {
         const char* start = p_;
@@ -241,18 +240,11 @@ private:
             skip(2);
         } else {
             opened(t);
-            // Without node_members, its members are recorded only to be checked for plainness.
-            std::vector<MemberSpan>* members = !record ? nullptr : options_.node_members ? &spans_->members : &checked_;
-            if (members == &checked_) checked_.clear();
-            const size_t from = members ? members->size() : 0;
-            object(members, [&](std::string_view key) { member(t, key); });
-            if (members) check_plain(*members, from);
+            if (record) checked_.clear();
+            object(record ? &checked_ : nullptr, [&](std::string_view key) { member(t, key); });
+            if (record) check_plain(checked_, 0);
         }
-        if (record) {
-            spans_->nodes.push_back({offset(start), offset(p_)});
-            if (options_.node_members)
-                spans_->first_member.push_back(static_cast<uint32_t>(spans_->members.size()));
-        }
+        if (record) spans_->nodes.push_back({offset(start), offset(p_)});
     }
 
     size_t offset(const char* at) const { return static_cast<size_t>(at - begin_); }
@@ -275,11 +267,7 @@ private:
     }
 
     void nodes(NodeTable& table) {
-        if (spans_) {
-            spans_->nodes.clear();
-            spans_->first_member.assign(options_.node_members ? 1 : 0, 0);
-            spans_->members.clear();
-        }
+        if (spans_) spans_->nodes.clear();
         table.nodes.clear();
         if (visitor()) visitor()->restart();
         if (peek() != '[') return skip(1);
@@ -354,13 +342,13 @@ private:
     };
 
     // What a node of the kSampled read since `sample` takes: bytes of text, and entries of
-    // items and members.
+    // items.
     struct NodeSize {
-        size_t text, items, members;
+        size_t text, items;
     };
     NodeSize sampled_node(const NodeTable& table, const Sample& sample) const {
         return {std::max<size_t>(1, static_cast<size_t>(p_ - sample.start) / kSampled),
-                (table.items.size() - sample.items) / kSampled + 1, spans_ ? spans_->members.size() / kSampled + 1 : 0};
+                (table.items.size() - sample.items) / kSampled + 1};
     }
 
     // How many nodes `bytes` more text of nodes like `node` hold, held to what would take
@@ -368,7 +356,7 @@ private:
     // large member after it), or hold much smaller "nodes" (a string of "{},{},...").
     static size_t nodes_in(const NodeSize& node, bool spans, size_t bytes) {
         const size_t record = sizeof(NodeRecord) + node.items * sizeof(int64_t) +
-                              (spans ? sizeof(TextSpan) + sizeof(uint32_t) + node.members * sizeof(MemberSpan) : 0);
+                              (spans ? sizeof(TextSpan) : 0);
         return std::min(bytes / node.text + bytes / node.text / 4, kMaxTableRatio * bytes / record);
     }
     // Nodes with names and transforms take 2.5 to 5 times their text.
@@ -384,8 +372,6 @@ private:
             table.items.reserve(table.items.size() + n * node.items);
             if (!spans) return;
             spans->nodes.reserve(spans->nodes.size() + n);
-            spans->first_member.reserve(spans->first_member.size() + n);
-            spans->members.reserve(spans->members.size() + n * node.members);
         } catch (const std::bad_alloc&) {  // they grow as they go instead
             keep_memory_reserve();
         }
@@ -622,7 +608,7 @@ private:
     size_t nodes_aside_ = 0;
     bool read_children_ = true;
     NodeRecord visited_;       // the node being read for the visitor
-    std::vector<MemberSpan> checked_;  // its members, without node_members
+    std::vector<MemberSpan> checked_;  // the members of the node being read, to check them
     std::string key_, value_;  // decoded strings with escapes
 };
 
@@ -666,7 +652,6 @@ std::unique_ptr<Aside> Scanner::start_aside(NodeTable& table, const Sample& samp
     if (!from) return nullptr;
     auto aside = std::make_unique<Aside>();
     aside->from = from;
-    if (spans_ && options_.node_members) aside->spans.first_member.assign(1, 0);
     // Reserved here, the second thread's tables come from this thread's malloc arena, to
     // which they return once merged: from its own, they would stay there, unused, as
     // fresh pages were taken for the rest of the work. Its room is all it may take
@@ -724,10 +709,7 @@ bool Scanner::joined_aside(std::unique_ptr<Aside>& aside, NodeTable& table) {
     }
     if (spans_) {
         NodeSpans& s = aside->spans;
-        const auto members = static_cast<uint32_t>(spans_->members.size());
-        spans_->members.insert(spans_->members.end(), s.members.begin(), s.members.end());
         spans_->nodes.insert(spans_->nodes.end(), s.nodes.begin(), s.nodes.end());
-        for (size_t i = 1; i < s.first_member.size(); ++i) spans_->first_member.push_back(members + s.first_member[i]);
         spans_->plain = spans_->plain && s.plain;
     }
     nodes_aside_ = aside->count;
@@ -769,7 +751,6 @@ bool scan_node(std::string_view text, TextSpan at, NodeRecord& out, std::vector<
 
 std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans, const ScanOptions& options) {
     spans = NodeSpans{};
-    spans.first_member.assign(options.node_members ? 1 : 0, 0);
     try {
         return Scanner(text, &spans, options).document();
     } catch (const Defer&) {

@@ -52,9 +52,6 @@ struct ScanOptions {
     unsigned threads = 1;
     size_t split_at_least = size_t{1} << 20;
     NodeVisitor* visitor = nullptr;
-    // With NodeSpans: record each node's members (NodeSpans::members and first_member). A
-    // reader that reads a node again as it edits it (scan_node with members) does without.
-    bool node_members = true;
     // Told, now and then, of text [begin, end) that the scan has read and will not read
     // again (a mapped file's pages can be given back), from either thread.
     std::function<void(size_t begin, size_t end)> done_with = nullptr;
@@ -67,10 +64,9 @@ struct MemberSpan {
 };
 struct NodeSpans {
     std::vector<MemberSpan> top_level;    // the document's members, in order
-    std::vector<TextSpan> nodes;          // each element of "nodes"
-    // Unless the scan was told not to (ScanOptions::node_members; both empty then):
-    std::vector<uint32_t> first_member;   // node i's members: members[first_member[i], first_member[i + 1])
-    std::vector<MemberSpan> members;      // of the nodes that are objects, in order
+    // Each element of "nodes"; where a node's members are is read again with the node
+    // (scan_node), by what edits it, rather than held for every node.
+    std::vector<TextSpan> nodes;
     // False when a key of the top level or of a node repeats or has an escape: the text
     // then says something a tree of it would not keep (only the last of a repeated key),
     // and must not be edited in place.
@@ -91,7 +87,7 @@ struct NodeSpans {
 // not a 64-bit integer, a number out of double range, nesting deeper than 512).
 std::optional<ScannedNodes> scan_node_table(std::string_view text, const ScanOptions& options = {});
 
-// The same, recording where the document's members, the nodes and their members are.
+// The same, recording where the document's members and the nodes are.
 std::optional<ScannedNodes> scan_node_table(std::string_view text, NodeSpans& spans, const ScanOptions& options = {});
 
 // One element of "nodes" (`element`, the text of its span) read again as scan_node_table

@@ -40,7 +40,7 @@ std::optional<std::string> edited_nodes(std::string_view text, const NodeSpans& 
         if (c.transform == NodeChange::Transform::matrix)
             edit.transform.push_back({"matrix", matrix_json(changes.matrices[c.matrix]), {}});
         out += slice(text, at, spans.nodes[c.node].begin);
-        // Where its members are, read again: the scan did not keep them (read_for_bake).
+        // Where its members are, read again: the scan does not keep them.
         if (!scan_node(text, spans.nodes[c.node], unused, members)) return std::nullopt;
         // -1: a node that was {} (a joint under a cleared parent, given a matrix) is
         // written on one line, whatever the file's layout.
@@ -58,9 +58,7 @@ std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& er
     BakeInput input;
     const std::string_view text = without_bom(loaded.text);
     if (text_path) {
-        ScanOptions nodes_only = scan;
-        nodes_only.node_members = false;  // read again for the nodes that change (edited_nodes)
-        std::optional<ScannedNodes> scanned = scan_node_table(text, input.spans, nodes_only);
+        std::optional<ScannedNodes> scanned = scan_node_table(text, input.spans, scan);
         if (scanned && input.spans.plain) {
             if (!check_asset_version(scanned->asset, error)) return std::nullopt;
             if (!has_node_data_references(scanned->table) &&

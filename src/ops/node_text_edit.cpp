@@ -155,11 +155,6 @@ void append_node(std::string& out, std::string_view text, const NodeText& at, co
     out += suffix;
 }
 
-NodeText node_text(const NodeSpans& spans, size_t i) {
-    const uint32_t first = spans.first_member[i], last = spans.first_member[i + 1];
-    return {spans.nodes[i], std::span<const MemberSpan>(spans.members).subspan(first, last - first)};
-}
-
 std::string_view member_value(std::string_view text, const NodeText& node, std::string_view key) {
     for (const MemberSpan& m : node.members)
         if (m.key == key) return slice(text, m.value.begin, m.value.end);

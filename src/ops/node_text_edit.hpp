@@ -37,13 +37,12 @@ struct NodeEdit {
     std::vector<std::pair<std::string_view, std::string>> values;
 };
 
-// Where a node and its members are in the text: of NodeSpans, or of scan_node.
+// Where a node and its members are in the text: a node of NodeSpans, read again by
+// scan_node.
 struct NodeText {
     TextSpan node;
     std::span<const MemberSpan> members;
 };
-// Node `i` of `spans` (scanned with node_members).
-NodeText node_text(const NodeSpans& spans, size_t i);
 
 // Appends `node` of `text` with `edit` made. The new transform members go where the first
 // old one was (at the end if it had none), "extras" in its place (at the end if new), every

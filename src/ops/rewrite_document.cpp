@@ -14,7 +14,6 @@ std::optional<DocumentRewrite> rewrite_document(UnparsedDocument& loaded, Contai
     NodeOutline outline(false);  // the nodes are read again from their spans as they are rewritten
     ScanOptions scan{2};
     scan.visitor = &outline;
-    scan.node_members = false;  // nor where their members are
     if (std::optional<ScannedNodes> scanned = scan_node_table(text, spans, scan); scanned && spans.plain) {
         if (!check_asset_version(scanned->asset, error)) return std::nullopt;
         if (parse_top_level_members(text, spans, {"buffers", "bufferViews", "images", "animations", "skins"}, doc.json) &&

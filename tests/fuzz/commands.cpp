@@ -15,7 +15,6 @@
 #include "ops/bake_document.hpp"
 #include "ops/bake_transforms.hpp"
 #include "ops/lint_checks.hpp"
-#include "ops/node_text_edit.hpp"
 #include "ops/rewrite_nodes.hpp"
 #include "ops/rewrite_nodes_in_text.hpp"
 #include "report/bake_report.hpp"
@@ -57,12 +56,9 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
     NodeOutline outline(false);
     ScanOptions outlined{2, 0};
     outlined.visitor = &outline;
-    outlined.node_members = false;
     std::optional<ScannedNodes> visited = scan_node_table(body, spans_outlined, outlined);
     if (scanned.has_value() != visited.has_value() ||
-        (scanned && (spans_outlined.nodes != spans.nodes || spans_outlined.top_level != spans.top_level ||
-                     spans_outlined.plain != spans.plain || !spans_outlined.members.empty() ||
-                     !spans_outlined.first_member.empty() || visited->table.items != scanned->table.items ||
+        (scanned && (spans_outlined != spans || visited->table.items != scanned->table.items ||
                      visited->table.scenes != scanned->table.scenes || outline.size() != scanned->table.nodes.size())))
         fuzz::invariant_failed("a scan into an outline records other spans");
     for (size_t i = 0; scanned && i < outline.size(); ++i) {
@@ -76,16 +72,22 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
                                                          : (t->has_trs ? T::trs : T::neither));
         if (outline.links[i] != NodeLinks{r.is_object, r.children} || outline.transform[i] != expected)
             fuzz::invariant_failed("a scan into an outline tells other links or transforms than the records");
-        // Read again alone, a node of a plain text is its record, and its members where the
-        // whole scan found them.
+        // Read again alone, a node of a plain text is its record, its members in order
+        // within it.
         NodeRecord again;
         std::vector<MemberSpan> members;
         NodeRecord expected_record = r;
         expected_record.children = IndexList{};
-        const std::span<const MemberSpan> whole = node_text(spans, i).members;
-        if (spans.plain && (!scan_node(body, spans.nodes[i], again, members) || again != expected_record ||
-                            !std::equal(members.begin(), members.end(), whole.begin(), whole.end())))
+        if (!spans.plain) continue;
+        if (!scan_node(body, spans.nodes[i], again, members) || again != expected_record)
             fuzz::invariant_failed("a node read again alone is not what the scan read");
+        size_t after = spans.nodes[i].begin;
+        for (const MemberSpan& m : members) {
+            if (m.member.begin < after || m.value.end > spans.nodes[i].end || m.member.end != m.value.end ||
+                body.substr(m.member.begin + 1, m.key.size()) != m.key)
+                fuzz::invariant_failed("a node's members read again are not where its text has them");
+            after = m.member.end;
+        }
     }
     nlohmann::ordered_json members;
     if (!scanned || !parse_top_level_members(body, spans, {"animations", "skins"}, members)) return;

@@ -31,8 +31,6 @@ Baked bake(const std::string& text, const BakeOptions& options, bool text_path, 
     Baked out;
     if (!input) return out;
     out.in_text = input->in_text;
-    // The text path keeps where the nodes are, not their members (read again as edited).
-    EXPECT_TRUE(input->spans.members.empty() && input->spans.first_member.empty());
     out.bake = bake_document(*loaded, std::move(*input), options);
     JsonReplacements nodes;
     if (out.bake.nodes_text) nodes.push_back({"nodes", nullptr, *out.bake.nodes_text});

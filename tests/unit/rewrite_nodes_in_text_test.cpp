@@ -44,7 +44,6 @@ std::optional<TextRewrite> in_text(const std::string& text, const RewriteOptions
     NodeOutline outline(false);
     ScanOptions scan{2};
     scan.visitor = &outline;
-    scan.node_members = false;
     std::optional<ScannedNodes> scanned = scan_node_table(text, spans, scan);
     json members;
     if (!scanned || !parse_top_level_members(text, spans, {"animations", "skins"}, members)) return std::nullopt;

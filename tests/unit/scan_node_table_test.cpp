@@ -181,9 +181,19 @@ TEST(ScanNodeTable, RecordsWhereMembersAreAndNoKeyItDecoded) {
     auto at = [&](TextSpan s) { return text.substr(s.begin, s.end - s.begin); };
     EXPECT_EQ(at(spans.nodes[1]), "5");
     EXPECT_EQ(at(spans.nodes[2]), "{}");
-    EXPECT_EQ(spans.first_member, (std::vector<uint32_t>{0, 2, 2, 2}));
-    EXPECT_EQ(at(spans.members[0].member), R"("name": "a")");
-    EXPECT_EQ(at(spans.members[1].value), "[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]");
+    // Its members, read again with the node.
+    NodeRecord node;
+    std::vector<MemberSpan> members;
+    ASSERT_TRUE(scan_node(text, spans.nodes[0], node, members));
+    ASSERT_EQ(members.size(), 2u);
+    EXPECT_EQ(members[0].key, "name");
+    EXPECT_EQ(at(members[0].member), R"("name": "a")");
+    EXPECT_EQ(at(members[1].value), "[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]");
+    EXPECT_EQ(node.name, "a");
+    for (size_t i : {1, 2}) {
+        EXPECT_TRUE(scan_node(text, spans.nodes[i], node, members));
+        EXPECT_TRUE(members.empty());
+    }
     // A decoded key lives in a buffer the value after it reuses (a longer escaped key there
     // moves it): it is not recorded, and the text is not plain.
     const std::string escaped = "{" + kAsset + R"(, "aaaaaaaaaaaaaaaaaaa\u0061": {"bbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbb)"
@@ -191,7 +201,7 @@ TEST(ScanNodeTable, RecordsWhereMembersAreAndNoKeyItDecoded) {
     ASSERT_TRUE(scan_node_table(escaped, spans));
     EXPECT_FALSE(spans.plain);
     EXPECT_EQ(spans.top_level.size(), 3u);
-    EXPECT_TRUE(spans.members.empty());
+    EXPECT_FALSE(scan_node(escaped, spans.nodes[0], node, members));
     // Repeated keys, among few members and among many.
     ASSERT_TRUE(scan_node_table("{" + kAsset + R"(, "nodes": [{"a": 1, "b": 2, "a": 3}]})", spans));
     EXPECT_FALSE(spans.plain);
@@ -252,10 +262,16 @@ std::string scan_said(const std::string& text, const ScanOptions& options, size_
         for (const MemberSpan& m : ms) out.push_back({m.key, span(m.member), span(m.value)});
         return out;
     };
-    json nodes = json::array();
-    for (TextSpan t : spans.nodes) nodes.push_back(span(t));
+    json nodes = json::array(), node_members = json::array();
+    for (TextSpan t : spans.nodes) {
+        nodes.push_back(span(t));
+        NodeRecord unused;
+        std::vector<MemberSpan> ms;
+        const bool plain = scan_node(text, t, unused, ms);  // read again, with its members
+        node_members.push_back({plain, members(ms)});
+    }
     return json{resolved(s->table), s->asset.is_object, s->asset.version ? *s->asset.version : "-",
-                members(spans.top_level), nodes, spans.first_member, members(spans.members), spans.plain}
+                members(spans.top_level), nodes, node_members, spans.plain}
         .dump();
 }
 
@@ -423,35 +439,13 @@ std::string visited_said(const std::string& text, ScanOptions options, size_t* a
     Recorder recorder;
     std::optional<ScannedNodes> s;
     if (spans_too) {
-        NodeSpans spans, alone, without_members;
+        NodeSpans spans, alone;
         const bool scanned_alone = scan_node_table(text, alone, options).has_value();
         options.visitor = &recorder;
         s = scan_node_table(text, spans, options);
         EXPECT_EQ(s.has_value(), scanned_alone);
         if (s && scanned_alone) {
             EXPECT_EQ(spans, alone) << text;
-        }
-        // Without the nodes' members (as rewrite scans): the same but for those, which each
-        // node read again alone gives.
-        ScanOptions no_members = options;
-        Recorder unused;
-        no_members.visitor = &unused;
-        no_members.node_members = false;
-        EXPECT_EQ(scan_node_table(text, without_members, no_members).has_value(), scanned_alone);
-        if (scanned_alone) {
-            EXPECT_TRUE(without_members.members.empty() && without_members.first_member.empty());
-            EXPECT_EQ(without_members.nodes, alone.nodes);
-            EXPECT_EQ(without_members.top_level, alone.top_level);
-            EXPECT_EQ(without_members.plain, alone.plain);
-            for (size_t i = 0; alone.plain && i < alone.nodes.size(); ++i) {
-                NodeRecord again;
-                std::vector<MemberSpan> members;
-                EXPECT_TRUE(scan_node(text, alone.nodes[i], again, members));
-                const auto whole = alone.members.begin() + alone.first_member[i];
-                EXPECT_TRUE(std::equal(members.begin(), members.end(), whole,
-                                       alone.members.begin() + alone.first_member[i + 1]))
-                    << "node " << i << " of " << text;
-            }
         }
     } else {
         options.visitor = &recorder;
