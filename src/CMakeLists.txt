@@ -85,6 +85,7 @@ target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text)
 add_library(shrt_report STATIC
   report/bake_report.cpp
   report/inspect_output.cpp
+  report/inspect_writer.cpp
   report/lint_output.cpp
   report/transform_report.cpp
   ops/bake_document.cpp

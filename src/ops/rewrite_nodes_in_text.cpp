@@ -46,8 +46,9 @@ void append_children(PieceText& out, size_t& at, std::string_view text, const No
     }
 }
 
-// False when a node whose transform reads so is left as it is without --extras (below:
-// a matrix to TRS, TRS to a matrix); an unreadable one has an error to give.
+// False when the node's transform members are already of the target's form, or absent:
+// without --extras nothing of it would be written. An unreadable node is read again, for
+// its error.
 bool may_change(NodeOutline::Transform t, RewriteTarget to) {
     using T = NodeOutline::Transform;
     return t == T::none || t == T::unreadable || t == T::matrix_and_trs ||

@@ -26,7 +26,7 @@ struct TextRewrite {
 
 // `table`, `outline` and `spans` are scan_node_table's of `text`, scanned with `outline`
 // as its visitor: each node that may change is read again from its span as it is
-// rewritten, so that no record a node is held. `members` holds the document's
+// rewritten, and no node's record is held. `members` holds the document's
 // "animations" and "skins" (parse_top_level_members), which say which nodes must not
 // change. New members follow their node's layout (a node that was {}: dump_json's with
 // `indent`, -1 for one line). nullopt: a text that is not plain (NodeSpans::plain).

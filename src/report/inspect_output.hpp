@@ -80,15 +80,18 @@ public:
     // The cells of a block are held until the rows are written, as long as those of the
     // blocks kept before it, counted in `held`, take at most text_cells_held bytes; past
     // that, a block lets them go (and so does every later one) and its cells are made again
-    // as its rows are written, so that a table of millions of rows takes bounded memory.
-    // False when let go.
+    // as its rows are written, so that the cells of a table of millions of rows take that
+    // budget and the few blocks being made at once (each whole: 1,024 rows of long names
+    // can take far more than their share). False when let go.
     bool keep(TextBlock& block, size_t& held) const;
     bool begin_text(const InspectedFile& file, const std::vector<TextBlock>& blocks);
     // A piece of rows, some 4 MB at most: every row is padded to the widest cell, and one
     // name of a megabyte would make a block of rows a gigabyte.
     struct TextPiece {
         size_t block;
-        size_t first, last;  // rows of a held block; entries of one let go
+        // Rows of a held block (the world table has none for a node in a cycle); entries of
+        // one let go, which has no rows until they are made again.
+        size_t first, last;
         bool made_again;     // its entries read again: done with once written
     };
     std::vector<TextPiece> text_pieces(const std::vector<TextBlock>& blocks, bool world) const;

@@ -9,11 +9,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <tuple>
 
 #include "io/byte_source.hpp"
 #include "ops/inspect_nodes.hpp"
 #include "report/inspect_output.hpp"
+#include "report/inspect_writer.hpp"
 #include "resident_memory.hpp"
 
 namespace shrt {
@@ -219,6 +221,48 @@ TEST(InspectGltf, AReportWrittenWholeGivesTheTextBack) {
     report.finish();
     EXPECT_NE(out.text().find(R"("name": "node 59999")"), std::string::npos);
     EXPECT_LT(test::resident_kb(mapped.data()), static_cast<long>(text.size() >> 10) / 4);
+}
+
+// The command's writer past the text table's budget (none here: every block lets its
+// cells go, and its rows are made again as they are written) writes the bytes it writes
+// within it, on one thread and three, with and without --world, and gives the mapped
+// file's pages back as it reads them again.
+TEST(InspectGltf, TextRowsMadeAgainPastTheBudgetAreTheSameBytes) {
+    const auto path = temporary("budget.gltf");
+    const std::string text = gltf_of_nodes(60000, R"("translation": [1.25, 2.5, 3], "scale": [1, 2, 3])");
+    std::shared_ptr<ByteSource> source = written_and_opened(path, text);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(source);
+    const std::string_view mapped = *source->view(0, text.size());  // some 5 MB
+    const long whole = static_cast<long>(text.size() >> 10);
+    for (bool world : {false, true}) {
+        InspectOptions options;
+        options.world = world;
+        std::string error;
+        std::optional<ContainerFormat> format;
+        InspectedFile f{"t.gltf", "gltf", inspect_gltf(source, "t.gltf", LoadOptions{}, {}, options, format, error), {}, {}};
+        ASSERT_TRUE(f.result) << error;
+        auto written = [&](size_t budget, unsigned jobs) {
+            InspectOutput settings;
+            settings.world = world;
+            settings.text_cells_held = budget;
+            std::ostringstream stream;
+            {
+                OutputBuffer out(&stream);
+                InspectReport report(settings, out);
+                report.begin();
+                write_inspect_report(report, f, out, jobs);
+                report.finish();
+            }
+            return stream.str();
+        };
+        const std::string held = written(SIZE_MAX, 1);
+        EXPECT_NE(held.find("\n  59999  node 59999  "), std::string::npos);
+        for (unsigned jobs : {1u, 3u}) {
+            EXPECT_EQ(written(0, jobs), held) << world << " " << jobs;
+            EXPECT_LT(test::resident_kb(mapped.data()), whole / 4) << world << " " << jobs;
+        }
+    }
 }
 
 // A file written to while its rows are read again says so (the command then reports it);

@@ -87,7 +87,10 @@ std::string text_in_parts(const InspectOutput& settings, const InspectedFile& f,
     size_t held = 0;
     for (size_t i = 0; i + 1 < cuts.size(); ++i) {
         blocks.push_back(report.text_block(f, cuts[i], cuts[i + 1]));
-        if (report.keep(blocks.back(), held)) continue;
+        if (report.keep(blocks.back(), held)) {
+            EXPECT_TRUE(blocks.size() == 1 || blocks[blocks.size() - 2].held);  // those held come first
+            continue;
+        }
         // freed, not emptied (an empty string has room for a few bytes in itself)
         EXPECT_LE(blocks.back().local.bytes() + blocks.back().world.bytes(), 2 * std::string().capacity());
         if (let_go) ++*let_go;
@@ -127,9 +130,8 @@ TEST(InspectReport, TextTableMadeInBlocksGivesTheBytesOfTheWhole) {
 }
 
 // Blocks whose cells are let go, past the budget, are made again as they are written: the
-// same bytes, whether none, some or all are held. 100 rows take some 16 KB of cells and
-// their offsets, 40 KB with the world table's: 40 KB hold two blocks, or one with --world;
-// 100 KB four, or two.
+// same bytes, whether none, some or all are held. The blocks kept are the first ones whose
+// cells (some 16 KB for 100 rows, 40 KB with the world table's) fit in the budget together.
 TEST(InspectReport, TextBlocksLetGoGiveTheBytesOfThoseHeld) {
     const InspectedFile f = chain_file(700, "the last node of the chain");
     const std::vector<size_t> cuts = {0, 100, 200, 300, 400, 699, 700};
@@ -137,14 +139,25 @@ TEST(InspectReport, TextBlocksLetGoGiveTheBytesOfThoseHeld) {
         InspectOutput settings;
         settings.world = world;
         const std::string expected = whole(settings, f);
-        // the budget, and the blocks let go without and with --world
-        for (auto [budget, plain, with_world] : std::vector<std::array<size_t, 3>>{
-                 {0, 6, 6}, {40000, 4, 5}, {100000, 2, 4}, {size_t{1} << 30, 0, 0}}) {
+        // Each block's cells, as keep() counts them.
+        std::vector<size_t> sums;
+        {
+            OutputBuffer out;
+            InspectReport report(settings, out);
+            size_t held = 0;
+            for (size_t i = 0; i + 1 < cuts.size(); ++i) {
+                InspectReport::TextBlock b = report.text_block(f, cuts[i], cuts[i + 1]);
+                EXPECT_TRUE(report.keep(b, held));
+                sums.push_back(held);
+            }
+        }
+        ASSERT_GT(sums[0], 10000u);
+        for (size_t budget : {size_t{0}, sums[0], sums[1] + 1, sums[3], sums.back() - 1, sums.back()}) {
             settings.text_cells_held = budget;
             size_t let_go = 0;
             EXPECT_EQ(text_in_parts(settings, f, cuts, &let_go), expected) << world << " " << budget;
-            const size_t expected_let_go = world ? with_world : plain;
-            EXPECT_EQ(let_go, expected_let_go) << world << " " << budget;
+            const size_t kept = static_cast<size_t>(std::upper_bound(sums.begin(), sums.end(), budget) - sums.begin());
+            EXPECT_EQ(let_go, sums.size() - kept) << world << " " << budget;
         }
     }
 }

@@ -65,6 +65,22 @@ TEST(RewriteNodesInText, TheOutlineTellsWhichTransformMembersANodeHas) {
     EXPECT_EQ(outline.transform,
               (std::vector<T>{T::neither, T::matrix, T::trs, T::matrix_and_trs, T::unreadable, T::none, T::neither}));
     EXPECT_EQ(spans.nodes.size(), 7u);
+    // What the outline says decides which nodes are read again: told that node 1 has TRS,
+    // --to trs leaves its matrix as written.
+    const std::string sound = R"({"asset": {"version": "2.0"}, "nodes": [{"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1]},
+        {"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 4, 5, 6, 1]}]})";
+    NodeOutline told(false);
+    scan.visitor = &told;
+    std::optional<ScannedNodes> scanned = scan_node_table(sound, spans, scan);
+    ASSERT_TRUE(scanned);
+    told.transform[1] = T::trs;
+    const std::optional<TextRewrite> got = rewrite_nodes_in_text(
+        sound, scanned->table, told, spans, json::object(), options(ShearPolicy::keep, RewriteTarget::trs, false), -1);
+    ASSERT_TRUE(got && got->result.ok);
+    EXPECT_EQ(got->result.changed, 1u);
+    const std::string out = got->text.joined();
+    EXPECT_NE(out.find(R"({"translation": [1, 2, 3]})"), std::string::npos) << out;
+    EXPECT_NE(out.find(R"("matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 4, 5, 6, 1])"), std::string::npos) << out;
 }
 
 // The rewritten text is views of the input but for the nodes rewritten: of 2,000 nodes
