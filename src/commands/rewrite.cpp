@@ -45,6 +45,7 @@ int rewrite_one(const std::string& input, const RewriteArgs& args, const Rewrite
     if (!r->result.ok) return exit_bad_input;
     int status = outputs.write(loaded->doc, input, inputs_of(loaded->doc, input),
                                JsonAsText{r->text ? &r->text->pieces() : nullptr, {}});
+    r.reset();  // views of loaded->text, which goes now
     free_later_value(std::move(*loaded));
     return status;
 }

@@ -1,6 +1,7 @@
 #include "gltf/save_document.hpp"
 
 #include <limits>
+#include <span>
 
 #include "gltf/accessor.hpp"
 #include "gltf/resources.hpp"
@@ -238,19 +239,21 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             }
         }
     }
-    // The JSON is written from where it is, between the pieces that frame it (joined, a
-    // copy of 20 MB for a 100,000-node document), with the members given as text in it as
-    // pieces of their own (a bake's 25 MB of nodes, copied in before).
+    // The JSON is written from where it is, between the pieces that frame it (never joined
+    // with them: that was a copy of 20 MB for a 100,000-node document), the members given
+    // as text as pieces of their own (a bake's 25 MB of nodes).
     std::string head, after;
     JsonPieces dumped;
-    std::vector<std::string_view> json_pieces;
+    std::vector<std::string_view> dumped_pieces;
+    std::span<const std::string_view> json_pieces;
     if (json_text) {
         json_pieces = *json_text;
     } else {
         dumped = dump_json_pieces(doc.json, replaced(), format == ContainerFormat::glb ? -1 : 2, JsonZero::keep_sign,
                                   threads);
         if (format == ContainerFormat::gltf) dumped.text += '\n';
-        json_pieces = dumped.pieces();
+        dumped_pieces = dumped.pieces();
+        json_pieces = dumped_pieces;
     }
     if (format == ContainerFormat::glb) {
         uint64_t json_size = 0;

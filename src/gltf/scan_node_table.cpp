@@ -81,7 +81,7 @@ public:
 
     // Text [at] is one element of "nodes", read into `out` but for its children, and its
     // members' spans into `members` (offsets in the whole text).
-    void single_node(TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members) {
+    void node_at(TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members) {
         if (at.begin > at.end || at.end > static_cast<size_t>(end_ - begin_)) throw Defer{};
         p_ = begin_ + at.begin;
         end_ = begin_ + at.end;
@@ -742,7 +742,7 @@ bool scan_node(std::string_view element, NodeRecord& out) {
 bool scan_node(std::string_view text, TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members) {
     NodeSpans plain;  // its `plain` only: whether a key repeats or has escapes
     try {
-        Scanner(text, &plain).single_node(at, out, members);
+        Scanner(text, &plain).node_at(at, out, members);
     } catch (const Defer&) {
         return false;
     }

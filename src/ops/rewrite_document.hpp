@@ -14,8 +14,8 @@ namespace shrt {
 struct DocumentRewrite {
     RewriteResult result;
     // The JSON to write, when the text path made it (views of loaded.text among its
-    // pieces); else the document is written from its tree. Either way loaded.doc.json
-    // holds what saving reads.
+    // pieces: dropped before that text is); else the document is written from its tree.
+    // Either way loaded.doc.json holds what saving reads.
     std::optional<PieceText> text;
 };
 

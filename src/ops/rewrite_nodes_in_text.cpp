@@ -73,7 +73,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
     // One pass: the text up to each node rewritten, then the node (all dropped if an error
     // turns up, as nothing is written then).
     size_t at = 0;
-    std::string node_text;  // a node's, before it goes into the pieces
+    std::string new_text;  // a node's, before it goes into the pieces
     NodeRecord node;
     std::vector<MemberSpan> node_members;
     for (size_t i = 0; i < n; ++i) {
@@ -147,9 +147,9 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         }
         if ((!edit.transform_changed && !edit.extras) || !result.ok) continue;
         out.text.view(slice(text, at, spans.nodes[i].begin));
-        node_text.clear();
-        append_node(node_text, text, where, edit, indent);
-        out.text.append(node_text);
+        new_text.clear();
+        append_node(new_text, text, where, edit, indent);
+        out.text.append(new_text);
         at = spans.nodes[i].end;
     }
     if (!result.ok) {

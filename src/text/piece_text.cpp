@@ -18,6 +18,7 @@ void PieceText::append(std::string_view made) {
         room_ = std::max(kBlock, made.size());
         blocks_.push_back(std::make_unique_for_overwrite<char[]>(room_));
         free_ = blocks_.back().get();
+        last_made_ = false;  // a piece never spans two blocks, even should they touch
     }
     std::memcpy(free_, made.data(), made.size());
     // Text appended right after the last piece, itself appended, continues it.

@@ -202,6 +202,19 @@ TEST(ScanNodeTable, RecordsWhereMembersAreAndNoKeyItDecoded) {
     EXPECT_FALSE(spans.plain);
     EXPECT_EQ(spans.top_level.size(), 3u);
     EXPECT_FALSE(scan_node(escaped, spans.nodes[0], node, members));
+    // Read alone, a node with a repeated key is not plain either: among few members, and
+    // among the many that are sorted to be compared.
+    for (const std::string& repeated : {std::string(R"({"a": 1, "b": 2, "a": 3})"), [] {
+             std::string many = "{";
+             for (int i = 0; i < 40; ++i) many += "\"k" + std::to_string(i) + "\": 0, ";
+             return many + R"("k7": 1})";
+         }()}) {
+        const std::string doc = "{" + kAsset + R"(, "nodes": [)" + repeated + "]}";
+        const size_t begin = doc.find(repeated);
+        EXPECT_FALSE(scan_node(doc, TextSpan{begin, begin + repeated.size()}, node, members)) << repeated;
+        const std::string fine = doc.substr(0, begin) + "{}" + doc.substr(begin + repeated.size());
+        EXPECT_TRUE(scan_node(fine, TextSpan{begin, begin + 2}, node, members));
+    }
     // Repeated keys, among few members and among many.
     ASSERT_TRUE(scan_node_table("{" + kAsset + R"(, "nodes": [{"a": 1, "b": 2, "a": 3}]})", spans));
     EXPECT_FALSE(spans.plain);
