@@ -79,36 +79,25 @@ public:
     // Where done_with has been told of the text up to.
     const char* released() const { return released_; }
 
-    // Text [at] is one element of "nodes", read into `out` but for its children, and its
-    // members' spans into `members` (offsets in the whole text).
-    void node_at(TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members) {
+    // Text [at] is one element of "nodes", read into `out` but for its children; with
+    // `members`, its members' spans into it (offsets in the whole text), their keys checked
+    // to be plain (spans_ then says).
+    void node_at(TextSpan at, NodeRecord& out, std::vector<MemberSpan>* members) {
         if (at.begin > at.end || at.end > static_cast<size_t>(end_ - begin_)) throw Defer{};
         p_ = begin_ + at.begin;
         end_ = begin_ + at.end;
         read_children_ = false;
         NodeTable unused;
         out = NodeRecord{};
-        members.clear();
+        if (members) members->clear();
         space();
         if (peek() != '{') {
             skip(2);
         } else {
             out.is_object = true;
-            object(&members, [&](std::string_view key) { node_member(out, key, unused); });
-            check_plain(members, 0);
+            object(members, [&](std::string_view key) { node_member(out, key, unused); });
+            if (members) check_plain(*members, 0);
         }
-        space();
-        if (p_ != end_) throw Defer{};
-    }
-
-    // The text is one element of "nodes", read into `out` but for its children.
-    void single_node(NodeRecord& out) {
-        read_children_ = false;
-        NodeTable unused;
-        out = NodeRecord{};
-        space();
-        element(out, [](NodeRecord& r) { r.is_object = true; },
-                [&](NodeRecord& r, std::string_view key) { node_member(r, key, unused); }, false);
         space();
         if (p_ != end_) throw Defer{};
     }
@@ -732,7 +721,7 @@ std::optional<ScannedNodes> scan_node_table(std::string_view text, const ScanOpt
 
 bool scan_node(std::string_view element, NodeRecord& out) {
     try {
-        Scanner(element, nullptr).single_node(out);
+        Scanner(element, nullptr).node_at({0, element.size()}, out, nullptr);
         return true;
     } catch (const Defer&) {
         return false;
@@ -742,7 +731,7 @@ bool scan_node(std::string_view element, NodeRecord& out) {
 bool scan_node(std::string_view text, TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members) {
     NodeSpans plain;  // its `plain` only: whether a key repeats or has escapes
     try {
-        Scanner(text, &plain).node_at(at, out, members);
+        Scanner(text, &plain).node_at(at, out, &members);
     } catch (const Defer&) {
         return false;
     }

@@ -21,8 +21,8 @@ void PieceText::append(std::string_view made) {
         last_made_ = false;  // a piece never spans two blocks, even should they touch
     }
     std::memcpy(free_, made.data(), made.size());
-    // Text appended right after the last piece, itself appended, continues it.
-    if (last_made_ && pieces_.back().data() + pieces_.back().size() == free_)
+    // Text appended right after the last piece, itself appended to this block, continues it.
+    if (last_made_)
         pieces_.back() = std::string_view(pieces_.back().data(), pieces_.back().size() + made.size());
     else
         pieces_.emplace_back(free_, made.size());
