@@ -18,6 +18,8 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)  # ordered_map::erase(first, last): 3.10.5 on
 find_package(TinyGLTF REQUIRED)
+find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (src/codec)
+find_package(draco REQUIRED)          # KHR_draco_mesh_compression (src/codec)
 
 # Flags every target of the project shares.
 add_library(shrt_flags INTERFACE)

@@ -5,6 +5,8 @@
 #            the memory set aside for running out of it
 #   text/    numbers, matrices, tables and JSON as text
 #   obj/     OBJ files rewritten as streams
+#   codec/   compressed vertex and index streams decoded (meshoptimizer, Draco): bytes
+#            in, bytes out, nothing of glTF's JSON
 #   gltf/    the glTF document model: GLB container, JSON, URIs, node graph
 #   ops/     operations on documents (inspect, rewrite, ...)
 #   report/  results rendered as JSON, text and CSV
@@ -62,9 +64,15 @@ add_library(shrt_obj STATIC
   obj/transform_lines.cpp)
 target_link_libraries(shrt_obj PUBLIC shrt_math shrt_io shrt_text)
 
+add_library(shrt_codec STATIC
+  codec/draco_mesh.cpp
+  codec/meshopt_stream.cpp)
+target_include_directories(shrt_codec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shrt_codec PUBLIC shrt_flags PRIVATE meshoptimizer::meshoptimizer draco::draco)
 add_library(shrt_gltf STATIC
   gltf/accessor.cpp
   gltf/accessor_encode.cpp
+  gltf/compressed_data.cpp
   gltf/data_references.cpp
   gltf/document.cpp
   gltf/glb.cpp
@@ -80,7 +88,7 @@ add_library(shrt_gltf STATIC
   gltf/save_document.cpp
   gltf/scan_node_table.cpp
   gltf/uri.cpp)
-target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text)
+target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text shrt_codec)
 
 add_library(shrt_report STATIC
   report/bake_report.cpp

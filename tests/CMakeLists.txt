@@ -50,6 +50,7 @@ shrt_unit_test(test_gltf
   unit/bake_document_test.cpp
   unit/bake_oracle_test.cpp
   unit/bake_ranged_read_test.cpp
+  unit/compressed_data_test.cpp
   unit/document_test.cpp
   unit/glb_test.cpp
   unit/held_buffer_test.cpp
@@ -64,7 +65,8 @@ shrt_unit_test(test_gltf
   unit/rewrite_nodes_test.cpp
   unit/scan_node_table_test.cpp
   unit/uri_test.cpp)
-target_link_libraries(test_gltf PRIVATE shrt_test_scenes)
+# The compression tests encode with the libraries' own encoders.
+target_link_libraries(test_gltf PRIVATE shrt_test_scenes meshoptimizer::meshoptimizer draco::draco)
 target_compile_definitions(test_gltf PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Golden tests of the command line: tests/golden/CASE/ holds `args` (one argument a

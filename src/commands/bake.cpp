@@ -67,7 +67,9 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
     const bool later = r.later != nullptr;
     auto tell = [&] {
         report.push_back(bake_file_json(input, output, r));
-        print_outcome(input, kept_transform_notes(r.kept), r.warnings, r.errors, args.quiet);
+        std::vector<std::string> notes = kept_transform_notes(r.kept);
+        notes.insert(notes.end(), r.notes.begin(), r.notes.end());
+        print_outcome(input, notes, r.warnings, r.errors, args.quiet);
     };
     if (!later) tell();
     SaveResult saved;

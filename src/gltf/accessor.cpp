@@ -6,6 +6,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "codec/draco_mesh.hpp"
 #include "gltf/resources.hpp"
 
 namespace shrt {
@@ -93,10 +94,12 @@ void decode_elements(const unsigned char* base, uint64_t count, uint64_t stride,
     }
 }
 
-// Where bufferView `view` lies, checked against its buffer's size.
+// Where bufferView `view` lies, checked against its buffer's size; or, for a compressed
+// view, its bytes decoded.
 struct ViewExtent {
     size_t buffer = 0;
     uint64_t offset = 0, length = 0, stride = 0;
+    std::shared_ptr<const std::string> decoded;
 };
 
 bool view_extent(const Document& doc, BufferCache& buffers, uint64_t view, ViewExtent& out, const Where& where,
@@ -126,6 +129,21 @@ bool view_extent(const Document& doc, BufferCache& buffers, uint64_t view, ViewE
         return false;
     }
     out.buffer = static_cast<size_t>(buffer);
+    // A compressed view's own buffer may be a fallback without data: its bytes are the
+    // stream's, decoded.
+    if (const json* extension = meshopt_extension(v)) {
+        const std::string ewhere = vwhere.text() + ".extensions.EXT_meshopt_compression";
+        const std::optional<MeshoptView> stream = read_meshopt_view(v, *extension, ewhere, error);
+        if (!stream) return false;
+        if (stream->buffer >= buffer_count) {
+            error = ewhere + ".buffer: " + std::to_string(stream->buffer) + " is not a buffer index";
+            return false;
+        }
+        out.decoded = buffers.meshopt_view(static_cast<size_t>(view), *stream, error);
+        if (!out.decoded) return false;
+        out.offset = 0;
+        return true;
+    }
     const std::optional<uint64_t> size = buffers.size(out.buffer, error);
     if (!size) return false;
     if (out.offset > *size || out.length > *size - out.offset) {
@@ -168,8 +186,10 @@ bool read_elements(BufferCache& buffers, const ViewExtent& extent, uint64_t offs
     const uint64_t element = static_cast<uint64_t>(component_size(type)) * components;
     const uint64_t stride = extent.stride;
     std::string scratch;
+    const uint64_t length = (count - 1) * stride + element;
     const std::optional<std::string_view> bytes =
-        buffers.range(extent.buffer, extent.offset + offset, (count - 1) * stride + element, scratch, error);
+        extent.decoded ? std::string_view(*extent.decoded).substr(extent.offset + offset, length)
+                       : buffers.range(extent.buffer, extent.offset + offset, length, scratch, error);
     if (!bytes) return false;
     const auto* base = reinterpret_cast<const unsigned char*>(bytes->data());
     auto decode_all = [&](auto zero) {
@@ -243,6 +263,32 @@ std::optional<std::string_view> BufferCache::range(size_t index, uint64_t offset
 std::string_view BufferCache::held_bytes(const HeldBuffer& held, uint64_t offset, uint64_t length) {
     std::lock_guard<std::mutex> lock(mutex_);  // bytes() joins the pieces the first time
     return held.bytes().substr(offset, length);
+}
+
+std::shared_ptr<const std::string> BufferCache::meshopt_view(size_t view, const MeshoptView& stream,
+                                                         std::string& error) {
+    std::lock_guard<std::recursive_mutex> lock(decoded_mutex_);
+    auto& decoded = meshopt_views_[view];
+    if (decoded) return decoded;
+    const std::string where = "bufferViews[" + std::to_string(view) + "].extensions.EXT_meshopt_compression";
+    const std::optional<uint64_t> size = this->size(stream.buffer, error);
+    if (!size) return nullptr;
+    if (stream.offset > *size || stream.length > *size - stream.offset) {
+        error = where + ": bytes " + std::to_string(stream.offset) + " + " + std::to_string(stream.length) +
+                " exceed buffer " + std::to_string(stream.buffer) + " (" + std::to_string(*size) + " bytes)";
+        return nullptr;
+    }
+    std::string scratch;
+    const std::optional<std::string_view> encoded = range(stream.buffer, stream.offset, stream.length, scratch, error);
+    if (!encoded) return nullptr;
+    std::optional<std::string> bytes = decode_meshopt(*encoded, static_cast<size_t>(stream.count),
+                                                      static_cast<size_t>(stream.stride), stream.mode, stream.filter, error);
+    if (!bytes) {
+        error = where + ": " + error;
+        return nullptr;
+    }
+    decoded = std::make_shared<const std::string>(std::move(*bytes));
+    return decoded;
 }
 
 bool BufferCache::share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out, std::string& error) {
@@ -324,19 +370,31 @@ bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, Ac
     }
     out.normalized = a.value("normalized", false);
     out.sparse = a.contains("sparse");
-    // Refuse before allocating: the data must fit in its view, or (no view, sparse only)
-    // the count must not exceed what a document of this size could describe.
     out.has_view = view != UINT64_MAX;
-    if (!out.has_view && !out.sparse) {
-        error = where.text() + ": no bufferView and no sparse values";
-        return false;
+    const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
+    // Without a view: a Draco primitive's values, or zeros (glTF 2.0 §3.6.2.3), sparse or not.
+    if (!out.has_view) {
+        std::string why;
+        out.decoded = buffers.draco_accessor(index, out.component_type, out.components, count, why);
+        if (!why.empty()) {
+            error = why;
+            return false;
+        }
+        if (out.decoded) {
+            out.has_view = true;
+            out.count = static_cast<size_t>(count);
+            out.offset = 0;
+            out.stride = element;
+            return true;
+        }
     }
+    // Refuse before allocating: the data must fit in its view, or (zeros) the count must
+    // not exceed what a document of this size could describe.
     if (!out.has_view && count > 64 * doc.source->size() + (1u << 20)) {
         error = where.text() + ": count " + std::to_string(count) + " is implausible for a file of " +
                 std::to_string(doc.source->size()) + " bytes";
         return false;
     }
-    const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
     ViewExtent extent;
     if (out.has_view && !element_extent(doc, buffers, view, offset, count, element, extent, where, error))
         return false;
@@ -344,10 +402,13 @@ bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, Ac
     out.buffer = extent.buffer;
     out.offset = extent.offset + offset;
     out.stride = extent.stride;
+    out.decoded = std::move(extent.decoded);
     return true;
 }
 
-ViewExtent extent_of(const AccessorLayout& layout) { return {layout.buffer, layout.offset, 0, layout.stride}; }
+ViewExtent extent_of(const AccessorLayout& layout) {
+    return {layout.buffer, layout.offset, 0, layout.stride, layout.decoded};
+}
 
 }  // namespace
 
@@ -361,6 +422,10 @@ std::optional<AccessorLayout> accessor_layout(const Document& doc, BufferCache& 
 bool read_accessor_range(BufferCache& buffers, const AccessorLayout& layout, size_t first, size_t n,
                          std::vector<double>& out, std::string& error) {
     out.resize(n * static_cast<size_t>(layout.components));
+    if (!layout.has_view) {
+        std::fill(out.begin(), out.end(), 0.0);
+        return true;
+    }
     return read_elements(buffers, extent_of(layout), first * layout.stride, n, layout.components,
                          layout.component_type, layout.normalized, out, static_cast<size_t>(layout.components),
                          nullptr, error);
@@ -377,11 +442,7 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
     out.normalized = layout.normalized;
     const uint64_t count = layout.count;
     const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
-    if (layout.has_view) {
-        if (!read_accessor_range(buffers, layout, 0, layout.count, out.values, error)) return std::nullopt;
-    } else {
-        out.values.assign(out.count * out.components, 0.0);
-    }
+    if (!read_accessor_range(buffers, layout, 0, layout.count, out.values, error)) return std::nullopt;
 
     auto sparse = a.find("sparse");
     if (sparse == a.end()) return out;
@@ -435,6 +496,48 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
                        out.values, out.components, &targets, error))
         return std::nullopt;
     return out;
+}
+
+std::shared_ptr<const std::string> BufferCache::draco_accessor(size_t index, int component_type, int components,
+                                                            uint64_t count, std::string& error) {
+    std::lock_guard<std::recursive_mutex> lock(decoded_mutex_);
+    if (!draco_sources_) draco_sources_ = draco_sources(doc_.json);
+    auto source = draco_sources_->find(index);
+    if (source == draco_sources_->end()) return nullptr;
+    auto& decoded = draco_accessors_[index];
+    if (decoded) return decoded;
+    const DracoSource& s = source->second;
+    const std::string where = "meshes[" + std::to_string(s.mesh) + "].primitives[" + std::to_string(s.primitive) +
+                              "].extensions.KHR_draco_mesh_compression";
+    // Each accessor of a primitive decodes the mesh again: a primitive has a handful, and
+    // holding the meshes would cost more than that.
+    ViewExtent extent;
+    if (!view_extent(doc_, *this, s.view, extent, Where(where), error)) return nullptr;
+    std::string scratch;
+    const std::optional<std::string_view> bytes = range(extent.buffer, extent.offset, extent.length, scratch, error);
+    if (!bytes) return nullptr;
+    std::optional<DracoMesh> mesh = DracoMesh::decode(*bytes, error);
+    if (!mesh) {
+        error = where + ": " + error;
+        return nullptr;
+    }
+    const bool indices = s.attribute == kDracoIndices;
+    const size_t expected = indices ? mesh->corner_count() : mesh->point_count();
+    if (count != expected) {
+        error = "accessors[" + std::to_string(index) + "]: count " + std::to_string(count) + ", but the Draco mesh of " +
+                where.substr(0, where.find(".extensions")) + " has " + std::to_string(expected) +
+                (indices ? " corners" : " points");
+        return nullptr;
+    }
+    std::optional<std::string> values = indices ? mesh->indices(component_type, error)
+                                                : mesh->attribute(static_cast<uint32_t>(s.attribute), component_type,
+                                                                  components, error);
+    if (!values) {
+        error = where + ": " + error;
+        return nullptr;
+    }
+    decoded = std::make_shared<const std::string>(std::move(*values));
+    return decoded;
 }
 
 }  // namespace shrt

@@ -7,8 +7,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
+#include "gltf/compressed_data.hpp"
 #include "gltf/document.hpp"
 
 namespace shrt {
@@ -34,6 +36,14 @@ public:
     // The same bytes appended to `out`: shared where they are held, else read.
     bool share(size_t index, uint64_t offset, uint64_t length, HeldBuffer& out, std::string& error);
 
+    // Compressed data, decoded once and kept (codec/): the bytes of bufferViews[view] when
+    // EXT_meshopt_compression holds them (`stream` its members), and of accessors[index]
+    // when a Draco primitive holds them (null, `error` empty, when none does). Errors name
+    // the view or primitive and say what is corrupt.
+    std::shared_ptr<const std::string> meshopt_view(size_t view, const MeshoptView& stream, std::string& error);
+    std::shared_ptr<const std::string> draco_accessor(size_t index, int component_type, int components, uint64_t count,
+                                                      std::string& error);
+
 private:
     struct Entry {
         bool located = false;
@@ -48,6 +58,11 @@ private:
     const Held held_;
     std::mutex mutex_;  // guards entries_ while they are located, and joins of held buffers
     std::vector<std::unique_ptr<Entry>> entries_;
+    // Guards what follows; held while decoding (rare, and once each). Recursive: a Draco
+    // mesh in a compressed view is decoded within.
+    std::recursive_mutex decoded_mutex_;
+    std::unordered_map<size_t, std::shared_ptr<const std::string>> meshopt_views_, draco_accessors_;
+    std::optional<std::unordered_map<size_t, DracoSource>> draco_sources_;  // found at the first need
 };
 
 struct AccessorData {
@@ -71,16 +86,19 @@ struct AccessorLayout {
     int component_type = 5126;
     bool normalized = false;
     bool sparse = false;    // values replaced by sparse ones: read it whole with read_accessor
-    bool has_view = false;  // else all its values are sparse ones, the rest zero
+    bool has_view = false;  // its elements lie somewhere (a view, or decoded bytes); else all are zero
     size_t buffer = 0;      // where element 0 lies, with a view
     uint64_t offset = 0;
     uint64_t stride = 0;
+    // Compressed data decoded (a meshopt view's, a Draco primitive's): the elements lie
+    // in it from `offset`, not in `buffer`.
+    std::shared_ptr<const std::string> decoded;
 };
 std::optional<AccessorLayout> accessor_layout(const Document& doc, BufferCache& buffers, size_t index,
                                               std::string& error);
 
 // Elements [first, first + n) of an accessor that is not sparse (first + n <= count), as
-// n × components doubles in `out` (resized to that).
+// n × components doubles in `out` (resized to that); zeros for one without data.
 bool read_accessor_range(BufferCache& buffers, const AccessorLayout& layout, size_t first, size_t n,
                          std::vector<double>& out, std::string& error);
 

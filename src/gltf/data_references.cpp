@@ -12,7 +12,7 @@ using json = nlohmann::ordered_json;
 using Visit = std::function<void(json&)>;  // called with each member that holds an index
 
 // Extensions known to hold no accessor or bufferView index, or whose indices are visited
-// below (EXT_mesh_gpu_instancing).
+// below (EXT_mesh_gpu_instancing, KHR_draco_mesh_compression).
 const std::set<std::string>& extensions_without_hidden_references() {
     static const std::set<std::string> known = {
         "KHR_lights_punctual", "KHR_materials_anisotropy", "KHR_materials_clearcoat",
@@ -21,7 +21,9 @@ const std::set<std::string>& extensions_without_hidden_references() {
         "KHR_materials_transmission", "KHR_materials_unlit", "KHR_materials_variants",
         "KHR_materials_volume", "KHR_mesh_quantization", "KHR_texture_basisu",
         "KHR_texture_transform", "KHR_xmp_json_ld", "EXT_mesh_gpu_instancing",
-        "EXT_texture_webp", "EXT_texture_avif"};
+        "EXT_texture_webp", "EXT_texture_avif",
+        // Their references are to buffers (a view's stream), or visited below (Draco's view).
+        "EXT_meshopt_compression", "KHR_meshopt_compression", "KHR_draco_mesh_compression"};
     return known;
 }
 
@@ -90,6 +92,14 @@ void visit_view_references(json& doc, const Visit& visit) {
                 if (auto it = sparse->find(part); it != sparse->end()) visit_member(*it, "bufferView", visit);
     });
     for_each_in(doc, "images", [&](json& i) { visit_member(i, "bufferView", visit); });
+    for_each_in(doc, "meshes", [&](json& mesh) {
+        if (!mesh.is_object()) return;
+        for_each_in(mesh, "primitives", [&](json& p) {
+            auto ext = p.is_object() ? p.find(std::string_view("extensions")) : p.end();
+            if (ext != p.end() && ext->is_object())
+                visit_member(*ext, "KHR_draco_mesh_compression", [&](json& draco) { visit_member(draco, "bufferView", visit); });
+        });
+    });
 }
 
 std::vector<size_t> count(json& doc, const char* array, void (*walk)(json&, const Visit&)) {

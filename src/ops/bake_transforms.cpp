@@ -8,12 +8,14 @@
 #include <map>
 #include <memory_resource>
 #include <numeric>
+#include <set>
 #include <tuple>
 #include <unordered_map>
 #include <utility>
 
 #include "gltf/accessor.hpp"
 #include "gltf/accessor_encode.hpp"
+#include "gltf/compressed_data.hpp"
 #include "gltf/data_references.hpp"
 #include "gltf/node_graph.hpp"
 #include "gltf/node_queries.hpp"
@@ -47,8 +49,9 @@ using json = nlohmann::ordered_json;
 // again against every member.
 using namespace std::string_view_literals;
 
-// What an accessor holds for a primitive, which decides how it transforms.
-enum class Role { position, normal, tangent, position_delta, normal_delta, tangent_delta };
+// What an accessor holds for a primitive, which decides how it transforms. `copy`: its
+// values as they are, for the data of a Draco primitive that becomes plain accessors.
+enum class Role { position, normal, tangent, position_delta, normal_delta, tangent_delta, copy };
 
 const char* role_name(Role role) {
     switch (role) {
@@ -58,6 +61,7 @@ const char* role_name(Role role) {
         case Role::position_delta: return "target POSITION";
         case Role::normal_delta: return "target NORMAL";
         case Role::tangent_delta: return "target TANGENT";
+        case Role::copy: return "attribute";
     }
     return "";
 }
@@ -152,10 +156,12 @@ struct Made {
     Role role = Role::position;
     int64_t base = -1;
     size_t group = 0;
-    // Reversed faces: of accessor `source` when `indexed`, else of `count` vertices.
+    // Reversed faces: of accessor `source` when `indexed`, else of `count` vertices; or,
+    // without `reverse`, the indices copied as they are (a Draco primitive's).
     bool indexed = false;
     size_t count = 0;
     int mode = kModeTriangles;
+    bool reverse = true;
     // The result.
     std::string error;
     std::vector<std::string> warnings;
@@ -306,6 +312,8 @@ public:
 
     void finish() { views_.finish(); }
     BufferCache& buffers() { return buffers_; }
+    // The input's primitives (mesh, primitive) whose baked data came from compressed data.
+    const std::set<std::pair<size_t, size_t>>& decompressed() const { return decompressed_; }
 
 private:
     bool fail(const std::string& message) {
@@ -335,9 +343,9 @@ private:
         const auto attributes_it = prim.is_object() ? prim.find("attributes"sv) : prim.end();
         if (attributes_it == prim.end() || !attributes_it->is_object())
             return fail(where.text() + ": attributes are required");
-        if (const auto ext = prim.find("extensions"sv);
-            ext != prim.end() && ext->is_object() && ext->contains("KHR_draco_mesh_compression"sv))
-            return fail(where.text() + ": Draco-compressed geometry cannot be baked");
+        const auto extensions = prim.find("extensions"sv);
+        const bool draco = extensions != prim.end() && extensions->is_object() &&
+                           extensions->contains("KHR_draco_mesh_compression"sv);
         json& attributes = *attributes_it;
         // Bases of the target deltas, as the primitive had them before this bake.
         std::optional<size_t> base_normal, base_tangent, position;
@@ -363,12 +371,65 @@ private:
                 }
             }
         }
+        bool compressed = false;  // data of the primitive's that lies in a compressed view
         for (auto it = attributes.begin(); it != attributes.end(); ++it) {
             Role role;
             if (!role_of(it.key(), false, role)) continue;
-            it.value() = transformed(it.value().get<size_t>(), role, -1, group, where.attribute(it.key()));
+            const size_t source = it.value().get<size_t>();
+            it.value() = transformed(source, role, -1, group, where.attribute(it.key()));
+            const std::optional<AccessorLayout>& layout = layouts_.at(source);
+            compressed = compressed || (layout && layout->decoded);
         }
-        return transforms_[group].det < 0.0 ? reverse_faces(prim, position, where) : true;
+        const std::optional<size_t> indices_before =
+            prim.contains("indices"sv) && prim["indices"sv].is_number_unsigned() ? std::optional(prim["indices"sv].get<size_t>())
+                                                                                 : std::nullopt;
+        if (transforms_[group].det < 0.0 && !reverse_faces(prim, position, where)) return false;
+        if (draco && !make_plain(prim, attributes, indices_before, where)) return false;
+        if (draco || compressed) decompressed_.insert({where.mesh, where.primitive});
+        return true;
+    }
+
+    // A Draco primitive baked: every accessor it has becomes a plain one (those the bake
+    // did not transform are copied as they are), and it loses the extension, so that what
+    // it draws no longer depends on the Draco mesh (which primitives that keep their
+    // transform may still use).
+    bool make_plain(json& prim, json& attributes, std::optional<size_t> indices_before, const Where& where) {
+        for (auto it = attributes.begin(); it != attributes.end(); ++it) {
+            Role role;
+            if (role_of(it.key(), false, role)) continue;
+            std::optional<size_t> index = index_member(attributes, it.key(), where.attribute(it.key()));
+            if (!index) return false;
+            // Group 0 for every copy: its transform is not applied, and one copy serves all.
+            it.value() = transformed(*index, Role::copy, -1, 0, where.attribute(it.key()));
+        }
+        if (indices_before && prim["indices"sv].get<size_t>() == *indices_before) {
+            std::optional<size_t> indices = index_member(prim, "indices", where.member("indices"));
+            if (!indices) return false;
+            prim["indices"sv] = copied_indices(*indices, prim, where);
+        }
+        json& extensions = prim["extensions"sv];
+        extensions.erase("KHR_draco_mesh_compression");
+        if (extensions.empty()) prim.erase("extensions");
+        return true;
+    }
+
+    // A plain copy of index accessor `source` (once, whatever the transform).
+    size_t copied_indices(size_t source, const json& prim, const Where& where) {
+        const PlannedKey key{source, 0, 1, 0};
+        if (auto it = planned_indices_.find(key); it != planned_indices_.end()) return it->second;
+        Made m;
+        m.indices = true;
+        m.indexed = true;
+        m.reverse = false;
+        m.source = source;
+        m.mode = prim.contains("mode"sv) && prim["mode"sv].is_number_integer()
+                     ? static_cast<int>(std::clamp<int64_t>(prim["mode"sv].get<int64_t>(), -1, 1 << 20))
+                     : kModeTriangles;
+        m.where = where;
+        m.accessor = reserve_accessor(doc_.json["accessors"][source]);
+        locate(source);
+        made_.push_back(std::move(m));
+        return planned_indices_[key] = made_.back().accessor;
     }
 
     // A new accessor, like `like` (name, extras, extensions) but for its data members,
@@ -531,7 +592,7 @@ private:
     // own order. `base` is null for no base.
     bool float_layouts(const Made& m, const AccessorLayout*& layout, const AccessorLayout*& base) const {
         const std::optional<AccessorLayout>& l = layouts_.at(m.source);
-        if (!l || l->sparse || l->component_type != 5126 || l->components != expected_components(m.role))
+        if (m.role == Role::copy || !l || l->sparse || l->component_type != 5126 || l->components != expected_components(m.role))
             return false;
         base = nullptr;
         if (m.base >= 0) {
@@ -654,6 +715,7 @@ private:
             case Role::tangent: return transform_tangents(t, values);
             case Role::normal_delta: return transform_normal_deltas(t, base, values);
             case Role::tangent_delta: return transform_tangent_deltas(t, base, values);
+            case Role::copy: return 0;
         }
         return 0;
     }
@@ -677,7 +739,7 @@ private:
         if (!whole_attributes_ && make_float_attribute(m)) return;
         std::optional<AccessorData> data = read(m.source, m);
         if (!data) return;
-        if (data->components != expected_components(m.role)) {
+        if (m.role != Role::copy && data->components != expected_components(m.role)) {
             m.error = m.where.text() + ": " + accessor_label(m.source) + " has " + std::to_string(data->components) +
                       " components, " + role_name(m.role) + " needs " + std::to_string(expected_components(m.role));
             return;
@@ -760,7 +822,7 @@ private:
             read_indices(buffers_, nullptr, m.count, order, m.error);
             m.type = generated_index_type(m.count);
         }
-        const std::vector<uint32_t> faces = reversed_triangle_list(m.mode, std::move(order));
+        const std::vector<uint32_t> faces = m.reverse ? reversed_triangle_list(m.mode, std::move(order)) : std::move(order);
         m.bytes = encode_indices(faces, m.type);
         m.elements = faces.size();
     }
@@ -843,7 +905,7 @@ private:
     // reads a range at a time, or that has none, whose size is that of the input list.
     // Strips and fans, whose size depends on the faces they join, are made first.
     std::optional<LaterJob> later_list(const Made& m) {
-        if (m.mode != kModeTriangles) return std::nullopt;
+        if (m.mode != kModeTriangles || !m.reverse) return std::nullopt;
         LaterJob job{{}, std::nullopt, {}, Role::position, m.source, {}};
         job.indices = true;
         job.indexed = m.indexed;
@@ -947,7 +1009,22 @@ private:
     using PlannedKey = std::tuple<size_t, int, int64_t, size_t>;
     std::pmr::map<PlannedKey, size_t> planned_{&arena_}, planned_indices_{&arena_};
     std::pmr::map<size_t, std::optional<AccessorLayout>> layouts_{&arena_};  // read by the workers, filled before
+    std::set<std::pair<size_t, size_t>> decompressed_;
 };
+
+// "meshes[0].primitives[1], meshes[2].primitives[0]: ...", the first few named.
+std::string decompressed_note(const std::set<std::pair<size_t, size_t>>& primitives) {
+    constexpr size_t kNamed = 8;
+    std::string text;
+    size_t k = 0;
+    for (const auto& [mesh, primitive] : primitives) {
+        if (k++ == kNamed) break;
+        text += (text.empty() ? "" : ", ") + ("meshes[" + std::to_string(mesh) + "].primitives[" +
+                                               std::to_string(primitive) + "]");
+    }
+    if (primitives.size() > kNamed) text += " and " + std::to_string(primitives.size() - kNamed) + " more";
+    return text + ": compressed data decoded; the baked data is written as plain accessors";
+}
 
 std::vector<int> scenes_to_bake(const json& doc, const BakeOptions& options, std::string& error) {
     const size_t count = doc.contains("scenes") && doc["scenes"].is_array() ? doc["scenes"].size() : 0;
@@ -965,14 +1042,6 @@ std::vector<int> scenes_to_bake(const json& doc, const BakeOptions& options, std
         doc["scene"].get<uint64_t>() < count)
         return {doc["scene"].get<int>()};
     return all;
-}
-
-bool uses_compressed_data(const json& doc) {
-    if (!doc.contains("extensionsUsed") || !doc["extensionsUsed"].is_array()) return false;
-    for (const json& e : doc["extensionsUsed"])
-        if (e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression" || e == "KHR_meshopt_compression")
-            return true;
-    return false;
 }
 
 // What changes in each node, `new_mesh` its copy of the mesh it draws, told to
@@ -1045,10 +1114,6 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         }
         uses[m].push_back({i, plan.mesh_of(plan.nodes[i])});
         any_data = any_data || plan.nodes[i].mesh >= 0;
-    }
-    if (any_data && uses_compressed_data(j)) {
-        r.ok = false;
-        r.errors.push_back("compressed geometry (Draco, meshopt) cannot be baked; decompress it first");
     }
     if (!r.ok) return r;
 
@@ -1128,6 +1193,9 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         std::string why_not;
         if (!remove_orphaned_data(j, before, why_not))
             r.warnings.push_back("the data the bake replaced is kept in the file: " + why_not);
+        forget_unused_compression(j);
+        r.primitives_decompressed = baker.decompressed().size();
+        if (!baker.decompressed().empty()) r.notes.push_back(decompressed_note(baker.decompressed()));
         if (!repack_buffers(doc, baker.buffers(), error)) {
             r.ok = false;
             r.errors.push_back(error);

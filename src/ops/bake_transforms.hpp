@@ -63,6 +63,7 @@ struct BakeResult {
     bool ok = true;
     std::vector<std::string> errors;    // with JSON paths; nothing is to be written then
     std::vector<std::string> warnings;  // promoted accessors, zero-length normals, kept data
+    std::vector<std::string> notes;     // compressed primitives decoded (after the kept transforms')
     std::vector<KeptTransform> kept;
     std::vector<int> scenes;            // baked
     size_t nodes_cleared = 0;           // nodes that had a transform and now have none
@@ -70,6 +71,7 @@ struct BakeResult {
     size_t meshes_added = 0;            // copies for meshes drawn under different transforms
     size_t primitives_reversed = 0;     // winding reversed (negative determinant)
     size_t accessors_promoted = 0;      // integer data that no longer fit, written as float
+    size_t primitives_decompressed = 0; // of the input's, their data decoded (Draco, meshopt)
     std::shared_ptr<BakeLater> later;   // data still being made (BakeOptions::make_later)
 };
 

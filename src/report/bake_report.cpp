@@ -15,6 +15,7 @@ json bake_file_json(const std::string& file, const std::string& output, const Ba
     out["meshes_added"] = r.meshes_added;
     out["primitives_reversed"] = r.primitives_reversed;
     out["accessors_promoted"] = r.accessors_promoted;
+    out["primitives_decompressed"] = r.primitives_decompressed;
     json kept = json::array();
     for (const KeptTransform& k : r.kept) kept.push_back({{"node", k.node}, {"reasons", k.reasons}});
     out["kept"] = std::move(kept);
