@@ -50,6 +50,7 @@ shrt_unit_test(test_gltf
   unit/bake_document_test.cpp
   unit/bake_oracle_test.cpp
   unit/bake_ranged_read_test.cpp
+  unit/dataless_buffers_test.cpp
   unit/document_test.cpp
   unit/glb_test.cpp
   unit/held_buffer_test.cpp
@@ -103,6 +104,9 @@ add_test(NAME cli.rewrite-outputs-validate
 add_test(NAME cli.bake-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+add_test(NAME cli.dataless-buffers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataless_buffers.sh $<TARGET_FILE:shrt>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
 add_test(NAME cli.depfile-ninja
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/depfile_ninja.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.install-package
@@ -137,6 +141,6 @@ if(SHRT_BUILD_BENCH)
   endif()
 endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
-                     cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
+                     cli.dataless-buffers cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
                      cli.inspect-jobs-same-bytes cli.inspect-changed-file cli.malformed-inputs cli.write-failures
                      PROPERTIES LABELS cli)

@@ -73,18 +73,72 @@ void NewBufferViews::finish() {
 bool repacks_as_data_uri(const Document& doc) {
     auto buffers = doc.json.find("buffers");
     if (buffers == doc.json.end() || !buffers->is_array() || buffers->empty()) return false;
+    bool any_data = false;
     for (size_t i = 0; i < buffers->size(); ++i) {
         const json& b = (*buffers)[i];
         bool data = b.is_object() && b.contains("uri") && b["uri"].is_string() &&
                     is_data_uri(b["uri"].get_ref<const std::string&>());
-        // Buffers added by the operation itself do not decide how the output stores data.
-        if (!data && !doc.held_buffers.count(i)) return false;
+        // Buffers added by the operation itself, and those without data (which stay as
+        // they are), do not decide how the output stores data.
+        if (!data && !doc.held_buffers.count(i) && !buffer_has_no_data(doc, i)) return false;
+        any_data = any_data || data;
     }
-    return true;
+    return any_data || !doc.held_buffers.empty();
 }
+
+namespace {
+
+// Copies the bytes `ref` names (a bufferView, or the compressed data its
+// EXT_meshopt_compression names) into `packed`, and points it there. A reference to a
+// buffer without data is renumbered (`packed_index`) and nothing read. `where` names it
+// in a message only.
+template <class Where>
+bool pack_reference(json& ref, const std::vector<size_t>& packed_index, BufferCache& cache, HeldBuffer& packed,
+                    Where&& where, std::string& error) {
+    if (!ref.is_object()) {
+        error = where() + ": needs a buffer index and a byteLength";
+        return false;
+    }
+    const auto end = ref.end(), buffer = ref.find(std::string_view("buffer")),
+               byte_length = ref.find(std::string_view("byteLength"));
+    if (buffer == end || !buffer->is_number_unsigned() || buffer->get<uint64_t>() >= packed_index.size() ||
+        byte_length == end || !byte_length->is_number_unsigned()) {
+        error = where() + ": needs a buffer index and a byteLength";
+        return false;
+    }
+    const size_t b = buffer->get<size_t>();
+    if (packed_index[b] != 0) {
+        *buffer = uint64_t{packed_index[b]};
+        return true;
+    }
+    const std::optional<uint64_t> size = cache.size(b, error);
+    if (!size) return false;
+    const auto byte_offset = ref.find(std::string_view("byteOffset"));
+    if (byte_offset != end && !byte_offset->is_number_unsigned()) {
+        error = where() + ".byteOffset: not a non-negative integer";
+        return false;
+    }
+    const uint64_t offset = byte_offset == end ? 0 : byte_offset->get<uint64_t>();
+    const uint64_t length = byte_length->get<uint64_t>();
+    if (offset > *size || length > *size - offset) {
+        error = where() + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
+                std::to_string(b) + " (" + std::to_string(*size) + " bytes)";
+        return false;
+    }
+    packed.pad_to(4);
+    *buffer = uint64_t{0};
+    if (byte_offset != end)
+        *byte_offset = packed.size();
+    else if (packed.size())
+        ref["byteOffset"] = packed.size();
+    return cache.share(b, offset, length, packed, error);
+}
+
+}  // namespace
 
 bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
     const bool all_data_uris = repacks_as_data_uri(doc);
+    const std::vector<size_t> packed_index = packed_buffer_indices(doc);
     json& buffers = array_member(doc.json, "buffers");
     HeldBuffer packed;
     if (doc.json.contains("bufferViews") && doc.json["bufferViews"].is_array()) {
@@ -94,49 +148,36 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
         for (json& view : doc.json["bufferViews"]) {
             auto where = [k] { return "bufferViews[" + std::to_string(k) + "]"; };
             ++k;
-            if (!view.is_object()) {
-                error = where() + ": needs a buffer index and a byteLength";
-                return false;
-            }
-            const auto end = view.end(), buffer = view.find(std::string_view("buffer")),
-                       byte_length = view.find(std::string_view("byteLength"));
-            if (buffer == end || !buffer->is_number_unsigned() ||
-                buffer->get<uint64_t>() >= buffers.size() || byte_length == end || !byte_length->is_number_unsigned()) {
-                error = where() + ": needs a buffer index and a byteLength";
-                return false;
-            }
-            const size_t b = buffer->get<size_t>();
-            const std::optional<uint64_t> size = cache.size(b, error);
-            if (!size) return false;
-            const auto byte_offset = view.find(std::string_view("byteOffset"));
-            if (byte_offset != end && !byte_offset->is_number_unsigned()) {
-                error = where() + ".byteOffset: not a non-negative integer";
-                return false;
-            }
-            const uint64_t offset = byte_offset == end ? 0 : byte_offset->get<uint64_t>();
-            const uint64_t length = byte_length->get<uint64_t>();
-            if (offset > *size || length > *size - offset) {
-                error = where() + ": bytes " + std::to_string(offset) + " + " + std::to_string(length) + " exceed buffer " +
-                        std::to_string(b) + " (" + std::to_string(*size) + " bytes)";
-                return false;
-            }
-            packed.pad_to(4);
-            *buffer = uint64_t{0};
-            if (byte_offset != end)
-                *byte_offset = packed.size();
-            else if (packed.size())
-                view["byteOffset"] = packed.size();
-            if (!cache.share(b, offset, length, packed, error)) return false;
+            if (!pack_reference(view, packed_index, cache, packed, where, error)) return false;
+            // Compressed data lies elsewhere than the view (which may be of a buffer without
+            // data, its fallback): it is packed too.
+            const auto extensions = view.find(std::string_view("extensions"));
+            if (extensions == view.end() || !extensions->is_object()) continue;
+            const auto meshopt = extensions->find(std::string_view("EXT_meshopt_compression"));
+            if (meshopt == extensions->end()) continue;
+            auto ext_where = [&where] { return where() + ".extensions.EXT_meshopt_compression"; };
+            if (!pack_reference(*meshopt, packed_index, cache, packed, ext_where, error)) return false;
         }
     }
-    json first = buffers.empty() || !buffers[0].is_object() ? json::object() : buffers[0];
+    // The packed buffer keeps the members of the first buffer it packs; those without data
+    // follow it as they were.
+    json first = json::object(), kept = json::array();
+    for (size_t i = 0; i < buffers.size(); ++i) {
+        if (packed_index[i] != 0)
+            kept.push_back(buffers[i]);
+        else if (first.empty() && buffers[i].is_object())
+            first = buffers[i];
+    }
     first.erase("uri");
-    first["byteLength"] = packed.size();
     doc.held_buffers.clear();
-    if (packed.size() == 0) {
+    if (packed.size() == 0 && kept.empty()) {
         doc.json.erase("buffers");
         return true;
     }
+    // Buffer 0 stays before the buffers without data: with at least one byte (as every
+    // buffer has), since a GLB's buffer 0 without a uri is its BIN chunk.
+    if (packed.size() == 0) packed.append(std::string(4, '\0'));
+    first["byteLength"] = packed.size();
     if (all_data_uris) {
         json out = json::object();
         out["uri"] = "data:application/octet-stream;base64," + encode_base64(packed.bytes());
@@ -146,6 +187,7 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
         buffers = json::array({first});
         doc.held_buffers[0] = std::move(packed);
     }
+    for (json& buffer : kept) buffers.push_back(std::move(buffer));
     return true;
 }
 

@@ -25,6 +25,24 @@ std::vector<std::filesystem::path> external_files(const Document& doc) {
     return out;
 }
 
+bool buffer_has_no_data(const Document& doc, size_t index) {
+    if (doc.held_buffers.count(index) || (index == 0 && doc.format == ContainerFormat::glb)) return false;
+    auto buffers = doc.json.find("buffers");
+    // What is not a buffer object is left to the readers, whose messages say what is wrong.
+    if (buffers == doc.json.end() || !buffers->is_array() || index >= buffers->size()) return false;
+    const auto& buffer = (*buffers)[index];
+    return buffer.is_object() && !buffer.contains("uri");
+}
+
+std::vector<size_t> packed_buffer_indices(const Document& doc) {
+    std::vector<size_t> out;
+    auto buffers = doc.json.find("buffers");
+    if (buffers == doc.json.end() || !buffers->is_array()) return out;
+    size_t kept = 0;
+    for (size_t i = 0; i < buffers->size(); ++i) out.push_back(buffer_has_no_data(doc, i) ? ++kept : 0);
+    return out;
+}
+
 const HeldBuffer* held_buffer(const Document& doc, size_t index, std::string& error) {
     auto held = doc.held_buffers.find(index);
     if (held == doc.held_buffers.end()) {

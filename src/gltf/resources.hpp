@@ -27,6 +27,17 @@ struct BufferLocation {
 };
 std::optional<BufferLocation> locate_buffer(const Document& doc, size_t index, std::string& error);
 
+// True when buffers[index] has no bytes at all: no uri, not a GLB's BIN chunk (buffer 0 of
+// a .glb input) and not held in memory by an operation. EXT_meshopt_compression's fallback
+// buffer is one (every `gltfpack -cc` output has it), a placeholder another. Writers keep
+// such a buffer, and the views of it, without reading it.
+bool buffer_has_no_data(const Document& doc, size_t index);
+
+// Where each buffer goes when those with data are packed into buffer 0 (a GLB's BIN chunk,
+// a bake's repacked buffer): 0 for them, and 1, 2, ... in order for those without data,
+// which stay buffers of their own.
+std::vector<size_t> packed_buffer_indices(const Document& doc);
+
 // The bytes of a buffer the document holds in memory (Document::held_buffers), without a
 // copy; null with `error` set when it is not held or shorter than its byteLength. A held
 // buffer longer than its byteLength is cut to it by load_buffer, not here: callers use

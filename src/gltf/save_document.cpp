@@ -36,43 +36,81 @@ bool append_buffer(const Document& doc, size_t index, HeldBuffer& out, std::stri
     return size && cache.share(index, 0, *size, out, error);
 }
 
-// Every buffer in one, each starting 4-byte aligned; bufferViews follow.
+// Where a buffer of the input went: into the BIN chunk (index 0) at `base`, or to buffer
+// `index` of its own (one without data, base 0).
+struct BufferPlace {
+    size_t index = 0;
+    uint64_t base = 0;
+};
+
+// Points `ref` (a bufferView, or the compressed data its EXT_meshopt_compression names) at
+// where its buffer went.
+bool move_reference(json& ref, const std::vector<BufferPlace>& places, const std::string& where, std::string& error) {
+    if (!ref.is_object() || !ref.contains("buffer") || !ref["buffer"].is_number_unsigned() ||
+        ref["buffer"].get<uint64_t>() >= places.size()) {
+        error = where + ".buffer: not a buffer index";
+        return false;
+    }
+    if (ref.contains("byteOffset") && !ref["byteOffset"].is_number_unsigned()) {
+        error = where + ".byteOffset: not a non-negative integer";
+        return false;
+    }
+    const BufferPlace& place = places[ref["buffer"].get<uint64_t>()];
+    ref["buffer"] = place.index;
+    const uint64_t offset = ref.value("byteOffset", uint64_t{0}) + place.base;
+    if (offset != 0 || ref.contains("byteOffset")) ref["byteOffset"] = offset;
+    return true;
+}
+
+// Every buffer with data in one, each starting 4-byte aligned, as buffer 0 (its byteLength
+// set by finish_bin_buffer); buffers without data stay buffers of their own after it.
+// bufferViews, and the compressed data EXT_meshopt_compression names, follow.
 bool merge_buffers(const Document& doc, json& out, HeldBuffer& bin, std::string& error) {
     auto buffers = out.find("buffers");
     if (buffers == out.end() || !buffers->is_array() || buffers->empty()) {
         out.erase("buffers");
         return true;
     }
-    std::vector<uint64_t> base;
+    const std::vector<size_t> packed = packed_buffer_indices(doc);
+    std::vector<BufferPlace> places;
+    json merged, kept = json::array();
     for (size_t i = 0; i < buffers->size(); ++i) {
+        if (packed[i] != 0) {
+            places.push_back({packed[i], 0});
+            kept.push_back((*buffers)[i]);
+            continue;
+        }
+        if (merged.is_null()) merged = (*buffers)[i];
         bin.pad_to(4);
-        base.push_back(bin.size());
+        places.push_back({0, bin.size()});
         if (!append_buffer(doc, i, bin, error)) return false;
     }
     if (out.contains("bufferViews") && out["bufferViews"].is_array()) {
         size_t k = 0;
         for (json& view : out["bufferViews"]) {
             const std::string where = "bufferViews[" + std::to_string(k++) + "]";
-            if (!view.is_object() || !view.contains("buffer") || !view["buffer"].is_number_unsigned() ||
-                view["buffer"].get<uint64_t>() >= base.size()) {
-                error = where + ".buffer: not a buffer index";
-                return false;
-            }
-            if (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()) {
-                error = where + ".byteOffset: not a non-negative integer";
-                return false;
-            }
-            uint64_t offset = view.value("byteOffset", uint64_t{0});
-            offset += base[view["buffer"].get<uint64_t>()];
-            view["buffer"] = 0;
-            if (offset != 0 || view.contains("byteOffset")) view["byteOffset"] = offset;
+            if (!move_reference(view, places, where, error)) return false;
+            if (auto ext = view.find("extensions"); ext != view.end() && ext->is_object())
+                if (auto meshopt = ext->find("EXT_meshopt_compression"); meshopt != ext->end())
+                    if (!move_reference(*meshopt, places, where + ".extensions.EXT_meshopt_compression", error))
+                        return false;
         }
     }
-    json merged = (*buffers)[0];
+    if (merged.is_null()) merged = json::object();
     merged.erase("uri");
-    merged["byteLength"] = bin.size();
     *buffers = json::array({merged});
+    for (json& buffer : kept) buffers->push_back(std::move(buffer));
     return true;
+}
+
+// Buffer 0 of a GLB is its BIN chunk: its byteLength is the chunk's. One that would be
+// empty before buffers without data holds 4 zero bytes (a buffer has at least one, and a
+// GLB's buffer 0 without a uri is its BIN chunk).
+void finish_bin_buffer(json& out, HeldBuffer& bin) {
+    if (!out.contains("buffers")) return;
+    json& buffers = out["buffers"];
+    if (bin.size() == 0 && buffers.size() > 1) bin.append(std::string(4, '\0'));
+    buffers[0]["byteLength"] = bin.size();
 }
 
 // The pieces of `held`, with where each lies in a file when it does.
@@ -147,15 +185,19 @@ bool container_keeps_json(const Document& doc, ContainerFormat format) {
     const json& first = (*buffers)[0];
     if (format == ContainerFormat::gltf)
         return first.contains("uri") || (doc.format != ContainerFormat::glb && !doc.held_buffers.count(0));
-    // GLB: merge_buffers leaves one buffer without a uri, and views of it, as they are.
-    if (buffers->size() != 1 || first.contains("uri") || !first.contains("byteLength") ||
+    // GLB: merge_buffers leaves buffer 0 with data and no uri, the buffers without data
+    // after it, and views of them, as they are.
+    if (first.contains("uri") || buffer_has_no_data(doc, 0) || !first.contains("byteLength") ||
         !first["byteLength"].is_number_unsigned())
         return false;
+    for (size_t i = 1; i < buffers->size(); ++i)
+        if (!buffer_has_no_data(doc, i)) return false;
     auto views = doc.json.find("bufferViews");
     if (views == doc.json.end() || !views->is_array()) return true;
     for (const json& view : *views) {
         if (!view.is_object() || !view.contains("buffer") || !view["buffer"].is_number_unsigned() ||
-            view["buffer"].get<uint64_t>() != 0 || (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()))
+            view["buffer"].get<uint64_t>() >= buffers->size() ||
+            (view.contains("byteOffset") && !view["byteOffset"].is_number_unsigned()))
             return false;
     }
     return true;
@@ -207,6 +249,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             r.ok = false;
             return r;
         }
+        if (!as_it_is) finish_bin_buffer(out, bin);
     } else if ((doc.format == ContainerFormat::glb || doc.held_buffers.count(0)) && out.contains("buffers") &&
                out["buffers"].is_array() && !out["buffers"].empty() && out["buffers"][0].is_object() &&
                !out["buffers"][0].contains("uri")) {

@@ -1,7 +1,8 @@
 // Writes a document as .gltf or .glb. The JSON is the document as held (only what an
 // operation changed differs); binary data is carried over byte for byte:
-// - GLB output has one BIN buffer: every buffer merged, bufferView offsets moved, 4-byte
-//   aligned; images keep their URIs.
+// - GLB output has one BIN buffer: every buffer with data merged, bufferView offsets moved,
+//   4-byte aligned; images keep their URIs. Buffers without data (buffer_has_no_data) stay
+//   buffers of their own after it.
 // - .gltf output from a GLB puts the BIN chunk in OUTPUT_STEM.bin beside it (a data URI when
 //   writing to standard output); so does a buffer 0 held in memory without a uri.
 // - External files are referenced where they are when the output goes to the input's

@@ -7,14 +7,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
-
 #include "gltf/document.hpp"
 #include "gltf/resources.hpp"
 #include "gltf/save_document.hpp"
 #include "io/asset_kind.hpp"
 #include "io/byte_source.hpp"
 #include "text/json_text.hpp"
+#include "unit/document_files.hpp"
 
 namespace shrt {
 namespace {
@@ -23,29 +22,9 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 const fs::path kData = SHRT_TEST_DATA_DIR;
-
-std::string read_bytes(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-Document load(const fs::path& p) {
-    std::string error;
-    std::optional<Document> doc = load_document(p.string(), LoadOptions{}, error);
-    EXPECT_TRUE(doc) << error;
-    return std::move(*doc);
-}
-
-class Output : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() / ("shrt-document-test-" + std::to_string(::getpid()));
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-    fs::path dir;
-};
+using test::load;
+using test::read_bytes;
+using Output = test::DocumentFiles;
 
 TEST_F(Output, UnchangedDocumentComesBackIdentical) {
     Document doc = load(kData / "embedded.gltf");
