@@ -67,6 +67,7 @@ add_library(shrt_gltf STATIC
   gltf/accessor_encode.cpp
   gltf/data_references.cpp
   gltf/document.cpp
+  gltf/embed_images.cpp
   gltf/glb.cpp
   gltf/held_buffer.cpp
   gltf/input_kind.cpp

@@ -52,6 +52,7 @@ shrt_unit_test(test_gltf
   unit/bake_ranged_read_test.cpp
   unit/dataless_buffers_test.cpp
   unit/document_test.cpp
+  unit/embed_images_test.cpp
   unit/glb_test.cpp
   unit/held_buffer_test.cpp
   unit/inspect_gltf_test.cpp
@@ -104,6 +105,9 @@ add_test(NAME cli.rewrite-outputs-validate
 add_test(NAME cli.bake-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_outputs.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+add_test(NAME cli.glb-self-contained
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/glb_self_contained.sh $<TARGET_FILE:shrt>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
 add_test(NAME cli.dataless-buffers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataless_buffers.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
@@ -141,6 +145,6 @@ if(SHRT_BUILD_BENCH)
   endif()
 endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
-                     cli.dataless-buffers cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
+                     cli.glb-self-contained cli.dataless-buffers cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
                      cli.inspect-jobs-same-bytes cli.inspect-changed-file cli.malformed-inputs cli.write-failures
                      PROPERTIES LABELS cli)

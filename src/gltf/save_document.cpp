@@ -4,6 +4,7 @@
 #include <span>
 
 #include "gltf/accessor.hpp"
+#include "gltf/embed_images.hpp"
 #include "gltf/resources.hpp"
 #include "gltf/uri.hpp"
 #include "io/asset_kind.hpp"
@@ -103,11 +104,15 @@ bool merge_buffers(const Document& doc, json& out, HeldBuffer& bin, std::string&
     return true;
 }
 
-// Buffer 0 of a GLB is its BIN chunk: its byteLength is the chunk's. One that would be
-// empty before buffers without data holds 4 zero bytes (a buffer has at least one, and a
-// GLB's buffer 0 without a uri is its BIN chunk).
+// Buffer 0 of a GLB is its BIN chunk: its byteLength is the chunk's, images included. One
+// is made for images when the document had no buffers; and one that would be empty before
+// buffers without data holds 4 zero bytes (a buffer has at least one, and a GLB's buffer 0
+// without a uri is its BIN chunk).
 void finish_bin_buffer(json& out, HeldBuffer& bin) {
-    if (!out.contains("buffers")) return;
+    if (!out.contains("buffers")) {
+        if (bin.size() == 0) return;
+        out["buffers"] = json::array({json::object()});
+    }
     json& buffers = out["buffers"];
     if (bin.size() == 0 && buffers.size() > 1) bin.append(std::string(4, '\0'));
     buffers[0]["byteLength"] = bin.size();
@@ -124,12 +129,11 @@ struct PendingFile {
     HeldBuffer bytes;
 };
 
-// External files of the input's buffers (unless merged into a GLB) and images, copied so
-// the output's relative URIs still hold.
-bool copy_external_files(const Document& doc, bool buffers_too, const fs::path& out_dir,
-                         std::vector<PendingFile>& files, std::string& error) {
+// External files of the input's buffers and images, copied so that the output's relative
+// URIs still hold.
+bool copy_external_files(const Document& doc, const fs::path& out_dir, std::vector<PendingFile>& files,
+                         std::string& error) {
     for (const char* array : {"buffers", "images"}) {
-        if (!buffers_too && std::string_view(array) == "buffers") continue;
         auto list = doc.json.find(array);
         if (list == doc.json.end() || !list->is_array()) continue;
         for (size_t i = 0; i < list->size(); ++i) {
@@ -179,6 +183,10 @@ fs::path buffer_file_beside(const fs::path& output) {
 }
 
 bool container_keeps_json(const Document& doc, ContainerFormat format) {
+    // A GLB's images are in bufferViews: embed_images moves those with a uri there.
+    if (auto images = doc.json.find("images"); format == ContainerFormat::glb && images != doc.json.end() && images->is_array())
+        for (const json& image : *images)
+            if (image.is_object() && image.contains("uri")) return false;
     auto buffers = doc.json.find("buffers");
     if (buffers == doc.json.end()) return true;
     if (!buffers->is_array() || buffers->empty() || !(*buffers)[0].is_object()) return false;
@@ -241,11 +249,13 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         for (const auto& [key, text] : given.members) r.push_back({key, nullptr, text});
         if (as_it_is) return r;
         for (const char* key : {"buffers", "bufferViews"}) r.push_back({key, out.contains(key) ? &out[key] : nullptr, {}});
+        if (out.contains("images")) r.push_back({"images", &out["images"], {}});  // embedded ones
         return r;
     };
 
     if (format == ContainerFormat::glb) {
-        if (!as_it_is && !merge_buffers(doc, out, bin, r.error)) {
+        // Images follow the buffers in the BIN chunk.
+        if (!as_it_is && !(merge_buffers(doc, out, bin, r.error) && embed_images(doc, out, bin, r.error))) {
             r.ok = false;
             return r;
         }
@@ -266,16 +276,20 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             files.push_back({out_dir / file.filename(), std::move(bytes)});
         }
     }
-    if (moved && !copy_external_files(doc, format == ContainerFormat::gltf, out_dir, files, r.error)) {
+    // A GLB has every buffer and image inside it; a .gltf its external files beside it.
+    if (moved && format == ContainerFormat::gltf && !copy_external_files(doc, out_dir, files, r.error)) {
         r.ok = false;
         return r;
     }
 
     if (json_text && !as_it_is) {
-        for (const char* key : {"buffers", "bufferViews"}) {
+        for (const char* key : {"buffers", "bufferViews", "images"}) {
             auto before = doc.json.find(key);
             auto after = out.find(key);
-            if ((before == doc.json.end()) != (after == out.end()) || (after != out.end() && *after != *before)) {
+            // `out` holds images only when it changes them.
+            const bool copied = std::string_view(key) != "images";
+            if ((copied && (before == doc.json.end()) != (after == out.end())) ||
+                (after != out.end() && (before == doc.json.end() || *after != *before))) {
                 r.ok = false;
                 r.error = std::string("internal: the container changes ") + key + " of a document given as text";
                 return r;

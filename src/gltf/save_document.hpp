@@ -1,12 +1,13 @@
 // Writes a document as .gltf or .glb. The JSON is the document as held (only what an
 // operation changed differs); binary data is carried over byte for byte:
-// - GLB output has one BIN buffer: every buffer with data merged, bufferView offsets moved,
-//   4-byte aligned; images keep their URIs. Buffers without data (buffer_has_no_data) stay
-//   buffers of their own after it.
+// - GLB output is self-contained, with one BIN buffer: every buffer with data merged, then
+//   every image that had a uri (embed_images), each 4-byte aligned, bufferView offsets
+//   moved. Buffers without data (buffer_has_no_data) stay buffers of their own after it.
+//   Nothing is written beside it.
 // - .gltf output from a GLB puts the BIN chunk in OUTPUT_STEM.bin beside it (a data URI when
 //   writing to standard output); so does a buffer 0 held in memory without a uri.
-// - External files are referenced where they are when the output goes to the input's
-//   folder, and copied beside the output (same relative path) otherwise.
+// - A .gltf's external files are referenced where they are when the output goes to the
+//   input's folder, and copied beside the output (same relative path) otherwise.
 // Every file is written to a temporary file first, and all are renamed into place only once
 // every one is written, the document last (io/atomic_file.hpp).
 #pragma once
@@ -43,7 +44,8 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
                          const JsonAsText& given = {}, unsigned threads = 1);
 
 // True when writing `doc` as `format` leaves its JSON as it is: no buffers merged into a
-// GLB's BIN chunk, and no BIN chunk moved to a .bin file beside a .gltf.
+// GLB's BIN chunk, no image moved into it, and no BIN chunk moved to a .bin file beside a
+// .gltf.
 bool container_keeps_json(const Document& doc, ContainerFormat format);
 
 // The format a file name asks for: .glb → glb, .gltf → gltf, anything else nothing.

@@ -82,8 +82,8 @@ TEST_F(Output, GlbOutputMergesBuffersIntoOneBinChunk) {
     std::string error;
     std::optional<std::string> bin = load_buffer(glb, 0, error);
     ASSERT_TRUE(bin) << error;
-    EXPECT_EQ(*bin, read_bytes(kData / "scene.bin"));
-    EXPECT_EQ(read_bytes(dir / "checker tex.png"), read_bytes(kData / "checker tex.png"));  // image copied
+    EXPECT_EQ(bin->substr(0, 380), read_bytes(kData / "scene.bin"));  // then the image (embed_images_test)
+    EXPECT_FALSE(fs::exists(dir / "checker tex.png"));
 }
 
 TEST_F(Output, MergingSeveralBuffersMovesViewOffsets) {
