@@ -92,6 +92,9 @@ add_custom_target(update-golden
 # The generator of tests/data/ and data/ (see its header comment).
 add_executable(make_test_scenes tools/make_test_scenes.cpp)
 target_link_libraries(make_test_scenes PRIVATE shrt_gltf shrt_text shrt_test_scenes)
+# What a glTF file draws, as triangles two files can be compared by (see its header comment).
+add_executable(draw_list tools/draw_list.cpp)
+target_link_libraries(draw_list PRIVATE shrt_gltf)
 
 # Whole-command checks that need several steps or other tools.
 add_test(NAME data.generated-scenes-current
@@ -122,6 +125,14 @@ add_test(NAME cli.malformed-inputs
 add_test(NAME cli.write-failures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_failures.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# shrt on the files glTF-Transform and gltfpack make of the test scenes (tests/ecosystem),
+# in ecosystem-corpus/ of this folder.
+add_test(NAME ecosystem.corpus
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ecosystem/check_corpus.sh $<TARGET_FILE:shrt> $<TARGET_FILE:draw_list>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/validator ${CMAKE_CURRENT_SOURCE_DIR}/ecosystem
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_SOURCE_DIR}/data
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(ecosystem.corpus PROPERTIES LABELS ecosystem TIMEOUT 600)
 add_test(NAME cli.man-matches-help
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_matches_help.sh $<TARGET_FILE:shrt> ${CMAKE_SOURCE_DIR}/man/shrt.1)
 # It generates its inputs with the benchmarks' make_big_scene, built with them.
