@@ -103,26 +103,42 @@ void complete_basis(GramSchmidt& g) {
     g.q[m] = glm::cross(g.q[(m + 1) % 3], g.q[(m + 2) % 3]);
 }
 
+// The largest of U's diagonal: what "negligible" is measured against (CONVENTIONS §3.5).
+double largest_scale(const GramSchmidt& g) { return std::max({g.u[0][0], g.u[1][1], g.u[2][2]}); }
+
+// max_j |U_jk|: a column of A lies along the kept columns of Q with these coefficients.
+double column_magnitude(const GramSchmidt& g, int k) {
+    double m = 0.0;
+    for (int j = 0; j <= k; ++j) m = std::max(m, std::fabs(g.u[j][k]));
+    return m;
+}
+
 }  // namespace
 
 // Modified Gram-Schmidt with the singular cases: the path for everything fast_qr leaves.
 QrDecomposition qr_decompose_general(const mat3& a) {
     GramSchmidt g = orthogonalise(a, {});
-    // Which scales count as zero depends on the largest one, known only now; dropping a
-    // column can only enlarge the others, so this settles within three rounds.
+    // Only a column negligible as a whole is dropped (its direction then means nothing). A
+    // small U_kk under a column that is not negligible is kept with its large shears: a third
+    // column nearly in the plane of the other two is still reproduced exactly. What counts as
+    // negligible depends on the largest scale, known only now; dropping a column can only
+    // enlarge the others, so this settles within three rounds.
     for (int round = 0; round < 3; ++round) {
-        double smax = std::max({g.u[0][0], g.u[1][1], g.u[2][2]});
+        const double negligible = kZeroScaleRatio * largest_scale(g);
         std::array<bool, 3> zero = g.zero;
-        for (int k = 0; k < 3; ++k) zero[k] = zero[k] || g.u[k][k] <= kZeroScaleRatio * smax;
+        for (int k = 0; k < 3; ++k) zero[k] = zero[k] || column_magnitude(g, k) <= negligible;
         if (zero == g.zero) break;
         g = orthogonalise(a, zero);
     }
     QrDecomposition out;
     const std::array<bool, 3> zero = g.zero;  // complete_basis fills these columns in
-    out.singular = zero[0] || zero[1] || zero[2];
+    const double small = kZeroScaleRatio * largest_scale(g);
+    for (int k = 0; k < 3; ++k) out.singular = out.singular || zero[k] || g.u[k][k] <= small;
     complete_basis(g);
     out.q = mat3(g.q[0], g.q[1], g.q[2]);
     out.scale = vec3(g.u[0][0], g.u[1][1], g.u[2][2]);
+    // A dropped column, or one whose residual vanished exactly (no exact T·R·H·S exists then),
+    // reports shears 0: the reconstruction error tells how far that is from A.
     if (!zero[1]) out.shear.xy = g.u[0][1] / g.u[1][1];
     if (!zero[2]) {
         out.shear.xz = g.u[0][2] / g.u[2][2];
@@ -293,7 +309,9 @@ Decomposition decompose(const mat4& m, ReflectionPolicy policy) {
     d.scale = qr.scale;
     d.shear = qr.shear;
     d.singular = qr.singular;
-    d.reflection = determinant3(qr.q) < 0.0;  // never for singular A: Q was completed right-handed
+    // Q completed over a dropped column is right-handed; a small scale kept as computed can
+    // still carry a mirror (det A < 0, however small).
+    d.reflection = determinant3(qr.q) < 0.0;
     if (d.reflection) apply_reflection(d, policy);
 
     d.quaternion = quaternion_from_matrix(d.rotation);

@@ -8,7 +8,8 @@
 
 namespace shrt {
 
-// A scale is zero when |s_k| <= this × max|s| (CONVENTIONS §3.5).
+// A matrix is singular when some |s_k| <= this × max|s|; a scale is set to zero only when its
+// whole column of U is that small (CONVENTIONS §3.5).
 inline constexpr double kZeroScaleRatio = 1e-12;
 
 // Which scale axis carries a mirror (CONVENTIONS §3.4).
@@ -25,7 +26,10 @@ struct Decomposition {
     quat quaternion{1, 0, 0, 0};  // canonical sign, w >= 0
     vec3 scale{1.0};            // signed: a mirror shows as a negative component
     Shear shear;
-    bool singular = false;      // a zero scale; its column direction was completed
+    // A scale at most kZeroScaleRatio × the largest. It is zero (its column direction
+    // completed, its shears 0) when its whole column of U was negligible or its residual
+    // vanished exactly; otherwise kept as computed, with shears as large as they come.
+    bool singular = false;
     bool reflection = false;    // det A < 0: one scale (or all, by policy) is negative
     double determinant = 1.0;   // det M (det A when affine)
 };

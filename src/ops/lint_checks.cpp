@@ -8,6 +8,7 @@
 #include "gltf/node_graph.hpp"
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
+#include "math/decompose.hpp"
 #include "math/normal_matrix.hpp"
 #include "text/number_text.hpp"
 
@@ -100,9 +101,14 @@ void lint_nodes(const Document& doc, const LintPolicy& policy, Collector& out) {
         if (d.affine) {
             if (d.determinant < 0.0)
                 out.add("reflection", label, pointer, "determinant " + num(d.determinant) + ": mirrored, winding flips");
-            if (d.singular)
+            if (d.singular) {
+                // A small scale under a column that is not negligible is kept as computed
+                // (CONVENTIONS §3.5): it is not zero, and the message says what it is.
+                const bool zero = d.scale.x == 0.0 || d.scale.y == 0.0 || d.scale.z == 0.0;
                 out.add("singular-transform", label, pointer,
-                        "scale " + num(d.scale.x) + " " + num(d.scale.y) + " " + num(d.scale.z) + " has a zero");
+                        "scale " + num(d.scale.x) + " " + num(d.scale.y) + " " + num(d.scale.z) +
+                            (zero ? " has a zero" : " has one below " + num(kZeroScaleRatio) + " × the largest"));
+            }
             else if (!is_uniform_scale(d.scale, c.tolerances.uniform_scale))
                 out.add("non-uniform-scale", label, pointer,
                         "scale " + num(std::fabs(d.scale.x)) + " " + num(std::fabs(d.scale.y)) + " " +

@@ -123,6 +123,20 @@ TEST(Lint, EachCheckFindsExactlyItsProblem) {
     EXPECT_EQ(ids(lint_json(asset({{{"scale", {1.0, 2.0, 1.0}}}}))), std::vector<std::string>{"non-uniform-scale"});
 }
 
+// A matrix whose third column nearly lies in the plane of the other two (CONVENTIONS §3.5):
+// singular, with a scale that is small but not zero, and not TRS either, since that scale
+// comes with shears of 2e13 and 3e13 (set to zero, it would hide the shear).
+TEST(Lint, NearlySingularMatrixIsSingularAndSheared) {
+    std::vector<Finding> f = lint_json(asset({{{"matrix", matrix({2, 0, 0, 0, 0, 3, 0, 0, 2, 3, 1e-13, 0, 5, 6, 7, 1})}}}));
+    ASSERT_EQ(ids(f), (std::vector<std::string>{"matrix-not-trs", "singular-transform"}));
+    EXPECT_EQ(f[0].message, "shear yz=3e+13 exceeds 1e-06");
+    EXPECT_EQ(f[1].message, "scale 2 3 1e-13 has one below 1e-12 × the largest");
+    // A zero scale is named as one.
+    f = lint_json(asset({{{"scale", {1.0, 0.0, 1.0}}}}));
+    ASSERT_EQ(f.size(), 1u);
+    EXPECT_EQ(f[0].message, "scale 1 0 1 has a zero");
+}
+
 TEST(Lint, MessagesCarryTheMeasuredValue) {
     std::vector<Finding> f = lint_json(asset({{{"name", "Wheel.L"},
                                                {"matrix", matrix({1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})}}}));
