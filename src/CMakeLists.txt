@@ -52,6 +52,7 @@ add_library(shrt_io STATIC
   io/byte_stream.cpp
   io/find_assets.cpp
   io/line_scanner.cpp
+  io/obj_text_check.cpp
   io/parallel_lines.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_io PUBLIC shrt_flags Threads::Threads)

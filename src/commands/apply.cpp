@@ -102,7 +102,9 @@ int apply_obj_file(InputStream& in, const std::string& input, const std::string&
     using Failure = LinePipelineResult::Failure;
     switch (r.run.failure) {
         case Failure::none: break;
-        case Failure::line: print_error(input + ":" + std::to_string(r.run.line), r.run.error); return exit_bad_input;
+        case Failure::line:  // line 0: the file as a whole (UTF-16, say), as inspect and lint name it
+            print_error(r.run.line == 0 ? input : input + ":" + std::to_string(r.run.line), r.run.error);
+            return exit_bad_input;
         case Failure::read: print_error(input, r.run.error); return exit_bad_input;
         case Failure::write: print_error(output_name(output), r.run.error); return exit_write_failed;
     }

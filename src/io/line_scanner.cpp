@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "io/asset_kind.hpp"
+#include "io/obj_text_check.hpp"
 
 namespace shrt {
 
@@ -32,25 +32,18 @@ bool scan_lines(const ByteSource& source, const std::function<void(std::string_v
         }
         carry.append(part);
     };
-    // A NUL byte in a line: binary data, or UTF-16 text without a byte-order mark.
-    auto has_nul = [&](std::string_view part) {
-        if (part.find('\0') == std::string_view::npos) return false;
-        error = "line " + std::to_string(number + 1) + ": NUL byte: binary data, not OBJ text";
-        return true;
-    };
     for (uint64_t at = 0; at < source.size(); at += kChunk) {
         if (!source.read(at, std::min(kChunk, source.size() - at), chunk, error)) return false;
         std::string_view view(chunk);
         size_t start = 0;
-        if (at == 0) {
-            if (std::string_view bom = utf16_byte_order_mark(view); !bom.empty()) {
-                error = "UTF-16 text (byte-order mark " + std::string(bom) + "); OBJ must be ASCII or UTF-8";
-                return false;
-            }
-            if (view.substr(0, 3) == "\xEF\xBB\xBF") start = 3;  // a UTF-8 byte-order mark is not a statement
+        if (std::optional<ObjTextRefusal> refusal = refuse_non_obj_text(view, at == 0)) {
+            // `number` lines ended before this chunk; its first bytes continue the next one.
+            error = refusal->line == 0 ? refusal->message
+                                       : "line " + std::to_string(number + refusal->line) + ": " + refusal->message;
+            return false;
         }
+        if (at == 0) start = utf8_byte_order_mark_length(view);
         for (size_t nl = view.find('\n', start); nl != std::string_view::npos; nl = view.find('\n', start)) {
-            if (has_nul(view.substr(start, nl - start))) return false;
             // Most lines lie within one chunk: handed on without a copy.
             if (carry.empty() && !too_long && nl - start <= max_length) {
                 ++number;
@@ -61,7 +54,6 @@ bool scan_lines(const ByteSource& source, const std::function<void(std::string_v
             }
             start = nl + 1;
         }
-        if (has_nul(view.substr(start))) return false;
         keep(view.substr(start));
     }
     if (!carry.empty() || too_long) end_line();

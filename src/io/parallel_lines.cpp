@@ -196,7 +196,7 @@ private:
             at = end + 1;
         }
         s.out.clear();
-        ChunkOutcome outcome = transform_(chunk, s.out, worker);
+        ChunkOutcome outcome = transform_(chunk, s.sequence == 0, s.out, worker);
         if (!outcome.ok) {
             s.failure = Failure::line;
             s.line = outcome.line;

@@ -23,20 +23,21 @@ struct LineChunkOptions {
 // What a chunk's transform says: ok, or the first bad line (1-based within the chunk).
 struct ChunkOutcome {
     bool ok = true;
-    uint64_t line = 0;
+    uint64_t line = 0;  // 0: the input as a whole, which only the chunk opening it can say
     std::string error;
 };
 
 // Rewrites `lines` (whole lines, each ending in '\n' except perhaps the input's last)
-// by appending to `out` (empty on entry). Runs on worker thread `worker` (0 to
-// threads-1); chunks of one worker never overlap in time, so per-worker state needs no
-// lock.
-using ChunkTransform = std::function<ChunkOutcome(std::string_view lines, std::string& out, unsigned worker)>;
+// by appending to `out` (empty on entry); `input_start` says they open the input (where a
+// byte-order mark would be). Runs on worker thread `worker` (0 to threads-1); chunks of
+// one worker never overlap in time, so per-worker state needs no lock.
+using ChunkTransform =
+    std::function<ChunkOutcome(std::string_view lines, bool input_start, std::string& out, unsigned worker)>;
 
 struct LinePipelineResult {
     enum class Failure { none, read, write, line };
     Failure failure = Failure::none;
-    uint64_t line = 0;  // 1-based line of the input, for Failure::line
+    uint64_t line = 0;  // 1-based line of the input, for Failure::line; 0: the input as a whole
     std::string error;
     bool ok() const { return failure == Failure::none; }
 };

@@ -22,7 +22,9 @@ struct ObjApplyResult {
 };
 
 // Reads `in` to its end and writes the rewritten file to `out`; stops at the first
-// failure, after which `out` holds an incomplete file for the caller to discard.
+// failure, after which `out` holds an incomplete file for the caller to discard. Bytes that
+// are not OBJ text (io/obj_text_check.hpp) are such a failure, as they are for inspect and
+// lint; a UTF-8 byte-order mark is copied and the line after it rewritten.
 ObjApplyResult apply_obj(ByteStream& in, ByteSink& out, const ObjApplyOptions& options);
 
 }  // namespace shrt

@@ -199,6 +199,13 @@ expect 3 "$e data-uri-short.gltf: buffers[0]: byteLength 36 exceeds the 3 bytes 
 # OBJ: bytes that are not text are unreadable (3); bad indices are lint findings (1).
 expect 3 "$e nul.obj: line 2: NUL byte: binary data, not OBJ text" lint nul.obj
 expect 3 "$e utf16.obj: UTF-16 text (byte-order mark FF FE); OBJ must be ASCII or UTF-8" lint utf16.obj
+# Every command that reads OBJ gives the same verdict; apply writes nothing (copied, the
+# vertices would come out untransformed).
+expect 3 "$e utf16.obj: UTF-16 text (byte-order mark FF FE); OBJ must be ASCII or UTF-8" inspect utf16.obj
+expect 3 "$e nul.obj: line 2: NUL byte: binary data, not OBJ text" inspect nul.obj
+expect 3 "$e utf16.obj: UTF-16 text (byte-order mark FF FE); OBJ must be ASCII or UTF-8" apply utf16.obj -o out.obj --scale 2
+expect 3 "$e nul.obj:2: NUL byte: binary data, not OBJ text" apply nul.obj -o out.obj --scale 2
+[ ! -e out.obj ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL: apply left out.obj"; }
 expect 1 "" lint indices.obj
 [ "$("$shrt" lint indices.obj)" = "indices.obj: line 5: error index-out-of-range: vertex index 0 (OBJ counts from 1)
 indices.obj: line 6: error index-out-of-range: vertex index -4 reaches before the first of 3

@@ -9,6 +9,7 @@
 #include "math/compose.hpp"
 #include "math/quaternion.hpp"
 #include "obj/apply_obj.hpp"
+#include "text/printable.hpp"
 #include "test_support.hpp"
 
 namespace shrt {
@@ -184,6 +185,46 @@ TEST(ApplyObj, BadNumbersAndCountsAreErrorsWithTheirLine) {
         EXPECT_EQ(r.result.run.error, c.error) << c.in;
         EXPECT_EQ(r.out, "") << c.in;  // one chunk: nothing of it is written
     }
+}
+
+// UTF-16 and binary data hold no statement apply_obj would recognise: copied, their
+// vertices would come out untransformed. They are refused as inspect and lint refuse them.
+TEST(ApplyObj, TextThatIsNotObjIsRefused) {
+    using namespace std::string_literals;
+    struct Case {
+        std::string in;
+        uint64_t line;  // 0: the file as a whole
+        std::string error;
+    } cases[] = {
+        {"\xFF\xFEv\0 \0001\0 \0002\0 \0003\0\n\0"s, 0, "UTF-16 text (byte-order mark FF FE); OBJ must be ASCII or UTF-8"},
+        {"\xFE\xFF\0v\0 \0001\0 \0002\0 \0003\0\n"s, 0, "UTF-16 text (byte-order mark FE FF); OBJ must be ASCII or UTF-8"},
+        {"v\0 \0001\0 \0002\0 \0003\0\n\0"s, 1, "NUL byte: binary data, not OBJ text"},  // UTF-16 without a mark
+        {"v 1 2 3\nv 1 0\0 0\n"s, 2, "NUL byte: binary data, not OBJ text"},
+    };
+    for (const Case& c : cases) {
+        Applied r = run(c.in, scale(2, 2, 2));
+        EXPECT_EQ(r.result.run.failure, LinePipelineResult::Failure::line) << printable(c.in);
+        EXPECT_EQ(r.result.run.line, c.line) << printable(c.in);
+        EXPECT_EQ(r.result.run.error, c.error) << printable(c.in);
+        EXPECT_EQ(r.out, "") << printable(c.in);
+    }
+    // A NUL byte in a later chunk: the line counts on from the chunks before it.
+    Applied later = run("v 1 2 3\nv 4 5 6\n# x\0\n"s, scale(2, 2, 2), 0, 8, 2);
+    EXPECT_EQ(later.result.run.line, 3u);
+    EXPECT_EQ(later.result.run.error, "NUL byte: binary data, not OBJ text");
+    // A byte-order mark is one only where the file starts: FF FE later is a NUL-free
+    // comment, copied as written (it is not UTF-8, but neither is it a statement).
+    EXPECT_EQ(apply_ok("v 1 2 3\n# \xFF\xFE\n", scale(2, 2, 2)), "v 2 4 6\n# \xFF\xFE\n");
+}
+
+// A UTF-8 byte-order mark is not part of the first statement: its vertex moves too (inspect
+// and lint count it as a vertex).
+TEST(ApplyObj, Utf8ByteOrderMarkIsKeptAndTheFirstLineRewritten) {
+    EXPECT_EQ(apply_ok("\xEF\xBB\xBFv 1 2 3\nv 1 1 1\n", scale(2, 2, 2)), "\xEF\xBB\xBFv 2 4 6\nv 2 2 2\n");
+    // Only where the file starts: later it is a byte sequence like any other.
+    Applied later = run("v 1 2 3\n\xEF\xBB\xBFv 1 1 1\n", scale(2, 2, 2), 0, 8, 2);
+    EXPECT_TRUE(later.result.run.ok());
+    EXPECT_EQ(later.out, "v 2 4 6\n\xEF\xBB\xBFv 1 1 1\n");
 }
 
 TEST(ApplyObj, LinesOverTheLimitAreErrorsWithTheirLine) {
