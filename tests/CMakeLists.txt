@@ -68,6 +68,18 @@ shrt_unit_test(test_gltf
 target_link_libraries(test_gltf PRIVATE shrt_test_scenes)
 target_compile_definitions(test_gltf PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# tinygltf (Debian's libtinygltf-dev) as a second reader of accessor data, independent of
+# shrt's: tinygltf_check FILE... compares the two (tools/accessor_agreement.hpp); the CLI
+# tests run it on the files shrt writes.
+add_library(shrt_tinygltf_check STATIC tools/accessor_agreement.cpp tools/tinygltf_accessors.cpp)
+target_include_directories(shrt_tinygltf_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shrt_tinygltf_check PUBLIC shrt_gltf TinyGLTF::TinyGLTF)
+add_executable(tinygltf_check tools/tinygltf_check.cpp)
+target_link_libraries(tinygltf_check PRIVATE shrt_tinygltf_check)
+
+shrt_unit_test(test_tinygltf unit/tinygltf_check_test.cpp)
+target_link_libraries(test_tinygltf PRIVATE shrt_tinygltf_check)
+
 # Golden tests of the command line: tests/golden/CASE/ holds `args` (one argument a
 # line), optional `stdin`, and the expected `stdout`, `stderr` and `status`.
 set(SHRT_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
@@ -100,10 +112,12 @@ add_test(NAME data.generated-scenes-current
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_SOURCE_DIR}/data)
 add_test(NAME cli.rewrite-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rewrite_outputs.sh $<TARGET_FILE:shrt>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator
+                 $<TARGET_FILE:tinygltf_check>)
 add_test(NAME cli.bake-outputs-validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_outputs.sh $<TARGET_FILE:shrt>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator
+                 $<TARGET_FILE:tinygltf_check>)
 add_test(NAME cli.depfile-ninja
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/depfile_ninja.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.install-package
@@ -113,7 +127,10 @@ add_test(NAME cli.locale-independent
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/locale.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.apply-outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/apply_outputs.sh $<TARGET_FILE:shrt>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator
+                 $<TARGET_FILE:tinygltf_check>)
+add_test(NAME cli.tinygltf-check-exit
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/tinygltf_check_exit.sh $<TARGET_FILE:tinygltf_check>)
 add_test(NAME cli.inspect-jobs-same-bytes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_jobs.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.inspect-changed-file
@@ -140,4 +157,5 @@ endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
                      cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
                      cli.inspect-jobs-same-bytes cli.inspect-changed-file cli.malformed-inputs cli.write-failures
+                     cli.tinygltf-check-exit
                      PROPERTIES LABELS cli)

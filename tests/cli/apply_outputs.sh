@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # `shrt apply` end to end:
 # - every glTF it writes from the test scenes passes the Khronos glTF-Validator with no
-#   errors, two runs give the same bytes, and the document differs from the input only in
-#   its scenes and the nodes appended;
+#   errors, tinygltf reads its accessors as shrt does, two runs give the same bytes, and
+#   the document differs from the input only in its scenes and the nodes appended;
 # - OBJ output appears atomically: nothing is left behind by a bad line or a failed write,
 #   --in-place replaces the file, and standard input gives the same bytes as the file.
-# usage: apply_outputs.sh SHRT TESTS_DATA_DIR VALIDATOR_DIR
+# usage: apply_outputs.sh SHRT TESTS_DATA_DIR VALIDATOR_DIR TINYGLTF_CHECK
 set -euo pipefail
-shrt=$1 data=$2 validator=$3
+shrt=$1 data=$2 validator=$3 tinygltf_check=$4
 # shellcheck source=output_checks.sh
 . "$(dirname "$0")/output_checks.sh"
 validate_variants apply "--preset z-up-to-y-up" "--preset y-up-to-z-up" "--scale -1,1,1 --translate 1,2,3" \
@@ -16,6 +16,7 @@ validate_variants apply "--preset z-up-to-y-up" "--preset y-up-to-z-up" "--scale
 # Same format in and out: only `scenes` changed and nodes appended; every other member,
 # and every old node, is the input's.
 "$shrt" apply "$data/scene.gltf" -o "$out/same.gltf" --preset z-up-to-y-up -q
+"$tinygltf_check" "$out/same.gltf" >/dev/null || failed=1
 node -e '
   const fs = require("fs");
   const [a, b] = process.argv.slice(1).map((f) => JSON.parse(fs.readFileSync(f, "utf8")));

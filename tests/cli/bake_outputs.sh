@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Every file `shrt bake` writes from the test scenes passes the Khronos glTF-Validator with
-# no errors (the inputs have none), two runs give the same bytes, a bake leaves its input
-# and the input's external files untouched, and a baked file bakes to itself.
-# usage: bake_outputs.sh SHRT TESTS_DATA_DIR VALIDATOR_DIR
+# no errors (the inputs have none) and is read by tinygltf as by shrt, two runs give the
+# same bytes, a bake leaves its input and the input's external files untouched, and a
+# baked file bakes to itself.
+# usage: bake_outputs.sh SHRT TESTS_DATA_DIR VALIDATOR_DIR TINYGLTF_CHECK
 set -euo pipefail
-shrt=$1 data=$2 validator=$3
+shrt=$1 data=$2 validator=$3 tinygltf_check=$4
 # shellcheck source=output_checks.sh
 source "$(dirname "${BASH_SOURCE[0]}")/output_checks.sh"
 mkdir -p "$out/in"
@@ -18,6 +19,7 @@ validate_variants bake "" "--scene all"
 # Baking a baked file changes no vertex data: only the kept (animated) node has a
 # transform left, and it draws nothing itself.
 "$shrt" bake "$out/a/bake-gltf.gltf" -o "$out/again.gltf" -q
+"$tinygltf_check" "$out/again.gltf" >/dev/null || failed=1
 cmp -s "$out/a/bake-gltf.gltf" "$out/again.gltf" || { echo "a baked file changed when baked again"; failed=1; }
 
 # --in-place on a copy with an external buffer: the document and its new buffer are
@@ -25,7 +27,7 @@ cmp -s "$out/a/bake-gltf.gltf" "$out/again.gltf" || { echo "a baked file changed
 mkdir -p "$out/inplace"
 cp "$data/scene.gltf" "$data/scene.bin" "$data/checker tex.png" "$out/inplace/"
 "$shrt" bake --in-place "$out/inplace/scene.gltf" -q
-node "$validator/validate.js" "$out/inplace/scene.gltf" || failed=1
+check_gltf "$out/inplace/scene.gltf" || failed=1
 ls -a "$out/inplace" | grep -q shrt- && { echo "--in-place left a temporary file"; failed=1; }
 
 echo "$checked outputs checked"
