@@ -69,7 +69,9 @@ add_library(shrt_codec STATIC
   codec/draco_mesh.cpp
   codec/meshopt_stream.cpp)
 target_include_directories(shrt_codec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shrt_codec PUBLIC shrt_flags PRIVATE meshoptimizer::meshoptimizer draco::draco)
+# Draco statically: Debian's libdraco.so also exports a tinygltf of its own, whose symbols
+# would stand in for libtinygltf's in a program linking both (the tests' second reader).
+target_link_libraries(shrt_codec PUBLIC shrt_flags PRIVATE meshoptimizer::meshoptimizer draco::draco_static)
 add_library(shrt_gltf STATIC
   gltf/accessor.cpp
   gltf/accessor_encode.cpp

@@ -69,7 +69,7 @@ shrt_unit_test(test_gltf
   unit/scan_node_table_test.cpp
   unit/uri_test.cpp)
 # The compression tests encode with the libraries' own encoders.
-target_link_libraries(test_gltf PRIVATE shrt_test_scenes meshoptimizer::meshoptimizer draco::draco)
+target_link_libraries(test_gltf PRIVATE shrt_test_scenes meshoptimizer::meshoptimizer draco::draco_static)
 target_compile_definitions(test_gltf PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # tinygltf (Debian's libtinygltf-dev) as a second reader of accessor data, independent of
@@ -77,7 +77,14 @@ target_compile_definitions(test_gltf PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT
 # tests run it on the files shrt writes.
 add_library(shrt_tinygltf_check STATIC tools/accessor_agreement.cpp tools/tinygltf_accessors.cpp)
 target_include_directories(shrt_tinygltf_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shrt_tinygltf_check PUBLIC shrt_gltf TinyGLTF::TinyGLTF)
+# The static Draco library that shrt_gltf brings bundles stb_image and a tinygltf of its
+# own. libtinygltf.so takes stb_image from libstb.so.0, which its CMake package does not
+# name: unnamed, the linker would find stb_image in Draco's member, and with it Draco's
+# tinygltf in place of this one. So libstb comes first, named, and kept although nothing
+# but a shared library needs it (GCC links --as-needed).
+find_library(SHRT_STB_LIBRARY NAMES stb libstb.so.0 REQUIRED)
+target_link_libraries(shrt_tinygltf_check PUBLIC TinyGLTF::TinyGLTF ${SHRT_STB_LIBRARY} shrt_gltf)
+target_link_options(shrt_tinygltf_check INTERFACE LINKER:--no-as-needed)
 add_executable(tinygltf_check tools/tinygltf_check.cpp)
 target_link_libraries(tinygltf_check PRIVATE shrt_tinygltf_check)
 

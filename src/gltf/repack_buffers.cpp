@@ -1,5 +1,6 @@
 #include "gltf/repack_buffers.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -107,6 +108,10 @@ bool pack_reference(json& ref, const std::vector<size_t>& packed_index, BufferCa
         return false;
     }
     const size_t b = buffer->get<size_t>();
+    if (packed_index[b] == SIZE_MAX) {  // a compressed stream said to lie in a buffer without data
+        error = where() + ".buffer: buffer " + std::to_string(b) + " has no data";
+        return false;
+    }
     if (packed_index[b] != 0) {
         *buffer = uint64_t{packed_index[b]};
         return true;
@@ -134,11 +139,39 @@ bool pack_reference(json& ref, const std::vector<size_t>& packed_index, BufferCa
     return cache.share(b, offset, length, packed, error);
 }
 
+constexpr size_t kDropped = SIZE_MAX;
+
+// packed_buffer_indices, but a buffer without data that no bufferView names any more (a
+// meshopt fallback whose views an operation replaced) is dropped: kDropped.
+std::vector<size_t> kept_buffer_indices(const Document& doc) {
+    std::vector<size_t> index = packed_buffer_indices(doc);
+    std::vector<bool> named(index.size(), false);
+    if (auto views = doc.json.find("bufferViews"); views != doc.json.end() && views->is_array())
+        for (const json& view : *views) {
+            auto buffer = view.is_object() ? view.find("buffer") : view.end();
+            if (buffer != view.end() && buffer->is_number_unsigned() && buffer->get<uint64_t>() < named.size())
+                named[buffer->get<size_t>()] = true;
+        }
+    size_t kept = 0;
+    for (size_t i = 0; i < index.size(); ++i)
+        if (index[i] != 0) index[i] = named[i] ? ++kept : kDropped;
+    return index;
+}
+
+// The compression extension of a view whose bytes lie elsewhere, or null.
+json* compressed_data_of(json& view) {
+    const auto extensions = view.find(std::string_view("extensions"));
+    if (extensions == view.end() || !extensions->is_object()) return nullptr;
+    for (std::string_view name : {"EXT_meshopt_compression", "KHR_meshopt_compression"})
+        if (auto it = extensions->find(name); it != extensions->end()) return &*it;
+    return nullptr;
+}
+
 }  // namespace
 
 bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
     const bool all_data_uris = repacks_as_data_uri(doc);
-    const std::vector<size_t> packed_index = packed_buffer_indices(doc);
+    const std::vector<size_t> packed_index = kept_buffer_indices(doc);
     json& buffers = array_member(doc.json, "buffers");
     HeldBuffer packed;
     if (doc.json.contains("bufferViews") && doc.json["bufferViews"].is_array()) {
@@ -151,18 +184,17 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
             if (!pack_reference(view, packed_index, cache, packed, where, error)) return false;
             // Compressed data lies elsewhere than the view (which may be of a buffer without
             // data, its fallback): it is packed too.
-            const auto extensions = view.find(std::string_view("extensions"));
-            if (extensions == view.end() || !extensions->is_object()) continue;
-            const auto meshopt = extensions->find(std::string_view("EXT_meshopt_compression"));
-            if (meshopt == extensions->end()) continue;
+            json* meshopt = compressed_data_of(view);
+            if (!meshopt) continue;
             auto ext_where = [&where] { return where() + ".extensions.EXT_meshopt_compression"; };
             if (!pack_reference(*meshopt, packed_index, cache, packed, ext_where, error)) return false;
         }
     }
     // The packed buffer keeps the members of the first buffer it packs; those without data
-    // follow it as they were.
+    // that views still name follow it as they were.
     json first = json::object(), kept = json::array();
     for (size_t i = 0; i < buffers.size(); ++i) {
+        if (packed_index[i] == kDropped) continue;
         if (packed_index[i] != 0)
             kept.push_back(buffers[i]);
         else if (first.empty() && buffers[i].is_object())

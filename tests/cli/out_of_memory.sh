@@ -68,6 +68,9 @@ for c in "${cases[@]}"; do
 done
 # Tight limits, where even the command line's parsing may not fit: a one-node file from 8
 # to 40 MiB, status 0 or 3, never an abort (the reserve takes at most an eighth of the limit).
+# At the lowest limits the dynamic loader may not map the program and its libraries at all
+# (about 10 MiB with the meshopt and Draco decoders): shrt never ran, which is no failure
+# of it; every limit from 16 MiB must run it.
 "$gen" --nodes 1 --bin-mb 0 one.glb 2>/dev/null
 for mib in $(seq 8 2 40); do
   for command in "inspect -j 1 one.glb" "bake -j 1 one.glb -o run/one.glb" "compose --translate 1,2,3"; do
@@ -78,6 +81,9 @@ for mib in $(seq 8 2 40); do
     case $status in
       0) ;;
       3) grep -qv "out of memory" tight.err && { echo "$command at $mib MiB: status 3 but:"; head -3 tight.err; failed=1; } ;;
+      127) if [ "$mib" -ge 16 ] || ! grep -q "error while loading shared libraries" tight.err; then
+             echo "$command at $mib MiB: status 127"; head -3 tight.err; failed=1
+           fi ;;
       *) echo "$command at $mib MiB: status $status"; head -3 tight.err; failed=1 ;;
     esac
     if ls -A run | grep -q '^\.'; then echo "$command at $mib MiB: temporary file left"; failed=1; fi

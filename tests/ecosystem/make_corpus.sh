@@ -90,8 +90,9 @@ fi
 # their transforms into the vertices, which one run without them keeps on record); -kv
 # keeps attributes no material uses (tangents without a normal map), so that what is
 # drawn can be compared whole. Its defaults: -vp 14 bits for positions, -vn 8 for normals
-# and tangents. glTF-Transform's quantize, meshopt (which quantizes first) and draco:
-# 14 bits for positions, 10 for normals and tangents.
+# and tangents. glTF-Transform's quantize and draco: 14 bits for positions, 10 for normals
+# and tangents; its meshopt quantizes first, and then writes normals and tangents as
+# 8-bit octahedral codes (byte VEC3/VEC4 with the OCTAHEDRAL filter): 8 bits.
 gltfpack_runs=(
   "gltfpack-kn-km-kv|-kn -km -kv|14|8"
   "gltfpack-kn-km-kv-c-ce-ext|-kn -km -kv -c -ce ext|14|8"
@@ -103,7 +104,7 @@ gltfpack_runs=(
 )
 transform_runs=(
   "gltf-transform-draco|draco|14|10"
-  "gltf-transform-meshopt|meshopt|14|10"
+  "gltf-transform-meshopt|meshopt|14|8"
   "gltf-transform-quantize|quantize|14|10"
   "gltf-transform-reorder|reorder|0|0"
   "gltf-transform-weld|weld|0|0"

@@ -295,19 +295,19 @@ TEST(BakeDocument, NodeChangesAreToldOnceBeforeTheDataIsMade) {
     EXPECT_EQ(told, 0);
 }
 
-// A bake that fails once the node changes are known (here on Draco-compressed geometry,
-// found while the accessors are planned) leaves the tree's nodes as they were.
+// A bake that fails once the node changes are known (here on an attribute naming no
+// accessor, found while the accessors are planned) leaves the tree's nodes as they were.
 TEST(BakeDocument, AFailedBakeLeavesTheNodesAsTheyWere) {
     test::BuiltScene s = test::build_bake_scene();
     s.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(s.bin);
     Document doc;
     doc.json = json::parse(dump_json(s.json));
-    doc.json["meshes"][0]["primitives"][0]["extensions"] = {{"KHR_draco_mesh_compression", json::object()}};
+    doc.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 99999u;
     const json nodes = doc.json["nodes"];
     const BakeResult r = bake_transforms(doc, BakeOptions{});
     ASSERT_FALSE(r.ok);
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_NE(r.errors[0].find("Draco-compressed geometry cannot be baked"), std::string::npos) << r.errors[0];
+    EXPECT_NE(r.errors[0].find("attributes.POSITION: not an accessor index"), std::string::npos) << r.errors[0];
     EXPECT_EQ(doc.json["nodes"], nodes);
 }
 

@@ -17,6 +17,7 @@
 #include "codec/meshopt_stream.hpp"
 #include "gltf/accessor.hpp"
 #include "gltf/uri.hpp"
+#include "ops/bake_transforms.hpp"
 
 namespace shrt {
 namespace {
@@ -277,6 +278,88 @@ TEST(DracoPrimitive, ACountOtherThanTheMeshsOrCorruptBytesNameThePrimitive) {
     std::optional<AccessorData> other = read(doc, 2, error);
     ASSERT_TRUE(other) << error;
     EXPECT_EQ(other->values, std::vector<double>(6, 0.0));
+}
+
+std::optional<Document> loaded(const json& doc, std::string& error) {
+    return load_document_from(memory_source(doc.dump()), "mem", ".", LoadOptions{}, error);
+}
+
+TEST(BakeCompressed, AMeshoptPrimitiveBakedWholeLeavesNoTraceOfTheExtension) {
+    std::vector<float> positions;
+    for (int i = 0; i < 21; ++i) positions.push_back(static_cast<float>(i * 0.25 - 2.0));
+    json doc = meshopt_document(encode_vertices(bytes_of(positions), 7, 12),
+                                {{"byteStride", 12u}, {"count", 7u}, {"mode", "ATTRIBUTES"}}, 84,
+                                {{"bufferView", 0u}, {"componentType", 5126u}, {"count", 7u}, {"type", "VEC3"}});
+    doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0u}}}, {"mode", 0u}}})}}});
+    doc["nodes"] = json::array({{{"mesh", 0u}, {"translation", {1.0, 2.0, 3.0}}}});
+    doc["scenes"] = json::array({{{"nodes", {0u}}}});
+    std::string error;
+    std::optional<Document> d = loaded(doc, error);
+    ASSERT_TRUE(d) << error;
+    const BakeResult r = bake_transforms(*d, BakeOptions{});
+    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
+    EXPECT_EQ(r.primitives_decompressed, 1u);
+    ASSERT_EQ(r.notes.size(), 1u);
+    EXPECT_EQ(r.notes[0], "meshes[0].primitives[0]: compressed data decoded; the baked data is written as plain accessors");
+    EXPECT_FALSE(d->json.contains("extensionsUsed"));
+    EXPECT_FALSE(d->json.contains("extensionsRequired"));
+    ASSERT_EQ(d->json["buffers"].size(), 1u);  // the fallback is gone with the last view of it
+    EXPECT_FALSE(d->json["bufferViews"][0].contains("extensions"));
+    BufferCache cache(*d);
+    const size_t position = d->json["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<size_t>();
+    std::optional<AccessorData> a = read_accessor(*d, cache, position, error);
+    ASSERT_TRUE(a) << error;
+    for (size_t i = 0; i < 21; ++i)
+        EXPECT_EQ(a->values[i], static_cast<double>(static_cast<float>(positions[i] + 1.0 + static_cast<double>(i % 3))))
+            << i;
+}
+
+TEST(BakeCompressed, ADracoPrimitiveBakedGetsPlainAccessorsForAllItsData) {
+    const std::vector<float> corners = {0, 0, 0, 1, 0, 0, 0, 1, 0,  1, 0, 0, 1, 1, 0, 0, 1, 0};
+    const std::vector<float> uv = {0, 0, 1, 0, 0, 1,  1, 0, 1, 1, 0, 1};
+    int position_id = 0, uv_id = 0;
+    const std::string bytes = draco_bytes(corners, &uv, position_id, uv_id);
+    std::string error;
+    std::optional<DracoMesh> mesh = DracoMesh::decode(bytes, error);
+    ASSERT_TRUE(mesh) << error;
+    json doc = draco_document(bytes, mesh->point_count(), 6, position_id, uv_id);
+    // Two nodes: one baked (scale 2), one that keeps its transform (animated), so that the
+    // Draco data stays for it.
+    doc["meshes"].push_back(doc["meshes"][0]);
+    doc["nodes"] = json::array({{{"mesh", 0u}, {"scale", {2.0, 2.0, 2.0}}}, {{"mesh", 1u}, {"translation", {0.0, 0.0, 1.0}}}});
+    doc["scenes"] = json::array({{{"nodes", {0u, 1u}}}});
+    doc["animations"] = json::array({{{"channels", json::array({{{"sampler", 0u}, {"target", {{"node", 1u}, {"path", "translation"}}}}})},
+                                      {"samplers", json::array({{{"input", 3u}, {"output", 4u}}})}}});
+    const std::string times = bytes_of(std::vector<float>{0.f}), moves = bytes_of(std::vector<float>{0.f, 0.f, 1.f});
+    doc["buffers"].push_back({{"byteLength", 16u}, {"uri", data_uri(times + moves)}});
+    doc["bufferViews"].push_back({{"buffer", 1u}, {"byteLength", 16u}});
+    doc["accessors"].push_back({{"bufferView", 1u}, {"componentType", 5126u}, {"count", 1u}, {"type", "SCALAR"}, {"min", {0.0}}, {"max", {0.0}}});
+    doc["accessors"].push_back({{"bufferView", 1u}, {"byteOffset", 4u}, {"componentType", 5126u}, {"count", 1u}, {"type", "VEC3"}});
+    std::optional<Document> d = loaded(doc, error);
+    ASSERT_TRUE(d) << error;
+    const BakeResult r = bake_transforms(*d, BakeOptions{});
+    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
+    EXPECT_EQ(r.primitives_decompressed, 1u);
+    const json& baked = d->json["meshes"][0]["primitives"][0];
+    const json& kept = d->json["meshes"][1]["primitives"][0];
+    EXPECT_FALSE(baked.contains("extensions"));
+    EXPECT_TRUE(kept["extensions"].contains("KHR_draco_mesh_compression"));
+    EXPECT_EQ(d->json["extensionsUsed"], json::array({"KHR_draco_mesh_compression"}));
+    BufferCache cache(*d);
+    for (const char* member : {"POSITION", "TEXCOORD_0"})
+        EXPECT_TRUE(d->json["accessors"][baked["attributes"][member].get<size_t>()].contains("bufferView")) << member;
+    EXPECT_TRUE(d->json["accessors"][baked["indices"].get<size_t>()].contains("bufferView"));
+    // What the baked primitive draws: the Draco mesh's corners, scaled by 2, uv as they were.
+    std::optional<AccessorData> i_in = read_accessor(*d, cache, kept["indices"].get<size_t>(), error);
+    std::optional<AccessorData> p_in = read_accessor(*d, cache, kept["attributes"]["POSITION"].get<size_t>(), error);
+    std::optional<AccessorData> t_in = read_accessor(*d, cache, kept["attributes"]["TEXCOORD_0"].get<size_t>(), error);
+    std::optional<AccessorData> i_out = read_accessor(*d, cache, baked["indices"].get<size_t>(), error);
+    std::optional<AccessorData> p_out = read_accessor(*d, cache, baked["attributes"]["POSITION"].get<size_t>(), error);
+    std::optional<AccessorData> t_out = read_accessor(*d, cache, baked["attributes"]["TEXCOORD_0"].get<size_t>(), error);
+    ASSERT_TRUE(i_in && p_in && t_in && i_out && p_out && t_out) << error;
+    ASSERT_EQ(i_out->values, i_in->values);
+    for (size_t k = 0; k < p_in->values.size(); ++k) EXPECT_EQ(p_out->values[k], 2 * p_in->values[k]) << k;
+    EXPECT_EQ(t_out->values, t_in->values);
 }
 
 }  // namespace

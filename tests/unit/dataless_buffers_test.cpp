@@ -129,6 +129,15 @@ TEST_F(DatalessBuffers, RepackCopiesTheCompressedDataAndKeepsTheViewOnTheFallbac
               R"({"buffer":0,"byteOffset":4,"byteLength":4,"byteStride":4,"count":3,"mode":"ATTRIBUTES"}}})");
 }
 
+TEST_F(DatalessBuffers, RepackDropsAFallbackBufferNoViewNamesAnyMore) {
+    Document doc = from_json(kMeshopt);
+    doc.json["bufferViews"].erase(1);  // as a bake leaves it once it replaced the compressed view
+    BufferCache cache(doc);
+    std::string error;
+    ASSERT_TRUE(repack_buffers(doc, cache, error)) << error;
+    EXPECT_EQ(doc.json["buffers"].dump(), R"([{"uri":"data:application/octet-stream;base64,AgMEBQ==","byteLength":4}])");
+}
+
 TEST_F(DatalessBuffers, RepackOfAViewWithDataAndCompressedDataPacksBoth) {
     Document doc = from_json(R"({"asset": {"version": "2.0"},
         "buffers": [{"uri": "data:application/octet-stream;base64,AAECAwQFBgc=", "byteLength": 8}],
