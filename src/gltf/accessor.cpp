@@ -278,6 +278,14 @@ std::shared_ptr<const std::string> BufferCache::meshopt_view(size_t view, const 
                 " exceed buffer " + std::to_string(stream.buffer) + " (" + std::to_string(*size) + " bytes)";
         return nullptr;
     }
+    // Refused before allocating: the codecs make at most 64 bytes of one (a block of
+    // constant vertex bytes costs 2 bits for 16; a triangle half a byte for 12), so more
+    // than that is a corrupt stream's count, not data.
+    if (stream.count * stream.stride > 64 * stream.length + (64 << 10)) {
+        error = where + ": count " + std::to_string(stream.count) + " × byteStride " + std::to_string(stream.stride) +
+                " is more than a meshopt stream of " + std::to_string(stream.length) + " bytes decodes to";
+        return nullptr;
+    }
     std::string scratch;
     const std::optional<std::string_view> encoded = range(stream.buffer, stream.offset, stream.length, scratch, error);
     if (!encoded) return nullptr;

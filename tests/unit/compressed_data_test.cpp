@@ -150,6 +150,11 @@ TEST(MeshoptView, ACorruptOrTruncatedStreamNamesItsView) {
                       0, error));
     EXPECT_EQ(error, "bufferViews[0].extensions.EXT_meshopt_compression: ATTRIBUTES needs a byteStride of 4 to 256, a "
                      "multiple of 4");
+    // A count no stream of its size could decode to is refused before anything is made.
+    const json huge = {{"byteStride", 12u}, {"count", 100000000u}, {"mode", "ATTRIBUTES"}};
+    EXPECT_FALSE(read(meshopt_document(stream, huge, 1200000000, accessor), 0, error));
+    EXPECT_EQ(error, "bufferViews[0].extensions.EXT_meshopt_compression: count 100000000 × byteStride 12 is more than "
+                     "a meshopt stream of " + std::to_string(stream.size()) + " bytes decodes to");
     EXPECT_FALSE(read(meshopt_document(stream, ext, 1196, accessor), 0, error));
     EXPECT_EQ(error, "bufferViews[0].extensions.EXT_meshopt_compression: count 100 × byteStride 12 is not the "
                      "bufferView's byteLength 1196");
