@@ -1,4 +1,4 @@
-// -j, --jobs: how many threads work on a command's files (ops/run_in_order.hpp runs them).
+// -j, --jobs: how many threads work on a command's files (parallel/run_in_order.hpp runs them).
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 // The node table and asset version straight from glTF JSON text, in one pass that keeps
-// only `asset.version`, `scenes[].nodes` and the nodes' name, children, matrix,
-// translation, rotation and scale, and checks but skips everything else.
+// only `asset.version`, `scenes[].nodes` and each node's entry of the table (name,
+// children, transform members, and what it draws or carries: mesh, skin, camera,
+// extensions), and checks but skips everything else.
 #pragma once
 
 #include <functional>
