@@ -164,6 +164,7 @@ add_test(NAME cli.write-failures
 # in ecosystem-corpus/ of this folder.
 add_test(NAME ecosystem.corpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ecosystem/check_corpus.sh $<TARGET_FILE:shrt> $<TARGET_FILE:draw_list>
+                 $<TARGET_FILE:tinygltf_check>
                  ${CMAKE_CURRENT_SOURCE_DIR}/validator ${CMAKE_CURRENT_SOURCE_DIR}/ecosystem
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_SOURCE_DIR}/data
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -10,14 +10,19 @@
 #   bake          `shrt bake FILE -o X.glb` exits 0 and X.glb validates with no error
 #   draw          X.glb draws what the bake of the original draws (draw_list --compare),
 #                 within the tolerance of the tool's quantization (see tolerances below)
+#   CHECK-tinygltf  an output that validates and uses no compression is read by tinygltf
+#                 too, and its accessors hold what shrt's reader gives (tests/tools/
+#                 tinygltf_check). tinygltf 2.7 reads neither extension: it takes a meshopt
+#                 fallback buffer in a GLB for the BIN chunk, and refuses the accessors of a
+#                 Draco primitive, which have no bufferView.
 # Every failure is reported, not only the first. tests/ecosystem/expected_failures.txt
 # lists the ones known today, `FILE CHECK` a line: each must still fail (one that passes is
 # reported too, so the list stays true); the test fails on any other.
 #
-# usage: check_corpus.sh SHRT DRAW_LIST VALIDATOR_DIR ECOSYSTEM_DIR DATA...
+# usage: check_corpus.sh SHRT DRAW_LIST TINYGLTF_CHECK VALIDATOR_DIR ECOSYSTEM_DIR DATA...
 set -euo pipefail
-shrt=$1 draw_list=$2 validator=$3 ecosystem=$4
-shift 4
+shrt=$1 draw_list=$2 tinygltf_check=$3 validator=$4 ecosystem=$5
+shift 5
 if [ ! -d "$validator/node_modules/gltf-validator" ]; then
   echo "glTF-Validator is not installed: run 'npm ci --prefix $validator' (.ci/test does)"
   exit 1
@@ -93,10 +98,14 @@ done
 validate_each "${outputs[@]}" >"$work/validate-outputs.txt"
 declare -A output_valid=()
 while read -r f; do output_valid[$f]=1; done < <(passed "$work/validate-outputs.txt")
-output_check() {  # FILE CHECK OUTPUT: an output that exists must validate
+output_check() {  # FILE CHECK OUTPUT: an output that exists must validate, and tinygltf agree
   [ -f "$3" ] || return 0
-  [ -n "${output_valid[$3]:-}" ] ||
+  if [ -z "${output_valid[$3]:-}" ]; then
     fail "$1" "$2" "output does not validate: $(grep -F "$3:" "$work/validate-outputs.txt" | sed 's/^[^:]*: //')"
+  elif ! grep -aqE '"(KHR_draco_mesh_compression|EXT_meshopt_compression)"' "$3" &&
+    ! "$tinygltf_check" "$3" >/dev/null 2>"$3.tinygltf.err"; then
+    fail "$1" "$2-tinygltf" "$(head -n 1 "$3.tinygltf.err")"
+  fi
 }
 
 # The lint findings with severity error, by file: the ids, sorted.
