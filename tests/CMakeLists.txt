@@ -35,6 +35,13 @@ shrt_unit_test(test_text
   unit/transform_options_test.cpp)
 target_compile_definitions(test_text PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# Numbers read and written under a German locale, set by the test's own main() before
+# anything else runs (tests/unit/locale_test.cpp).
+add_executable(test_locale unit/locale_test.cpp)
+target_link_libraries(test_locale PRIVATE shrt_cli GTest::gtest)
+target_include_directories(test_locale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(test_locale DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 shrt_unit_test(test_obj
   unit/apply_obj_test.cpp
   unit/obj_normal_oracle_test.cpp)

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Hermetic output: the same bytes under a German locale (decimal comma, other collation)
-# as under C, for every command that prints numbers or writes files.
+# Hermetic output: the same bytes with the environment's locale German (decimal comma,
+# other collation) as with it C, for every command that prints numbers or writes files.
+# shrt never calls setlocale, so this shows that nothing takes the locale from the
+# environment; what shrt's functions write with the process's locales German is
+# tests/unit/locale_test.cpp's to check.
 # usage: locale.sh SHRT TESTS_DATA_DIR
 set -euo pipefail
 shrt=$1 data=$2
