@@ -27,6 +27,9 @@ test::LMat3 shear_times_scale(const Decomposition& d) {
 
 struct Worst {
     ld reconstruction = 0, orthogonality = 0, determinant = 0, quaternion_norm = 0, quaternion_matrix = 0;
+    // Matrices decompose() called singular, left out of the measures: of those at condition
+    // 1e12 exactly, and of the others.
+    int singular_at_threshold = 0, singular_other = 0;
 };
 
 // A = R·H·S with log-uniform scales 1e-6..1e6 (condition numbers to 1e12), shears in
@@ -49,7 +52,10 @@ Worst check_random_matrices(uint64_t seed, int count) {
         vec3 t(rnd.uniform(-100, 100), rnd.uniform(-100, 100), rnd.uniform(-100, 100));
 
         Decomposition d = decompose(affine(a, t));
-        if (d.singular) continue;  // scale ratios stay below 1e12 · 4: never expected
+        if (d.singular) {
+            ++(i % 10 == 0 ? w.singular_at_threshold : w.singular_other);
+            continue;
+        }
         test::LMat3 r = test::to_long(d.rotation);
         test::LMat3 hs = shear_times_scale(d);
         test::LMat3 rhs = test::mul(r, hs);
@@ -76,6 +82,16 @@ TEST(DecomposeProperty, ExactFactorsWhateverTheCondition) {
     const uint64_t seed = 0x5eed0001;
     SCOPED_TRACE(test::seed_note(seed));
     Worst w = check_random_matrices(seed, 100000);
+    // Singular means a scale at most kZeroScaleRatio = 1e-12 times the largest. The 10,000
+    // matrices made at condition 1e12 exactly have their smallest scale on that threshold,
+    // and the rounding of R·H·S puts it at or below for 7,862 of them with this seed (a
+    // change to compose's or decompose's arithmetic moves this count: look at why). Every
+    // other matrix has its scales within 1e12 of each other by a margin (log-uniform in
+    // 1e-6..1e6: two of them would have to fall at both ends) and is never singular. So a
+    // decompose that called more matrices singular than it should, their factors then left
+    // unmeasured here, fails.
+    EXPECT_EQ(w.singular_at_threshold, 7862);
+    EXPECT_EQ(w.singular_other, 0);
     EXPECT_LE(w.reconstruction, 2e-15L);
     EXPECT_LE(w.orthogonality, 2e-15L);
     EXPECT_LE(w.determinant, 2e-15L);
