@@ -1,3 +1,4 @@
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -62,6 +63,14 @@ TEST(MappedFile, ReleasedPagesLeaveTheProcessAndReadTheSame) {
     EXPECT_EQ(resident_kb(view.data()), after);
     EXPECT_EQ(view, bytes);
     memory_source("abcdef")->release(0, 6);  // bytes in memory: nothing to give back
+}
+
+// resident_kb() fails the test that asks it of an address no mapping holds: the -1 it
+// returns then would pass every "less than" of the tests that give pages back.
+TEST(MappedFile, ResidentSizeOfAnAddressNotMappedFailsTheTest) {
+    EXPECT_NONFATAL_FAILURE(resident_kb(nullptr), "no mapping in /proc/self/smaps holds");
+    volatile int on_the_stack = 1;
+    EXPECT_GT(resident_kb(const_cast<int*>(&on_the_stack)), 0);
 }
 
 // A file written to after it was opened says so, whatever its size; bytes in memory never.

@@ -1,6 +1,8 @@
 // How much of a mapping is in this process's memory, for tests of what gives pages back.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -8,9 +10,15 @@
 
 namespace shrt::test {
 
-// Resident kB of the mapping that holds `at`, from /proc/self/smaps; -1 if none does.
+// Resident kB of the mapping that holds `at`, from /proc/self/smaps. When none does (or
+// smaps cannot be read, or says nothing of it), the test fails here and -1 is returned:
+// left to the callers, -1 would pass every "less than" they check.
 inline long resident_kb(const void* at) {
     std::ifstream smaps("/proc/self/smaps");
+    if (!smaps) {
+        ADD_FAILURE() << "cannot read /proc/self/smaps";
+        return -1;
+    }
     const auto address = reinterpret_cast<uintptr_t>(at);
     bool inside = false;
     for (std::string line; std::getline(smaps, line);) {
@@ -21,6 +29,7 @@ inline long resident_kb(const void* at) {
         else if (inside && line.rfind("Rss:", 0) == 0)
             return std::stol(line.substr(4));
     }
+    ADD_FAILURE() << "no mapping in /proc/self/smaps holds " << at << ", or it has no Rss line";
     return -1;
 }
 
