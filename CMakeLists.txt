@@ -51,6 +51,14 @@ endif()
 
 add_subdirectory(src)
 
+# A large valid glTF scene, for the whole-run benchmarks (bench/inspect_scale) and for the
+# CLI tests that need one (tests/cli/bake_later.sh), whichever of them are built:
+# make_big_scene --nodes N --bin-mb M [--depth D] [--format glb|gltf] [--meshes K --vertices V ...] OUT
+if(SHRT_BUILD_TESTS OR SHRT_BUILD_BENCH)
+  add_executable(make_big_scene bench/make_big_scene.cpp)
+  target_link_libraries(make_big_scene PRIVATE shrt_gltf shrt_text)
+endif()
+
 if(SHRT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -8,10 +8,8 @@ target_link_libraries(bench_math PRIVATE shrt_math benchmark::benchmark glm::glm
 add_executable(bench_accuracy accuracy_table.cpp)
 target_link_libraries(bench_accuracy PRIVATE shrt_math glm::glm)
 
-# A large valid glTF scene for whole-run benchmarks (bench/inspect_scale):
-# make_big_scene --nodes N --bin-mb M [--depth D] [--format glb|gltf] [--meshes K --vertices V ...] OUT
-add_executable(make_big_scene make_big_scene.cpp)
-target_link_libraries(make_big_scene PRIVATE shrt_gltf shrt_text)
+# make_big_scene, their generator of large glTF scenes, is defined in the top CMakeLists.txt
+# (the tests use it too).
 
 # A large OBJ file of v/vt/vn/f lines for bench/obj_apply: make_big_obj --mb M OUT
 add_executable(make_big_obj make_big_obj.cpp)

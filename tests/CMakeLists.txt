@@ -177,17 +177,17 @@ add_test(NAME ecosystem.corpus
 set_tests_properties(ecosystem.corpus PROPERTIES LABELS ecosystem TIMEOUT 600)
 add_test(NAME cli.man-matches-help
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_matches_help.sh $<TARGET_FILE:shrt> ${CMAKE_SOURCE_DIR}/man/shrt.1)
-# It generates its inputs with the benchmarks' make_big_scene, built with them.
-if(SHRT_BUILD_BENCH)
-  add_test(NAME cli.bake-later-same-as-j1
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_later.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
-  set_tests_properties(cli.bake-later-same-as-j1 PROPERTIES LABELS cli)
-  # The sanitizers reserve terabytes of address space: no address-space limit leaves room.
-  if(NOT SHRT_SANITIZE)
-    add_test(NAME cli.out-of-memory
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_of_memory.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
-    set_tests_properties(cli.out-of-memory PROPERTIES LABELS cli TIMEOUT 300)
-  endif()
+# These two generate their inputs with the benchmarks' make_big_scene, built with the tests
+# too (the top CMakeLists.txt), so that the sanitizer build, which has no benchmarks, runs
+# the concurrent bake.
+add_test(NAME cli.bake-later-same-as-j1
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_later.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
+set_tests_properties(cli.bake-later-same-as-j1 PROPERTIES LABELS cli)
+# The sanitizers reserve terabytes of address space: no address-space limit leaves room.
+if(NOT SHRT_SANITIZE)
+  add_test(NAME cli.out-of-memory
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_of_memory.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
+  set_tests_properties(cli.out-of-memory PROPERTIES LABELS cli TIMEOUT 300)
 endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
                      cli.glb-self-contained cli.dataless-buffers cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
