@@ -35,6 +35,13 @@ shrt_unit_test(test_text
   unit/transform_options_test.cpp)
 target_compile_definitions(test_text PRIVATE SHRT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# Numbers read and written under a German locale, set by the test's own main() before
+# anything else runs (tests/unit/locale_test.cpp).
+add_executable(test_locale unit/locale_test.cpp)
+target_link_libraries(test_locale PRIVATE shrt_cli GTest::gtest)
+target_include_directories(test_locale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(test_locale DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 shrt_unit_test(test_obj
   unit/apply_obj_test.cpp
   unit/obj_normal_oracle_test.cpp)
@@ -171,17 +178,17 @@ add_test(NAME ecosystem.corpus
 set_tests_properties(ecosystem.corpus PROPERTIES LABELS ecosystem TIMEOUT 600)
 add_test(NAME cli.man-matches-help
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_matches_help.sh $<TARGET_FILE:shrt> ${CMAKE_SOURCE_DIR}/man/shrt.1)
-# It generates its inputs with the benchmarks' make_big_scene, built with them.
-if(SHRT_BUILD_BENCH)
-  add_test(NAME cli.bake-later-same-as-j1
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_later.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
-  set_tests_properties(cli.bake-later-same-as-j1 PROPERTIES LABELS cli)
-  # The sanitizers reserve terabytes of address space: no address-space limit leaves room.
-  if(NOT SHRT_SANITIZE)
-    add_test(NAME cli.out-of-memory
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_of_memory.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
-    set_tests_properties(cli.out-of-memory PROPERTIES LABELS cli TIMEOUT 300)
-  endif()
+# These two generate their inputs with the benchmarks' make_big_scene, built with the tests
+# too (the top CMakeLists.txt), so that the sanitizer build, which has no benchmarks, runs
+# the concurrent bake.
+add_test(NAME cli.bake-later-same-as-j1
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_later.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
+set_tests_properties(cli.bake-later-same-as-j1 PROPERTIES LABELS cli)
+# The sanitizers reserve terabytes of address space: no address-space limit leaves room.
+if(NOT SHRT_SANITIZE)
+  add_test(NAME cli.out-of-memory
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_of_memory.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
+  set_tests_properties(cli.out-of-memory PROPERTIES LABELS cli TIMEOUT 300)
 endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
                      cli.glb-self-contained cli.dataless-buffers cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
