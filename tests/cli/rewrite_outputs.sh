@@ -30,7 +30,7 @@ cp "$data/scene.gltf" "$data/scene.bin" "$data/checker tex.png" "$out/inplace/"
 "$shrt" rewrite --in-place "$out/inplace/scene.gltf" --shear split -q
 cmp -s "$out/inplace/scene.bin" "$data/scene.bin" || { echo "--in-place touched scene.bin"; failed=1; }
 check_gltf "$out/inplace/scene.gltf" || failed=1
-ls "$out/inplace" | grep -q shrt- && { echo "--in-place left a temporary file"; failed=1; }
+ls -a "$out/inplace" | grep -q shrt- && { echo "--in-place left a temporary file"; failed=1; }
 ln -s scene.gltf "$out/inplace/link.gltf"
 if "$shrt" rewrite "$out/inplace/scene.gltf" -o "$out/inplace/link.gltf" 2>/dev/null; then
   echo "-o through a symlink to the input was not refused"; failed=1
