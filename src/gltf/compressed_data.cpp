@@ -1,6 +1,7 @@
 #include "gltf/compressed_data.hpp"
 
 #include <string_view>
+#include <utility>
 
 namespace shrt {
 namespace {
@@ -23,15 +24,9 @@ bool uint_member(const json& obj, const char* key, bool required, uint64_t& out,
     return true;
 }
 
-bool lists(const json& doc, std::string_view name) {
-    auto used = doc.find("extensionsUsed");
-    if (used == doc.end() || !used->is_array()) return false;
-    for (const json& e : *used)
-        if (e.is_string() && e.get_ref<const std::string&>() == name) return true;
-    return false;
-}
-
 }  // namespace
+
+json* meshopt_extension(json& view) { return const_cast<json*>(meshopt_extension(std::as_const(view))); }
 
 const json* meshopt_extension(const json& view) {
     auto ext = view.find("extensions");
@@ -143,11 +138,6 @@ void forget_unused_compression(json& doc) {
         else
             *names = std::move(kept);
     }
-}
-
-bool uses_draco(const json& doc) { return lists(doc, "KHR_draco_mesh_compression"); }
-bool uses_meshopt(const json& doc) {
-    return lists(doc, "EXT_meshopt_compression") || lists(doc, "KHR_meshopt_compression");
 }
 
 }  // namespace shrt

@@ -27,6 +27,7 @@ struct MeshoptView {
 // The compression extension of a bufferView (EXT_meshopt_compression, or its ratified
 // twin KHR_meshopt_compression), or null when it has none.
 const nlohmann::ordered_json* meshopt_extension(const nlohmann::ordered_json& view);
+nlohmann::ordered_json* meshopt_extension(nlohmann::ordered_json& view);
 
 // The extension's members, checked (`where` names the extension in errors); the view's
 // byteLength must be count × byteStride.
@@ -48,9 +49,5 @@ std::unordered_map<size_t, DracoSource> draco_sources(const nlohmann::ordered_js
 // extensionsRequired when no primitive or bufferView has them any more (an operation
 // wrote their data plain).
 void forget_unused_compression(nlohmann::ordered_json& doc);
-
-// Whether a document uses compressed geometry: its extensionsUsed names either extension.
-bool uses_draco(const nlohmann::ordered_json& doc);
-bool uses_meshopt(const nlohmann::ordered_json& doc);
 
 }  // namespace shrt

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gltf/compressed_data.hpp"
 #include "gltf/resources.hpp"
 #include "gltf/uri.hpp"
 
@@ -158,15 +159,6 @@ std::vector<size_t> kept_buffer_indices(const Document& doc) {
     return index;
 }
 
-// The compression extension of a view whose bytes lie elsewhere, or null.
-json* compressed_data_of(json& view) {
-    const auto extensions = view.find(std::string_view("extensions"));
-    if (extensions == view.end() || !extensions->is_object()) return nullptr;
-    for (std::string_view name : {"EXT_meshopt_compression", "KHR_meshopt_compression"})
-        if (auto it = extensions->find(name); it != extensions->end()) return &*it;
-    return nullptr;
-}
-
 }  // namespace
 
 bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
@@ -184,7 +176,7 @@ bool repack_buffers(Document& doc, BufferCache& cache, std::string& error) {
             if (!pack_reference(view, packed_index, cache, packed, where, error)) return false;
             // Compressed data lies elsewhere than the view (which may be of a buffer without
             // data, its fallback): it is packed too.
-            json* meshopt = compressed_data_of(view);
+            json* meshopt = meshopt_extension(view);
             if (!meshopt) continue;
             auto ext_where = [&where] { return where() + ".extensions.EXT_meshopt_compression"; };
             if (!pack_reference(*meshopt, packed_index, cache, packed, ext_where, error)) return false;
