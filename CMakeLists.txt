@@ -13,6 +13,7 @@ option(SHRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(SHRT_BUILD_TESTS "Build the test suite" ON)
 option(SHRT_BUILD_BENCH "Build the benchmarks" ON)
 option(SHRT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+option(SHRT_PORTABLE_IO "Use only POSIX calls for files, none of Linux's own (io/platform.hpp)" OFF)
 
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)

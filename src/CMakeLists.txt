@@ -58,6 +58,16 @@ add_library(shrt_io STATIC
   io/parallel_lines.cpp)
 target_include_directories(shrt_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_io PUBLIC shrt_flags Threads::Threads)
+# What differs between systems (io/platform.hpp), one implementation each.
+if(WIN32)
+  target_sources(shrt_io PRIVATE io/platform_windows.cpp)
+  target_link_libraries(shrt_io PRIVATE shell32)  # CommandLineToArgvW
+else()
+  target_sources(shrt_io PRIVATE io/platform_posix.cpp)
+endif()
+if(SHRT_PORTABLE_IO)
+  target_compile_definitions(shrt_io PRIVATE SHRT_PORTABLE_IO)
+endif()
 
 # OBJ files rewritten as streams: knows math, io and text, nothing of glTF.
 add_library(shrt_obj STATIC

@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "cli/free_later.hpp"
 #include "io/mapped_file.hpp"
 #include "io/memory_reserve.hpp"
+#include "io/platform.hpp"
 
 // A mapped input that shrinks ends the process with the status of an unreadable input.
 static_assert(shrt::kMappedFileShrankStatus == shrt::exit_bad_input);
@@ -83,6 +85,7 @@ int parse_and_run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     shrt::keep_memory_reserve();
+    shrt::platform::use_binary_standard_streams();
     int status = shrt::exit_usage;
     // Commands report bad inputs themselves; what reaches here is a lack of memory (or of a
     // thread) met where no one input can be blamed. Written files are removed as the stack
@@ -90,7 +93,11 @@ int main(int argc, char** argv) {
     // an abort.
     try {
         std::ios::sync_with_stdio(false);  // allocates the streams' buffers
-        status = parse_and_run(argc, argv);
+        std::vector<std::string> args = shrt::platform::utf8_arguments(argc, argv);
+        std::vector<char*> arg_pointers;
+        for (std::string& a : args) arg_pointers.push_back(a.data());
+        arg_pointers.push_back(nullptr);
+        status = parse_and_run(static_cast<int>(args.size()), arg_pointers.data());
     } catch (const std::bad_alloc&) {
         shrt::print_error("", shrt::kOutOfMemory);
         status = shrt::exit_bad_input;

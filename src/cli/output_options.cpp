@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cli/diagnostics.hpp"
+#include "io/file_path.hpp"
 #include "cli/exit_code.hpp"
 #include "gltf/resources.hpp"
 #include "gltf/save_document.hpp"
@@ -55,7 +56,7 @@ const std::string& output_for(const OutputArgs& args, const std::string& input) 
 
 std::vector<std::string> inputs_of(const Document& doc, const std::string& input) {
     std::vector<std::string> out = {input};
-    for (const std::filesystem::path& p : external_files(doc)) out.push_back(p.string());
+    for (const std::filesystem::path& p : external_files(doc)) out.push_back(utf8_of(p));
     return out;
 }
 

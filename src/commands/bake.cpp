@@ -1,5 +1,4 @@
 // shrt bake: node transforms written into vertex data, nodes left with identity.
-#include <malloc.h>
 
 #include <iostream>
 #include <memory>
@@ -14,6 +13,8 @@
 #include "cli/parallel_files.hpp"
 #include "gltf/save_document.hpp"
 #include "io/atomic_file.hpp"
+#include "io/file_path.hpp"
+#include "io/platform.hpp"
 #include "ops/bake_document.hpp"
 #include "parallel/run_in_order.hpp"
 #include "report/bake_report.hpp"
@@ -38,8 +39,9 @@ struct BakeArgs {
 // still leave unwritten: files written through temporary ones (not standard output, nor a
 // device or FIFO written to directly), a .gltf's .bin as well.
 bool can_make_later(const std::string& output, ContainerFormat format) {
-    return AtomicFileWriter::goes_through_temporary(output) &&
-           (format != ContainerFormat::gltf || AtomicFileWriter::goes_through_temporary(buffer_file_beside(output)));
+    if (!AtomicFileWriter::goes_through_temporary(output)) return false;
+    return format != ContainerFormat::gltf ||
+           AtomicFileWriter::goes_through_temporary(utf8_of(buffer_file_beside(path_from_utf8(output))));
 }
 
 int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& options, json& report,
@@ -87,13 +89,9 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
 
 int run_bake(const BakeArgs& args) {
     if (int usage = check_output_args(args.output, args.files, "bake")) return usage;
-    // A bake allocates and frees accessor-sized arrays one after another. By default glibc
-    // serves large ones from fresh mappings and hands the freed top of the heap back to
-    // the kernel, so that every page is faulted in and zeroed again: a 1,000,000-vertex
-    // bake took 27,100 page faults, 17,500 with the heap kept (up to 256 MiB, for this
-    // short-lived process), at the same peak memory.
-    mallopt(M_MMAP_THRESHOLD, 256 << 20);
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    // A bake allocates and frees accessor-sized arrays one after another: freed memory is
+    // kept for the next instead of being returned and faulted in again.
+    platform::keep_freed_heap_memory();
     if (!args.report.empty() && args.output.output == "-") {
         print_error("", "--report json and -o - would both write to standard output");
         return exit_usage;

@@ -6,6 +6,7 @@
 #include <new>
 
 #include "cli/command.hpp"
+#include "io/file_path.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
@@ -40,7 +41,7 @@ LintedFile lint_one(const std::string& path, const LintPolicy& policy, const Loa
     }
     std::optional<Document> doc;
     if (source) {
-        std::filesystem::path dir = path == "-" ? "." : std::filesystem::path(path).parent_path();
+        std::filesystem::path dir = path == "-" ? "." : path_from_utf8(path).parent_path();
         doc = load_document_from(source, path, dir.empty() ? "." : dir, load, error);
     }
     if (!doc) {

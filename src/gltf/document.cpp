@@ -1,6 +1,7 @@
 #include "gltf/document.hpp"
 
 #include "io/asset_kind.hpp"
+#include "io/file_path.hpp"
 #include "text/json_parse.hpp"
 
 namespace shrt {
@@ -180,7 +181,7 @@ std::string_view container_name(ContainerFormat format) { return format == Conta
 namespace {
 
 std::shared_ptr<ByteSource> open_input(const std::string& path, std::filesystem::path& dir, std::string& error) {
-    dir = path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
+    dir = path == "-" ? std::filesystem::path(".") : path_from_utf8(path).parent_path();
     if (dir.empty()) dir = ".";
     return path == "-" ? read_stdin_source(error) : open_file_source(path, error);
 }

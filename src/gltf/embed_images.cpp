@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "gltf/resources.hpp"
+#include "io/file_path.hpp"
 #include "gltf/uri.hpp"
 #include "io/byte_source.hpp"
 
@@ -34,7 +35,7 @@ bool append_image(const Document& doc, const std::string& uri, HeldBuffer& bin, 
     }
     std::optional<std::filesystem::path> path = resource_path(doc, uri, error);
     if (!path) return false;
-    std::shared_ptr<ByteSource> file = open_file_source(path->string(), error);
+    std::shared_ptr<ByteSource> file = open_file_source(utf8_of(*path), error);
     if (!file) {
         error = "'" + uri + "': " + error;
         return false;

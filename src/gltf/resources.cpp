@@ -1,6 +1,7 @@
 #include "gltf/resources.hpp"
 
 #include "gltf/uri.hpp"
+#include "io/file_path.hpp"
 #include "io/byte_source.hpp"
 
 namespace shrt {
@@ -114,7 +115,7 @@ std::optional<BufferLocation> locate_buffer(const Document& doc, size_t index, s
         error = where + ": " + error;
         return std::nullopt;
     }
-    at.file = open_file_source(path->string(), error);
+    at.file = open_file_source(utf8_of(*path), error);
     if (!at.file) {
         error = where + ": '" + text + "': " + error;
         return std::nullopt;

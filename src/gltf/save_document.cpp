@@ -4,6 +4,7 @@
 #include <span>
 
 #include "gltf/accessor.hpp"
+#include "io/file_path.hpp"
 #include "gltf/embed_images.hpp"
 #include "gltf/resources.hpp"
 #include "gltf/uri.hpp"
@@ -148,14 +149,14 @@ bool copy_external_files(const Document& doc, const fs::path& out_dir, std::vect
                 return false;
             }
             std::optional<std::string> name = percent_decode(uri);
-            fs::path relative(name.value_or(uri));
+            fs::path relative = path_from_utf8(name.value_or(uri));
             if (relative.is_absolute()) continue;  // allowed by --allow-external-uris: stays where it is
-            if (relative.lexically_normal().string().rfind("..", 0) == 0) {
+            if (utf8_of(relative.lexically_normal()).rfind("..", 0) == 0) {
                 error = where + ": '" + uri + "' lies outside the asset's folder and cannot be copied beside the output; "
                         "write the output into the input's folder";
                 return false;
             }
-            std::shared_ptr<ByteSource> source = open_file_source(from->string(), error);
+            std::shared_ptr<ByteSource> source = open_file_source(utf8_of(*from), error);
             std::string bytes;
             if (!source || !source->read(0, source->size(), bytes, error)) {
                 error = where + ": '" + uri + "': " + error;
@@ -179,7 +180,7 @@ std::optional<ContainerFormat> format_from_extension(const std::string& path) {
 
 fs::path buffer_file_beside(const fs::path& output) {
     fs::path file = output;
-    return file.replace_filename(output.stem().string() + ".bin");
+    return file.replace_filename(path_from_utf8(utf8_of(output.stem()) + ".bin"));
 }
 
 bool container_keeps_json(const Document& doc, ContainerFormat format) {
@@ -216,7 +217,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     SaveResult r;
     const std::vector<std::string_view>* json_text = given.whole;
     const bool to_stdout = output == "-";
-    fs::path out_path(output);
+    const fs::path out_path = path_from_utf8(output);
     fs::path out_dir = to_stdout || out_path.parent_path().empty() ? fs::path(".") : out_path.parent_path();
     // Standard output has no folder: its document keeps the URIs as they are.
     const bool moved = !to_stdout && !same_folder(out_dir, doc.base_dir);
@@ -224,7 +225,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
     if (!to_stdout && !std::filesystem::is_directory(out_dir, ec)) {
         r.ok = false;
         r.write_failed = true;
-        r.error = output + ": folder " + out_dir.string() + " does not exist";
+        r.error = output + ": folder " + utf8_of(out_dir) + " does not exist";
         return r;
     }
 
@@ -272,7 +273,7 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
             out["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(bytes.bytes());
         } else {
             const fs::path file = buffer_file_beside(out_path);
-            out["buffers"][0]["uri"] = file.filename().string();
+            out["buffers"][0]["uri"] = utf8_of(file.filename());
             files.push_back({out_dir / file.filename(), std::move(bytes)});
         }
     }
@@ -350,12 +351,11 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         fs::create_directories(files[i].path.parent_path(), ec);
         std::vector<OutputPiece> pieces;
         append_pieces(files[i].bytes, pieces);
-        if (!prepared[i].prepare(files[i].path.string(), pieces, r.error))
-            return failed(files[i].path.string());
+        if (!prepared[i].prepare(utf8_of(files[i].path), pieces, r.error)) return failed(utf8_of(files[i].path));
     }
     for (size_t i = 0; i < files.size(); ++i) {
-        if (!prepared[i].commit(r.error)) return failed(files[i].path.string());
-        r.written.push_back(files[i].path.string());
+        if (!prepared[i].commit(r.error)) return failed(utf8_of(files[i].path));
+        r.written.push_back(utf8_of(files[i].path));
     }
     if (!document_file.commit(r.error)) return failed(output);
     r.written.push_back(output);

@@ -3,6 +3,7 @@
 #include <array>
 #include <cctype>
 
+#include "io/file_path.hpp"
 namespace shrt {
 namespace {
 
@@ -138,12 +139,15 @@ std::optional<std::filesystem::path> resolve_file_uri(std::string_view uri, cons
         error = "URI '" + std::string(uri) + "' is not a file name";
         return std::nullopt;
     }
-    fs::path relative(*decoded);
-    if (relative.is_absolute() && !allow_external) {
+    // A path from the root ("/a/b.bin") is absolute on every system: on Windows the
+    // drive is the current one's.
+    const fs::path relative = path_from_utf8(*decoded);
+    const bool absolute = relative.is_absolute() || relative.has_root_directory();
+    if (absolute && !allow_external) {
         error = "URI '" + std::string(uri) + "' is an absolute path (use --allow-external-uris to follow it)";
         return std::nullopt;
     }
-    fs::path path = relative.is_absolute() ? relative : base_dir / relative;
+    fs::path path = absolute ? relative : base_dir / relative;
     if (!allow_external) {
         std::error_code ec;
         fs::path real_base = fs::weakly_canonical(fs::absolute(base_dir, ec), ec);

@@ -4,10 +4,11 @@
 #include <filesystem>
 #include <string>
 
+#include "io/file_path.hpp"
 namespace shrt {
 
 AssetKind kind_from_extension(std::string_view path) {
-    std::string ext = std::filesystem::path(path).extension().string();
+    std::string ext = utf8_of(path_from_utf8(path).extension());
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".gltf") return AssetKind::gltf;
     if (ext == ".glb") return AssetKind::glb;

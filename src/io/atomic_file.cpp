@@ -1,10 +1,5 @@
 #include "io/atomic_file.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -12,10 +7,11 @@
 #include <cstring>
 #include <filesystem>
 
+#include "io/platform.hpp"
+#include "io/file_path.hpp"
+
 namespace shrt {
 namespace {
-
-std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
 
 constexpr size_t kWriteChunk = size_t{1} << 20;
 std::atomic<AtomicWriteHook> write_hook{nullptr};
@@ -31,16 +27,11 @@ bool hook_allows(const char* temp, uint64_t at, std::string& error) {
 }
 
 bool write_all(int fd, std::string_view bytes, const char* temp, uint64_t before, std::string& error) {
-    size_t done = 0;
-    while (done < bytes.size()) {
+    for (size_t done = 0; done < bytes.size();) {
         if (!hook_allows(temp, before + done, error)) return false;
-        ssize_t n = ::write(fd, bytes.data() + done, std::min(bytes.size() - done, kWriteChunk));
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            error = errno_text("write failed");
-            return false;
-        }
-        done += static_cast<size_t>(n);
+        const size_t n = std::min(bytes.size() - done, kWriteChunk);
+        if (!platform::write_all(fd, bytes.data() + done, n, error)) return false;
+        done += n;
     }
     return true;
 }
@@ -49,104 +40,64 @@ bool write_all(int fd, std::string_view bytes, const char* temp, uint64_t before
 // for all of it at once and dirty pages do not pile up.
 constexpr uint64_t kEarlyFlushBytes = 8 << 20;
 
-// Temporary files in progress, for the signal handler: a fixed table of pointers to their
-// paths, so that the handler only reads memory that is always there, and calls nothing
-// but unlink (async-signal-safe). A slot is filled and emptied with the signals blocked in
-// the calling thread. An output with many files (a document and the images copied beside
-// it) holds one slot per file until it commits.
+// Temporary files in progress, for the interruption handler: a fixed table of pointers to
+// their paths, so that the handler only reads memory that is always there, and calls
+// nothing but the removal of a file (async-signal-safe on POSIX). A slot is filled and
+// emptied with interruptions held in the calling thread. An output with many files (a
+// document and the images copied beside it) holds one slot per file until it commits.
 constexpr int kSlots = 1 << 14;
 std::atomic<char*> slots[kSlots];
-constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 }  // namespace
 
 void remove_temporary_files_now() {
     for (std::atomic<char*>& s : slots)
-        if (char* path = s.load()) ::unlink(path);
+        if (char* path = s.load()) platform::remove_file_now(path);
 }
 
 namespace {
 
-// What each signal did before shrt's handler took it over (SIG_DFL for the command line;
-// a fuzzer's or an embedding program's own handler otherwise): after the temporary files
-// are gone, that disposition is restored and the signal raised again, so it does what it
-// would have done (the default ends the process by that signal).
-struct sigaction previous[NSIG];
-
-extern "C" void remove_temporaries_and_reraise(int sig) {
-    remove_temporary_files_now();
-    ::sigaction(sig, &previous[sig], nullptr);
-    ::raise(sig);  // delivered when this handler returns (the signal is blocked until then)
-}
-
-// Called before each temporary file is made, with the signals blocked: takes over each
-// signal unless it is ignored (as under nohup) or already ours.
-void install_handlers() {
-    for (int sig : kSignals) {
-        struct sigaction current {};
-        if (::sigaction(sig, nullptr, &current) != 0 || current.sa_handler == SIG_IGN ||
-            current.sa_handler == remove_temporaries_and_reraise)
-            continue;
-        previous[sig] = current;
-        struct sigaction sa {};
-        sa.sa_handler = remove_temporaries_and_reraise;
-        sigemptyset(&sa.sa_mask);
-        for (int other : kSignals) sigaddset(&sa.sa_mask, other);
-        ::sigaction(sig, &sa, nullptr);
-    }
-}
-
-class SignalsBlocked {
-public:
-    SignalsBlocked() {
-        sigset_t set;
-        sigemptyset(&set);
-        for (int sig : kSignals) sigaddset(&set, sig);
-        ::pthread_sigmask(SIG_BLOCK, &set, &old_);
-    }
-    ~SignalsBlocked() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
-    SignalsBlocked(const SignalsBlocked&) = delete;
-    SignalsBlocked& operator=(const SignalsBlocked&) = delete;
-
-private:
-    sigset_t old_;
-};
-
-// mkstemp and the slot together, so that no signal falls between them. -1 when every
-// slot is taken or the file cannot be made (errno says which).
-int create_temporary(std::string& pattern, int& slot) {
-    char* path = ::strdup(pattern.c_str());
-    if (!path) return -1;
-    SignalsBlocked blocked;
-    install_handlers();
+// The file and its slot together, so that no interruption falls between them. -1 with
+// `error` set when every slot is taken or the file cannot be made.
+int create_temporary(std::string& path, int& slot, std::string& error) {
+    platform::InterruptionsHeld held;
+    platform::on_interruption(remove_temporary_files_now);
     slot = -1;
     for (int i = 0; i < kSlots; ++i)
         if (!slots[i].load()) {
             slot = i;
             break;
         }
-    int fd = slot < 0 ? (errno = EMFILE, -1) : ::mkstemp(path);
-    if (fd < 0) {
-        int saved = errno;
-        std::free(path);
-        slot = -1;
-        errno = saved;
+    if (slot < 0) {
+        error = std::strerror(EMFILE);
         return -1;
     }
-    pattern = path;
-    slots[slot].store(path);
+    const int fd = platform::create_unique(path, error);
+    char* copy = fd >= 0 ? ::strdup(path.c_str()) : nullptr;
+    if (fd >= 0 && !copy) {
+        platform::close_file(fd);
+        platform::remove_file_now(path.c_str());
+        error = std::strerror(ENOMEM);
+    }
+    if (!copy) {
+        slot = -1;
+        return -1;
+    }
+    slots[slot].store(copy);
     return fd;
 }
 
 // Renames (or, with `to` null, removes) the temporary file and empties its slot.
-int finish_temporary(const std::string& temp, const char* to, int& slot) {
-    SignalsBlocked blocked;
-    int rc = to ? ::rename(temp.c_str(), to) : ::unlink(temp.c_str());
-    int saved = errno;
+bool finish_temporary(const std::string& temp, const char* to, int& slot, std::string& error) {
+    platform::InterruptionsHeld held;
+    bool ok = true;
+    if (to)
+        ok = platform::replace_file(temp, to, error);
+    else
+        platform::remove_file_now(temp.c_str());
     if (slot >= 0) std::free(slots[slot].exchange(nullptr));
     slot = -1;
-    errno = saved;
-    return rc;
+    return ok;
 }
 
 }  // namespace
@@ -154,8 +105,9 @@ int finish_temporary(const std::string& temp, const char* to, int& slot) {
 AtomicFileWriter::~AtomicFileWriter() { abort(); }
 
 bool AtomicFileWriter::goes_through_temporary(const std::string& target) {
-    struct stat existing {};
-    return target != "-" && (::stat(target.c_str(), &existing) != 0 || S_ISREG(existing.st_mode));
+    if (target == "-") return false;
+    const platform::FileStatus existing = platform::status_of(target);
+    return !existing.exists || existing.regular;
 }
 
 bool AtomicFileWriter::open(const std::string& target, std::string& error) {
@@ -163,48 +115,37 @@ bool AtomicFileWriter::open(const std::string& target, std::string& error) {
     target_ = target;
     written_ = flushed_ = 0;
     if (target == "-") {
-        fd_ = STDOUT_FILENO;
+        fd_ = platform::kStandardOutput;
         owns_fd_ = false;
         return true;
     }
     // A device, FIFO or socket (/dev/stdout, /dev/null, a pipe) is written to, never
     // replaced: renaming over it would put a regular file where the device was.
-    struct stat existing {};
-    const bool exists = ::stat(target.c_str(), &existing) == 0;
-    if (exists && S_ISDIR(existing.st_mode)) {
+    const platform::FileStatus existing = platform::status_of(target);
+    if (existing.directory) {
         error = "is a directory";
         return false;
     }
-    if (exists && !S_ISREG(existing.st_mode)) {
-        fd_ = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
-        if (fd_ < 0) {
-            error = errno_text("cannot open");
-            return false;
-        }
+    if (existing.exists && !existing.regular) {
+        fd_ = platform::open_for_writing(target, error);
+        if (fd_ < 0) return false;
         owns_fd_ = true;
         return true;
     }
 
-    std::filesystem::path path(target);
+    const std::filesystem::path path = path_from_utf8(target);
     std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-    std::string pattern = (dir / ("." + path.filename().string() + ".shrt-XXXXXX")).string();
-    fd_ = create_temporary(pattern, slot_);
+    std::string temporary = utf8_of(dir / path_from_utf8("." + utf8_of(path.filename()) + ".shrt-"));
+    std::string reason;
+    fd_ = create_temporary(temporary, slot_, reason);
     if (fd_ < 0) {
-        error = "cannot create a file in " + dir.string() + ": " + std::strerror(errno);
+        error = "cannot create a file in " + utf8_of(dir) + ": " + reason;
         return false;
     }
     owns_fd_ = true;
-    temporary_ = pattern;
+    temporary_ = temporary;
     // Keep the permissions an existing target had; new files get the usual 0666 & ~umask.
-    mode_t mode;
-    if (exists) {
-        mode = existing.st_mode & 07777;
-    } else {
-        mode_t mask = ::umask(0);
-        ::umask(mask);
-        mode = 0666 & ~mask;
-    }
-    (void)::fchmod(fd_, mode);  // a failed chmod is not worth losing the output
+    platform::set_new_file_permissions(fd_, existing);
     return true;
 }
 
@@ -226,16 +167,14 @@ bool AtomicFileWriter::write(const OutputPiece& piece, std::string& error) {
     const char* temp = temporary_.empty() ? nullptr : temporary_.c_str();
     size_t done = 0;
     if (piece.origin.fd >= 0) {
-        loff_t from = static_cast<loff_t>(piece.origin.offset);
         while (done < piece.bytes.size()) {
             if (!hook_allows(temp, written_ + done, error)) return false;
-            ssize_t n = ::copy_file_range(piece.origin.fd, &from, fd_, nullptr,
-                                          std::min(piece.bytes.size() - done, kWriteChunk), 0);
-            if (n < 0 && errno == EINTR) continue;
+            const size_t n = platform::copy_in_system(piece.origin.fd, piece.origin.offset + done, fd_,
+                                                      std::min(piece.bytes.size() - done, kWriteChunk));
             // Not here (a pipe, a file system that cannot), or the origin ended early: the
             // rest from memory, whose write reports a real error.
-            if (n <= 0) break;
-            done += static_cast<size_t>(n);
+            if (n == 0) break;
+            done += n;
         }
     }
     if (piece.origin.fd < 0) {
@@ -261,8 +200,7 @@ void AtomicFileWriter::wrote(uint64_t bytes) {
     written_ += bytes;
     if (!temporary_.empty() && written_ - flushed_ >= kEarlyFlushBytes) {
         // Only a hint: the fsync of finish() is what guarantees the bytes.
-        (void)::sync_file_range(fd_, static_cast<off_t>(flushed_), static_cast<off_t>(written_ - flushed_),
-                                SYNC_FILE_RANGE_WRITE);
+        platform::start_write_back(fd_, flushed_, written_ - flushed_);
         flushed_ = written_;
     }
 }
@@ -273,12 +211,10 @@ bool AtomicFileWriter::finish(std::string& error) {
         return false;
     }
     bool ok = true;
-    if (!temporary_.empty() && ::fsync(fd_) != 0) {
-        error = errno_text("sync failed");
-        ok = false;
-    }
-    if (owns_fd_ && ::close(fd_) != 0 && ok) {
-        error = errno_text("close failed");
+    if (!temporary_.empty() && !platform::sync_file(fd_, error)) ok = false;
+    std::string close_error;
+    if (owns_fd_ && !platform::close_written(fd_, close_error) && ok) {
+        error = close_error;
         ok = false;
     }
     fd_ = -1;
@@ -288,11 +224,9 @@ bool AtomicFileWriter::finish(std::string& error) {
 
 bool AtomicFileWriter::rename(std::string& error) {
     if (temporary_.empty()) return true;  // written directly, or already in place
-    bool ok = finish_temporary(temporary_, target_.c_str(), slot_) == 0;
-    if (!ok) {
-        error = errno_text("cannot rename into place");
-        finish_temporary(temporary_, nullptr, slot_);
-    }
+    std::string ignored;
+    bool ok = finish_temporary(temporary_, target_.c_str(), slot_, error);
+    if (!ok) finish_temporary(temporary_, nullptr, slot_, ignored);
     temporary_.clear();
     return ok;
 }
@@ -300,9 +234,10 @@ bool AtomicFileWriter::rename(std::string& error) {
 bool AtomicFileWriter::commit(std::string& error) { return finish(error) && rename(error); }
 
 void AtomicFileWriter::abort() {
-    if (fd_ >= 0 && owns_fd_) ::close(fd_);
+    if (fd_ >= 0 && owns_fd_) platform::close_file(fd_);
     fd_ = -1;
-    if (!temporary_.empty()) finish_temporary(temporary_, nullptr, slot_);
+    std::string ignored;
+    if (!temporary_.empty()) finish_temporary(temporary_, nullptr, slot_, ignored);
     temporary_.clear();
 }
 
@@ -375,7 +310,7 @@ bool write_file_atomically(const std::string& target, std::string_view bytes, st
 
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code ec;
-    return std::filesystem::equivalent(a, b, ec) && !ec;
+    return std::filesystem::equivalent(path_from_utf8(a), path_from_utf8(b), ec) && !ec;
 }
 
 void set_atomic_write_hook(AtomicWriteHook hook) { write_hook.store(hook); }

@@ -1,40 +1,21 @@
 #include "io/byte_source.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-
 #include "io/byte_stream.hpp"
 #include "io/mapped_file.hpp"
+#include "io/platform.hpp"
 
 namespace shrt {
 namespace {
 
-std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
-
-// What says a file was written to: its size and its modification and change times (the
-// change time is set by the kernel on every write, and cannot be set back).
-struct FileStamp {
-    off_t size = 0;
-    timespec modified{}, changed{};
-    explicit FileStamp(const struct stat& st) : size(st.st_size), modified(st.st_mtim), changed(st.st_ctim) {}
-    bool operator==(const FileStamp& o) const {
-        auto same = [](const timespec& a, const timespec& b) { return a.tv_sec == b.tv_sec && a.tv_nsec == b.tv_nsec; };
-        return size == o.size && same(modified, o.modified) && same(changed, o.changed);
-    }
-};
-
 class FileSource final : public ByteSource {
 public:
-    FileSource(int fd, const struct stat& st, const std::string& path)
-        : fd_(fd), size_(static_cast<uint64_t>(st.st_size)), stamp_(st) {
+    // What says the file was written to since: its size and times (platform::FileStamp).
+    FileSource(int fd, const platform::FileStatus& status, const std::string& path)
+        : fd_(fd), size_(status.size), stamp_(status.stamp) {
         // Small files are read as they are used: mapping one costs more than reading it.
         if (size_ >= kMapAtLeast) map_ = MappedFile::map(fd_, size_, path);
     }
-    ~FileSource() override { ::close(fd_); }  // the mapping keeps the file open for itself
+    ~FileSource() override { platform::close_file(fd_); }  // the mapping keeps the file open for itself
     FileSource(const FileSource&) = delete;
     FileSource& operator=(const FileSource&) = delete;
 
@@ -48,8 +29,9 @@ public:
     }
 
     bool changed() const override {
-        struct stat st {};
-        return ::fstat(fd_, &st) != 0 || !(FileStamp(st) == stamp_);
+        platform::FileStatus now;
+        std::string error;
+        return !platform::status_of(fd_, now, error) || now.stamp != stamp_;
     }
 
     FileRange file_range(uint64_t offset, uint64_t length) const override {
@@ -67,13 +49,13 @@ public:
         out.resize(length);
         uint64_t done = 0;
         while (done < length) {
-            ssize_t n = ::pread(fd_, out.data() + done, length - done, static_cast<off_t>(offset + done));
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) {
-                error = n < 0 ? errno_text("read failed") : "file shrank while being read";
+            size_t n = 0;
+            if (!platform::read_at(fd_, offset + done, out.data() + done, length - done, n, error)) return false;
+            if (n == 0) {
+                error = "file shrank while being read";
                 return false;
             }
-            done += static_cast<uint64_t>(n);
+            done += n;
         }
         return true;
     }
@@ -82,7 +64,7 @@ private:
     static constexpr uint64_t kMapAtLeast = 1 << 20;
     int fd_;
     uint64_t size_;
-    FileStamp stamp_;
+    platform::FileStamp stamp_;
     std::unique_ptr<MappedFile> map_;
 };
 
@@ -110,23 +92,15 @@ private:
 }  // namespace
 
 std::shared_ptr<ByteSource> open_file_source(const std::string& path, std::string& error) {
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        error = errno_text("cannot open");
+    int fd = platform::open_for_reading(path, error);
+    if (fd < 0) return nullptr;
+    platform::FileStatus status;
+    if (!platform::status_of(fd, status, error) || !status.regular) {
+        if (!status.regular && status.exists) error = status.directory ? "is a directory" : "not a regular file";
+        platform::close_file(fd);
         return nullptr;
     }
-    struct stat st {};
-    if (::fstat(fd, &st) != 0) {
-        error = errno_text("cannot stat");
-        ::close(fd);
-        return nullptr;
-    }
-    if (!S_ISREG(st.st_mode)) {
-        error = S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file";
-        ::close(fd);
-        return nullptr;
-    }
-    return std::make_shared<FileSource>(fd, st, path);
+    return std::make_shared<FileSource>(fd, status, path);
 }
 
 std::shared_ptr<ByteSource> read_stdin_source(std::string& error) {

@@ -1,46 +1,32 @@
 #include "io/byte_stream.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
+
+#include "io/platform.hpp"
 
 namespace shrt {
 
 std::unique_ptr<InputStream> InputStream::open(const std::string& path, std::string& error) {
-    if (path == "-") return std::unique_ptr<InputStream>(new InputStream(STDIN_FILENO, false));
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        error = std::string("cannot open: ") + std::strerror(errno);
-        return nullptr;
-    }
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    if (path == "-") return std::unique_ptr<InputStream>(new InputStream(platform::kStandardInput, false));
+    int fd = platform::open_for_reading(path, error);
+    if (fd < 0) return nullptr;
+    platform::FileStatus status;
+    std::string ignored;
+    if (platform::status_of(fd, status, ignored) && status.directory) {
         error = "is a directory";
-        ::close(fd);
+        platform::close_file(fd);
         return nullptr;
     }
     return std::unique_ptr<InputStream>(new InputStream(fd, true));
 }
 
 InputStream::~InputStream() {
-    if (owned_) ::close(fd_);
+    if (owned_) platform::close_file(fd_);
 }
 
 bool InputStream::read_fd(char* buffer, size_t capacity, size_t& got, std::string& error) {
-    for (;;) {
-        ssize_t n = ::read(fd_, buffer, capacity);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            error = std::string("read failed: ") + std::strerror(errno);
-            return false;
-        }
-        got = static_cast<size_t>(n);
-        return true;
-    }
+    return platform::read_some(fd_, buffer, capacity, got, error);
 }
 
 bool InputStream::read(char* buffer, size_t capacity, size_t& got, std::string& error) {

@@ -1,9 +1,11 @@
 // A regular file mapped read-only, so that a large input is used where the page cache
 // holds it instead of being copied into memory of its own. A mapped page the file no
-// longer has (another process truncated the file) raises SIGBUS when it is touched; shrt
-// then removes its temporary output files, writes "shrt: error: FILE: the file shrank
-// while it was being read" on standard error and ends with kMappedFileShrankStatus,
-// rather than dying of the signal. SIGBUS from anywhere else does what it did before.
+// longer has (another process truncated the file) raises SIGBUS on POSIX when it is
+// touched; shrt then removes its temporary output files, writes "shrt: error: FILE: the
+// file shrank while it was being read" on standard error and ends with
+// kMappedFileShrankStatus, rather than dying of the signal. SIGBUS from anywhere else
+// does what it did before (io/platform_posix.cpp). Windows refuses to truncate a mapped
+// file.
 #pragma once
 
 #include <cstdint>
@@ -31,10 +33,9 @@ public:
     void release(uint64_t offset, uint64_t length) const;
 
 private:
-    MappedFile(const char* data, uint64_t size, int slot) : data_(data), size_(size), slot_(slot) {}
+    MappedFile(const char* data, uint64_t size) : data_(data), size_(size) {}
     const char* data_;
     uint64_t size_;
-    int slot_;  // where the SIGBUS handler finds this mapping
 };
 
 }  // namespace shrt

@@ -6,8 +6,7 @@
 #include <exception>
 #include <new>
 
-#include <sys/mman.h>
-#include <sys/resource.h>
+#include "io/platform.hpp"
 
 namespace shrt {
 namespace {
@@ -22,11 +21,6 @@ constexpr size_t kMaxBlock = size_t{4} << 20;
 std::array<std::atomic<void*>, 6> blocks{};
 size_t block_size = kMaxBlock;  // set once, before any block is mapped
 
-void* map(size_t bytes) {
-    void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
-    return p == MAP_FAILED ? nullptr : p;
-}
-
 // Called by operator new when an allocation fails, instead of throwing at once. The first
 // failure gives a block back and throws; one met while a thread unwinds (from that throw,
 // in a destructor, where another would end the program) gives back the next block and
@@ -35,7 +29,8 @@ void give_back_and_fail() {
     bool freed = false;
     for (std::atomic<void*>& b : blocks)
         if (void* block = b.exchange(nullptr)) {
-            freed = ::munmap(block, block_size) == 0;
+            platform::give_back_memory(block, block_size);
+            freed = true;
             break;
         }
     if (freed && std::uncaught_exceptions() > 0) return;
@@ -50,12 +45,12 @@ void keep_memory_reserve() {
     // Refilled only if it was set at start.
     static std::atomic<bool> started{false}, reserved{false};
     if (!started.exchange(true)) {
-        rlimit limit{};
-        if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+        if (const std::optional<uint64_t> limit = platform::address_space_limit()) {
             const size_t page = 4096;
-            block_size = std::min(kMaxBlock, static_cast<size_t>(limit.rlim_cur) / 8 / blocks.size() / page * page);
+            block_size = static_cast<size_t>(std::min<uint64_t>(kMaxBlock, *limit / 8 / blocks.size() / page * page));
         }
-        char* first = block_size > 0 ? static_cast<char*>(map(blocks.size() * block_size)) : nullptr;
+        char* first =
+            block_size > 0 ? static_cast<char*>(platform::take_untouched_memory(blocks.size() * block_size)) : nullptr;
         if (first) {
             for (size_t i = 0; i < blocks.size(); ++i) blocks[i] = first + i * block_size;
             reserved = true;
@@ -63,10 +58,10 @@ void keep_memory_reserve() {
     } else if (reserved) {
         for (std::atomic<void*>& b : blocks) {
             if (b.load()) continue;
-            void* block = map(block_size);
+            void* block = platform::take_untouched_memory(block_size);
             if (!block) break;
             void* none = nullptr;
-            if (!b.compare_exchange_strong(none, block)) ::munmap(block, block_size);
+            if (!b.compare_exchange_strong(none, block)) platform::give_back_memory(block, block_size);
         }
     }
     std::set_new_handler(give_back_and_fail);

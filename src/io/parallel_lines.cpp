@@ -7,6 +7,7 @@
 #include <mutex>
 #include <new>
 #include <optional>
+#include <string_view>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -141,10 +142,11 @@ private:
             }
             s.used += got;
             if (s.used < target) continue;
-            const void* nl = ::memrchr(s.in.data() + scanned, '\n', s.used - scanned);
+            const size_t nl = std::string_view(s.in).substr(scanned, s.used - scanned).rfind('\n');
+            const size_t from = scanned;
             scanned = s.used;
-            if (nl) {
-                size_t end = static_cast<const char*>(nl) - s.in.data() + 1;
+            if (nl != std::string_view::npos) {
+                const size_t end = from + nl + 1;
                 carry_.assign(s.in, end, s.used - end);
                 s.used = end;
                 return;

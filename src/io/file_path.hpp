@@ -1,0 +1,22 @@
+// File names as UTF-8 text and as std::filesystem::path, the same on every system.
+// Windows' own conversions of a path to and from `std::string` use the ANSI code page,
+// which cannot hold most names, and write `\` between folders: these use UTF-8 and `/`
+// (which Windows takes as well), so that names print and compare as on POSIX.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace shrt {
+
+inline std::filesystem::path path_from_utf8(std::string_view text) {
+    return std::filesystem::path(std::u8string(text.begin(), text.end()));
+}
+
+inline std::string utf8_of(const std::filesystem::path& path) {
+    const std::u8string text = path.generic_u8string();
+    return std::string(text.begin(), text.end());
+}
+
+}  // namespace shrt
