@@ -128,6 +128,8 @@ add_executable(draw_list tools/draw_list.cpp)
 target_link_libraries(draw_list PRIVATE shrt_gltf)
 
 # Whole-command checks that need several steps or other tools.
+add_test(NAME layers.system-headers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/system_headers.sh ${CMAKE_SOURCE_DIR}/src)
 add_test(NAME data.generated-scenes-current
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_generated.sh $<TARGET_FILE:make_test_scenes>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_SOURCE_DIR}/data)
