@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
+#include "io/byte_source.hpp"
 #include "math/euler.hpp"
 
 namespace shrt {
@@ -52,12 +52,13 @@ bool set_order(ResolvedLintPolicy& r, const std::string& name, std::string& erro
 }
 
 bool apply_config(const std::string& path, ResolvedLintPolicy& r, std::string& error) {
-    std::ifstream in(path);
-    if (!in) {
-        error = path + ": cannot open";
+    std::string reason, text;
+    std::shared_ptr<ByteSource> file = open_file_source(path, reason);
+    if (!file || !file->read(0, file->size(), text, reason)) {
+        error = path + ": " + reason;
         return false;
     }
-    json config = json::parse(in, nullptr, false);
+    json config = json::parse(text, nullptr, false);
     if (config.is_discarded() || !config.is_object()) {
         error = path + ": not a JSON object";
         return false;
