@@ -10,7 +10,6 @@
 #include <fcntl.h>
 #include <io.h>
 #include <shellapi.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <atomic>
@@ -111,27 +110,16 @@ void use_binary_standard_streams() {
     for (int fd : {kStandardInput, kStandardOutput, kStandardError}) ::_setmode(fd, _O_BINARY);
 }
 
-FileStatus status_of(const std::string& path) {
-    struct _stat64 st {};
-    if (::_wstat64(widen(path).c_str(), &st) != 0) return {};
-    FileStatus s;
-    s.exists = true;
-    s.regular = (st.st_mode & _S_IFMT) == _S_IFREG;
-    s.directory = (st.st_mode & _S_IFMT) == _S_IFDIR;
-    s.size = static_cast<uint64_t>(st.st_size);
-    s.stamp.size = s.size;
-    s.stamp.modified_s = st.st_mtime;
-    return s;
-}
+namespace {
 
-bool status_of(int fd, FileStatus& status, std::string& error) {
+bool status_of_handle(HANDLE h, FileStatus& status, std::string& error) {
     BY_HANDLE_FILE_INFORMATION info{};
     status = {};
-    if (::GetFileType(handle_of(fd)) != FILE_TYPE_DISK) {  // a console, a pipe, NUL
+    if (::GetFileType(h) != FILE_TYPE_DISK) {  // a console, a pipe, NUL
         status.exists = true;
         return true;
     }
-    if (!::GetFileInformationByHandle(handle_of(fd), &info)) {
+    if (!::GetFileInformationByHandle(h, &info)) {
         error = last_error_text("cannot stat");
         return false;
     }
@@ -146,6 +134,23 @@ bool status_of(int fd, FileStatus& status, std::string& error) {
     status.stamp.modified_ns = written % 10'000'000 * 100;
     return true;
 }
+
+}  // namespace
+
+FileStatus status_of(const std::string& path) {
+    // Opened for no access, only to be asked what it is: a device (NUL, CON) is told
+    // from a file by its handle, not by its name.
+    HANDLE h = ::CreateFileW(widen(path).c_str(), 0, FILE_SHARE_READ | FILE_SHARE_WRITE | FILE_SHARE_DELETE, nullptr,
+                             OPEN_EXISTING, FILE_FLAG_BACKUP_SEMANTICS, nullptr);
+    if (h == INVALID_HANDLE_VALUE) return {};
+    FileStatus status;
+    std::string ignored;
+    if (!status_of_handle(h, status, ignored)) status = {};
+    ::CloseHandle(h);
+    return status;
+}
+
+bool status_of(int fd, FileStatus& status, std::string& error) { return status_of_handle(handle_of(fd), status, error); }
 
 int open_for_reading(const std::string& path, std::string& error) {
     // Shared for deleting too, so that a rename over the file (--in-place) is allowed
