@@ -149,6 +149,8 @@ add_test(NAME cli.dataless-buffers
                  ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator)
 add_test(NAME cli.depfile-ninja
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/depfile_ninja.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.unicode-names
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/unicode_names.sh $<TARGET_FILE:shrt> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.install-package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
