@@ -12,7 +12,7 @@ namespace shrt {
 
 void add_output_options(CLI::App& app, OutputArgs& args, OutputFormats formats) {
     app.add_option("-o,--output", args.output, "output file ('-' is standard output)")->type_name("OUT");
-    app.add_flag("--in-place", args.in_place, "replace each input (atomically)");
+    app.add_flag("--in-place", args.in_place, "replace each input (atomically, synced before the rename)");
     if (formats == OutputFormats::gltf_or_obj)
         app.add_option("--output-format", args.output_format,
                        "gltf or glb (glTF input), obj (OBJ input), when -o's extension should not decide")
@@ -22,6 +22,13 @@ void add_output_options(CLI::App& app, OutputArgs& args, OutputFormats formats) 
             ->check(CLI::IsMember({"gltf", "glb"}));
     app.add_option("--depfile", args.depfile, "write a Make/Ninja depfile of the files each output was made from")
         ->type_name("FILE");
+    app.add_flag("--fsync", args.fsync,
+                 "sync every written file before its rename, and its folder after (without it, only --in-place "
+                 "syncs)");
+}
+
+Durability output_durability(const OutputArgs& args) {
+    return args.in_place || args.fsync ? Durability::synced : Durability::none;
 }
 
 int check_output_args(const OutputArgs& args, const std::vector<std::string>& files, const std::string& command) {
@@ -71,7 +78,8 @@ int OutputWriter::write(const Document& doc, const std::string& input, std::vect
 }
 
 SaveResult OutputWriter::save(const Document& doc, const std::string& input, const JsonAsText& given) const {
-    return save_document(doc, output_for(args_, input), format_for(doc, input), given, threads_);
+    return save_document(doc, output_for(args_, input), format_for(doc, input), given, threads_,
+                         output_durability(args_));
 }
 
 int OutputWriter::saved(const SaveResult& result, const std::string& input, std::vector<std::string> inputs) {
@@ -100,7 +108,7 @@ int OutputWriter::finish(int status) {
         print_error(args_.depfile, error);
         return exit_write_failed;
     }
-    if (!write_file_atomically(args_.depfile, text, error)) {
+    if (!write_file_atomically(args_.depfile, text, error, args_.fsync ? Durability::synced : Durability::none)) {
         print_error(args_.depfile, error);
         return exit_write_failed;
     }

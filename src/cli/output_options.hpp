@@ -1,6 +1,6 @@
-// -o/--output, --in-place, --output-format and --depfile, for the commands that write
-// files (rewrite, bake): the checks of the options, writing each result, and the depfile
-// of everything the outputs were made from.
+// -o/--output, --in-place, --output-format, --depfile and --fsync, for the commands that
+// write files (rewrite, bake, apply): the checks of the options, writing each result, and
+// the depfile of everything the outputs were made from.
 #pragma once
 
 #include <functional>
@@ -11,6 +11,7 @@
 
 #include "gltf/document.hpp"
 #include "gltf/save_document.hpp"
+#include "io/atomic_file.hpp"
 #include "text/depfile.hpp"
 
 namespace shrt {
@@ -20,7 +21,12 @@ struct OutputArgs {
     bool in_place = false;
     std::string output_format;  // empty: by -o's extension, else the input's format
     std::string depfile;        // empty: none
+    bool fsync = false;         // sync every file written, the depfile too
 };
+
+// Whether a result is synced: with --in-place (it replaces the input, the only copy) or
+// --fsync. The depfile is synced with --fsync only: it replaces no input.
+Durability output_durability(const OutputArgs& args);
 
 // What --output-format offers: gltf and glb, or (apply) obj too.
 enum class OutputFormats { gltf, gltf_or_obj };

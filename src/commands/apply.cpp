@@ -94,7 +94,7 @@ int apply_obj_file(InputStream& in, const std::string& input, const std::string&
                    const ApplyPlan& plan, OutputWriter& outputs) {
     std::string error;
     AtomicFileWriter out;
-    if (!out.open(output, error)) {
+    if (!out.open(output, error, output_durability(args.out))) {
         print_error(output, error);
         return exit_write_failed;
     }

@@ -212,7 +212,7 @@ bool container_keeps_json(const Document& doc, ContainerFormat format) {
 }
 
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const JsonAsText& given, unsigned threads) {
+                         const JsonAsText& given, unsigned threads, Durability durability) {
     SaveResult r;
     const std::vector<std::string_view>* json_text = given.whole;
     const bool to_stdout = output == "-";
@@ -344,13 +344,14 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         return r;
     };
     AtomicFile document_file;
-    if (!document_file.prepare(output, document, r.error)) return failed(to_stdout ? "standard output" : output);
+    if (!document_file.prepare(output, document, r.error, durability))
+        return failed(to_stdout ? "standard output" : output);
     std::vector<AtomicFile> prepared(files.size());
     for (size_t i = 0; i < files.size(); ++i) {
-        fs::create_directories(files[i].path.parent_path(), ec);
         std::vector<OutputPiece> pieces;
         append_pieces(files[i].bytes, pieces);
-        if (!prepared[i].prepare(files[i].path.string(), pieces, r.error))
+        if (!make_folders(files[i].path.parent_path().string(), r.error, durability) ||
+            !prepared[i].prepare(files[i].path.string(), pieces, r.error, durability))
             return failed(files[i].path.string());
     }
     for (size_t i = 0; i < files.size(); ++i) {

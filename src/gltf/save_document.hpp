@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "gltf/document.hpp"
+#include "io/atomic_file.hpp"
 
 namespace shrt {
 
@@ -39,9 +40,11 @@ struct JsonAsText {
     std::vector<std::pair<std::string, std::string_view>> members;
 };
 
-// `threads`: how many may write the JSON (text/json_text.hpp).
+// `threads`: how many may write the JSON (text/json_text.hpp); `durability`: whether every
+// file written is synced before its rename and its folder after (io/atomic_file.hpp).
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const JsonAsText& given = {}, unsigned threads = 1);
+                         const JsonAsText& given = {}, unsigned threads = 1,
+                         Durability durability = Durability::none);
 
 // True when writing `doc` as `format` leaves its JSON as it is: no buffers merged into a
 // GLB's BIN chunk, no image moved into it, and no BIN chunk moved to a .bin file beside a

@@ -45,9 +45,39 @@ bool write_all(int fd, std::string_view bytes, const char* temp, uint64_t before
     return true;
 }
 
-// A large output handed to the disk as it grows, so that the final fsync does not wait
-// for all of it at once and dirty pages do not pile up.
-constexpr uint64_t kEarlyFlushBytes = 8 << 20;
+// The only calls here that wait for the disk, so that another system's can take their
+// place: a file's bytes and size (fsync), the names in a folder (fsync of the folder opened
+// for reading), and a hint to start writing a range of a file out now (sync_file_range),
+// which sync_file then waits for in any case.
+bool sync_file(int fd, std::string& error) {
+    if (::fsync(fd) == 0) return true;
+    error = errno_text("sync failed");
+    return false;
+}
+
+bool sync_folder(const std::string& folder, std::string& error) {
+    int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) {
+        error = errno_text(("cannot open folder " + folder + " to sync it").c_str());
+        return false;
+    }
+    // EINVAL: a file system that does not sync folders (its renames are as durable as it
+    // makes them), which is not a failure of the output.
+    bool ok = ::fsync(fd) == 0 || errno == EINVAL;
+    if (!ok) error = errno_text(("cannot sync folder " + folder).c_str());
+    ::close(fd);
+    return ok;
+}
+
+void start_writeback(int fd, uint64_t from, uint64_t length) {
+    (void)::sync_file_range(fd, static_cast<off_t>(from), static_cast<off_t>(length), SYNC_FILE_RANGE_WRITE);
+}
+
+// A large output that is to be synced is handed to the disk as it grows, so that the final
+// sync does not wait for all of it at once: in three runs, bake --fsync of 1 M vertices
+// (60 MB) took 8 to 13% less time with it, of 10 M (717 MB) 13 to 28% less. Not for an
+// output that is not synced, which the system writes out when it sees fit.
+constexpr uint64_t kEarlyWritebackBytes = 8 << 20;
 
 // Temporary files in progress, for the signal handler: a fixed table of pointers to their
 // paths, so that the handler only reads memory that is always there, and calls nothing
@@ -158,10 +188,11 @@ bool AtomicFileWriter::goes_through_temporary(const std::string& target) {
     return target != "-" && (::stat(target.c_str(), &existing) != 0 || S_ISREG(existing.st_mode));
 }
 
-bool AtomicFileWriter::open(const std::string& target, std::string& error) {
+bool AtomicFileWriter::open(const std::string& target, std::string& error, Durability durability) {
     abort();
     target_ = target;
-    written_ = flushed_ = 0;
+    written_ = written_out_ = 0;
+    sync_ = false;
     if (target == "-") {
         fd_ = STDOUT_FILENO;
         owns_fd_ = false;
@@ -195,6 +226,8 @@ bool AtomicFileWriter::open(const std::string& target, std::string& error) {
     }
     owns_fd_ = true;
     temporary_ = pattern;
+    folder_ = dir.string();
+    sync_ = durability == Durability::synced;
     // Keep the permissions an existing target had; new files get the usual 0666 & ~umask.
     mode_t mode;
     if (exists) {
@@ -259,11 +292,9 @@ bool AtomicFileWriter::write(const OutputPiece& piece, std::string& error) {
 
 void AtomicFileWriter::wrote(uint64_t bytes) {
     written_ += bytes;
-    if (!temporary_.empty() && written_ - flushed_ >= kEarlyFlushBytes) {
-        // Only a hint: the fsync of finish() is what guarantees the bytes.
-        (void)::sync_file_range(fd_, static_cast<off_t>(flushed_), static_cast<off_t>(written_ - flushed_),
-                                SYNC_FILE_RANGE_WRITE);
-        flushed_ = written_;
+    if (sync_ && written_ - written_out_ >= kEarlyWritebackBytes) {
+        start_writeback(fd_, written_out_, written_ - written_out_);
+        written_out_ = written_;
     }
 }
 
@@ -272,11 +303,7 @@ bool AtomicFileWriter::finish(std::string& error) {
         error = "write failed: not open";
         return false;
     }
-    bool ok = true;
-    if (!temporary_.empty() && ::fsync(fd_) != 0) {
-        error = errno_text("sync failed");
-        ok = false;
-    }
+    bool ok = !sync_ || sync_file(fd_, error);
     if (owns_fd_ && ::close(fd_) != 0 && ok) {
         error = errno_text("close failed");
         ok = false;
@@ -294,6 +321,11 @@ bool AtomicFileWriter::rename(std::string& error) {
         finish_temporary(temporary_, nullptr, slot_);
     }
     temporary_.clear();
+    // The new name on disk too: until then a crash may leave the folder as it was.
+    if (ok && sync_ && !sync_folder(folder_, error)) {
+        error = "renamed into place, but " + error;
+        ok = false;
+    }
     return ok;
 }
 
@@ -306,19 +338,22 @@ void AtomicFileWriter::abort() {
     temporary_.clear();
 }
 
-bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std::string& error) {
-    return writer_.open(target, error) && writer_.write(bytes, error) && writer_.finish(error);
+bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std::string& error,
+                         Durability durability) {
+    return writer_.open(target, error, durability) && writer_.write(bytes, error) && writer_.finish(error);
 }
 
-bool AtomicFile::prepare(const std::string& target, const std::vector<std::string_view>& pieces, std::string& error) {
+bool AtomicFile::prepare(const std::string& target, const std::vector<std::string_view>& pieces, std::string& error,
+                         Durability durability) {
     std::vector<OutputPiece> in_memory;
     in_memory.reserve(pieces.size());
     for (std::string_view piece : pieces) in_memory.push_back({piece, {}});
-    return prepare(target, in_memory, error);
+    return prepare(target, in_memory, error, durability);
 }
 
-bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiece>& pieces, std::string& error) {
-    if (!writer_.open(target, error)) return false;
+bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiece>& pieces, std::string& error,
+                         Durability durability) {
+    if (!writer_.open(target, error, durability)) return false;
     // A piece of 64 KiB or more costs less as a system call of its own than copied: one
     // that lies in a file goes file to file, joined with the next where that continues it
     // there and in memory; one in memory is written as it is. Smaller pieces (padding,
@@ -368,9 +403,23 @@ bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiec
     return flush_run() && flush_gathered() && writer_.finish(error);
 }
 
-bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error) {
+bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error,
+                           Durability durability) {
     AtomicFile file;
-    return file.prepare(target, bytes, error) && file.commit(error);
+    return file.prepare(target, bytes, error, durability) && file.commit(error);
+}
+
+bool make_folders(const std::string& folder, std::string& error, Durability durability) {
+    const std::filesystem::path path(folder);
+    std::error_code ec;
+    if (path.empty() || std::filesystem::is_directory(path, ec)) return true;
+    const std::filesystem::path parent = path.parent_path();
+    if (parent != path && !make_folders(parent.string(), error, durability)) return false;
+    if (!std::filesystem::create_directory(path, ec) && ec) {
+        error = "cannot create folder " + folder + ": " + ec.message();
+        return false;
+    }
+    return durability == Durability::none || sync_folder(parent.empty() ? "." : parent.string(), error);
 }
 
 bool same_file(const std::string& a, const std::string& b) {

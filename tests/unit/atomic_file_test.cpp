@@ -109,10 +109,10 @@ TEST(AtomicFile, StreamedWriterAppearsOnlyOnCommit) {
     }
     EXPECT_EQ(entries(dir), 1u);
     EXPECT_EQ(read_all(target), "new bytes");
-    // Larger than the early-flush step, in pieces.
+    // Synced, and larger than the early-writeback step, in pieces.
     {
         AtomicFileWriter w;
-        ASSERT_TRUE(w.open(target, error)) << error;
+        ASSERT_TRUE(w.open(target, error, Durability::synced)) << error;
         std::string piece(3 << 20, 'x');
         for (int i = 0; i < 4; ++i) ASSERT_TRUE(w.write(piece, error)) << error;
         ASSERT_TRUE(w.commit(error)) << error;
@@ -203,6 +203,25 @@ TEST(AtomicFile, SignalDuringWriteRemovesTheTemporaryFile) {
         EXPECT_EQ(read_all(target), "old");
         fs::remove_all(dir);
     }
+}
+
+// Folders made for an output's files: every missing one down to the last, synced or not;
+// a file standing where a folder should be is an error that names it.
+TEST(AtomicFile, MakesMissingFolders) {
+    fs::path dir = fresh_dir("atomic-folders");
+    std::string error;
+    ASSERT_TRUE(make_folders((dir / "a" / "b").string(), error)) << error;
+    ASSERT_TRUE(make_folders((dir / "a" / "c" / "d").string(), error, Durability::synced)) << error;
+    EXPECT_TRUE(fs::is_directory(dir / "a" / "b"));
+    EXPECT_TRUE(fs::is_directory(dir / "a" / "c" / "d"));
+    ASSERT_TRUE(make_folders(dir.string(), error, Durability::synced)) << error;  // there already
+    ASSERT_TRUE(write_file_atomically((dir / "a" / "c" / "d" / "x.png").string(), "x", error, Durability::synced))
+        << error;
+    EXPECT_EQ(read_all(dir / "a" / "c" / "d" / "x.png"), "x");
+    ASSERT_TRUE(write_file_atomically((dir / "file").string(), "x", error)) << error;
+    EXPECT_FALSE(make_folders((dir / "file" / "e").string(), error));
+    EXPECT_EQ(error.rfind("cannot create folder " + (dir / "file").string() + ": ", 0), 0u) << error;
+    fs::remove_all(dir);
 }
 
 // An output keeps every file prepared until all are written: hundreds of them (a document
