@@ -167,6 +167,11 @@ add_test(NAME cli.malformed-inputs
 add_test(NAME cli.write-failures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_failures.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# Which files are synced, traced with strace: skipped (77) where ptrace is not permitted.
+add_test(NAME cli.durability
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability.sh $<TARGET_FILE:shrt>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE:make_big_scene>)
+set_tests_properties(cli.durability PROPERTIES SKIP_RETURN_CODE 77)
 # shrt on the files glTF-Transform and gltfpack make of the test scenes (tests/ecosystem),
 # in ecosystem-corpus/ of this folder.
 add_test(NAME ecosystem.corpus
@@ -193,5 +198,5 @@ endif()
 set_tests_properties(data.generated-scenes-current cli.rewrite-outputs-validate cli.bake-outputs-validate
                      cli.glb-self-contained cli.dataless-buffers cli.apply-outputs cli.depfile-ninja cli.install-package cli.locale-independent cli.man-matches-help
                      cli.inspect-jobs-same-bytes cli.inspect-changed-file cli.malformed-inputs cli.write-failures
-                     cli.tinygltf-check-exit
+                     cli.durability cli.tinygltf-check-exit
                      PROPERTIES LABELS cli)
