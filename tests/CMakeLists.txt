@@ -164,9 +164,11 @@ add_test(NAME cli.inspect-changed-file
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_changed_file.sh $<TARGET_FILE:shrt>)
 add_test(NAME cli.malformed-inputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed_inputs.sh $<TARGET_FILE:shrt>)
+# Skipped (77) where unshare may not make a user and mount namespace.
 add_test(NAME cli.write-failures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/write_failures.sh $<TARGET_FILE:shrt>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli.write-failures PROPERTIES SKIP_RETURN_CODE 77)
 # Which files are synced, traced with strace: skipped (77) where ptrace is not permitted.
 add_test(NAME cli.durability
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability.sh $<TARGET_FILE:shrt>

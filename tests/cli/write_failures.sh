@@ -2,11 +2,16 @@
 # A write that fails midway (the file system fills up during it) leaves the target and the
 # input as they were and no temporary file, for rewrite and bake, with -o and --in-place,
 # and exits 4. The small file system is a tmpfs mounted in a private mount namespace
-# (unshare), so nothing outside this test sees it.
+# (unshare), so nothing outside this test sees it. Exits 77 (skipped) where no such
+# namespace may be made, as in a container that does not permit user namespaces.
 # usage: write_failures.sh SHRT TESTS_DATA_DIR
 set -euo pipefail
 shrt=$1 data=$2
 if [ "${SHRT_IN_NAMESPACE:-}" != 1 ]; then
+  if ! refused=$(unshare --mount --map-root-user true 2>&1); then
+    echo "skipped: no private mount namespace here (${refused:-unshare failed})"
+    exit 77
+  fi
   exec unshare --mount --map-root-user env SHRT_IN_NAMESPACE=1 bash "$0" "$@"
 fi
 # shellcheck source=common.sh
