@@ -213,7 +213,7 @@ bool container_keeps_json(const Document& doc, ContainerFormat format) {
 }
 
 SaveResult save_document(const Document& doc, const std::string& output, ContainerFormat format,
-                         const JsonAsText& given, unsigned threads) {
+                         const JsonAsText& given, unsigned threads, Durability durability) {
     SaveResult r;
     const std::vector<std::string_view>* json_text = given.whole;
     const bool to_stdout = output == "-";
@@ -345,13 +345,15 @@ SaveResult save_document(const Document& doc, const std::string& output, Contain
         return r;
     };
     AtomicFile document_file;
-    if (!document_file.prepare(output, document, r.error)) return failed(to_stdout ? "standard output" : output);
+    if (!document_file.prepare(output, document, r.error, durability))
+        return failed(to_stdout ? "standard output" : output);
     std::vector<AtomicFile> prepared(files.size());
     for (size_t i = 0; i < files.size(); ++i) {
-        fs::create_directories(files[i].path.parent_path(), ec);
         std::vector<OutputPiece> pieces;
         append_pieces(files[i].bytes, pieces);
-        if (!prepared[i].prepare(utf8_of(files[i].path), pieces, r.error)) return failed(utf8_of(files[i].path));
+        if (!make_folders(utf8_of(files[i].path.parent_path()), r.error, durability) ||
+            !prepared[i].prepare(utf8_of(files[i].path), pieces, r.error, durability))
+            return failed(utf8_of(files[i].path));
     }
     for (size_t i = 0; i < files.size(); ++i) {
         if (!prepared[i].commit(r.error)) return failed(utf8_of(files[i].path));

@@ -36,9 +36,11 @@ bool write_all(int fd, std::string_view bytes, const char* temp, uint64_t before
     return true;
 }
 
-// A large output handed to the disk as it grows, so that the final fsync does not wait
-// for all of it at once and dirty pages do not pile up.
-constexpr uint64_t kEarlyFlushBytes = 8 << 20;
+// A large output that is to be synced is handed to the disk as it grows, so that the final
+// sync does not wait for all of it at once: in three runs, bake --fsync of 1 M vertices
+// (60 MB) took 8 to 13% less time with it, of 10 M (717 MB) 13 to 28% less. Not for an
+// output that is not synced, which the system writes out when it sees fit.
+constexpr uint64_t kEarlyWritebackBytes = 8 << 20;
 
 // Temporary files in progress, for the interruption handler: a fixed table of pointers to
 // their paths, so that the handler only reads memory that is always there, and calls
@@ -110,10 +112,11 @@ bool AtomicFileWriter::goes_through_temporary(const std::string& target) {
     return !existing.exists || existing.regular;
 }
 
-bool AtomicFileWriter::open(const std::string& target, std::string& error) {
+bool AtomicFileWriter::open(const std::string& target, std::string& error, Durability durability) {
     abort();
     target_ = target;
-    written_ = flushed_ = 0;
+    written_ = written_out_ = 0;
+    sync_ = false;
     if (target == "-") {
         fd_ = platform::kStandardOutput;
         owns_fd_ = false;
@@ -144,6 +147,8 @@ bool AtomicFileWriter::open(const std::string& target, std::string& error) {
     }
     owns_fd_ = true;
     temporary_ = temporary;
+    folder_ = utf8_of(dir);
+    sync_ = durability == Durability::synced;
     // Keep the permissions an existing target had; new files get the usual 0666 & ~umask.
     platform::set_new_file_permissions(fd_, existing);
     return true;
@@ -198,10 +203,9 @@ bool AtomicFileWriter::write(const OutputPiece& piece, std::string& error) {
 
 void AtomicFileWriter::wrote(uint64_t bytes) {
     written_ += bytes;
-    if (!temporary_.empty() && written_ - flushed_ >= kEarlyFlushBytes) {
-        // Only a hint: the fsync of finish() is what guarantees the bytes.
-        platform::start_write_back(fd_, flushed_, written_ - flushed_);
-        flushed_ = written_;
+    if (sync_ && written_ - written_out_ >= kEarlyWritebackBytes) {
+        platform::start_write_back(fd_, written_out_, written_ - written_out_);
+        written_out_ = written_;
     }
 }
 
@@ -210,8 +214,7 @@ bool AtomicFileWriter::finish(std::string& error) {
         error = "write failed: not open";
         return false;
     }
-    bool ok = true;
-    if (!temporary_.empty() && !platform::sync_file(fd_, error)) ok = false;
+    bool ok = !sync_ || platform::sync_file(fd_, error);
     std::string close_error;
     if (owns_fd_ && !platform::close_written(fd_, close_error) && ok) {
         error = close_error;
@@ -228,6 +231,11 @@ bool AtomicFileWriter::rename(std::string& error) {
     bool ok = finish_temporary(temporary_, target_.c_str(), slot_, error);
     if (!ok) finish_temporary(temporary_, nullptr, slot_, ignored);
     temporary_.clear();
+    // The new name on disk too: until then a crash may leave the folder as it was.
+    if (ok && sync_ && !platform::sync_folder(folder_, error)) {
+        error = "renamed into place, but " + error;
+        ok = false;
+    }
     return ok;
 }
 
@@ -241,19 +249,22 @@ void AtomicFileWriter::abort() {
     temporary_.clear();
 }
 
-bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std::string& error) {
-    return writer_.open(target, error) && writer_.write(bytes, error) && writer_.finish(error);
+bool AtomicFile::prepare(const std::string& target, std::string_view bytes, std::string& error,
+                         Durability durability) {
+    return writer_.open(target, error, durability) && writer_.write(bytes, error) && writer_.finish(error);
 }
 
-bool AtomicFile::prepare(const std::string& target, const std::vector<std::string_view>& pieces, std::string& error) {
+bool AtomicFile::prepare(const std::string& target, const std::vector<std::string_view>& pieces, std::string& error,
+                         Durability durability) {
     std::vector<OutputPiece> in_memory;
     in_memory.reserve(pieces.size());
     for (std::string_view piece : pieces) in_memory.push_back({piece, {}});
-    return prepare(target, in_memory, error);
+    return prepare(target, in_memory, error, durability);
 }
 
-bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiece>& pieces, std::string& error) {
-    if (!writer_.open(target, error)) return false;
+bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiece>& pieces, std::string& error,
+                         Durability durability) {
+    if (!writer_.open(target, error, durability)) return false;
     // A piece of 64 KiB or more costs less as a system call of its own than copied: one
     // that lies in a file goes file to file, joined with the next where that continues it
     // there and in memory; one in memory is written as it is. Smaller pieces (padding,
@@ -303,9 +314,23 @@ bool AtomicFile::prepare(const std::string& target, const std::vector<OutputPiec
     return flush_run() && flush_gathered() && writer_.finish(error);
 }
 
-bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error) {
+bool write_file_atomically(const std::string& target, std::string_view bytes, std::string& error,
+                           Durability durability) {
     AtomicFile file;
-    return file.prepare(target, bytes, error) && file.commit(error);
+    return file.prepare(target, bytes, error, durability) && file.commit(error);
+}
+
+bool make_folders(const std::string& folder, std::string& error, Durability durability) {
+    const std::filesystem::path path = path_from_utf8(folder);
+    std::error_code ec;
+    if (path.empty() || std::filesystem::is_directory(path, ec)) return true;
+    const std::filesystem::path parent = path.parent_path();
+    if (parent != path && !make_folders(utf8_of(parent), error, durability)) return false;
+    if (!std::filesystem::create_directory(path, ec) && ec) {
+        error = "cannot create folder " + folder + ": " + ec.message();
+        return false;
+    }
+    return durability == Durability::none || platform::sync_folder(parent.empty() ? "." : utf8_of(parent), error);
 }
 
 bool same_file(const std::string& a, const std::string& b) {

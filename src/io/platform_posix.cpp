@@ -199,13 +199,13 @@ bool sync_file(int fd, std::string& error) {
 bool sync_folder(const std::string& folder, std::string& error) {
     int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_CLOEXEC | O_DIRECTORY);
     if (fd < 0) {
-        error = errno_text(("cannot sync the folder " + folder).c_str());
+        error = errno_text(("cannot open folder " + folder + " to sync it").c_str());
         return false;
     }
-    // Some file systems cannot sync a folder (EINVAL): the rename is then as durable as
-    // they make it.
+    // EINVAL: a file system that does not sync folders (its renames are as durable as it
+    // makes them), which is not a failure of the output.
     const bool ok = ::fsync(fd) == 0 || errno == EINVAL;
-    if (!ok) error = errno_text(("cannot sync the folder " + folder).c_str());
+    if (!ok) error = errno_text(("cannot sync folder " + folder).c_str());
     ::close(fd);
     return ok;
 }
