@@ -1,9 +1,14 @@
 #include "fuzz_support.hpp"
 
+#ifdef _WIN32
+#include <process.h>
+#else
 #include <unistd.h>
+#endif
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <system_error>
 
 namespace shrt::fuzz {
@@ -15,9 +20,12 @@ std::filesystem::path make_scratch() {
     std::filesystem::path root = tmpdir && *tmpdir                             ? std::filesystem::path(tmpdir)
                                  : std::filesystem::is_directory("/dev/shm", ec) ? std::filesystem::path("/dev/shm")
                                                                                  : std::filesystem::temp_directory_path();
-    std::string pattern = (root / "shrt-fuzz-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) invariant_failed("cannot make a scratch folder");
-    return pattern;
+    // A name no one else has: made by this call, not found (mkdtemp is POSIX's only).
+    for (unsigned attempt = 0; attempt < 1000; ++attempt) {
+        std::filesystem::path dir = root / ("shrt-fuzz-" + std::to_string(::getpid()) + "-" + std::to_string(attempt));
+        if (std::filesystem::create_directory(dir, ec)) return dir;
+    }
+    invariant_failed("cannot make a scratch folder");
 }
 
 struct Scratch {

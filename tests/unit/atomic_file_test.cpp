@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
 
+// Signals, devices and FIFOs are POSIX's; the Windows build runs the other tests.
+#ifndef _WIN32
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
+#else
+#include <process.h>
+#endif
 
 #include <cstring>
 #include <filesystem>
@@ -14,6 +18,8 @@
 #include "gltf/document.hpp"
 #include "gltf/save_document.hpp"
 #include "io/atomic_file.hpp"
+#include "io/file_path.hpp"
+#include "io/platform.hpp"
 #include "unit/fixed_late_bytes.hpp"
 
 namespace shrt {
@@ -124,6 +130,7 @@ TEST(AtomicFile, StreamedWriterAppearsOnlyOnCommit) {
     fs::remove_all(dir);
 }
 
+#ifndef _WIN32
 // Renaming a temporary file over /dev/null would turn the device into a regular file.
 TEST(AtomicFile, WritesIntoDevicesInsteadOfReplacingThem) {
     std::string error;
@@ -139,6 +146,8 @@ TEST(AtomicFile, WritesIntoDevicesInsteadOfReplacingThem) {
     }
 }
 
+#endif
+
 fs::path fresh_dir(const std::string& name) {
     fs::path dir = fs::temp_directory_path() / ("shrt-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(dir);
@@ -146,9 +155,12 @@ fs::path fresh_dir(const std::string& name) {
     return dir;
 }
 
-// The hooks below run in the writing process; they talk to the test through these.
-int hook_pipe = -1;
 std::string hook_fail_when;  // a write into a temporary file whose name contains this fails
+bool fail_some(const char* temp, size_t) { return std::strstr(temp, hook_fail_when.c_str()) == nullptr; }
+
+#ifndef _WIN32
+// The hooks below run in the writing process; they talk to the test through this.
+int hook_pipe = -1;
 
 bool announce_and_wait(const char* temp, size_t written) {
     if (written == 0) {
@@ -157,8 +169,6 @@ bool announce_and_wait(const char* temp, size_t written) {
     }
     return true;
 }
-
-bool fail_some(const char* temp, size_t) { return std::strstr(temp, hook_fail_when.c_str()) == nullptr; }
 
 // A child process that writes `bytes` to `target` and stops in the hook before the first
 // write, with `setup` run first; `temp` gets the temporary file's path. Then the signal
@@ -204,6 +214,7 @@ TEST(AtomicFile, SignalDuringWriteRemovesTheTemporaryFile) {
         fs::remove_all(dir);
     }
 }
+#endif
 
 // Folders made for an output's files: every missing one down to the last, synced or not;
 // a file standing where a folder should be is an error that names it.
@@ -239,6 +250,7 @@ TEST(AtomicFile, ManyFilesPreparedAtOnce) {
     fs::remove_all(dir);
 }
 
+#ifndef _WIN32
 // A handler the program had for the signal still runs, after the temporary file is gone.
 extern "C" void exit_42(int) { ::_exit(42); }
 
@@ -251,6 +263,8 @@ TEST(AtomicFile, SignalReachesTheProgramsOwnHandler) {
     EXPECT_EQ(entries(dir), 0u);
     fs::remove_all(dir);
 }
+
+#endif
 
 // Pieces are written in order, small ones gathered and large ones written as they are.
 TEST(AtomicFile, PreparedPiecesAreWrittenInOrder) {
@@ -283,7 +297,8 @@ struct CopyCase {
     CopyCase() {
         for (size_t i = 0; i < in_file.size(); ++i) in_file[i] = static_cast<char>('A' + i % 23);
         std::ofstream(dir / "in.bin", std::ios::binary) << in_file;
-        fd = ::open((dir / "in.bin").c_str(), O_RDONLY);
+        std::string open_error;
+        fd = platform::open_for_reading(utf8_of(dir / "in.bin"), open_error);
         auto piece = [&](std::string_view bytes, FileRange origin) {
             pieces.push_back({bytes, origin});
             from_memory += bytes;
@@ -301,7 +316,7 @@ struct CopyCase {
                     in_file.substr(350000, 50000) + in_memory.substr(300000, 50000) + "tail";
     }
     ~CopyCase() {
-        ::close(fd);
+        platform::close_file(fd);
         fs::remove_all(dir);
     }
 };
@@ -317,6 +332,7 @@ TEST(AtomicFile, PiecesInAFileAreCopiedFileToFile) {
     EXPECT_EQ(entries(c.dir), 2u);
 }
 
+#ifndef _WIN32
 TEST(AtomicFile, PiecesInAFileGoFromMemoryWhereTheKernelCannotCopy) {
     CopyCase c;
     const fs::path fifo = c.dir / "fifo";
@@ -330,6 +346,7 @@ TEST(AtomicFile, PiecesInAFileGoFromMemoryWhereTheKernelCannotCopy) {
     ASSERT_TRUE(ok) << error;
     EXPECT_TRUE(got == c.from_memory);
 }
+#endif
 
 TEST(AtomicFile, PiecesInAFileFailLikeAnyWriteWhenTheDiskIsFull) {
     CopyCase c;
