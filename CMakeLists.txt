@@ -20,6 +20,14 @@ find_package(nlohmann_json 3.11 REQUIRED)  # ordered_map::erase(first, last): 3.
 find_package(TinyGLTF REQUIRED)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (src/codec)
 find_package(draco REQUIRED)          # KHR_draco_mesh_compression (src/codec)
+# Debian's Draco, shared and static, exports the static library as draco::draco_static; a
+# Draco built static only (the Windows build's, .ci/mingw-deps) exports it as draco::draco.
+if(NOT TARGET draco::draco_static)
+  get_target_property(shrt_draco_type draco::draco TYPE)
+  if(shrt_draco_type STREQUAL "STATIC_LIBRARY")
+    add_library(draco::draco_static ALIAS draco::draco)
+  endif()
+endif()
 
 # Flags every target of the project shares.
 add_library(shrt_flags INTERFACE)
@@ -32,6 +40,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 target_compile_definitions(shrt_flags INTERFACE GLM_ENABLE_EXPERIMENTAL
                            SHRT_VERSION="${PROJECT_VERSION}")
+# M_PI and the other constants of <cmath>, which glibc gives by default, come with this on
+# Windows (MinGW-w64's headers, as Microsoft's).
+if(WIN32)
+  target_compile_definitions(shrt_flags INTERFACE _USE_MATH_DEFINES)
+endif()
 if(SHRT_SANITIZE)
   target_compile_options(shrt_flags INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
