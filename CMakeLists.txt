@@ -17,7 +17,6 @@ option(SHRT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)  # ordered_map::erase(first, last): 3.10.5 on
-find_package(TinyGLTF REQUIRED)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (src/codec)
 find_package(draco REQUIRED)          # KHR_draco_mesh_compression (src/codec)
 # Debian's Draco, shared and static, exports the static library as draco::draco_static; a

@@ -1,6 +1,8 @@
 # Runs one golden case (CASE=dir) and compares standard output, standard error and the
 # exit status byte for byte; with UPDATE=ON (and GOLDEN_DIR=dir) rewrites every case's
 # expected files instead. Runs from the case folder, so file arguments are relative to it.
+# SHRT_EMULATOR, when set (a cross build: the list CMAKE_CROSSCOMPILING_EMULATOR), is the
+# command that SHRT runs through.
 cmake_minimum_required(VERSION 3.25)
 
 function(run_case dir update)
@@ -13,7 +15,7 @@ function(run_case dir update)
     set(input_option INPUT_FILE /dev/null)
   endif()
   file(GLOB files_before RELATIVE ${dir} ${dir}/* ${dir}/.*)
-  execute_process(COMMAND ${SHRT} ${arguments}
+  execute_process(COMMAND ${SHRT_EMULATOR} ${SHRT} ${arguments}
                   WORKING_DIRECTORY ${dir}
                   ${input_option}
                   OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE status)
