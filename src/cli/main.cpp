@@ -53,6 +53,10 @@ int parse_and_run(int argc, char** argv) {
     CLI::App app{"shrt: exact node transforms for glTF and OBJ scenes", "shrt"};
     app.set_version_flag("--version", "shrt " SHRT_VERSION);
     app.require_subcommand(1, 1);
+    // CLI11 takes "/name" for an option on Windows, which would turn an absolute path
+    // written with slashes into an unknown option. Options are "-x" and "--name" everywhere.
+    // Set before the commands are added: they inherit it.
+    app.allow_windows_style_options(false);
     app.footer("Run 'shrt COMMAND --help' for a command's options. Manual: man shrt.\n");
 
     std::vector<shrt::Command> commands = {
