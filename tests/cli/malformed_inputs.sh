@@ -91,7 +91,7 @@ gltf data-uri-bad-base64.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componen
 gltf data-uri-short.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],$view36,\"buffers\":[{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64,AAAA\"}]"
 gltf data-uri-no-comma.gltf "$mesh,\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"}],$view36,\"buffers\":[{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64\"}]"
 
-printf 'v 0 0 0\nv 1 0\0 0\nf 1 2 3\n' > nul.obj
+printf 'v 0 0 0\nv 1 0\0 0\nf 1 2 3\n' > nul-byte.obj  # not nul.obj: Windows takes NUL.* for its null device
 printf '\xff\xfev\0 \0001\0 \0002\0 \0003\0\n\0' > utf16.obj
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\nf 0 1 2\nf -4 1 2\n' > indices.obj
 { printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\n# '; head -c 10000000 /dev/zero | tr '\0' 'x'; printf '\nf 1 2 3\n'; } > long-comment.obj
@@ -197,14 +197,14 @@ expect 3 "$e data-uri-no-comma.gltf: buffers[0].uri: malformed data URI (no ',')
 expect 3 "$e data-uri-short.gltf: buffers[0]: byteLength 36 exceeds the 3 bytes of its data URI" bake data-uri-short.gltf -o out.glb
 
 # OBJ: bytes that are not text are unreadable (3); bad indices are lint findings (1).
-expect 3 "$e nul.obj: line 2: NUL byte: binary data, not OBJ text" lint nul.obj
+expect 3 "$e nul-byte.obj: line 2: NUL byte: binary data, not OBJ text" lint nul-byte.obj
 expect 3 "$e utf16.obj: UTF-16 text (byte-order mark FF FE); OBJ must be ASCII or UTF-8" lint utf16.obj
 # Every command that reads OBJ gives the same verdict; apply writes nothing (copied, the
 # vertices would come out untransformed).
 expect 3 "$e utf16.obj: UTF-16 text (byte-order mark FF FE); OBJ must be ASCII or UTF-8" inspect utf16.obj
-expect 3 "$e nul.obj: line 2: NUL byte: binary data, not OBJ text" inspect nul.obj
+expect 3 "$e nul-byte.obj: line 2: NUL byte: binary data, not OBJ text" inspect nul-byte.obj
 expect 3 "$e utf16.obj: UTF-16 text (byte-order mark FF FE); OBJ must be ASCII or UTF-8" apply utf16.obj -o out.obj --scale 2
-expect 3 "$e nul.obj:2: NUL byte: binary data, not OBJ text" apply nul.obj -o out.obj --scale 2
+expect 3 "$e nul-byte.obj:2: NUL byte: binary data, not OBJ text" apply nul-byte.obj -o out.obj --scale 2
 [ ! -e out.obj ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL: apply left out.obj"; }
 expect 1 "" lint indices.obj
 [ "$("$shrt" lint indices.obj)" = "indices.obj: line 5: error index-out-of-range: vertex index 0 (OBJ counts from 1)

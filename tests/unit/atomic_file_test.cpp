@@ -231,7 +231,7 @@ TEST(AtomicFile, MakesMissingFolders) {
     EXPECT_EQ(read_all(dir / "a" / "c" / "d" / "x.png"), "x");
     ASSERT_TRUE(write_file_atomically((dir / "file").string(), "x", error)) << error;
     EXPECT_FALSE(make_folders((dir / "file" / "e").string(), error));
-    EXPECT_EQ(error.rfind("cannot create folder " + (dir / "file").string() + ": ", 0), 0u) << error;
+    EXPECT_EQ(error.rfind("cannot create folder " + utf8_of(dir / "file") + ": ", 0), 0u) << error;
     fs::remove_all(dir);
 }
 
@@ -328,7 +328,11 @@ TEST(AtomicFile, PiecesInAFileAreCopiedFileToFile) {
     const std::string target = (c.dir / "out.bin").string();
     ASSERT_TRUE(file.prepare(target, c.pieces, error)) << error;
     ASSERT_TRUE(file.commit(error)) << error;
-    EXPECT_TRUE(read_all(target) == c.from_file);
+#if defined(__linux__) && !defined(SHRT_PORTABLE_IO)
+    EXPECT_TRUE(read_all(target) == c.from_file);  // copy_file_range
+#else
+    EXPECT_TRUE(read_all(target) == c.from_memory);  // no copy inside the system: through memory
+#endif
     EXPECT_EQ(entries(c.dir), 2u);
 }
 
@@ -392,7 +396,8 @@ TEST(AtomicFile, SaveDocumentWritesAllFilesOrNone) {
     fs::path dir = fresh_dir("atomic-save");
     SaveResult saved = save_document(*doc, (dir / "out.gltf").string(), ContainerFormat::gltf);
     EXPECT_TRUE(saved.ok) << saved.error;
-    EXPECT_EQ(saved.written, (std::vector<std::string>{(dir / "out.bin").string(), (dir / "checker tex.png").string(),
+    // The output as named; the files beside it named from its folder, with "/".
+    EXPECT_EQ(saved.written, (std::vector<std::string>{utf8_of(dir / "out.bin"), utf8_of(dir / "checker tex.png"),
                                                         (dir / "out.gltf").string()}));
     fs::remove_all(dir);
 }

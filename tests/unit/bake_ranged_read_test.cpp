@@ -217,6 +217,7 @@ Written bake_to_file(Builder b, bool later, const std::string& name) {
         w.bytes = std::string(std::istreambuf_iterator<char>(in), {});
     }
     w.files = static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+    doc.reset();  // Windows removes no file that is open or mapped
     fs::remove_all(dir);
     return w;
 }

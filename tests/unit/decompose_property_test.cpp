@@ -89,8 +89,14 @@ TEST(DecomposeProperty, ExactFactorsWhateverTheCondition) {
     // other matrix has its scales within 1e12 of each other by a margin (log-uniform in
     // 1e-6..1e6: two of them would have to fall at both ends) and is never singular. So a
     // decompose that called more matrices singular than it should, their factors then left
-    // unmeasured here, fails.
+    // unmeasured here, fails. The count is glibc's: another C library's sin, cos and pow
+    // round some of the generated matrices differently (MinGW's gives 7,861), so elsewhere
+    // it must only be within 0.1% of it.
+#ifdef __GLIBC__
     EXPECT_EQ(w.singular_at_threshold, 7862);
+#else
+    EXPECT_NEAR(w.singular_at_threshold, 7862, 8);
+#endif
     EXPECT_EQ(w.singular_other, 0);
     EXPECT_LE(w.reconstruction, 2e-15L);
     EXPECT_LE(w.orthogonality, 2e-15L);

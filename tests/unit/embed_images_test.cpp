@@ -102,8 +102,8 @@ TEST_F(EmbedImages, DataUriImageIsDecodedIntoTheBinChunk) {
 }
 
 TEST_F(EmbedImages, TypeFromDataUriThenBytesThenNameAndAStatedOneKept) {
-    std::ofstream(dir / "plain.jpg") << "not really a JPEG";
-    std::ofstream(dir / "named.bin") << "\x89PNG\r\n\x1a\nrest";
+    std::ofstream(dir / "plain.jpg", std::ios::binary) << "not really a JPEG";
+    std::ofstream(dir / "named.bin", std::ios::binary) << "\x89PNG\r\n\x1a\nrest";
     const std::string text = R"({"asset": {"version": "2.0"},
         "buffers": [{"uri": "data:application/octet-stream;base64,AAECAw==", "byteLength": 3}],
         "images": [{"uri": "data:image/webp;base64,AAEC"},
@@ -134,7 +134,7 @@ TEST_F(EmbedImages, TypeFromDataUriThenBytesThenNameAndAStatedOneKept) {
 }
 
 TEST_F(EmbedImages, AnImageOfNoKnownTypeIsRefusedByName) {
-    std::ofstream(dir / "texture.dat") << "????";
+    std::ofstream(dir / "texture.dat", std::ios::binary) << "????";
     for (const auto& [uri, message] :
          std::vector<std::pair<std::string, std::string>>{
              {"data:application/octet-stream;base64,AAAA",

@@ -166,6 +166,7 @@ std::shared_ptr<ByteSource> written_and_opened(const std::filesystem::path& path
 // the report those of the nodes it has written (done_before), and again when they are
 // made again. Either way the file is never held whole once read through.
 TEST(InspectGltf, TheTextOfAMappedFileIsGivenBackOnceUsed) {
+    SHRT_SKIP_WITHOUT_RESIDENT_MEMORY();
     const auto path = temporary("given-back.gltf");
     const std::string text =
         gltf_of_nodes(120000, R"("translation": [1.25, 2.5, 3], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476])");
@@ -201,6 +202,7 @@ TEST(InspectGltf, TheTextOfAMappedFileIsGivenBackOnceUsed) {
 // A report written whole (InspectReport::add, as inspect -j 1 writes JSON) gives the text
 // back as it goes too.
 TEST(InspectGltf, AReportWrittenWholeGivesTheTextBack) {
+    SHRT_SKIP_WITHOUT_RESIDENT_MEMORY();
     const auto path = temporary("whole.gltf");
     const std::string text = gltf_of_nodes(60000, R"("scale": [1, 2, 3])");
     std::shared_ptr<ByteSource> source = written_and_opened(path, text);
@@ -228,6 +230,7 @@ TEST(InspectGltf, AReportWrittenWholeGivesTheTextBack) {
 // within it, on one thread and three, with and without --world, and gives the mapped
 // file's pages back as it reads them again.
 TEST(InspectGltf, TextRowsMadeAgainPastTheBudgetAreTheSameBytes) {
+    SHRT_SKIP_WITHOUT_RESIDENT_MEMORY();
     const auto path = temporary("budget.gltf");
     const std::string text = gltf_of_nodes(60000, R"("translation": [1.25, 2.5, 3], "scale": [1, 2, 3])");
     std::shared_ptr<ByteSource> source = written_and_opened(path, text);

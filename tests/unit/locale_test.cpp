@@ -239,6 +239,9 @@ void check_numbers_and_outputs() {
 class LocaleTest : public ::testing::Test {
 protected:
     void SetUp() override {
+#ifdef _WIN32
+        GTEST_SKIP() << "the C runtime of Windows names its locales otherwise (de-DE), and has no de_DE.UTF-8";
+#endif
         ASSERT_TRUE(locale_error().empty()) << locale_error();
         saved_c_ = std::setlocale(LC_ALL, nullptr);
         saved_cpp_ = std::locale();

@@ -8,6 +8,14 @@
 #include <fstream>
 #include <string>
 
+// Pages are given back (madvise) and counted (/proc/self/smaps) on Linux only: a test of
+// that starts with this.
+#if defined(__linux__) && !defined(SHRT_PORTABLE_IO)
+#define SHRT_SKIP_WITHOUT_RESIDENT_MEMORY() (void)0
+#else
+#define SHRT_SKIP_WITHOUT_RESIDENT_MEMORY() GTEST_SKIP() << "pages are given back and counted on Linux only"
+#endif
+
 namespace shrt::test {
 
 // Resident kB of the mapping that holds `at`, from /proc/self/smaps. When none does (or

@@ -53,7 +53,12 @@ protected:
         fs::create_directories(root / "outside");
         std::ofstream(root / "asset" / "sub" / "a b.bin") << "x";
         std::ofstream(root / "outside" / "secret.bin") << "x";
-        fs::create_symlink(root / "outside" / "secret.bin", root / "asset" / "link.bin");
+        std::error_code ec;
+        fs::create_symlink(root / "outside" / "secret.bin", root / "asset" / "link.bin", ec);
+#ifdef _WIN32
+        if (ec) GTEST_SKIP() << "no symbolic links here (" << ec.message() << ")";
+#endif
+        ASSERT_FALSE(ec) << ec.message();
     }
     void TearDown() override { fs::remove_all(root); }
     std::optional<fs::path> resolve(const std::string& uri, bool allow, std::string& error) {
