@@ -66,7 +66,7 @@ else()
   target_sources(shrt_io PRIVATE io/platform_posix.cpp)
 endif()
 if(SHRT_PORTABLE_IO)
-  target_compile_definitions(shrt_io PRIVATE SHRT_PORTABLE_IO)
+  target_compile_definitions(shrt_io PUBLIC SHRT_PORTABLE_IO)  # the tests know it too
 endif()
 
 # OBJ files rewritten as streams: knows math, io and text, nothing of glTF.
