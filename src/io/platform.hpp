@@ -101,9 +101,10 @@ bool sync_folder(const std::string& folder, std::string& error);
 
 // The first `size` bytes of an open file, read-only, or null when it cannot be mapped.
 // `path` names the file in the message of a mapped page the file lost (POSIX: another
-// process truncated it, and a touch raises SIGBUS; shrt then removes its temporary files,
-// prints "shrt: error: PATH: the file shrank while it was being read" and exits with
-// `shrank_status`. Windows refuses to truncate a mapped file).
+// process truncated it, and a touch raises SIGBUS; shrt then runs the cleanup given to
+// on_interruption (the temporary files go), prints "shrt: error: PATH: the file shrank
+// while it was being read" and exits with `shrank_status`. Windows refuses to truncate a
+// mapped file).
 const char* map_file(int fd, uint64_t size, const std::string& path, int shrank_status);
 void unmap_file(const char* data, uint64_t size);
 // The whole pages in [offset, offset + length) of a mapping are dropped from the process's
