@@ -8,7 +8,7 @@
 // through an unsigned-byte accessor) so that the binary data is M MB (1 MB = 1,000,000
 // bytes; M may be fractional, 0 leaves only the meshes).
 // The mesh is one triangle, or with --vertices V, K meshes of V vertices each (a wavy grid
-// 100 vertices wide, with NORMAL, TANGENT, TEXCOORD_0 and indices), the mesh nodes taking
+// 100 vertices wide, or floor(sqrt(V)) wide below 200 vertices, with NORMAL, TANGENT, TEXCOORD_0 and indices), the mesh nodes taking
 // them in turn; --morph adds a target with POSITION and NORMAL deltas, --quantized stores
 // normals and tangents as normalized int8 (KHR_mesh_quantization); --nan-normal puts a
 // NaN in the last mesh's normals (in the middle), data a bake must refuse.
@@ -271,7 +271,7 @@ Options parse(int argc, char** argv) {
     if (o.depth < 1) usage("--depth must be at least 1");
     if (o.format != "glb" && o.format != "gltf") usage("--format is glb or gltf");
     if (o.meshes < 1 || o.meshes > 1'000'000) usage("--meshes must be 1..1000000");
-    if (o.vertices != 0 && (o.vertices < 200 || o.vertices > 100'000'000)) usage("--vertices must be 200..100000000");
+    if (o.vertices != 0 && (o.vertices < 4 || o.vertices > 100'000'000)) usage("--vertices must be 4..100000000");
     if ((o.morph || o.quantized || o.nan_normal || o.meshes > 1) && o.vertices == 0)
         usage("--meshes, --morph, --quantized, --nan-normal need --vertices");
     if (o.nan_normal && o.quantized) usage("--nan-normal needs float normals (not --quantized)");
@@ -315,10 +315,11 @@ struct Blob {
     }
 };
 
-// A wavy grid of `v` vertices, 100 wide: positions, unit normals, unit tangents with w ±1,
+// A wavy grid of `v` vertices, 100 wide (small meshes, as in node-heavy scenes, are about
+// square): positions, unit normals, unit tangents with w ±1,
 // texture coordinates and triangle indices; the optional morph target lifts it.
 json make_grid_mesh(size_t index, size_t v, const Options& o, Random& rng, Blob& blob) {
-    const size_t width = 100, rows = v / width;
+    const size_t width = v >= 200 ? 100 : static_cast<size_t>(std::sqrt(static_cast<double>(v))), rows = v / width;
     std::string pos, nrm, tan, uv, idx, dpos, dnrm;
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     float dlo[3] = {INFINITY, INFINITY, INFINITY}, dhi[3] = {-INFINITY, -INFINITY, -INFINITY};
