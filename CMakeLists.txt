@@ -83,27 +83,46 @@ if(SHRT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Install: the binary, the man page, and a CMake package (find_package(shrt) gives
-# shrt::shrt and shrt_add_asset(), see cmake/shrtConfig.cmake.in).
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-set(SHRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/shrt)
-install(TARGETS shrt EXPORT shrtTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES man/shrt.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(EXPORT shrtTargets NAMESPACE shrt:: DESTINATION ${SHRT_CMAKE_DIR})
-configure_package_config_file(cmake/shrtConfig.cmake.in ${CMAKE_BINARY_DIR}/shrtConfig.cmake
-                              INSTALL_DESTINATION ${SHRT_CMAKE_DIR})
-write_basic_package_version_file(${CMAKE_BINARY_DIR}/shrtConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_BINARY_DIR}/shrtConfig.cmake ${CMAKE_BINARY_DIR}/shrtConfigVersion.cmake
-        DESTINATION ${SHRT_CMAKE_DIR})
-
-# cpack -G DEB: a Debian package whose Depends are computed from the libraries the binary
-# links against (dpkg-shlibdeps).
+# Install and package. Linux: the binary, the man page, the licence and a CMake package
+# (find_package(shrt) gives shrt::shrt and shrt_add_asset(), see cmake/shrtConfig.cmake.in),
+# and `cpack -G DEB` makes a Debian package whose Depends are computed from the libraries
+# the binary links against (dpkg-shlibdeps). Windows: `cpack` makes a zip of one folder with
+# shrt.exe (linked statically, cmake/mingw-w64.cmake), the manual as UTF-8 text and the
+# licence, for a user without a man reader or a package manager.
 set(CPACK_PACKAGE_NAME shrt)
 set(CPACK_PACKAGE_CONTACT "shrt developers <shrt@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
-set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_STRIP_FILES ON)
+if(WIN32)
+  find_program(SHRT_GROFF groff REQUIRED)
+  set(manual_text ${CMAKE_BINARY_DIR}/shrt.txt)
+  add_custom_command(OUTPUT ${manual_text}
+                     COMMAND ${CMAKE_COMMAND} -DGROFF=${SHRT_GROFF} -DPAGE=${CMAKE_SOURCE_DIR}/man/shrt.1
+                             -DOUT=${manual_text} -P ${CMAKE_SOURCE_DIR}/cmake/man_to_text.cmake
+                     DEPENDS man/shrt.1 cmake/man_to_text.cmake
+                     COMMENT "Writing the manual as text (shrt.txt)")
+  add_custom_target(shrt_manual_text ALL DEPENDS ${manual_text})
+  install(TARGETS shrt RUNTIME DESTINATION .)
+  install(FILES ${manual_text} DESTINATION .)
+  install(FILES LICENSE DESTINATION . RENAME LICENSE.txt)
+  set(CPACK_GENERATOR ZIP)
+  set(CPACK_PACKAGE_FILE_NAME shrt-${PROJECT_VERSION}-windows-x86_64)
+else()
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(SHRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/shrt)
+  install(TARGETS shrt EXPORT shrtTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES man/shrt.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(EXPORT shrtTargets NAMESPACE shrt:: DESTINATION ${SHRT_CMAKE_DIR})
+  configure_package_config_file(cmake/shrtConfig.cmake.in ${CMAKE_BINARY_DIR}/shrtConfig.cmake
+                                INSTALL_DESTINATION ${SHRT_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_BINARY_DIR}/shrtConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_BINARY_DIR}/shrtConfig.cmake ${CMAKE_BINARY_DIR}/shrtConfigVersion.cmake
+          DESTINATION ${SHRT_CMAKE_DIR})
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+endif()
 include(CPack)

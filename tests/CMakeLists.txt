@@ -53,6 +53,7 @@ shrt_unit_test(test_math
   unit/vertex_transform_test.cpp)
 
 shrt_unit_test(test_text
+  unit/depfile_test.cpp
   unit/free_later_test.cpp
   unit/json_parse_test.cpp
   unit/json_text_test.cpp
@@ -204,13 +205,25 @@ add_test(NAME cli.bake-later-same-as-j1
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_later.sh ${shrt_run} ${make_big_scene_run})
 set_tests_properties(data.generated-scenes-current cli.glb-self-contained cli.dataless-buffers
                      cli.depfile-ninja cli.unicode-names cli.locale-independent cli.man-matches-help
-                     cli.inspect-jobs-same-bytes cli.inspect-changed-file cli.malformed-inputs
-                     cli.bake-later-same-as-j1
+                     cli.inspect-jobs-same-bytes cli.inspect-changed-file
+                     cli.malformed-inputs cli.bake-later-same-as-j1
                      PROPERTIES LABELS cli)
 
-# Checks a Windows build goes without: those that need tinygltf_check, the Debian package
-# (cli.install-package), a tmpfs that fills up in a mount namespace of its own, with
-# POSIX's error texts (cli.write-failures), system calls traced by strace (cli.durability),
+# The package users install: the .deb, or in a Windows build the zip, its program run
+# through the emulator.
+add_test(NAME cli.package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/package.sh ${CMAKE_BINARY_DIR} ${SHRT_GOLDEN_DIR}
+                 ${CMAKE_CROSSCOMPILING_EMULATOR})
+set_tests_properties(cli.package PROPERTIES LABELS cli)
+if(WIN32)
+  add_test(NAME cli.windows-paths
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/windows_paths.sh ${shrt_run} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(cli.windows-paths PROPERTIES LABELS cli)
+endif()
+
+# Checks a Windows build goes without: those that need tinygltf_check, `cmake --install`
+# with the CMake package (cli.install-package), a tmpfs that fills up in a mount namespace
+# of its own, with POSIX's error texts (cli.write-failures), system calls traced by strace (cli.durability),
 # and an address-space limit, which leaves Wine no room (cli.out-of-memory).
 if(NOT WIN32)
   add_test(NAME cli.rewrite-outputs-validate

@@ -93,7 +93,8 @@ int OutputWriter::saved(const SaveResult& result, const std::string& input, std:
 }
 
 void OutputWriter::record(const std::string& output, std::vector<std::string> inputs) {
-    rules_.push_back({output, std::move(inputs)});
+    for (std::string& input : inputs) input = with_forward_slashes(std::move(input));
+    rules_.push_back({with_forward_slashes(output), std::move(inputs)});
 }
 
 int OutputWriter::for_each(const std::vector<std::string>& inputs, const std::function<int(const std::string&)>& one) {

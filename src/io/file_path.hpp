@@ -4,6 +4,7 @@
 // (which Windows takes as well), so that names print and compare as on POSIX.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -17,6 +18,14 @@ inline std::filesystem::path path_from_utf8(std::string_view text) {
 inline std::string utf8_of(const std::filesystem::path& path) {
     const std::u8string text = path.generic_u8string();
     return std::string(text.begin(), text.end());
+}
+
+// A name as given, with Windows' `\` between folders written `/` (elsewhere `\` is a
+// character of a name and stays): one spelling for a file whether it came from the command
+// line or from a URI, which a depfile needs, since Make compares names as text.
+inline std::string with_forward_slashes(std::string text) {
+    if constexpr (std::filesystem::path::preferred_separator == '\\') std::replace(text.begin(), text.end(), '\\', '/');
+    return text;
 }
 
 }  // namespace shrt

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # cmake --install into a temporary prefix: the installed binary runs, `man -l` reads the
 # installed page, a project finds the package and its shrt_add_asset() steps rerun when
-# an asset's external buffer changes; cpack -G DEB gives a package depending on the
-# Debian runtime libraries.
+# an asset's external buffer changes. (The .deb: package.sh.)
 # usage: install.sh BUILD_DIR SOURCE_DIR TESTS_DATA_DIR
 set -euo pipefail
 build=$(realpath "$1") source=$(realpath "$2") data=$(realpath "$3")
@@ -30,15 +29,5 @@ touch "$out/scenes/scene.bin"
 reran=$(cmake --build "$out/use" | grep -c 'shrt ' || true)
 [ "$reran" = 2 ] || { echo "touching scene.bin reran $reran steps, expected 2"; failed=1; }
 
-(cd "$out" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$out/deb" >"$out/cpack.log" 2>&1) ||
-  { cat "$out/cpack.log"; exit 1; }
-deb=$(find "$out/deb" -maxdepth 1 -name 'shrt_*.deb')
-[ -n "$deb" ] || { echo "cpack made no .deb"; exit 1; }
-depends=$(dpkg-deb -f "$deb" Depends)
-for lib in libc6 libstdc++6; do
-  echo "$depends" | grep -q "$lib" || { echo "the .deb does not depend on $lib: $depends"; failed=1; }
-done
-contents=$(dpkg-deb -c "$deb")
-grep -q 'usr/bin/shrt$' <<<"$contents" || { echo "the .deb has no usr/bin/shrt"; failed=1; }
-if [ $failed -eq 0 ]; then echo "installed, found by find_package, packaged (Depends: $depends)"; fi
+if [ $failed -eq 0 ]; then echo "installed, found by find_package, shrt_add_asset reruns on a changed buffer"; fi
 exit $failed
