@@ -192,6 +192,8 @@ add_test(NAME cli.locale-independent
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/locale.sh ${shrt_run} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.inspect-jobs-same-bytes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_jobs.sh ${shrt_run} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.lint-jobs-same-bytes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lint_jobs.sh ${shrt_run} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.inspect-changed-file
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_changed_file.sh ${shrt_run})
 add_test(NAME cli.malformed-inputs
@@ -205,7 +207,7 @@ add_test(NAME cli.bake-later-same-as-j1
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_later.sh ${shrt_run} ${make_big_scene_run})
 set_tests_properties(data.generated-scenes-current cli.glb-self-contained cli.dataless-buffers
                      cli.depfile-ninja cli.unicode-names cli.locale-independent cli.man-matches-help
-                     cli.inspect-jobs-same-bytes cli.inspect-changed-file
+                     cli.inspect-jobs-same-bytes cli.lint-jobs-same-bytes cli.inspect-changed-file
                      cli.malformed-inputs cli.bake-later-same-as-j1
                      PROPERTIES LABELS cli)
 
