@@ -272,5 +272,8 @@ if(NOT WIN32)
     add_test(NAME cli.out-of-memory
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_of_memory.sh $<TARGET_FILE:shrt> $<TARGET_FILE:make_big_scene>)
     set_tests_properties(cli.out-of-memory PROPERTIES LABELS cli TIMEOUT 300)
+    add_test(NAME cli.obj-apply-bounded-memory
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/obj_apply_memory.sh $<TARGET_FILE:shrt>)
+    set_tests_properties(cli.obj-apply-bounded-memory PROPERTIES LABELS cli)
   endif()
 endif()
