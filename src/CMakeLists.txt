@@ -133,6 +133,7 @@ add_library(shrt_cli STATIC
   cli/free_later.cpp
   cli/input_options.cpp
   cli/lint_policy.cpp
+  cli/number_checks.cpp
   cli/output_options.cpp
   cli/parallel_files.cpp
   cli/transform_options.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cli/number_checks.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
@@ -14,13 +15,6 @@ const CLI::Validator sequence_check(
                                      : "'" + value + "' is not a sequence (xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz)";
     },
     "SEQ");
-
-const CLI::Validator non_negative(
-    [](std::string& value) -> std::string {
-        std::optional<double> v = parse_double(value);
-        return v && *v >= 0.0 && std::isfinite(*v) ? std::string{} : "'" + value + "' is not a number >= 0";
-    },
-    "EPS");
 
 }  // namespace
 
@@ -69,17 +63,20 @@ void add_convention_options(CLI::App& app, ConventionArgs& args) {
         ->check(CLI::IsMember({"auto", "x", "y", "z", "all"}))
         ->capture_default_str();
     app.add_option("--shear-tolerance", args.shear_tolerance, "shear at or below this counts as none")
-        ->check(non_negative)
+        ->check(non_negative_number)
+        ->type_name("EPS")
         ->capture_default_str();
     app.add_option("--gimbal-tolerance", args.gimbal_tolerance,
                    "distance to gimbal lock (radians) within which the third angle is 0")
-        ->check(non_negative)
+        ->check(non_negative_number)
+        ->type_name("EPS")
         ->capture_default_str();
 }
 
 void add_precision_option(CLI::App& app, int& digits) {
     app.add_option("--precision", digits, "significant digits of text output")
-        ->check(CLI::Range(1, 17))
+        ->check(integer_check(1, 17))
+        ->type_name("N")
         ->capture_default_str();
 }
 

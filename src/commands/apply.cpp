@@ -10,6 +10,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/free_later.hpp"
 #include "cli/input_options.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/output_options.hpp"
 #include "cli/transform_options.hpp"
 #include "io/atomic_file.hpp"
@@ -208,7 +209,8 @@ Command add_apply_command(CLI::App& parent) {
     app->add_option("--precision", args->precision,
                     "OBJ: significant digits of the numbers written (default: the shortest that reads back as the "
                     "same float)")
-        ->check(CLI::Range(1, 17));
+        ->check(integer_check(1, 17))
+        ->type_name("N");
     app->add_flag("-q,--quiet", args->quiet, "no warnings on standard error");
     return {app, [args] { return run_apply(*args); }};
 }

@@ -1,5 +1,6 @@
 // shrt inspect: every node's transform in glTF files, every object and group of OBJ files.
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <new>
 
@@ -8,6 +9,7 @@
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
 #include "io/memory_reserve.hpp"
@@ -145,7 +147,7 @@ Command add_inspect_command(CLI::App& parent) {
     app->add_option("files", args->files, "glTF or OBJ files (.gltf, .glb, .obj)")->required()->type_name("FILE");
     app->add_flag("--world", args->world, "also report each node's world transform");
     app->add_option("--scene", args->scene, "only the nodes of scene N (default: every node, orphans too)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(integer_check(0, std::numeric_limits<int>::max(), "a scene index, 0 or more"))
         ->type_name("N");
     app->add_option("--format", args->format, "text, json, jsonl or csv")
         ->check(CLI::IsMember({"text", "json", "jsonl", "csv"}))

@@ -11,6 +11,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/input_options.hpp"
 #include "cli/lint_policy.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
 #include "io/find_assets.hpp"
@@ -153,7 +154,7 @@ Command add_lint_command(CLI::App& parent) {
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     app->add_option("--shear-tolerance", args->policy.shear_tolerance, "shear at or below this counts as none (1e-6)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(non_negative_number)
         ->type_name("EPS");
     app->add_option("--order", args->policy.order, "Euler sequence for gimbal-lock (xyz)")->type_name("SEQ");
     app->add_option("--config", args->policy.config,
