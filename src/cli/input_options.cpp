@@ -4,6 +4,7 @@
 
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
+#include "io/asset_kind.hpp"
 
 namespace shrt {
 
@@ -32,6 +33,11 @@ int check_stdin_once(const std::vector<std::string>& files, const std::string& c
     print_error("", "'-' (standard input) is named more than once; it can be read only once (see 'shrt " + command +
                         " --help')");
     return exit_usage;
+}
+
+std::string obj_input_refusal(const std::string& file, const InputArgs& args, const std::string& command) {
+    if (!args.input_format.empty() || kind_from_extension(file) != AssetKind::obj) return {};
+    return "an OBJ file: " + command + " reads glTF (.gltf, .glb); apply transforms OBJ";
 }
 
 }  // namespace shrt

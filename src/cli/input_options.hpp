@@ -23,4 +23,8 @@ LoadOptions resolve_input(const InputArgs& args);
 // exit_usage returned), else exit_ok.
 int check_stdin_once(const std::vector<std::string>& files, const std::string& command);
 
+// Why `command`, which reads glTF only (rewrite, bake), refuses an input named .obj without
+// --input-format (empty: it does not). Other bytes that are not glTF the loader refuses.
+std::string obj_input_refusal(const std::string& file, const InputArgs& args, const std::string& command);
+
 }  // namespace shrt

@@ -3,11 +3,12 @@
 #include <algorithm>
 
 #include "cli/diagnostics.hpp"
-#include "io/file_path.hpp"
 #include "cli/exit_code.hpp"
 #include "gltf/resources.hpp"
 #include "gltf/save_document.hpp"
+#include "io/asset_kind.hpp"
 #include "io/atomic_file.hpp"
+#include "io/file_path.hpp"
 
 namespace shrt {
 
@@ -32,7 +33,8 @@ Durability output_durability(const OutputArgs& args) {
     return args.in_place || args.fsync ? Durability::synced : Durability::none;
 }
 
-int check_output_args(const OutputArgs& args, const std::vector<std::string>& files, const std::string& command) {
+int check_output_args(const OutputArgs& args, const std::vector<std::string>& files, const std::string& command,
+                      OutputFormats formats) {
     if (args.in_place == !args.output.empty()) {
         print_error("", "give either -o OUT or --in-place (see 'shrt " + command + " --help')");
         return exit_usage;
@@ -47,6 +49,10 @@ int check_output_args(const OutputArgs& args, const std::vector<std::string>& fi
     }
     if (!args.depfile.empty() && args.output == "-") {
         print_error("", "--depfile needs an output file: -o FILE or --in-place");
+        return exit_usage;
+    }
+    if (formats == OutputFormats::gltf && args.output_format.empty() && kind_from_extension(args.output) == AssetKind::obj) {
+        print_error(args.output, command + " writes glTF (.gltf, .glb), not OBJ; apply transforms OBJ");
         return exit_usage;
     }
     for (const std::string& file : files)

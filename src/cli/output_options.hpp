@@ -33,8 +33,10 @@ enum class OutputFormats { gltf, gltf_or_obj };
 void add_output_options(CLI::App& app, OutputArgs& args, OutputFormats formats = OutputFormats::gltf);
 
 // Exactly one of -o and --in-place, -o with one input only, not naming the input itself;
-// --depfile needs a named output. Prints the problem and returns exit_usage, else exit_ok.
-int check_output_args(const OutputArgs& args, const std::vector<std::string>& files, const std::string& command);
+// --depfile needs a named output; a command writing glTF only is not given -o X.obj (unless
+// --output-format says). Prints the problem and returns exit_usage, else exit_ok.
+int check_output_args(const OutputArgs& args, const std::vector<std::string>& files, const std::string& command,
+                      OutputFormats formats = OutputFormats::gltf);
 
 // Where the result for `input` goes: -o's target, or the input itself with --in-place.
 const std::string& output_for(const OutputArgs& args, const std::string& input);

@@ -178,7 +178,7 @@ int run_apply(const ApplyArgs& args) {
                             "--layout row-major)");
         return exit_usage;
     }
-    if (int usage = check_output_args(args.out, args.files, "apply")) return usage;
+    if (int usage = check_output_args(args.out, args.files, "apply", OutputFormats::gltf_or_obj)) return usage;
     ApplyPlan plan;
     plan.m = *m;
     plan.obj.transform = *m;

@@ -46,8 +46,9 @@ bool can_make_later(const std::string& output, ContainerFormat format) {
 
 int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& options, json& report,
              OutputWriter& outputs) {
-    std::string error;
-    std::optional<UnparsedDocument> loaded = load_unparsed_document(input, resolve_input(args.input), error);
+    std::string error = obj_input_refusal(input, args.input, "bake");
+    std::optional<UnparsedDocument> loaded;
+    if (error.empty()) loaded = load_unparsed_document(input, resolve_input(args.input), error);
     std::optional<BakeInput> read;
     if (loaded) read = read_for_bake(*loaded, error, true, ScanOptions{job_count(args.jobs)});
     if (!read) {

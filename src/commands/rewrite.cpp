@@ -33,8 +33,9 @@ ShearPolicy shear_policy(const std::string& name) {
 
 int rewrite_one(const std::string& input, const RewriteArgs& args, const RewriteOptions& options,
                 OutputWriter& outputs) {
-    std::string error;
-    std::optional<UnparsedDocument> loaded = load_unparsed_document(input, resolve_input(args.input), error);
+    std::string error = obj_input_refusal(input, args.input, "rewrite");
+    std::optional<UnparsedDocument> loaded;
+    if (error.empty()) loaded = load_unparsed_document(input, resolve_input(args.input), error);
     std::optional<DocumentRewrite> r;
     if (loaded) r = rewrite_document(*loaded, outputs.format_for(loaded->doc, input), options, error);
     if (!r) {
