@@ -45,6 +45,7 @@ fs::path write_file(const fs::path& path, const std::string& bytes) {
 // when touched again. (Where the kernel maps the file in huge pages, the huge pages the
 // range touches leave whole.)
 TEST(MappedFile, ReleasedPagesLeaveTheProcessAndReadTheSame) {
+    SHRT_SKIP_WITHOUT_RESIDENT_MEMORY();
     Folder dir;
     const std::string bytes = pattern(8 << 20);
     std::string error;
