@@ -251,7 +251,10 @@ std::optional<std::string_view> BufferCache::range(size_t index, uint64_t offset
     // thousand elements at a time) is copied into `scratch`, which stays in cache, so
     // that the mapped pages are not all touched: they would count as this process's
     // memory (a 1,000,000-vertex bake: 116 MiB peak instead of 81, in the same time).
-    if (length >= kViewAtLeast)
+    // A small buffer is used where it is mapped whatever the range: touching all of it
+    // costs less than a megabyte, while a read a range costs a system call (300,000 of
+    // them for 100,000 nodes drawing 16 shared meshes, a tenth of the bake).
+    if (length >= kViewAtLeast || e->length < kViewAtLeast)
         if (auto mapped = e->file->view(e->offset + offset, length)) return mapped;
     if (!e->file->read(e->offset + offset, length, scratch, error)) {
         error = "buffers[" + std::to_string(index) + "]: " + error;
