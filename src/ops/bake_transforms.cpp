@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <limits>
 #include <map>
 #include <memory_resource>
@@ -271,16 +272,31 @@ public:
         // One thread fewer than -j gives: the writer needs a core of its own (with both
         // of two cores making, a 1,000,000-vertex bake took 61 ms instead of 51).
         if (!later.empty()) start_later(std::move(later), std::max(1u, job_count(jobs) - 1));
+        forget_plan();
+        // Each planned accessor is freed once written (its bytes are in the views now):
+        // the document grows by every view and bound meanwhile, the peak of a bake.
         size_t piece = 0;
-        for (Made& m : made_) {
+        for (; !made_.empty(); made_.pop_front()) {
+            Made& m = made_.front();
             if (!m.error.empty()) return fail(m.error);
             if (m.later)
                 write_later(m, piece++);
             else
                 write(m);
-            m = Made();  // its bytes are in the views now
         }
         return true;
+    }
+
+    // What only planning and making read, given back before the accessors are written
+    // (the data made later holds copies of what it needs). The maps are emptied before
+    // their arena is released, so that none points into it.
+    void forget_plan() {
+        groups_ = decltype(groups_)(&arena_);
+        planned_ = decltype(planned_)(&arena_);
+        planned_indices_ = decltype(planned_indices_)(&arena_);
+        layouts_ = decltype(layouts_)(&arena_);
+        arena_.release();
+        std::vector<VertexTransform>().swap(transforms_);
     }
 
     std::shared_ptr<BakeLater> take_later() { return std::move(later_); }
@@ -1004,7 +1020,9 @@ private:
     std::pmr::monotonic_buffer_resource arena_;
     std::pmr::unordered_map<MatrixKey, size_t, MatrixKeyHash> groups_{&arena_};  // transform → its group
     std::vector<VertexTransform> transforms_;
-    std::vector<Made> made_;
+    // A deque: 300,000 planned accessors of a few hundred bytes each are never moved as
+    // it grows, nor held twice while it does.
+    std::deque<Made> made_;
     // (source or count, role or mode, base, group) → the accessor planned for it.
     using PlannedKey = std::tuple<size_t, int, int64_t, size_t>;
     std::pmr::map<PlannedKey, size_t> planned_{&arena_}, planned_indices_{&arena_};
