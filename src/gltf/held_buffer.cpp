@@ -43,6 +43,17 @@ void HeldBuffer::append(std::shared_ptr<LateBytes> late) {
 
 void HeldBuffer::append(std::string_view piece, std::shared_ptr<const void> owner, FileRange origin) {
     if (piece.empty()) return;
+    // A piece that goes on where the last one ends, in the same memory (and file), makes it
+    // longer: views copied one after another into one block, or repacked in their order,
+    // stay one piece rather than 300,000 of them, each with its owner.
+    if (!pieces_.empty() && !lates_.back() && owner && owners_.back() == owner &&
+        pieces_.back().data() + pieces_.back().size() == piece.data() && origins_.back().fd == origin.fd &&
+        (origin.fd < 0 || origins_.back().offset + pieces_.back().size() == origin.offset)) {
+        pieces_.back() = std::string_view(pieces_.back().data(), pieces_.back().size() + piece.size());
+        size_ += piece.size();
+        joined_.reset();
+        return;
+    }
     pieces_.push_back(piece);
     owners_.push_back(std::move(owner));
     origins_.push_back(origin);

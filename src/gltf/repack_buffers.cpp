@@ -1,6 +1,7 @@
 #include "gltf/repack_buffers.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -43,8 +44,26 @@ size_t NewBufferViews::add(std::shared_ptr<LateBytes> bytes, int target, uint64_
 }
 
 size_t NewBufferViews::add(std::string_view bytes, std::shared_ptr<const void> owner, int target, uint64_t stride) {
+    if (bytes.size() < kCopiedBelow) return add_copied(bytes, target, stride);
     const size_t view = add_view(bytes.size(), target, stride);
     bytes_.append(bytes, std::move(owner));
+    return view;
+}
+
+size_t NewBufferViews::add_copied(std::string_view bytes, int target, uint64_t stride) {
+    const size_t pad = static_cast<size_t>((4 - bytes_.size() % 4) % 4);
+    if (!block_ || kBlock - block_used_ < pad + bytes.size()) {
+        block_ = std::make_shared_for_overwrite<char[]>(kBlock);
+        block_used_ = 0;
+    }
+    // The padding goes into the block too, so that the views stay one piece with it.
+    char* at = block_.get() + block_used_;
+    std::memset(at, 0, pad);
+    if (!bytes.empty()) std::memcpy(at + pad, bytes.data(), bytes.size());
+    block_used_ += pad + bytes.size();
+    bytes_.append(std::string_view(at, pad), block_);
+    const size_t view = add_view(bytes.size(), target, stride);
+    bytes_.append(std::string_view(at + pad, bytes.size()), block_);
     return view;
 }
 

@@ -31,11 +31,19 @@ public:
 
 private:
     size_t add(std::string_view bytes, std::shared_ptr<const void> owner, int target, uint64_t stride);
+    // Bytes under kCopiedBelow are copied into blocks of their own: 300,000 views of a few
+    // hundred bytes (a bake of 100,000 nodes drawing 16 small meshes) are then a few
+    // hundred pieces, not an allocation and a piece each.
+    size_t add_copied(std::string_view bytes, int target, uint64_t stride);
     size_t add_view(uint64_t size, int target, uint64_t stride);  // the view for bytes appended next
+
+    static constexpr size_t kCopiedBelow = 4096, kBlock = size_t{256} << 10;
 
     Document& doc_;
     size_t buffer_;
     HeldBuffer bytes_;
+    std::shared_ptr<char[]> block_;  // where copied bytes go, from block_used_ on
+    size_t block_used_ = 0;
 };
 
 // Every bufferView copied into buffer 0, 4-byte aligned, in view order; other buffers

@@ -94,6 +94,49 @@ TEST(HeldBuffer, RangesKeepOnlyTheirOwnPiecesAlive) {
     EXPECT_EQ(out.bytes(), "fg");
 }
 
+// A piece that goes on where the last one ends, in the same memory, lengthens it: views
+// copied one after another, or repacked in order, stay one piece. A gap, other memory or
+// static memory (the padding) starts a piece of its own.
+TEST(HeldBuffer, PiecesThatGoOnInTheSameMemoryAreOne) {
+    auto block = std::make_shared<const std::string>("abcdefgh");
+    const std::string_view all(*block);
+    HeldBuffer b;
+    b.append(all.substr(0, 3), block);
+    b.append(all.substr(3, 2), block);
+    b.append(all.substr(6, 2), block);
+    ASSERT_EQ(b.pieces().size(), 2u);
+    EXPECT_EQ(b.pieces()[0], "abcde");
+    EXPECT_EQ(b.bytes(), "abcdegh");
+    HeldBuffer out;
+    out.append(b, 0, 2);
+    out.append(b, 2, 3);
+    out.pad_to(8);
+    out.append(b, 5, 2);
+    ASSERT_EQ(out.pieces().size(), 3u);
+    EXPECT_EQ(out.pieces()[0], "abcde");
+    EXPECT_EQ(out.bytes(), std::string_view("abcde\0\0\0gh", 10));
+}
+
+// Small new views are copied into shared blocks, padding and all: many of them are a
+// few pieces, and the bytes and offsets are those that separate pieces would give.
+TEST(NewBufferViews, SmallViewsShareBlocks) {
+    Document doc;
+    doc.json = nlohmann::ordered_json::object();
+    NewBufferViews added(doc);
+    std::string expected;
+    for (int i = 0; i < 1000; ++i) {
+        const std::string bytes(static_cast<size_t>(i % 7 + 1), static_cast<char>('a' + i % 26));
+        expected.resize((expected.size() + 3) / 4 * 4, '\0');
+        const size_t view = added.add(bytes, kElementArrayBuffer);
+        EXPECT_EQ(doc.json["bufferViews"][view]["byteOffset"].get<uint64_t>(), expected.size());
+        expected += bytes;
+    }
+    added.finish();
+    const HeldBuffer& held = doc.held_buffers.at(0);
+    EXPECT_EQ(held.pieces().size(), 1u);
+    EXPECT_EQ(held.bytes(), expected);
+}
+
 // Counts the bytes read through it.
 class CountingSource final : public ByteSource {
 public:
