@@ -71,27 +71,43 @@ double decode(const unsigned char* p, bool normalized) {
 // Decodes `count` elements `stride` bytes apart into rows of `out` (the switch on the
 // component type is outside the loop: this is the inner loop of every bake).
 // N > 0: that many components, known to the compiler (vertex attributes); 0: `components`.
+// `first`: where in each row of `out` the components go (a matrix column's place).
 template <typename T, int N>
 void decode_elements(const unsigned char* base, uint64_t count, uint64_t stride, int components, bool normalized,
-                     std::vector<double>& out, size_t out_stride, const std::vector<uint64_t>* targets) {
+                     std::vector<double>& out, size_t out_stride, size_t first, const std::vector<uint64_t>* targets) {
     const int n = N > 0 ? N : components;
     for (uint64_t i = 0; i < count; ++i) {
         const unsigned char* p = base + i * stride;
-        double* row = out.data() + static_cast<size_t>(targets ? (*targets)[i] : i) * out_stride;
+        double* row = out.data() + static_cast<size_t>(targets ? (*targets)[i] : i) * out_stride + first;
         for (int c = 0; c < n; ++c) row[c] = decode<T>(p + c * sizeof(T), normalized);
     }
 }
 
 template <typename T>
 void decode_elements(const unsigned char* base, uint64_t count, uint64_t stride, int components, bool normalized,
-                     std::vector<double>& out, size_t out_stride, const std::vector<uint64_t>* targets) {
+                     std::vector<double>& out, size_t out_stride, size_t first, const std::vector<uint64_t>* targets) {
     switch (components) {
-        case 1: return decode_elements<T, 1>(base, count, stride, 1, normalized, out, out_stride, targets);
-        case 2: return decode_elements<T, 2>(base, count, stride, 2, normalized, out, out_stride, targets);
-        case 3: return decode_elements<T, 3>(base, count, stride, 3, normalized, out, out_stride, targets);
-        case 4: return decode_elements<T, 4>(base, count, stride, 4, normalized, out, out_stride, targets);
-        default: return decode_elements<T, 0>(base, count, stride, components, normalized, out, out_stride, targets);
+        case 1: return decode_elements<T, 1>(base, count, stride, 1, normalized, out, out_stride, first, targets);
+        case 2: return decode_elements<T, 2>(base, count, stride, 2, normalized, out, out_stride, first, targets);
+        case 3: return decode_elements<T, 3>(base, count, stride, 3, normalized, out, out_stride, first, targets);
+        case 4: return decode_elements<T, 4>(base, count, stride, 4, normalized, out, out_stride, first, targets);
+        default: return decode_elements<T, 0>(base, count, stride, components, normalized, out, out_stride, first, targets);
     }
+}
+
+// glTF 2.0 §3.6.2.4: each column of a matrix element starts on a 4-byte boundary, which
+// pads the columns of MAT2 with 1-byte components and of MAT3 with 1- or 2-byte ones.
+// The bytes from one column to the next; 0 when the columns are packed.
+uint64_t padded_column_bytes(int matrix_rows, int component_type) {
+    const auto packed = static_cast<uint64_t>(matrix_rows * component_size(component_type));
+    return packed % 4 == 0 ? 0 : (packed + 3) / 4 * 4;
+}
+
+// The bytes of one element, its matrix columns padded.
+uint64_t element_bytes(int components, int matrix_rows, int component_type) {
+    if (const uint64_t column = padded_column_bytes(matrix_rows, component_type))
+        return column * static_cast<uint64_t>(components / matrix_rows);
+    return static_cast<uint64_t>(component_size(component_type)) * static_cast<uint64_t>(components);
 }
 
 // Where bufferView `view` lies, checked against its buffer's size; or, for a compressed
@@ -177,13 +193,13 @@ bool element_extent(const Document& doc, BufferCache& buffers, uint64_t view, ui
     return true;
 }
 
-// Reads `count` elements of `components` × `type` at `offset` of a view whose extent
-// element_extent checked.
+// Reads `count` elements of `components` × `type` (matrices of `matrix_rows` rows, or 0) at
+// `offset` of a view whose extent element_extent checked.
 bool read_elements(BufferCache& buffers, const ViewExtent& extent, uint64_t offset, uint64_t count, int components,
-                   int type, bool normalized, std::vector<double>& out, size_t out_stride,
+                   int matrix_rows, int type, bool normalized, std::vector<double>& out, size_t out_stride,
                    const std::vector<uint64_t>* targets, std::string& error) {
     if (count == 0) return true;
-    const uint64_t element = static_cast<uint64_t>(component_size(type)) * components;
+    const uint64_t element = element_bytes(components, matrix_rows, type);
     const uint64_t stride = extent.stride;
     std::string scratch;
     const uint64_t length = (count - 1) * stride + element;
@@ -192,8 +208,13 @@ bool read_elements(BufferCache& buffers, const ViewExtent& extent, uint64_t offs
                        : buffers.range(extent.buffer, extent.offset + offset, length, scratch, error);
     if (!bytes) return false;
     const auto* base = reinterpret_cast<const unsigned char*>(bytes->data());
+    const uint64_t column = padded_column_bytes(matrix_rows, type);
     auto decode_all = [&](auto zero) {
-        decode_elements<decltype(zero)>(base, count, stride, components, normalized, out, out_stride, targets);
+        if (column == 0)
+            return decode_elements<decltype(zero)>(base, count, stride, components, normalized, out, out_stride, 0, targets);
+        for (int c = 0; c < components / matrix_rows; ++c)
+            decode_elements<decltype(zero)>(base + c * column, count, stride, matrix_rows, normalized, out, out_stride,
+                                            static_cast<size_t>(c * matrix_rows), targets);
     };
     switch (type) {
         case 5120: decode_all(int8_t{}); break;
@@ -334,6 +355,13 @@ int component_count(const std::string& type) {
     return 0;
 }
 
+int matrix_rows(const std::string& type) {
+    if (type == "MAT2") return 2;
+    if (type == "MAT3") return 3;
+    if (type == "MAT4") return 4;
+    return 0;
+}
+
 int component_size(int component_type) {
     switch (component_type) {
         case 5120:
@@ -369,7 +397,9 @@ bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, Ac
         !member_uint(a, "componentType", 0, type, where, error) ||
         !member_uint(a, "byteOffset", 0, offset, where, error) || !member_uint(a, "bufferView", UINT64_MAX, view, where, error))
         return false;
-    out.components = a.contains("type") && a["type"].is_string() ? component_count(a["type"].get_ref<const std::string&>()) : 0;
+    const bool typed = a.contains("type") && a["type"].is_string();
+    out.components = typed ? component_count(a["type"].get_ref<const std::string&>()) : 0;
+    out.matrix_rows = typed ? matrix_rows(a["type"].get_ref<const std::string&>()) : 0;
     out.component_type = static_cast<int>(std::min<uint64_t>(type, 1 << 20));
     if (count == UINT64_MAX || out.components == 0 || component_size(out.component_type) == 0) {
         error = where.text() + ": count, a known type and a known componentType are required";
@@ -382,7 +412,7 @@ bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, Ac
     out.normalized = a.value("normalized", false);
     out.sparse = a.contains("sparse");
     out.has_view = view != UINT64_MAX;
-    const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
+    const uint64_t element = element_bytes(out.components, out.matrix_rows, out.component_type);
     // Without a view: a Draco primitive's values, or zeros (glTF 2.0 §3.6.2.3), sparse or not.
     if (!out.has_view) {
         std::string why;
@@ -391,8 +421,9 @@ bool locate_accessor(const Document& doc, BufferCache& buffers, size_t index, Ac
             error = why;
             return false;
         }
-        if (out.decoded) {
+        if (out.decoded) {  // packed by the decoder, matrices too
             out.has_view = true;
+            out.matrix_rows = 0;
             out.count = static_cast<size_t>(count);
             out.offset = 0;
             out.stride = element;
@@ -437,7 +468,7 @@ bool read_accessor_range(BufferCache& buffers, const AccessorLayout& layout, siz
         std::fill(out.begin(), out.end(), 0.0);
         return true;
     }
-    return read_elements(buffers, extent_of(layout), first * layout.stride, n, layout.components,
+    return read_elements(buffers, extent_of(layout), first * layout.stride, n, layout.components, layout.matrix_rows,
                          layout.component_type, layout.normalized, out, static_cast<size_t>(layout.components),
                          nullptr, error);
 }
@@ -452,7 +483,7 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
     out.component_type = layout.component_type;
     out.normalized = layout.normalized;
     const uint64_t count = layout.count;
-    const uint64_t element = static_cast<uint64_t>(component_size(out.component_type)) * out.components;
+    const uint64_t element = element_bytes(out.components, layout.matrix_rows, out.component_type);
     if (!read_accessor_range(buffers, layout, 0, layout.count, out.values, error)) return std::nullopt;
 
     auto sparse = a.find("sparse");
@@ -490,7 +521,7 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
     ViewExtent iextent;
     if (!element_extent(doc, buffers, iview, ioffset, scount, static_cast<uint64_t>(component_size(static_cast<int>(itype))),
                         iextent, swhere + ".indices", error) ||
-        !read_elements(buffers, iextent, ioffset, scount, 1, static_cast<int>(itype), false, raw, 1, nullptr, error))
+        !read_elements(buffers, iextent, ioffset, scount, 1, 0, static_cast<int>(itype), false, raw, 1, nullptr, error))
         return std::nullopt;
     std::vector<uint64_t> targets(raw.size());
     for (size_t i = 0; i < raw.size(); ++i) {
@@ -503,7 +534,8 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
     }
     ViewExtent vextent;
     if (!element_extent(doc, buffers, vview, voffset, scount, element, vextent, swhere + ".values", error) ||
-        !read_elements(buffers, vextent, voffset, scount, out.components, out.component_type, out.normalized,
+        !read_elements(buffers, vextent, voffset, scount, out.components, layout.matrix_rows, out.component_type,
+                       out.normalized,
                        out.values, out.components, &targets, error))
         return std::nullopt;
     return out;

@@ -83,6 +83,7 @@ std::optional<AccessorData> read_accessor(const Document& doc, BufferCache& buff
 struct AccessorLayout {
     size_t count = 0;
     int components = 0;
+    int matrix_rows = 0;    // 2, 3 or 4 for MAT2, MAT3, MAT4, whose columns may be padded
     int component_type = 5126;
     bool normalized = false;
     bool sparse = false;    // values replaced by sparse ones: read it whole with read_accessor
@@ -103,6 +104,7 @@ bool read_accessor_range(BufferCache& buffers, const AccessorLayout& layout, siz
                          std::vector<double>& out, std::string& error);
 
 int component_count(const std::string& type);  // 0 for an unknown type
+int matrix_rows(const std::string& type);      // 2, 3, 4 for MAT2, MAT3, MAT4; else 0
 int component_size(int component_type);        // 0 for an unknown type
 
 }  // namespace shrt

@@ -1,5 +1,6 @@
 // read_accessor against the glTF 2.0 formulas, for every component type, normalized or
-// not, and every element size from SCALAR to MAT4, through a strided view. The bytes are
+// not, and every element size from SCALAR to MAT4 (matrix columns padded to 4 bytes),
+// through a strided view. The bytes are
 // written here by hand, not by accessor_encode, so that the two do not check each other.
 #include <gtest/gtest.h>
 
@@ -42,18 +43,31 @@ void put(std::string& bytes, size_t at, const Case& k, double v) {
 TEST(ReadAccessor, EveryComponentTypeAndSizeThroughAStride) {
     const Case cases[] = {{5120, 1, -128, 127}, {5121, 1, 0, 255},   {5122, 2, -32768, 32767},
                           {5123, 2, 0, 65535},  {5125, 4, 0, 1e6},   {5126, 4, 0, 4000}};
-    const std::pair<const char*, int> shapes[] = {{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3},
-                                                  {"VEC4", 4},   {"MAT3", 9}, {"MAT4", 16}};
+    struct Shape {
+        const char* name;
+        int components, rows;  // rows: of a matrix's columns, 0 for scalars and vectors
+    };
+    const Shape shapes[] = {{"SCALAR", 1, 0}, {"VEC2", 2, 0}, {"VEC3", 3, 0}, {"VEC4", 4, 0},
+                            {"MAT2", 4, 2},   {"MAT3", 9, 3}, {"MAT4", 16, 4}};
     const size_t count = 300;
     for (const Case& k : cases)
-        for (const auto& [shape, n] : shapes)
+        for (const auto& [shape, n, rows] : shapes)
             for (bool normalized : {false, true}) {
                 if (normalized && (k.type == 5125 || k.type == 5126)) continue;
-                const size_t element = static_cast<size_t>(k.size * n);
+                // §3.6.2.4: every column of a matrix starts on a 4-byte boundary (MAT2 of
+                // bytes: 2 + 2 padding; MAT3 of bytes: 3 + 1; MAT3 of shorts: 6 + 2).
+                const size_t column = rows ? (static_cast<size_t>(rows * k.size) + 3) / 4 * 4 : 0;
+                const size_t element = rows ? column * static_cast<size_t>(n / rows) : static_cast<size_t>(k.size * n);
+                auto at = [&](int c) {
+                    return rows ? static_cast<size_t>(c / rows) * column + static_cast<size_t>(c % rows * k.size)
+                                : static_cast<size_t>(c * k.size);
+                };
                 const size_t stride = (element + 3) / 4 * 4 + 4;  // a gap after every element
-                std::string bytes(stride * count, '\x55');
+                // The view ends where the last element does: an element size counted short
+                // would pass, one counted long would not.
+                std::string bytes(stride * (count - 1) + element, '\x55');
                 for (size_t i = 0; i < count; ++i)
-                    for (int c = 0; c < n; ++c) put(bytes, i * stride + static_cast<size_t>(c * k.size), k, code(k, i, c));
+                    for (int c = 0; c < n; ++c) put(bytes, i * stride + at(c), k, code(k, i, c));
                 json doc = {{"asset", {{"version", "2.0"}}},
                             {"buffers", json::array({{{"byteLength", bytes.size()},
                                                       {"uri", "data:application/octet-stream;base64," + encode_base64(bytes)}}})},
