@@ -118,6 +118,7 @@ add_library(shrt_report STATIC
   ops/node_outline.cpp
   ops/inspect_obj.cpp
   ops/lint_checks.cpp
+  ops/lint_input.cpp
   ops/lint_obj.cpp
   ops/node_rewrite.cpp
   ops/node_text_edit.cpp

@@ -98,6 +98,7 @@ shrt_unit_test(test_gltf
   unit/inspect_gltf_test.cpp
   unit/inspect_obj_test.cpp
   unit/inspect_output_test.cpp
+  unit/lint_input_test.cpp
   unit/lint_test.cpp
   unit/made_later_test.cpp
   unit/node_graph_test.cpp

@@ -9,12 +9,15 @@
 #include "io/file_path.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
+#include "cli/free_later.hpp"
 #include "cli/input_options.hpp"
 #include "cli/lint_policy.hpp"
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
 #include "io/find_assets.hpp"
 #include "io/memory_reserve.hpp"
+#include "io/platform.hpp"
+#include "ops/lint_input.hpp"
 #include "report/lint_output.hpp"
 #include "text/json_text.hpp"
 
@@ -29,7 +32,9 @@ struct LintArgs {
     InputArgs input;
 };
 
-LintedFile lint_one(const std::string& path, const LintPolicy& policy, const LoadOptions& load, bool& unreadable) {
+// `threads`: how many the scan and the checks of the file's nodes may use.
+LintedFile lint_one(const std::string& path, const LintPolicy& policy, const LoadOptions& load, unsigned threads,
+                    bool& unreadable) {
     LintedFile out;
     out.file = path;
     std::string error;
@@ -39,22 +44,26 @@ LintedFile lint_one(const std::string& path, const LintPolicy& policy, const Loa
         if (error.empty()) return out;
         source.reset();
     }
-    std::optional<Document> doc;
+    std::optional<LintInput> input;
     if (source) {
         std::filesystem::path dir = path == "-" ? "." : path_from_utf8(path).parent_path();
-        doc = load_document_from(source, path, dir.empty() ? "." : dir, load, error);
+        input = load_for_lint(source, path, dir.empty() ? "." : dir, load, threads, error);
     }
-    if (!doc) {
+    if (!input) {
         unreadable = true;
         out.findings.push_back({"unreadable", Severity::error, error, "", "", ""});
         return out;
     }
-    out.findings = lint_document(*doc, policy);
+    out.findings = lint_document(input->doc, input->nodes, policy, threads);
+    free_later_value(std::move(*input));  // 100,000 nodes' records: freed off the critical path
     return out;
 }
 
 int run_lint(const LintArgs& args) {
     if (int usage = check_stdin_once(args.paths, "lint")) return usage;
+    // A large file's node table, findings and report are arrays that grow one after
+    // another: freed memory is kept for the next instead of being faulted in again.
+    platform::keep_freed_heap_memory();
     std::string error;
     std::optional<ResolvedLintPolicy> policy = resolve_lint_policy(args.policy, error);
     if (!policy) {
@@ -69,6 +78,8 @@ int run_lint(const LintArgs& args) {
     }
 
     const size_t n = found.files.size();
+    // One file has every thread for its nodes; several share them a file a thread.
+    const unsigned node_threads = n == 1 ? job_count(args.jobs) : 1;
     std::vector<LintedFile> results(n);
     std::vector<char> unreadable(n, 0);
     // Every report format needs all files' findings (totals, one document), so done() only
@@ -78,7 +89,7 @@ int run_lint(const LintArgs& args) {
         [&](size_t i) {
             bool bad = false;
             try {
-                results[i] = lint_one(found.files[i], policy->policy, resolve_input(args.input), bad);
+                results[i] = lint_one(found.files[i], policy->policy, resolve_input(args.input), node_threads, bad);
             } catch (const std::bad_alloc&) {  // this file is too large here; the others are still read
                 results[i] = LintedFile{};
                 results[i].file = found.files[i];

@@ -1,6 +1,8 @@
 #include "ops/lint_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -10,6 +12,7 @@
 #include "gltf/node_transform.hpp"
 #include "math/decompose.hpp"
 #include "math/normal_matrix.hpp"
+#include "parallel/run_in_order.hpp"
 #include "text/number_text.hpp"
 
 namespace shrt {
@@ -25,6 +28,13 @@ class Collector {
 public:
     Collector(const LintPolicy& policy, std::vector<Finding>& out) : policy_(policy), out_(out) {}
     bool enabled(std::string_view id) const { return policy_.is_enabled(id); }
+    // A collector with the same policy into `findings`, for a block of work on a thread.
+    Collector for_block(std::vector<Finding>& findings) const { return Collector(policy_, findings); }
+    // A block's findings, after those collected so far.
+    void take(std::vector<Finding>&& findings) {
+        out_.insert(out_.end(), std::make_move_iterator(findings.begin()), std::make_move_iterator(findings.end()));
+        findings = {};
+    }
     void add(std::string_view id, std::string location, std::string pointer, std::string message, std::string fix = {}) {
         int i = check_index(id);
         if (i < 0 || !policy_.enabled[i]) return;
@@ -45,106 +55,150 @@ std::string largest_shear(const Shear& h) {
     return std::string("shear ") + name + "=" + num(v);
 }
 
-void lint_nodes(const Document& doc, const LintPolicy& policy, Collector& out) {
-    const json& j = doc.json;
-    NodeGraph graph = build_node_graph(j);
-    for (const std::string& p : graph.problems) out.add("node-graph", "", "/nodes", p);
-    const size_t n = node_count(j);
-    const std::set<int> animated = animated_nodes(j);
-    Convention c;
-    c.orders = {policy.order};
-    c.tolerances.shear = policy.shear_tolerance;
-
-    std::vector<std::optional<NodeTransform>> local(n);
-    std::vector<bool> local_sheared(n, false);
-    for (size_t i = 0; i < n; ++i) {
-        const json& node = j["nodes"][i];
-        if (!node.is_object()) continue;
-        const std::string label = node_label(static_cast<int>(i), node, LabelStyle::prose);
-        const std::string pointer = "/nodes/" + std::to_string(i);
-        std::string why;
-        local[i] = read_node_transform(node, why);
-        if (!local[i]) {
-            bool finite = why.find("not finite") == std::string::npos;
-            out.add(finite ? "invalid-transform" : "non-finite", label, pointer, why);
-            continue;
-        }
-        const NodeTransform& t = *local[i];
-        if (t.has_matrix && t.has_trs)
-            out.add("matrix-and-trs", label, pointer, "has both matrix and translation/rotation/scale; the matrix is used",
-                    "shrt rewrite --to trs");
-        TransformReport r = report_transform(t.matrix, c);
-        const Decomposition& d = r.decomposition;
-        local_sheared[i] = d.affine && has_shear(d.shear, policy.shear_tolerance);
-        if (t.has_matrix) {
-            if (!d.affine) {
-                out.add("non-affine-matrix", label, pointer + "/matrix",
-                        "bottom row " + num(d.bottom_row.x) + " " + num(d.bottom_row.y) + " " + num(d.bottom_row.z) + " " +
-                            num(d.bottom_row.w) + " is not 0 0 0 1");
-                continue;
-            }
-            if (has_shear(d.shear, policy.shear_tolerance))
-                out.add("matrix-not-trs", label, pointer + "/matrix",
-                        largest_shear(d.shear) + " exceeds " + num(policy.shear_tolerance), "shrt rewrite --shear split");
-            if (t.matrix == mat4(1.0))
-                out.add("identity-matrix", label, pointer + "/matrix", "matrix is the identity", "shrt rewrite --to trs");
-            if (animated.count(static_cast<int>(i)))
-                out.add("animated-node-matrix", label, pointer, "animated, but uses a matrix (animation needs TRS)",
-                        "shrt rewrite --to trs");
-        }
-        if (t.source == TransformSource::trs && node.contains("rotation")) {
-            double len = glm::length(t.rotation);
-            if (std::fabs(len - 1.0) > kQuaternionTolerance)
-                out.add("non-unit-quaternion", label, pointer + "/rotation",
-                        "rotation length " + format_significant(len, 9) + " is not 1");
-        }
-        if (d.affine) {
-            if (d.determinant < 0.0)
-                out.add("reflection", label, pointer, "determinant " + num(d.determinant) + ": mirrored, winding flips");
-            if (d.singular) {
-                // A small scale under a column that is not negligible is kept as computed
-                // (CONVENTIONS §3.5): it is not zero, and the message says what it is.
-                const bool zero = d.scale.x == 0.0 || d.scale.y == 0.0 || d.scale.z == 0.0;
-                out.add("singular-transform", label, pointer,
-                        "scale " + num(d.scale.x) + " " + num(d.scale.y) + " " + num(d.scale.z) +
-                            (zero ? " has a zero" : " has one below " + num(kZeroScaleRatio) + " × the largest"));
-            }
-            else if (!is_uniform_scale(d.scale, c.tolerances.uniform_scale))
-                out.add("non-uniform-scale", label, pointer,
-                        "scale " + num(std::fabs(d.scale.x)) + " " + num(std::fabs(d.scale.y)) + " " +
-                            num(std::fabs(d.scale.z)));
-            if (!r.euler.empty() && r.euler[0].gimbal_lock && t.source != TransformSource::none)
-                out.add("gimbal-lock", label, pointer,
-                        "rotation at gimbal lock in " + sequence_name(policy.order) + " (middle angle " +
-                            num(radians_to_degrees(r.euler[0].radians.y)) + " deg)");
-        }
+// Where a node is, for its findings: made only when it has one, since most nodes of a
+// large file have none.
+class NodePlace {
+public:
+    NodePlace(int index, const NodeRecord& node) : index_(index), node_(node) {}
+    const std::string& label() {
+        if (label_.empty()) label_ = node_label(index_, node_.name, LabelStyle::prose);
+        return label_;
     }
+    std::string pointer(std::string_view member = {}) const { return "/nodes/" + std::to_string(index_) + std::string(member); }
+
+private:
+    int index_;
+    const NodeRecord& node_;
+    std::string label_;
+};
+
+// What every node's checks read.
+struct NodeCheckContext {
+    const LintPolicy& policy;
+    Convention convention;
+    std::set<int> animated;
+};
+
+// The checks of node i's own transform; `matrix` is left empty when it cannot be read.
+void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Collector& out, std::optional<mat4>& matrix,
+                 char& sheared) {
+    if (!node.is_object) return;
+    NodePlace at(static_cast<int>(i), node);
+    std::string why;
+    const std::optional<NodeTransform> local = read_node_transform(node, why);
+    if (!local) {
+        bool finite = why.find("not finite") == std::string::npos;
+        out.add(finite ? "invalid-transform" : "non-finite", at.label(), at.pointer(), why);
+        return;
+    }
+    const NodeTransform& t = *local;
+    matrix = t.matrix;
+    if (t.has_matrix && t.has_trs)
+        out.add("matrix-and-trs", at.label(), at.pointer(), "has both matrix and translation/rotation/scale; the matrix is used",
+                "shrt rewrite --to trs");
+    TransformReport r = report_transform(t.matrix, k.convention);
+    const Decomposition& d = r.decomposition;
+    sheared = d.affine && has_shear(d.shear, k.policy.shear_tolerance);
+    if (t.has_matrix) {
+        if (!d.affine) {
+            out.add("non-affine-matrix", at.label(), at.pointer("/matrix"),
+                    "bottom row " + num(d.bottom_row.x) + " " + num(d.bottom_row.y) + " " + num(d.bottom_row.z) + " " +
+                        num(d.bottom_row.w) + " is not 0 0 0 1");
+            return;
+        }
+        if (has_shear(d.shear, k.policy.shear_tolerance))
+            out.add("matrix-not-trs", at.label(), at.pointer("/matrix"),
+                    largest_shear(d.shear) + " exceeds " + num(k.policy.shear_tolerance), "shrt rewrite --shear split");
+        if (t.matrix == mat4(1.0))
+            out.add("identity-matrix", at.label(), at.pointer("/matrix"), "matrix is the identity", "shrt rewrite --to trs");
+        if (k.animated.count(static_cast<int>(i)))
+            out.add("animated-node-matrix", at.label(), at.pointer(), "animated, but uses a matrix (animation needs TRS)",
+                    "shrt rewrite --to trs");
+    }
+    if (t.source == TransformSource::trs && node.rotation.shape != NumberMember<4>::Shape::absent) {
+        double len = glm::length(t.rotation);
+        if (std::fabs(len - 1.0) > kQuaternionTolerance)
+            out.add("non-unit-quaternion", at.label(), at.pointer("/rotation"),
+                    "rotation length " + format_significant(len, 9) + " is not 1");
+    }
+    if (d.affine) {
+        if (d.determinant < 0.0)
+            out.add("reflection", at.label(), at.pointer(), "determinant " + num(d.determinant) + ": mirrored, winding flips");
+        if (d.singular) {
+            // A small scale under a column that is not negligible is kept as computed
+            // (CONVENTIONS §3.5): it is not zero, and the message says what it is.
+            const bool zero = d.scale.x == 0.0 || d.scale.y == 0.0 || d.scale.z == 0.0;
+            out.add("singular-transform", at.label(), at.pointer(),
+                    "scale " + num(d.scale.x) + " " + num(d.scale.y) + " " + num(d.scale.z) +
+                        (zero ? " has a zero" : " has one below " + num(kZeroScaleRatio) + " × the largest"));
+        }
+        else if (!is_uniform_scale(d.scale, k.convention.tolerances.uniform_scale))
+            out.add("non-uniform-scale", at.label(), at.pointer(),
+                    "scale " + num(std::fabs(d.scale.x)) + " " + num(std::fabs(d.scale.y)) + " " +
+                        num(std::fabs(d.scale.z)));
+        if (!r.euler.empty() && r.euler[0].gimbal_lock && t.source != TransformSource::none)
+            out.add("gimbal-lock", at.label(), at.pointer(),
+                    "rotation at gimbal lock in " + sequence_name(k.policy.order) + " (middle angle " +
+                        num(radians_to_degrees(r.euler[0].radians.y)) + " deg)");
+    }
+}
+
+// Nodes a block, for run_in_order: each block's findings are made on a thread and handed
+// on in node order, so that the report is the same whatever the threads.
+constexpr size_t kNodesPerBlock = 4096;
+
+void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& policy, unsigned threads, Collector& out) {
+    NodeGraph graph = build_node_graph(table);
+    for (const std::string& p : graph.problems) out.add("node-graph", "", "/nodes", p);
+    const size_t n = table.nodes.size();
+    NodeCheckContext k{policy, Convention{}, animated_nodes(doc)};
+    k.convention.orders = {policy.order};
+    k.convention.tolerances.shear = policy.shear_tolerance;
+
+    std::vector<std::optional<mat4>> matrices(n);  // each node's local matrix, if it can be read
+    std::vector<char> local_sheared(n, 0);  // not vector<bool>: blocks write their own elements at once
+    const size_t blocks = (n + kNodesPerBlock - 1) / kNodesPerBlock;
+    std::vector<std::vector<Finding>> found(blocks);
+    auto block = [&](size_t b) { return std::make_pair(b * kNodesPerBlock, std::min(n, (b + 1) * kNodesPerBlock)); };
+    run_in_order(
+        blocks, threads,
+        [&](size_t b) {
+            Collector here = out.for_block(found[b]);
+            for (auto [i, end] = block(b); i < end; ++i) check_local(i, table.nodes[i], k, here, matrices[i], local_sheared[i]);
+        },
+        [&](size_t b) { out.take(std::move(found[b])); });
 
     // World transforms, walking the checked forest only.
-    std::vector<std::optional<mat4>> matrices(n);
-    for (size_t i = 0; i < n; ++i)
-        if (local[i]) matrices[i] = local[i]->matrix;
     std::vector<std::optional<mat4>> world = world_matrices(graph, matrices);
     // world-shear is reported where shear first appears: a sheared world under an unsheared
-    // parent world, the node itself unsheared. Each world matrix is decomposed once,
-    // parents before children.
+    // parent world, the node itself unsheared. Each world matrix is decomposed once, in
+    // blocks on the threads, then the findings are made parents before children.
     const bool check_world_shear = out.enabled("world-shear");
-    std::vector<bool> world_sheared(n, false);
+    std::vector<char> world_sheared(n, 0);
+    std::vector<Shear> world_shear(check_world_shear ? n : 0);
+    if (check_world_shear)
+        run_in_order(
+            blocks, threads,
+            [&](size_t b) {
+                for (auto [i, end] = block(b); i < end; ++i) {
+                    if (!world[i]) continue;
+                    Decomposition wd = decompose(*world[i]);
+                    world_sheared[i] = wd.affine && has_shear(wd.shear, policy.shear_tolerance);
+                    world_shear[i] = wd.shear;
+                }
+            },
+            [](size_t) {});
     for (int i : graph.order) {
         if (!world[i]) continue;
-        const json& node = j["nodes"][i];
-        const std::string label = node_label(i, node, LabelStyle::prose);
-        const std::string pointer = "/nodes/" + std::to_string(i);
-        if (node.contains("skin") && *world[i] != mat4(1.0))
-            out.add("skinned-node-transform", label, pointer,
+        NodePlace at(i, table.nodes[i]);
+        if (table.nodes[i].has_skin && *world[i] != mat4(1.0))
+            out.add("skinned-node-transform", at.label(), at.pointer(),
                     "skinned mesh node has a non-identity world transform, which renderers ignore");
         if (!check_world_shear) continue;
-        Decomposition wd = decompose(*world[i]);
-        world_sheared[i] = wd.affine && has_shear(wd.shear, policy.shear_tolerance);
         int p = graph.parent[i];
         if (p >= 0 && world_sheared[i] && !local_sheared[i] && !world_sheared[p])
-            out.add("world-shear", label, pointer,
-                    "world " + largest_shear(wd.shear) + " from a non-uniform scale above a rotated node");
+            out.add("world-shear", at.label(), at.pointer(),
+                    "world " + largest_shear(world_shear[i]) + " from a non-uniform scale above a rotated node");
     }
 }
 
@@ -292,9 +346,14 @@ LintPolicy::LintPolicy() {
 }
 
 std::vector<Finding> lint_document(const Document& doc, const LintPolicy& policy) {
+    return lint_document(doc, node_table_from_json(doc.json), policy);
+}
+
+std::vector<Finding> lint_document(const Document& doc, const NodeTable& nodes, const LintPolicy& policy,
+                                   unsigned threads) {
     std::vector<Finding> findings;
     Collector out(policy, findings);
-    lint_nodes(doc, policy, out);
+    lint_nodes(nodes, doc.json, policy, threads, out);
     lint_accessors(doc, out);
     return findings;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gltf/document.hpp"
+#include "gltf/node_table.hpp"
 #include "report/transform_report.hpp"
 
 namespace shrt {
@@ -49,6 +50,11 @@ struct LintPolicy {
 
 // The findings for one glTF document, in node then accessor order.
 std::vector<Finding> lint_document(const Document& doc, const LintPolicy& policy);
+// The same with its nodes read already: `nodes` is node_table_from_json(doc.json), and
+// doc.json's own "nodes" is not read (ops/lint_input leaves it null). The nodes are
+// checked in blocks on up to `threads` threads; the findings are the same on any number.
+std::vector<Finding> lint_document(const Document& doc, const NodeTable& nodes, const LintPolicy& policy,
+                                   unsigned threads = 1);
 
 }  // namespace shrt
 

@@ -37,12 +37,13 @@ LintSummary summarize(const std::vector<LintedFile>& files) {
 }
 
 std::string lint_text(const LintedFile& file) {
+    // Appended piece by piece: a node-heavy file has 100,000 findings and more.
     std::string out;
     for (const Finding& f : file.findings) {
-        out += file.file + ": ";
-        if (!f.location.empty()) out += f.location + ": ";
-        out += std::string(severity_name(f.severity)) + " " + f.id + ": " + f.message;
-        if (!f.fix.empty()) out += " (fix: " + f.fix + ")";
+        out.append(file.file).append(": ");
+        if (!f.location.empty()) out.append(f.location).append(": ");
+        out.append(severity_name(f.severity)).append(" ").append(f.id).append(": ").append(f.message);
+        if (!f.fix.empty()) out.append(" (fix: ").append(f.fix).append(")");
         out += '\n';
     }
     return out;
