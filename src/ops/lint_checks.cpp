@@ -11,6 +11,7 @@
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
 #include "math/decompose.hpp"
+#include "math/euler.hpp"
 #include "math/normal_matrix.hpp"
 #include "parallel/run_in_order.hpp"
 #include "text/number_text.hpp"
@@ -30,10 +31,16 @@ public:
     bool enabled(std::string_view id) const { return policy_.is_enabled(id); }
     // A collector with the same policy into `findings`, for a block of work on a thread.
     Collector for_block(std::vector<Finding>& findings) const { return Collector(policy_, findings); }
-    // A block's findings, after those collected so far.
-    void take(std::vector<Finding>&& findings) {
-        out_.insert(out_.end(), std::make_move_iterator(findings.begin()), std::make_move_iterator(findings.end()));
-        findings = {};
+    // The blocks' findings, in order, after those collected so far: moved once into room
+    // made for all of them, rather than into a vector that grows by copying.
+    void take(std::vector<std::vector<Finding>>& blocks) {
+        size_t total = out_.size();
+        for (const std::vector<Finding>& b : blocks) total += b.size();
+        out_.reserve(total);
+        for (std::vector<Finding>& b : blocks) {
+            out_.insert(out_.end(), std::make_move_iterator(b.begin()), std::make_move_iterator(b.end()));
+            b = {};
+        }
     }
     void add(std::string_view id, std::string location, std::string pointer, std::string message, std::string fix = {}) {
         int i = check_index(id);
@@ -96,8 +103,9 @@ void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Co
     if (t.has_matrix && t.has_trs)
         out.add("matrix-and-trs", at.label(), at.pointer(), "has both matrix and translation/rotation/scale; the matrix is used",
                 "shrt rewrite --to trs");
-    TransformReport r = report_transform(t.matrix, k.convention);
-    const Decomposition& d = r.decomposition;
+    // What report_transform would give lint, without the reconstruction error and the
+    // report it does not read.
+    const Decomposition d = decompose(t.matrix, k.convention.reflection);
     sheared = d.affine && has_shear(d.shear, k.policy.shear_tolerance);
     if (t.has_matrix) {
         if (!d.affine) {
@@ -136,10 +144,12 @@ void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Co
             out.add("non-uniform-scale", at.label(), at.pointer(),
                     "scale " + num(std::fabs(d.scale.x)) + " " + num(std::fabs(d.scale.y)) + " " +
                         num(std::fabs(d.scale.z)));
-        if (!r.euler.empty() && r.euler[0].gimbal_lock && t.source != TransformSource::none)
+        const EulerAngles euler =
+            matrix_to_euler(d.rotation, k.policy.order, k.convention.frame, k.convention.gimbal_tolerance);
+        if (euler.gimbal_lock && t.source != TransformSource::none)
             out.add("gimbal-lock", at.label(), at.pointer(),
                     "rotation at gimbal lock in " + sequence_name(k.policy.order) + " (middle angle " +
-                        num(radians_to_degrees(r.euler[0].radians.y)) + " deg)");
+                        num(radians_to_degrees(euler.radians.y)) + " deg)");
     }
 }
 
@@ -152,7 +162,6 @@ void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& polic
     for (const std::string& p : graph.problems) out.add("node-graph", "", "/nodes", p);
     const size_t n = table.nodes.size();
     NodeCheckContext k{policy, Convention{}, animated_nodes(doc)};
-    k.convention.orders = {policy.order};
     k.convention.tolerances.shear = policy.shear_tolerance;
 
     std::vector<std::optional<mat4>> matrices(n);  // each node's local matrix, if it can be read
@@ -166,7 +175,8 @@ void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& polic
             Collector here = out.for_block(found[b]);
             for (auto [i, end] = block(b); i < end; ++i) check_local(i, table.nodes[i], k, here, matrices[i], local_sheared[i]);
         },
-        [&](size_t b) { out.take(std::move(found[b])); });
+        [](size_t) {});
+    out.take(found);
 
     // World transforms, walking the checked forest only.
     std::vector<std::optional<mat4>> world = world_matrices(graph, matrices);

@@ -37,8 +37,13 @@ LintSummary summarize(const std::vector<LintedFile>& files) {
 }
 
 std::string lint_text(const LintedFile& file) {
-    // Appended piece by piece: a node-heavy file has 100,000 findings and more.
+    // Measured, then appended piece by piece: a node-heavy file has 100,000 findings and
+    // more, and a string that grows as it goes copies them again and again.
+    size_t size = 0;
+    for (const Finding& f : file.findings)
+        size += file.file.size() + f.location.size() + f.id.size() + f.message.size() + f.fix.size() + 32;
     std::string out;
+    out.reserve(size);
     for (const Finding& f : file.findings) {
         out.append(file.file).append(": ");
         if (!f.location.empty()) out.append(f.location).append(": ");
