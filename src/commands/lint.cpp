@@ -121,6 +121,7 @@ int run_lint(const LintArgs& args) {
                     (summary.warnings > 0 && level <= Severity::warning) || (summary.infos > 0 && level <= Severity::info);
         if (fail) status = exit_findings;
     }
+    free_later_value(std::move(results));  // a finding is five strings, and there may be 100,000s
     return status;
 }
 

@@ -71,7 +71,11 @@ public:
         if (label_.empty()) label_ = node_label(index_, node_.name, LabelStyle::prose);
         return label_;
     }
-    std::string pointer(std::string_view member = {}) const { return "/nodes/" + std::to_string(index_) + std::string(member); }
+    std::string pointer(std::string_view member = {}) const {
+        std::string p = "/nodes/";
+        append_integer(p, index_);
+        return p.append(member);
+    }
 
 private:
     int index_;
@@ -142,8 +146,7 @@ void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Co
         }
         else if (!is_uniform_scale(d.scale, k.convention.tolerances.uniform_scale))
             out.add("non-uniform-scale", at.label(), at.pointer(),
-                    "scale " + num(std::fabs(d.scale.x)) + " " + num(std::fabs(d.scale.y)) + " " +
-                        num(std::fabs(d.scale.z)));
+                    "scale " + join_significant({std::fabs(d.scale.x), std::fabs(d.scale.y), std::fabs(d.scale.z)}, 6));
         const EulerAngles euler =
             matrix_to_euler(d.rotation, k.policy.order, k.convention.frame, k.convention.gimbal_tolerance);
         if (euler.gimbal_lock && t.source != TransformSource::none)
