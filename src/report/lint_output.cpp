@@ -37,12 +37,18 @@ LintSummary summarize(const std::vector<LintedFile>& files) {
 }
 
 std::string lint_text(const LintedFile& file) {
+    // Measured, then appended piece by piece: a node-heavy file has 100,000 findings and
+    // more, and a string that grows as it goes copies them again and again.
+    size_t size = 0;
+    for (const Finding& f : file.findings)
+        size += file.file.size() + f.location.size() + f.id.size() + f.message.size() + f.fix.size() + 32;
     std::string out;
+    out.reserve(size);
     for (const Finding& f : file.findings) {
-        out += file.file + ": ";
-        if (!f.location.empty()) out += f.location + ": ";
-        out += std::string(severity_name(f.severity)) + " " + f.id + ": " + f.message;
-        if (!f.fix.empty()) out += " (fix: " + f.fix + ")";
+        out.append(file.file).append(": ");
+        if (!f.location.empty()) out.append(f.location).append(": ");
+        out.append(severity_name(f.severity)).append(" ").append(f.id).append(": ").append(f.message);
+        if (!f.fix.empty()) out.append(" (fix: ").append(f.fix).append(")");
         out += '\n';
     }
     return out;
