@@ -172,7 +172,7 @@ Command add_lint_command(CLI::App& parent) {
     app->add_option("--config", args->policy.config,
                     "JSON file with fail_on, enable, disable, severity, shear_tolerance, order; flags win")
         ->type_name("FILE");
-    add_jobs_option(*app, args->jobs, "files checked");
+    add_jobs_option(*app, args->jobs, "files checked, and a single file's nodes,");
     app->add_flag("--allow-external-uris", args->input.allow_external_uris,
                   "follow buffer URIs outside the asset's folder");
     return {app, [args] { return run_lint(*args); }};
