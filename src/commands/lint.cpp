@@ -34,8 +34,7 @@ struct LintArgs {
 };
 
 // `threads`: how many the scan and the checks of the file's nodes may use.
-LintedFile lint_one(const std::string& path, const LintPolicy& policy, const LoadOptions& load, unsigned threads,
-                    bool& unreadable) {
+LintedFile lint_one(const std::string& path, const LintPolicy& policy, const LoadOptions& load, unsigned threads) {
     LintedFile out;
     out.file = path;
     std::string error;
@@ -51,8 +50,7 @@ LintedFile lint_one(const std::string& path, const LintPolicy& policy, const Loa
         input = load_for_lint(source, path, dir.empty() ? "." : dir, load, threads, error);
     }
     if (!input) {
-        unreadable = true;
-        out.findings.push_back({"unreadable", Severity::error, error, "", "", ""});
+        out.unreadable = error;
         return out;
     }
     out.findings = lint_document(input->doc, input->nodes, policy, threads);
@@ -82,27 +80,23 @@ int run_lint(const LintArgs& args) {
     // One file has every thread for its nodes; several share them a file a thread.
     const unsigned node_threads = n == 1 ? job_count(args.jobs) : 1;
     std::vector<LintedFile> results(n);
-    std::vector<char> unreadable(n, 0);
     // Every report format needs all files' findings (totals, one document), so done() only
     // reports the unreadable ones, in order.
     run_in_order(
         n, args.jobs,
         [&](size_t i) {
-            bool bad = false;
             try {
-                results[i] = lint_one(found.files[i], policy->policy, resolve_input(args.input), node_threads, bad);
+                results[i] = lint_one(found.files[i], policy->policy, resolve_input(args.input), node_threads);
             } catch (const std::bad_alloc&) {  // this file is too large here; the others are still read
                 results[i] = LintedFile{};
                 results[i].file = found.files[i];
-                results[i].findings.push_back({"unreadable", Severity::error, kOutOfMemory, "", "", ""});
-                bad = true;
+                results[i].unreadable = kOutOfMemory;
                 keep_memory_reserve();  // given back when the allocation failed
             }
-            unreadable[i] = bad;
         },
         [&](size_t i) {
-            if (!unreadable[i]) return;
-            print_error(results[i].file, results[i].findings.front().message);
+            if (results[i].unreadable.empty()) return;
+            print_error(results[i].file, results[i].unreadable);
             status = exit_bad_input;
         });
     LintSummary summary = summarize(results);
@@ -112,7 +106,7 @@ int run_lint(const LintArgs& args) {
         std::cout << dump_json(lint_sarif(results), 2) << '\n';
     } else {
         for (const LintedFile& f : results) std::cout << (args.format == "github" ? lint_github(f) : lint_text(f));
-        if (args.format == "text" && summary.errors + summary.warnings + summary.infos > 0)
+        if (args.format == "text" && summary.unreadable + summary.errors + summary.warnings + summary.infos > 0)
             std::cout << lint_text_summary(summary);
     }
 

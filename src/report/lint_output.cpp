@@ -30,9 +30,11 @@ std::string_view sarif_level(Severity s) {
 LintSummary summarize(const std::vector<LintedFile>& files) {
     LintSummary s;
     s.files = files.size();
-    for (const LintedFile& f : files)
+    for (const LintedFile& f : files) {
+        if (!f.unreadable.empty()) ++s.unreadable;
         for (const Finding& x : f.findings)
             ++(x.severity == Severity::error ? s.errors : x.severity == Severity::warning ? s.warnings : s.infos);
+    }
     return s;
 }
 
@@ -56,7 +58,8 @@ std::string lint_text(const LintedFile& file) {
 
 std::string lint_text_summary(const LintSummary& s) {
     auto plural = [](size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); };
-    return plural(s.files, "file") + ": " + plural(s.errors, "error") + ", " + plural(s.warnings, "warning") + ", " +
+    const std::string unreadable = s.unreadable ? " (" + std::to_string(s.unreadable) + " unreadable)" : "";
+    return plural(s.files, "file") + unreadable + ": " + plural(s.errors, "error") + ", " + plural(s.warnings, "warning") + ", " +
            std::to_string(s.infos) + " info\n";
 }
 
@@ -84,11 +87,14 @@ json lint_json(const std::vector<LintedFile>& files) {
             if (!x.fix.empty()) j["fix"] = x.fix;
             findings.push_back(std::move(j));
         }
-        list.push_back({{"file", f.file}, {"findings", std::move(findings)}});
+        json entry = {{"file", f.file}};
+        if (!f.unreadable.empty()) entry["unreadable"] = f.unreadable;
+        entry["findings"] = std::move(findings);
+        list.push_back(std::move(entry));
     }
     doc["files"] = std::move(list);
     LintSummary s = summarize(files);
-    doc["summary"] = {{"files", s.files}, {"error", s.errors}, {"warning", s.warnings}, {"info", s.infos}};
+    doc["summary"] = {{"files", s.files}, {"unreadable", s.unreadable}, {"error", s.errors}, {"warning", s.warnings}, {"info", s.infos}};
     return doc;
 }
 
@@ -100,7 +106,6 @@ json lint_sarif(const std::vector<LintedFile>& files) {
                     {"defaultConfiguration", {{"level", sarif_level(s)}}}};
     };
     for (const CheckInfo& c : all_checks()) rules.push_back(rule(c.id, c.summary, c.severity));
-    rules.push_back(rule("unreadable", "the file could not be read or parsed", Severity::error));
 
     json results = json::array();
     for (const LintedFile& f : files)
@@ -114,10 +119,22 @@ json lint_sarif(const std::vector<LintedFile>& files) {
                            {"locations", json::array({location})}};
             results.push_back(std::move(result));
         }
+    // A file that could not be read is a failure of the run, not a result (SARIF §3.20.21).
+    json notifications = json::array();
+    for (const LintedFile& f : files)
+        if (!f.unreadable.empty())
+            notifications.push_back(
+                {{"level", "error"},
+                 {"message", {{"text", f.unreadable}}},
+                 {"locations", json::array({{{"physicalLocation", {{"artifactLocation", {{"uri", f.file}}}}}}})}});
+    json invocation = {{"executionSuccessful", notifications.empty()}};
+    if (!notifications.empty()) invocation["toolExecutionNotifications"] = std::move(notifications);
     json driver = {{"name", "shrt"}, {"version", SHRT_VERSION}, {"rules", std::move(rules)}};
     return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
             {"version", "2.1.0"},
-            {"runs", json::array({{{"tool", {{"driver", std::move(driver)}}}, {"results", std::move(results)}}})}};
+            {"runs", json::array({{{"tool", {{"driver", std::move(driver)}}},
+                                   {"invocations", json::array({std::move(invocation)})},
+                                   {"results", std::move(results)}}})}};
 }
 
 }  // namespace shrt

@@ -168,7 +168,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // lint, every check on
     LintPolicy policy;
     policy.enabled.assign(policy.enabled.size(), true);
-    std::vector<LintedFile> linted{{"fuzz", lint_document(*loaded, policy)}};
+    std::vector<LintedFile> linted{{"fuzz", lint_document(*loaded, policy), ""}};
     (void)lint_text(linted[0]);
     (void)dump_json(lint_sarif(linted), 2);
 

@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }();
     std::shared_ptr<ByteSource> source = memory_source(fuzz::bytes_of(data, size));
     std::string error;
-    std::vector<LintedFile> files{{"fuzz.obj", lint_obj(*source, policy, error)}};
+    std::vector<LintedFile> files{{"fuzz.obj", lint_obj(*source, policy, error), ""}};
     if (!error.empty() && !files[0].findings.empty()) fuzz::invariant_failed("findings for an unreadable file");
     (void)lint_text(files[0]);
     (void)dump_json(lint_json(files), 2);

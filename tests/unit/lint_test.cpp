@@ -239,13 +239,15 @@ TEST(Lint, ObjWithUtf8ByteOrderMark) {
 }
 
 TEST(LintOutput, SarifHasTheRequiredMembers) {
-    LintedFile file{"a.gltf", lint_json(asset({{{"scale", {1.0, 1.0, -1.0}}}}))};
+    LintedFile file{"a.gltf", lint_json(asset({{{"scale", {1.0, 1.0, -1.0}}}})), ""};
     json sarif = json::parse(lint_sarif({file}).dump());
     EXPECT_EQ(sarif["version"], "2.1.0");
     EXPECT_TRUE(sarif["$schema"].is_string());
     const json& run = sarif["runs"][0];
     EXPECT_EQ(run["tool"]["driver"]["name"], "shrt");
-    EXPECT_EQ(run["tool"]["driver"]["rules"].size(), all_checks().size() + 1);
+    EXPECT_EQ(run["tool"]["driver"]["rules"].size(), all_checks().size());
+    EXPECT_EQ(run["invocations"][0]["executionSuccessful"], true);
+    EXPECT_FALSE(run["invocations"][0].contains("toolExecutionNotifications"));
     const json& result = run["results"][0];
     EXPECT_EQ(result["ruleId"], "reflection");
     EXPECT_EQ(result["level"], "warning");
@@ -253,8 +255,39 @@ TEST(LintOutput, SarifHasTheRequiredMembers) {
     EXPECT_EQ(result["locations"][0]["physicalLocation"]["artifactLocation"]["uri"], "a.gltf");
 }
 
+// A file that cannot be read is no finding: no rule, result, line or annotation of its
+// own; SARIF says the run failed, with a notification naming the file.
+TEST(LintOutput, AnUnreadableFileIsAFailureOfTheRunNotAFinding) {
+    LintedFile bad{"gone.gltf", {}, "cannot open: No such file or directory"};
+    LintedFile good{"a.gltf", {{"reflection", Severity::warning, "determinant -1", "node 1", "", ""}}, ""};
+    EXPECT_EQ(lint_text(bad), "");
+    EXPECT_EQ(lint_github(bad), "");
+    const std::vector<LintedFile> files = {bad, good};
+    EXPECT_EQ(lint_text_summary(summarize(files)), "2 files (1 unreadable): 0 errors, 1 warning, 0 info\n");
+    EXPECT_EQ(lint_text_summary(summarize(std::vector<LintedFile>{good})), "1 file: 0 errors, 1 warning, 0 info\n");
+
+    json doc = json::parse(shrt::lint_json(files).dump());
+    EXPECT_EQ(doc["files"][0]["unreadable"], "cannot open: No such file or directory");
+    EXPECT_EQ(doc["files"][0]["findings"].size(), 0u);
+    EXPECT_FALSE(doc["files"][1].contains("unreadable"));
+    EXPECT_EQ(doc["summary"]["unreadable"], 1);
+    EXPECT_EQ(doc["summary"]["error"], 0);
+
+    json run = json::parse(lint_sarif(files).dump())["runs"][0];
+    for (const json& rule : run["tool"]["driver"]["rules"]) EXPECT_NE(rule["id"], "unreadable");
+    ASSERT_EQ(run["results"].size(), 1u);
+    EXPECT_EQ(run["results"][0]["ruleId"], "reflection");
+    const json& invocation = run["invocations"][0];
+    EXPECT_EQ(invocation["executionSuccessful"], false);
+    ASSERT_EQ(invocation["toolExecutionNotifications"].size(), 1u);
+    const json& note = invocation["toolExecutionNotifications"][0];
+    EXPECT_EQ(note["level"], "error");
+    EXPECT_EQ(note["message"]["text"], "cannot open: No such file or directory");
+    EXPECT_EQ(note["locations"][0]["physicalLocation"]["artifactLocation"]["uri"], "gone.gltf");
+}
+
 TEST(LintOutput, GithubAnnotationsEscape) {
-    LintedFile file{"dir,a:b.gltf", {{"reflection", Severity::warning, "50% off\nnext", "node 1", "", ""}}};
+    LintedFile file{"dir,a:b.gltf", {{"reflection", Severity::warning, "50% off\nnext", "node 1", "", ""}}, ""};
     EXPECT_EQ(lint_github(file), "::warning file=dir%2Ca%3Ab.gltf,title=reflection::node 1: 50%25 off%0Anext\n");
 }
 
