@@ -88,7 +88,7 @@ shrt_unit_test(test_gltf
   unit/apply_root_test.cpp
   unit/atomic_file_test.cpp
   unit/bake_document_test.cpp
-  unit/bake_oracle_test.cpp
+  unit/bake_scene_test.cpp
   unit/bake_ranged_read_test.cpp
   unit/compressed_data_test.cpp
   unit/dataless_buffers_test.cpp
@@ -135,6 +135,13 @@ if(NOT WIN32)
 
   shrt_unit_test(test_tinygltf unit/tinygltf_check_test.cpp)
   target_link_libraries(test_tinygltf PRIVATE shrt_tinygltf_check)
+
+  # What a baked file draws against what its input draws, read by tinygltf and computed
+  # with nothing of shrt's (see its header comment); cli.bake-oracle runs it on the files
+  # `shrt bake` writes.
+  add_executable(bake_oracle tools/bake_oracle.cpp tools/tinygltf_accessors.cpp)
+  target_include_directories(bake_oracle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(bake_oracle PRIVATE shrt_flags TinyGLTF::TinyGLTF ${SHRT_STB_LIBRARY} glm::glm)
 endif()
 
 # Golden tests of the command line: tests/golden/CASE/ holds `args` (one argument a
@@ -236,6 +243,9 @@ if(NOT WIN32)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_outputs.sh $<TARGET_FILE:shrt>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator
                    $<TARGET_FILE:tinygltf_check>)
+  add_test(NAME cli.bake-oracle
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bake_oracle.sh $<TARGET_FILE:shrt>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE:bake_oracle>)
   add_test(NAME cli.apply-outputs
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/apply_outputs.sh $<TARGET_FILE:shrt>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/validator
@@ -255,7 +265,7 @@ if(NOT WIN32)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/durability.sh $<TARGET_FILE:shrt>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE:make_big_scene>)
   set_tests_properties(cli.durability PROPERTIES SKIP_RETURN_CODE 77)
-  set_tests_properties(cli.rewrite-outputs-validate cli.bake-outputs-validate cli.apply-outputs
+  set_tests_properties(cli.rewrite-outputs-validate cli.bake-outputs-validate cli.bake-oracle cli.apply-outputs
                        cli.tinygltf-check-exit cli.install-package cli.write-failures cli.durability
                        PROPERTIES LABELS cli)
   # shrt on the files glTF-Transform and gltfpack make of the test scenes (tests/ecosystem),

@@ -1,23 +1,20 @@
-// shrt bake against an independent world-space oracle: every drawn vertex's world
-// position, normal and tangent, and every triangle's front face, computed from the input
-// with the node graph and the math core (not the bake code), then compared with what the
-// baked file draws.
+// shrt bake on the bake scene (tools/bake_scene.hpp) and tests/data/scene.gltf, in memory:
+// which nodes keep a transform, which meshes are copied, what becomes of quantized, morph
+// and sparse data, thread counts, refusals and messages. Whether what a baked file draws is
+// what its input draws is judged by tests/tools/bake_oracle.cpp, on the bytes the command
+// line writes (cli.bake-oracle), without any of this code.
 #include <gtest/gtest.h>
 
 #include <cstring>
 
-#include <array>
 #include <cmath>
-#include <numeric>
 
 #include "gltf/accessor.hpp"
 #include "gltf/data_references.hpp"
-#include "gltf/node_graph.hpp"
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
 #include "gltf/uri.hpp"
 #include "math/decompose.hpp"
-#include "math/normal_matrix.hpp"
 #include "ops/bake_transforms.hpp"
 #include "tools/bake_scene.hpp"
 
@@ -42,22 +39,6 @@ Document bake_scene_document() {
     return as_read(s.json, "bake.gltf");
 }
 
-struct Vertex {
-    vec3 p{0.0};
-    std::optional<vec3> n;
-    std::optional<vec4> t;
-    std::vector<vec3> morphed_p, morphed_n, morphed_t;  // base + each target's delta, in world space
-};
-
-// What one primitive draws, in world space: triangles with their front face
-// counter-clockwise, or the vertices of points and lines in order.
-struct Drawn {
-    int mode = 4;
-    int normal_type = 5126, tangent_type = 5126;
-    std::vector<std::array<Vertex, 3>> triangles;
-    std::vector<Vertex> vertices;
-};
-
 std::vector<double> values(const Document& doc, BufferCache& cache, const json& index) {
     std::string error;
     std::optional<AccessorData> a = read_accessor(doc, cache, index.get<size_t>(), error);
@@ -65,178 +46,7 @@ std::vector<double> values(const Document& doc, BufferCache& cache, const json& 
     return a ? a->values : std::vector<double>{};
 }
 
-int component_type_of(const Document& doc, const json& attributes, const char* key) {
-    if (!attributes.contains(key)) return 5126;
-    return doc.json["accessors"][attributes[key].get<size_t>()]["componentType"].get<int>();
-}
-
-vec3 v3(const std::vector<double>& v, size_t i, size_t stride) { return {v[i * stride], v[i * stride + 1], v[i * stride + 2]}; }
-
-Vertex world_vertex(const mat4& w, const json& prim, const Document& doc, BufferCache& cache, size_t i) {
-    const json& attr = prim["attributes"];
-    const mat3 a(w);
-    const mat3 n = normal_matrix(a);
-    const double det = determinant3(a);
-    Vertex out;
-    const vec3 p = v3(values(doc, cache, attr["POSITION"]), i, 3);
-    out.p = vec3(w * vec4(p, 1.0));
-    std::optional<vec3> base_n;
-    std::optional<vec4> base_t;
-    if (attr.contains("NORMAL")) {
-        base_n = v3(values(doc, cache, attr["NORMAL"]), i, 3);
-        vec3 x = *base_n;
-        transform_normal(n, x);  // a normal mapping to zero length stays as it was
-        out.n = x;
-    }
-    if (attr.contains("TANGENT")) {
-        std::vector<double> t = values(doc, cache, attr["TANGENT"]);
-        base_t = vec4(t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]);
-        vec3 x = glm::normalize(a * vec3(*base_t));
-        out.t = vec4(x, det < 0 ? -base_t->w : base_t->w);
-    }
-    for (const json& target : prim.value("targets", json::array())) {
-        if (target.contains("POSITION")) out.morphed_p.push_back(vec3(w * vec4(p + v3(values(doc, cache, target["POSITION"]), i, 3), 1.0)));
-        if (target.contains("NORMAL") && base_n)
-            out.morphed_n.push_back(glm::normalize(n * (*base_n + v3(values(doc, cache, target["NORMAL"]), i, 3))));
-        if (target.contains("TANGENT") && base_t)
-            out.morphed_t.push_back(glm::normalize(a * (vec3(*base_t) + v3(values(doc, cache, target["TANGENT"]), i, 3))));
-    }
-    return out;
-}
-
-// Triangles in draw order per glTF §3.7.2.1, degenerate ones left out.
-std::vector<std::array<size_t, 3>> triangles_of(int mode, const std::vector<size_t>& v) {
-    std::vector<std::array<size_t, 3>> out;
-    auto push = [&](size_t a, size_t b, size_t c) {
-        if (v[a] != v[b] && v[b] != v[c] && v[a] != v[c]) out.push_back({v[a], v[b], v[c]});
-    };
-    for (size_t i = 0; mode == 4 && i + 2 < v.size(); i += 3) push(i, i + 1, i + 2);
-    for (size_t i = 0; mode == 5 && i + 2 < v.size(); ++i) {
-        if (i % 2)
-            push(i, i + 2, i + 1);
-        else
-            push(i, i + 1, i + 2);
-    }
-    for (size_t i = 0; mode == 6 && i + 2 < v.size(); ++i) push(i + 1, i + 2, 0);
-    return out;
-}
-
-// Per node index, what each of its mesh's primitives draws in world space.
-std::map<int, std::vector<Drawn>> draw(const Document& doc) {
-    std::map<int, std::vector<Drawn>> out;
-    BufferCache cache(doc);
-    NodeGraph graph = build_node_graph(doc.json);
-    std::vector<std::optional<mat4>> local;
-    for (const json& node : doc.json["nodes"]) {
-        std::string error;
-        std::optional<NodeTransform> t = read_node_transform(node, error);
-        local.push_back(t ? std::optional<mat4>(t->matrix) : std::nullopt);
-    }
-    std::vector<std::optional<mat4>> world = world_matrices(graph, local);
-    for (size_t i = 0; i < local.size(); ++i) {
-        const json& node = doc.json["nodes"][i];
-        if (!node.contains("mesh")) continue;
-        const mat4 w = *world[i];
-        const bool mirrored = determinant3(mat3(w)) < 0;
-        for (const json& prim : doc.json["meshes"][node["mesh"].get<size_t>()]["primitives"]) {
-            Drawn d;
-            d.mode = prim.value("mode", 4);
-            d.normal_type = component_type_of(doc, prim["attributes"], "NORMAL");
-            d.tangent_type = component_type_of(doc, prim["attributes"], "TANGENT");
-            const size_t count = doc.json["accessors"][prim["attributes"]["POSITION"].get<size_t>()]["count"].get<size_t>();
-            std::vector<size_t> order(count);
-            std::iota(order.begin(), order.end(), 0);
-            if (prim.contains("indices")) {
-                std::vector<double> idx = values(doc, cache, prim["indices"]);
-                order.assign(idx.begin(), idx.end());
-            }
-            if (d.mode >= 4) {
-                for (auto tri : triangles_of(d.mode, order)) {
-                    if (mirrored) std::swap(tri[1], tri[2]);  // drawn clockwise-front under a mirror
-                    d.triangles.push_back({world_vertex(w, prim, doc, cache, tri[0]), world_vertex(w, prim, doc, cache, tri[1]),
-                                           world_vertex(w, prim, doc, cache, tri[2])});
-                }
-            } else {
-                for (size_t k : order) d.vertices.push_back(world_vertex(w, prim, doc, cache, k));
-            }
-            out[static_cast<int>(i)].push_back(std::move(d));
-        }
-    }
-    return out;
-}
-
-double angle(const vec3& a, const vec3& b) {
-    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
-}
-
-// Allowed direction error: float rounding, or the quantization step of the stored type.
-double direction_tolerance(int type) { return type == 5120 ? 0.02 : type == 5122 ? 1e-4 : 1e-6; }
-
-void expect_same_vertex(const Vertex& want, const Vertex& got, const Drawn& drawn, const std::string& where) {
-    const double scale = std::max(1.0, glm::length(want.p));
-    EXPECT_LE(glm::length(want.p - got.p), 4 * 0x1p-24 * scale) << where << " position";
-    ASSERT_EQ(want.n.has_value(), got.n.has_value()) << where;
-    if (want.n) {
-        EXPECT_LE(angle(*want.n, *got.n), direction_tolerance(drawn.normal_type)) << where << " normal";
-    }
-    ASSERT_EQ(want.t.has_value(), got.t.has_value()) << where;
-    if (want.t) {
-        EXPECT_LE(angle(vec3(*want.t), vec3(*got.t)), direction_tolerance(drawn.tangent_type)) << where << " tangent";
-        EXPECT_EQ(want.t->w, got.t->w) << where << " tangent handedness";
-    }
-    ASSERT_EQ(want.morphed_p.size(), got.morphed_p.size()) << where;
-    for (size_t k = 0; k < want.morphed_p.size(); ++k)
-        EXPECT_LE(glm::length(want.morphed_p[k] - got.morphed_p[k]), 4 * 0x1p-24 * scale) << where << " morphed position";
-    ASSERT_EQ(want.morphed_n.size(), got.morphed_n.size()) << where;
-    for (size_t k = 0; k < want.morphed_n.size(); ++k)
-        EXPECT_LE(angle(want.morphed_n[k], got.morphed_n[k]), 1e-6) << where << " morphed normal";
-    ASSERT_EQ(want.morphed_t.size(), got.morphed_t.size()) << where;
-    for (size_t k = 0; k < want.morphed_t.size(); ++k)
-        EXPECT_LE(angle(want.morphed_t[k], got.morphed_t[k]), 1e-6) << where << " morphed tangent";
-}
-
-vec3 face_normal(const std::array<Vertex, 3>& t) { return glm::cross(t[1].p - t[0].p, t[2].p - t[0].p); }
-
-// Compares what every node draws in `input` and `baked`; returns the number of vertex
-// normals whose face direction was compared.
-size_t expect_draws_the_same(const Document& input, const Document& baked) {
-    std::map<int, std::vector<Drawn>> want = draw(input), got = draw(baked);
-    EXPECT_EQ(want.size(), got.size());
-    size_t triangles = 0;
-    for (const auto& [index, prims] : want) {
-        EXPECT_EQ(prims.size(), got[index].size());
-        if (prims.size() != got[index].size()) continue;
-        for (size_t p = 0; p < prims.size(); ++p) {
-            const Drawn &w = prims[p], &g = got[index][p];
-            const std::string where = "nodes[" + std::to_string(index) + "] primitive " + std::to_string(p);
-            EXPECT_EQ(w.triangles.size(), g.triangles.size()) << where;
-            EXPECT_EQ(w.vertices.size(), g.vertices.size()) << where;
-            if (w.triangles.size() != g.triangles.size() || w.vertices.size() != g.vertices.size()) continue;
-            for (size_t k = 0; k < w.vertices.size(); ++k) expect_same_vertex(w.vertices[k], g.vertices[k], w, where);
-            for (size_t k = 0; k < w.triangles.size(); ++k) {
-                const std::string tw = where + " triangle " + std::to_string(k);
-                for (int c = 0; c < 3; ++c) expect_same_vertex(w.triangles[k][c], g.triangles[k][c], w, tw);
-                // The front face agrees with the vertex normals in the output wherever it
-                // did in the input (the cofactor identity, with the winding restored).
-                const vec3 fw = face_normal(w.triangles[k]), fg = face_normal(g.triangles[k]);
-                for (int c = 0; c < 3; ++c) {
-                    if (!w.triangles[k][c].n || glm::length(fw) == 0) {
-                        continue;
-                    }
-                    const double before = glm::dot(fw, *w.triangles[k][c].n), after = glm::dot(fg, *g.triangles[k][c].n);
-                    if (before == 0) {
-                        continue;
-                    }
-                    ++triangles;
-                    EXPECT_EQ(before > 0, after > 0) << tw << " vertex " << c << " front face against its normal";
-                }
-            }
-        }
-    }
-    return triangles;
-}
-
-class BakeOracle : public ::testing::Test {
+class BakeScene : public ::testing::Test {
 protected:
     void SetUp() override {
         input = bake_scene_document();
@@ -253,14 +63,7 @@ protected:
     BakeResult result;
 };
 
-TEST_F(BakeOracle, EveryDrawnVertexAndFaceIsWhereItWas) {
-    // Vertices of faces with a defined normal and face direction: Quad under Leaf, MirrorX,
-    // UnderSpin and Elsewhere (4 × 6; Zero flattens its faces), Strip (9), Quantized under two
-    // nodes (2 × 2: one normal lies in the face's plane), Morph (3).
-    EXPECT_EQ(expect_draws_the_same(input, baked), 40u);
-}
-
-TEST_F(BakeOracle, NodesBecomeIdentityExceptThoseThatMustKeepTheirTransform) {
+TEST_F(BakeScene, NodesBecomeIdentityExceptThoseThatMustKeepTheirTransform) {
     for (int i : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13}) {
         EXPECT_FALSE(node(i).contains("matrix") || node(i).contains("translation") || node(i).contains("rotation") ||
                      node(i).contains("scale"))
@@ -274,7 +77,7 @@ TEST_F(BakeOracle, NodesBecomeIdentityExceptThoseThatMustKeepTheirTransform) {
     EXPECT_EQ(result.nodes_cleared, 13u);
 }
 
-TEST_F(BakeOracle, SharedMeshesAreCopiedPerTransformAndTheOriginalStaysWithItsUntouchedUser) {
+TEST_F(BakeScene, SharedMeshesAreCopiedPerTransformAndTheOriginalStaysWithItsUntouchedUser) {
     // Quad is drawn under five transforms, one of them (Elsewhere, outside the scene)
     // untouched; Quantized under two.
     EXPECT_EQ(result.meshes_added, 4u + 1u);
@@ -286,7 +89,7 @@ TEST_F(BakeOracle, SharedMeshesAreCopiedPerTransformAndTheOriginalStaysWithItsUn
     EXPECT_EQ(node(6)["mesh"], 3);  // the first user keeps the original index
 }
 
-TEST_F(BakeOracle, MirrorsFlipTangentHandednessAndReverseFaces) {
+TEST_F(BakeScene, MirrorsFlipTangentHandednessAndReverseFaces) {
     const json& t = accessor_of(3, "TANGENT");  // MirrorX: scale -1, 1, 1
     BufferCache cache(baked);
     std::vector<double> v = values(baked, cache, baked.json["meshes"][node(3)["mesh"].get<size_t>()]["primitives"][0]["attributes"]["TANGENT"]);
@@ -315,7 +118,7 @@ TEST_F(BakeOracle, MirrorsFlipTangentHandednessAndReverseFaces) {
     EXPECT_EQ(result.primitives_reversed, 4u);  // MirrorX, MirrorY, MirrorZ, QuantMirror; Root·Mid·Leaf has det > 0
 }
 
-TEST_F(BakeOracle, QuantizedDataKeepsItsTypeWhereItStillFitsElseBecomesFloat) {
+TEST_F(BakeScene, QuantizedDataKeepsItsTypeWhereItStillFitsElseBecomesFloat) {
     EXPECT_EQ(accessor_of(6, "POSITION")["componentType"], 5122);  // mirrored integers stay integers
     EXPECT_EQ(accessor_of(6, "POSITION")["min"], json({-100, 0, 0}));
     EXPECT_EQ(accessor_of(6, "POSITION")["max"], json({0, 100, 0}));
@@ -334,7 +137,7 @@ TEST_F(BakeOracle, QuantizedDataKeepsItsTypeWhereItStillFitsElseBecomesFloat) {
     EXPECT_EQ(n[6], -1.0);
 }
 
-TEST_F(BakeOracle, MorphDeltasTakeTheLinearPartOnly) {
+TEST_F(BakeScene, MorphDeltasTakeTheLinearPartOnly) {
     BufferCache cache(baked);
     const json& target = baked.json["meshes"][node(8)["mesh"].get<size_t>()]["primitives"][0]["targets"][0];
     // translation (5, 0, 0) and scale (1, 3, 0.5): (0, 0, 1) → (0, 0, 0.5), (0.5, 0.5, 0) → (0.5, 1.5, 0)
@@ -344,13 +147,13 @@ TEST_F(BakeOracle, MorphDeltasTakeTheLinearPartOnly) {
     EXPECT_EQ(baked.json["accessors"][target["POSITION"].get<size_t>()]["max"], json({0.5, 1.5, 0.5}));
 }
 
-TEST_F(BakeOracle, ZeroScaleLeavesNormalsThatVanishAndSaysSo) {
+TEST_F(BakeScene, ZeroScaleLeavesNormalsThatVanishAndSaysSo) {
     bool said = false;
     for (const std::string& w : result.warnings) said = said || w.find("map to zero length") != std::string::npos;
     EXPECT_TRUE(said);
 }
 
-TEST_F(BakeOracle, SparseDataIsDensifiedAndNothingReplacedIsLeftBehind) {
+TEST_F(BakeScene, SparseDataIsDensifiedAndNothingReplacedIsLeftBehind) {
     EXPECT_FALSE(accessor_of(11, "POSITION").contains("sparse"));
     EXPECT_EQ(accessor_of(11, "POSITION")["max"], json({1.0, 1.0, -1.5}));
     DataReferences before = count_data_references(input.json), after = count_data_references(baked.json);
@@ -373,7 +176,6 @@ TEST(Bake, SkinsCamerasAndExtensionsKeepTheirPlace) {
     ASSERT_TRUE(input && baked) << error;
     BakeResult r = bake_transforms(*baked, BakeOptions{});
     ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
-    EXPECT_EQ(expect_draws_the_same(*input, *baked), 6u);  // the triangle of Hand (baked) and of Mirror (kept)
     const json& in = input->json["nodes"];
     const json& out = baked->json["nodes"];
     EXPECT_EQ(out[0], in[0]);  // Root: a joint, and the parent of the animated Joint

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# What every bake test scene draws, and what `shrt bake` makes of it, agree by bake_oracle
+# (tests/tools/bake_oracle.cpp: tinygltf and its own math, nothing of shrt's), judged on the
+# bytes the command line wrote: .gltf and .glb outputs, -j 1 and -j 2, the default scene
+# and --scene all.
+# usage: bake_oracle.sh SHRT TESTS_DATA_DIR BAKE_ORACLE
+set -euo pipefail
+shrt=$1 data=$2 oracle=$3
+# shellcheck source=common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+failed=0 checked=0
+for input in bake.gltf scene.gltf embedded.gltf scene.glb; do
+  for scene in "" "--scene all"; do
+    for jobs in 1 2; do
+      for ext in gltf glb; do
+        name="${input%.*}-${input##*.}$(echo "$scene" | tr -dc 'a-z')-j$jobs.$ext"
+        # shellcheck disable=SC2086
+        "$shrt" bake "$data/$input" -o "$out/$name" $scene -j $jobs -q ||
+          { echo "$name: shrt bake exit $?"; failed=1; continue; }
+        "$oracle" "$data/$input" "$out/$name" >"$out/said" || { cat "$out/said"; failed=1; continue; }
+        # The normals judged against their face: in bake.gltf the corners of Quad under Leaf,
+        # MirrorX, UnderSpin and Elsewhere (4 × 6; Zero flattens its faces), Strip (9),
+        # Quantized under two nodes (2 × 2: one normal lies in the face's plane) and Morph
+        # (3); in scene.gltf those of Hand and Mirror (2 × 3).
+        judged=6
+        [ $input = bake.gltf ] && judged=40
+        grep -q "; $judged normals judged against their face" "$out/said" ||
+          { echo "$name: not $judged normals judged against their face: $(cat "$out/said")"; failed=1; }
+        [ $jobs = 1 ] && [ "$ext" = gltf ] && cat "$out/said"
+        checked=$((checked + 1))
+      done
+    done
+  done
+done
+echo "$checked baked files draw what their input draws"
+exit $failed
