@@ -110,8 +110,17 @@ add_library(shrt_report STATIC
   report/inspect_writer.cpp
   report/lint_output.cpp
   report/transform_report.cpp
+  ops/bake_accessors.cpp
+  ops/bake_attributes.cpp
   ops/bake_document.cpp
+  ops/bake_float_data.cpp
+  ops/bake_indices.cpp
+  ops/bake_later.cpp
+  ops/bake_mesh_copies.cpp
+  ops/bake_node_changes.cpp
+  ops/bake_notes.cpp
   ops/bake_plan.cpp
+  ops/bake_primitive_plan.cpp
   ops/bake_transforms.cpp
   ops/apply_root.cpp
   ops/inspect_nodes.cpp

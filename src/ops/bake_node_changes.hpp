@@ -1,0 +1,23 @@
+// What a bake changes in each node (NodeChanges), from the plan, and those changes written
+// into a document tree's nodes.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ops/bake_plan.hpp"
+#include "ops/bake_transforms.hpp"
+
+namespace shrt::bake {
+
+// What changes in each node, `new_mesh` its copy of the mesh it draws, told to
+// options.node_changes_known.
+void node_changes_known(const BakePlan& plan, const std::vector<std::optional<size_t>>& new_mesh,
+                        const BakeOptions& options, NodeChanges& changes);
+
+// `changes` written into `nodes` (doc.json's "nodes").
+void apply_node_changes(nlohmann::ordered_json& nodes, const NodeChanges& changes);
+
+}  // namespace shrt::bake
