@@ -37,14 +37,14 @@ std::set<int> joint_nodes(const json& doc) {
     return out;
 }
 
-std::string node_label(int index, const json& node, LabelStyle style) {
+std::string node_label(int index, const json& node) {
     auto name = node.is_object() ? node.find("name") : node.end();
-    if (name == node.end() || !name->is_string()) return node_label(index, std::nullopt, style);
-    return node_label(index, std::optional<std::string>(name->get<std::string>()), style);
+    if (name == node.end() || !name->is_string()) return node_label(index, std::nullopt);
+    return node_label(index, std::optional<std::string>(name->get<std::string>()));
 }
 
-std::string node_label(int index, const std::optional<std::string>& name, LabelStyle style) {
-    std::string label = style == LabelStyle::array ? "nodes[" + std::to_string(index) + "]" : "node " + std::to_string(index);
+std::string node_label(int index, const std::optional<std::string>& name) {
+    std::string label = "nodes[" + std::to_string(index) + "]";
     if (name) label += " \"" + printable(*name) + "\"";
     return label;
 }

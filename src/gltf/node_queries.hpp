@@ -20,10 +20,10 @@ std::set<int> animated_nodes(const nlohmann::ordered_json& doc);
 // Nodes a skin uses as joints or skeleton root.
 std::set<int> joint_nodes(const nlohmann::ordered_json& doc);
 
-// "nodes[3] \"Wheel.L\"" (style: array), or "node 3 \"Wheel.L\"" (style: prose).
-enum class LabelStyle { array, prose };
-std::string node_label(int index, const nlohmann::ordered_json& node, LabelStyle style);
-std::string node_label(int index, const std::optional<std::string>& name, LabelStyle style);
+// "nodes[3] \"Wheel.L\"": how every message names a node, as the other paths into the
+// document ("meshes[0].primitives[1]") are named.
+std::string node_label(int index, const nlohmann::ordered_json& node);
+std::string node_label(int index, const std::optional<std::string>& name);
 
 // World matrices, parent × local, for the nodes the graph can order and whose local
 // matrix (and every ancestor's) is known; nullopt elsewhere.

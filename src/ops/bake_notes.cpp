@@ -22,7 +22,7 @@ void note_kept_transforms(const BakePlan& plan, const NodeTable& table, BakeResu
         const NodeBake& b = plan.nodes[i];
         r.nodes_cleared += b.role == BakeRole::cleared && b.rewrite_local;
         if ((b.role == BakeRole::kept || b.role == BakeRole::absorbed) && b.local >= 0)
-            r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), table.nodes[i].name, LabelStyle::prose),
+            r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), table.nodes[i].name),
                               b.reasons});
     }
 }

@@ -116,7 +116,7 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
             b.reasons = std::move(reasons[i]);
             if (animated_child[i] >= 0)
                 b.reasons.push_back("parent of animated " +
-                                    node_label(animated_child[i], nodes[animated_child[i]].name, LabelStyle::prose));
+                                    node_label(animated_child[i], nodes[animated_child[i]].name));
             // Every local transform is finite (read_node_transform), but their product may
             // not be: such a node can neither keep what was pushed into it nor hand it on.
             if (!is_finite(e)) {

@@ -31,7 +31,7 @@ struct Where {
     Where member(const std::string& k) const { return with(Part::member, 0, k); }
 
     std::string text() const {
-        std::string s = node_label(static_cast<int>(node), table->nodes[node].name, LabelStyle::prose) + ": meshes[" +
+        std::string s = node_label(static_cast<int>(node), table->nodes[node].name) + ": meshes[" +
                         std::to_string(mesh) + "].primitives[" + std::to_string(primitive) + "]";
         switch (part) {
             case Part::primitive: break;

@@ -68,7 +68,7 @@ class NodePlace {
 public:
     NodePlace(int index, const NodeRecord& node) : index_(index), node_(node) {}
     const std::string& label() {
-        if (label_.empty()) label_ = node_label(index_, node_.name, LabelStyle::prose);
+        if (label_.empty()) label_ = node_label(index_, node_.name);
         return label_;
     }
     std::string pointer(std::string_view member = {}) const {

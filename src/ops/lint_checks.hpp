@@ -34,7 +34,7 @@ struct Finding {
     std::string id;
     Severity severity = Severity::error;
     std::string message;
-    std::string location;  // "node 3 \"Wheel.L\"", "accessor 2", or empty for the file
+    std::string location;  // "nodes[3] \"Wheel.L\"", "accessor 2", or empty for the file
     std::string pointer;   // JSON pointer, e.g. "/nodes/3"
     std::string fix;       // e.g. "shrt rewrite --shear split"
 };

@@ -39,7 +39,7 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
     for (size_t i = 0; i < n; ++i) {
         json& node = nodes[i];
         const int index = static_cast<int>(i);
-        const std::string label = node_label(index, node, LabelStyle::array);
+        const std::string label = node_label(index, node);
         std::optional<NodeTransform> t = rewritable_transform(node, i, result);
         if (!t) continue;
         // Only matrices, TRS turned into matrices, and --extras need the decomposition.

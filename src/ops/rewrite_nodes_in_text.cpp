@@ -86,7 +86,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         if (!t) continue;
         const bool changes = options.to == RewriteTarget::trs ? t->has_matrix : t->has_trs;
         if (!changes && !options.extras) continue;
-        const std::string label = node_label(static_cast<int>(i), node.name, LabelStyle::array);
+        const std::string label = node_label(static_cast<int>(i), node.name);
         NodeEdit edit;
         if (options.to == RewriteTarget::matrix) {
             MatrixFromTrs m = matrix_from_trs(*t, animated.count(static_cast<int>(i)) > 0, label, c, result);

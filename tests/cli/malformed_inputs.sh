@@ -161,7 +161,7 @@ expect 3 "$e child-negative.gltf: node-graph: nodes[0].children[0]: -1 is not a 
 expect 3 "$e child-past-end.gltf: node-graph: nodes[0].children[0]: 5 is not a node index" inspect child-past-end.gltf
 expect 3 "$e scene-node-past-end.gltf: node-graph: scenes[0].nodes[0]: 3 is not a node index" inspect scene-node-past-end.gltf
 expect 3 "$e count-string.gltf: accessors[0].count: not a non-negative integer" bake count-string.gltf -o out.glb
-expect 3 "$e accessor-past-end.gltf: node 0: meshes[0].primitives[0].attributes.POSITION: not an accessor index" bake accessor-past-end.gltf -o out.glb
+expect 3 "$e accessor-past-end.gltf: nodes[0]: meshes[0].primitives[0].attributes.POSITION: not an accessor index" bake accessor-past-end.gltf -o out.glb
 expect 3 "$e mesh-negative.gltf: nodes[0].mesh: not a mesh index" bake mesh-negative.gltf -o out.glb
 
 # Node cycles and shared children: never followed round.
@@ -179,11 +179,11 @@ expect 3 "$e view-missing.gltf: accessors[0]: bufferView 7 does not exist" bake 
 expect 3 "$e buffer-missing.gltf: bufferViews[0].buffer: 0 is not a buffer index (the document has 0)" bake buffer-missing.gltf -o out.glb
 expect 3 "$e sparse-index-past-count.gltf: accessors[0].sparse.indices[0]: 128 is past the accessor's count 3" bake sparse-index-past-count.gltf -o out.glb
 expect 3 "$e sparse-count-past-count.gltf: accessors[0].sparse.count: 4 exceeds the accessor's count 3" bake sparse-count-past-count.gltf -o out.glb
-expect 3 "$e nan-position.gltf: node 0: meshes[0].primitives[0].attributes.POSITION: accessors[0] element 0 holds NaN or infinity, which cannot be baked" bake nan-position.gltf -o out.glb
+expect 3 "$e nan-position.gltf: nodes[0]: meshes[0].primitives[0].attributes.POSITION: accessors[0] element 0 holds NaN or infinity, which cannot be baked" bake nan-position.gltf -o out.glb
 
 # Members of the wrong type where the code used to take a default (an uncaught exception).
 expect 3 "$e normalized-number.gltf: accessors[0].normalized: not a boolean" bake normalized-number.gltf -o out.glb
-expect 3 "$e mode-string.gltf: node 0: meshes[0].primitives[0].mode: not an integer" bake mode-string.gltf -o out.glb
+expect 3 "$e mode-string.gltf: nodes[0]: meshes[0].primitives[0].mode: not an integer" bake mode-string.gltf -o out.glb
 expect 3 "$e offset-string.gltf: bufferViews[1].byteOffset: not a non-negative integer" rewrite offset-string.gltf -o out.glb
 expect 3 "$e offset-string.gltf: bufferViews[0].byteOffset: not a non-negative integer" bake offset-string.gltf -o out.glb
 expect 0 "" rewrite path-number.gltf -o out.gltf

@@ -99,7 +99,7 @@ TEST(BakeDocument, AgreesWithTheTreeOnTheBakeScene) {
     const Baked got = bake(text, BakeOptions{}, true);
     EXPECT_EQ(got.bake.result.meshes_added, 5u);
     EXPECT_EQ(got.bake.result.primitives_reversed, 4u);
-    EXPECT_EQ(kept_text(got.bake.result), "12 node 12 \"Spin\": animated\n");
+    EXPECT_EQ(kept_text(got.bake.result), "12 nodes[12] \"Spin\": animated\n");
 }
 
 TEST(BakeDocument, AgreesWithTheTreeOnEveryTestScene) {

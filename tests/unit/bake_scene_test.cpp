@@ -314,7 +314,7 @@ TEST(Bake, RefusesWhatOverflowsInsteadOfWritingInfinity) {
         options.whole_accessors = whole;
         r = bake_transforms(drawn, options);
         EXPECT_FALSE(r.ok);
-        EXPECT_EQ(r.errors, std::vector<std::string>{"node 0: meshes[0].primitives[0].attributes.POSITION: accessors[0] "
+        EXPECT_EQ(r.errors, std::vector<std::string>{"nodes[0]: meshes[0].primitives[0].attributes.POSITION: accessors[0] "
                                                      "element 1 does not fit a float once transformed, which cannot be baked"})
             << whole;
     }
@@ -347,7 +347,7 @@ TEST(Bake, MessagesNameThePlaceInTheInput) {
         return bake_transforms(doc, BakeOptions{}).errors;
     };
     const json plain = {2, 2, 2}, mirrored = {-1, 1, 1};
-    const std::string at = "node 0 \"Leg\": meshes[1].primitives[0]";
+    const std::string at = "nodes[0] \"Leg\": meshes[1].primitives[0]";
     const std::vector<std::tuple<json, json, std::string>> cases = {
         {json::parse(R"({"attributes": 3})"), plain, ": attributes are required"},
         {json::parse(R"({"attributes": {"POSITION": 7}})"), plain, ".attributes.POSITION: not an accessor index"},

@@ -141,7 +141,7 @@ TEST(Lint, MessagesCarryTheMeasuredValue) {
     std::vector<Finding> f = lint_json(asset({{{"name", "Wheel.L"},
                                                {"matrix", matrix({1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})}}}));
     ASSERT_EQ(f.size(), 1u);
-    EXPECT_EQ(f[0].location, "node 0 \"Wheel.L\"");
+    EXPECT_EQ(f[0].location, "nodes[0] \"Wheel.L\"");
     EXPECT_EQ(f[0].message, "shear xy=0.5 exceeds 1e-06");
     EXPECT_EQ(f[0].fix, "shrt rewrite --shear split");
     EXPECT_EQ(f[0].pointer, "/nodes/0/matrix");
