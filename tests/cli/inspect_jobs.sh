@@ -5,8 +5,8 @@
 # usage: inspect_jobs.sh SHRT TESTS_DATA_DIR
 set -euo pipefail
 shrt=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") data=$2
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+# shellcheck source=common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$data"
 files=()
 for round in 1 2 3 4; do
@@ -30,18 +30,8 @@ for format in text json jsonl csv; do
     { echo "$format: no error line for missing.gltf"; failed=1; }
   [ "$(grep -c "odd-values.gltf" "$out/1.out")" -ge 4 ] || { echo "$format: the other files are not all reported"; failed=1; }
 done
-# 5000 nodes in a chain, every third a sheared matrix: rows made in blocks of 1024.
-awk 'BEGIN {
-  printf "{\"asset\": {\"version\": \"2.0\"}, \"scenes\": [{\"nodes\": [0]}], \"nodes\": ["
-  for (i = 0; i < 5000; i++) {
-    printf "%s{\"name\": \"n%d\"", (i ? ", " : ""), i
-    if (i < 4999) printf ", \"children\": [%d]", i + 1
-    if (i % 3 == 0) printf ", \"matrix\": [1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, %d, 0, 0, 1]", i
-    else printf ", \"translation\": [0, %d.5, 0]", i
-    printf "}"
-  }
-  print "]}"
-}' >"$out/big.gltf"
+# 5000 nodes in a chain: rows made in blocks of 1024.
+node_chain 5000 >"$out/big.gltf"
 # text: the table's columns as wide as the widest cell of any block (n4999, in the last).
 for format in text json jsonl csv; do
   for jobs in 1 2 3; do

@@ -38,18 +38,7 @@ for format in text json sarif github; do
   [ "$(grep -c "odd-values.gltf" "$out/1.out")" -ge 3 ] || { echo "$format: the other files are not all reported"; failed=1; }
   same_as_j1 "$format, a folder" 2 3 -- --format $format .
 done
-# 3000 nodes in a chain, every third a sheared matrix, every fifth a non-unit quaternion.
-awk 'BEGIN {
-  printf "{\"asset\": {\"version\": \"2.0\"}, \"scenes\": [{\"nodes\": [0]}], \"nodes\": ["
-  for (i = 0; i < 3000; i++) {
-    printf "%s{\"name\": \"n%d\"", (i ? ", " : ""), i
-    if (i < 2999) printf ", \"children\": [%d]", i + 1
-    if (i % 3 == 0) printf ", \"matrix\": [1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, %d, 0, 0, 1]", i
-    else if (i % 5 == 0) printf ", \"rotation\": [0, 0, 0.5, 0.5]"
-    printf "}"
-  }
-  print "]}"
-}' >"$out/big.gltf"
+node_chain 3000 >"$out/big.gltf"
 for format in text json sarif github; do
   same_as_j1 "big.gltf --format $format" 2 3 -- --format $format "$out/big.gltf" "$out/big.gltf"
 done
