@@ -16,6 +16,7 @@ add_library(shrt_math STATIC
   math/compose.cpp
   math/decompose.cpp
   math/euler.cpp
+  math/euler_curve.cpp
   math/normal_matrix.cpp
   math/quaternion.cpp
   math/svd3.cpp

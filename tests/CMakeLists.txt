@@ -45,6 +45,7 @@ shrt_unit_test(test_math
   unit/decompose_exact_test.cpp
   unit/decompose_property_test.cpp
   unit/decompose_singular_test.cpp
+  unit/euler_curve_test.cpp
   unit/euler_exact_test.cpp
   unit/euler_property_test.cpp
   unit/normal_matrix_test.cpp
