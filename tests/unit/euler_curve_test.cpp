@@ -79,6 +79,22 @@ TEST(EulerCurveExact, AtGimbalLockTheThirdAngleKeepsThePreviousValue) {
         }
 }
 
+// 5e-8 rad from lock, inside the band, the two solutions' middle angles lie either side
+// of it; the one on the previous key's side is nearer.
+TEST(EulerCurveExact, InsideTheLockBandTheMiddleAngleStaysOnThePreviousKeysSide) {
+    for (Frame frame : {Frame::extrinsic, Frame::intrinsic})
+        for (Sequence seq : all_sequences()) {
+            double lock = seq.proper() ? pi : pi / 2;
+            mat3 r = euler_to_matrix(seq, frame, vec3(0.4, lock - 5e-8, -1.1), AngleUnit::radians);
+            vec3 before(0.3, lock + 3 * deg, -1.0);
+            EulerAngles got = nearest_euler(r, seq, frame, before);
+            ASSERT_TRUE(got.gimbal_lock) << name(seq, frame);
+            EXPECT_GT(got.radians.y, lock) << name(seq, frame);
+            EXPECT_EQ(got.radians.z, before.z) << name(seq, frame);
+            EXPECT_LE(rebuild_error(seq, frame, got.radians, r), 2.2 * 5e-8) << name(seq, frame);
+        }
+}
+
 // Keys 9.99° apart on a path that stays 5° or more from lock, and yet an angle steps by
 // more than 90°: the path passes the lock at 5°, and the outer angles turn about the lock
 // by 2·atan(tan(9.99°/2) / sin 5°) = 90.16° between the two keys.
