@@ -85,6 +85,7 @@ target_include_directories(shrt_codec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shrt_codec PUBLIC shrt_flags PRIVATE meshoptimizer::meshoptimizer draco::draco_static)
 add_library(shrt_gltf STATIC
   gltf/accessor.cpp
+  gltf/animation_channels.cpp
   gltf/accessor_encode.cpp
   gltf/compressed_data.cpp
   gltf/data_references.cpp
@@ -106,6 +107,7 @@ add_library(shrt_gltf STATIC
 target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text shrt_codec)
 
 add_library(shrt_report STATIC
+  report/animation_output.cpp
   report/bake_report.cpp
   report/inspect_output.cpp
   report/inspect_writer.cpp
@@ -124,9 +126,11 @@ add_library(shrt_report STATIC
   ops/bake_primitive_plan.cpp
   ops/bake_transforms.cpp
   ops/apply_root.cpp
+  ops/inspect_animations.cpp
   ops/inspect_nodes.cpp
   ops/node_outline.cpp
   ops/inspect_obj.cpp
+  ops/lint_animations.cpp
   ops/lint_checks.cpp
   ops/lint_input.cpp
   ops/lint_obj.cpp

@@ -86,6 +86,7 @@ target_link_libraries(shrt_test_scenes PUBLIC nlohmann_json::nlohmann_json shrt_
 shrt_unit_test(test_gltf
   unit/accessor_encode_test.cpp
   unit/accessor_read_test.cpp
+  unit/animation_test.cpp
   unit/apply_root_test.cpp
   unit/atomic_file_test.cpp
   unit/bake_document_test.cpp

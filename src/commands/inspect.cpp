@@ -13,6 +13,7 @@
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
 #include "io/memory_reserve.hpp"
+#include "report/animation_output.hpp"
 #include "report/inspect_output.hpp"
 #include "report/inspect_writer.hpp"
 
@@ -22,6 +23,7 @@ namespace {
 struct InspectArgs {
     std::vector<std::string> files;
     bool world = false;
+    bool animations = false, keys = false;
     int scene = -1;
     std::string format = "text";
     int precision = 6;
@@ -80,8 +82,62 @@ InspectFormat parse_format(const std::string& name) {
     return InspectFormat::text;
 }
 
+// --animations: the files one after the other, each channel's keys read, written and
+// freed before the next channel's.
+int run_inspect_animations(const InspectArgs& args) {
+    const AnimationOutput settings{resolve_convention(args.convention), args.keys, args.precision,
+                                   parse_format(args.format)};
+    const LoadOptions load = resolve_input(args.input);
+    int status = exit_ok;
+    OutputBuffer out(&std::cout);
+    AnimationReport report(settings, out);
+    report.begin();
+    for (const std::string& path : args.files) {
+        std::string error;
+        bool obj = false;
+        std::shared_ptr<ByteSource> source = path == "-" ? read_stdin_source(error) : open_file_source(path, error);
+        const std::string& forced = args.input.input_format;
+        if (source && (forced == "obj" || (forced.empty() && is_obj_input(path, *source)))) {
+            error = "OBJ files have no animations";
+            obj = true;
+            source.reset();
+        }
+        std::optional<AnimationInspection> inspection;
+        if (source) inspection = inspect_animations(std::move(source), path, load, job_count(args.jobs), error);
+        const std::string format =
+            inspection ? std::string(container_name(inspection->input.doc.format)) : obj ? "obj" : "";
+        if (!inspection) {
+            report.unreadable(path, format, error);
+            out.flush();
+            print_error(path, error);
+            status = std::max(status, static_cast<int>(exit_bad_input));
+            continue;
+        }
+        for (const std::string& e : inspection->errors) print_error(path, e);
+        if (!inspection->errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
+        report.begin_file(path, format, *inspection);
+        BufferCache buffers(inspection->input.doc);
+        for (size_t k = 0; k < inspection->channels.size(); ++k) {
+            std::optional<ChannelKeys> keys =
+                channel_keys(*inspection, buffers, k, settings.convention, args.keys, error);
+            if (!keys) {
+                out.flush();
+                print_error(path, error);
+                status = std::max(status, static_cast<int>(exit_bad_input));
+                continue;
+            }
+            report.add(*inspection, k, *keys);
+        }
+        report.end_file();
+        out.flush();
+    }
+    report.finish();
+    return status;
+}
+
 int run_inspect(const InspectArgs& args) {
     if (int usage = check_stdin_once(args.files, "inspect")) return usage;
+    if (args.animations) return run_inspect_animations(args);
     InspectOptions options;
     options.convention = resolve_convention(args.convention);
     options.world = args.world;
@@ -145,10 +201,19 @@ Command add_inspect_command(CLI::App& parent) {
     CLI::App* app = parent.add_subcommand("inspect", "Report every node's transform in glTF files (OBJ: objects and groups)");
     app->footer("FILE '-' reads standard input. A file that cannot be read is reported and the others still are.\n");
     app->add_option("files", args->files, "glTF or OBJ files (.gltf, .glb, .obj)")->required()->type_name("FILE");
-    app->add_flag("--world", args->world, "also report each node's world transform");
-    app->add_option("--scene", args->scene, "only the nodes of scene N (default: every node, orphans too)")
-        ->check(integer_check(0, std::numeric_limits<int>::max(), "a scene index, 0 or more"))
-        ->type_name("N");
+    CLI::Option* world = app->add_flag("--world", args->world, "also report each node's world transform");
+    CLI::Option* scene =
+        app->add_option("--scene", args->scene, "only the nodes of scene N (default: every node, orphans too)")
+            ->check(integer_check(0, std::numeric_limits<int>::max(), "a scene index, 0 or more"))
+            ->type_name("N");
+    CLI::Option* animations =
+        app->add_flag("--animations", args->animations,
+                      "report animation channels instead of nodes: target, path, interpolation, keys, time range")
+            ->excludes(world)
+            ->excludes(scene);
+    app->add_flag("--keys", args->keys,
+                  "with --animations, every key: time, value, and rotations as Euler angles without jumps between keys")
+        ->needs(animations);
     app->add_option("--format", args->format, "text, json, jsonl or csv")
         ->check(CLI::IsMember({"text", "json", "jsonl", "csv"}))
         ->capture_default_str();

@@ -181,12 +181,16 @@ std::string_view container_name(ContainerFormat format) { return format == Conta
 namespace {
 
 std::shared_ptr<ByteSource> open_input(const std::string& path, std::filesystem::path& dir, std::string& error) {
-    dir = path == "-" ? std::filesystem::path(".") : path_from_utf8(path).parent_path();
-    if (dir.empty()) dir = ".";
+    dir = input_folder(path);
     return path == "-" ? read_stdin_source(error) : open_file_source(path, error);
 }
 
 }  // namespace
+
+std::filesystem::path input_folder(const std::string& path) {
+    std::filesystem::path dir = path == "-" ? std::filesystem::path(".") : path_from_utf8(path).parent_path();
+    return dir.empty() ? std::filesystem::path(".") : dir;
+}
 
 std::optional<UnparsedDocument> load_unparsed_from(std::shared_ptr<ByteSource> source, std::string name,
                                                    std::filesystem::path base_dir, const LoadOptions& options,

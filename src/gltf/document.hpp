@@ -38,6 +38,10 @@ struct Document {
     std::map<size_t, HeldBuffer> held_buffers;
 };
 
+// The folder a file's relative URIs resolve against: its own, "." for standard input
+// ("-") and for a bare file name.
+std::filesystem::path input_folder(const std::string& path);
+
 // Reads and parses the JSON (for a GLB, only its JSON chunk). Errors name what is wrong,
 // e.g. "GLB: header declares 1024 bytes, file has 1000" or "JSON: parse error at line 3,
 // column 7: ...".

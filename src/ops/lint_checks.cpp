@@ -13,6 +13,8 @@
 #include "math/decompose.hpp"
 #include "math/euler.hpp"
 #include "math/normal_matrix.hpp"
+#include "ops/lint_animations.hpp"
+#include "ops/lint_collector.hpp"
 #include "parallel/run_in_order.hpp"
 #include "text/number_text.hpp"
 
@@ -24,35 +26,6 @@ using json = nlohmann::ordered_json;
 constexpr double kQuaternionTolerance = 5e-6;  // | |q| − 1 |, as glTF-Validator's ROTATION_NON_UNIT
 
 std::string num(double v) { return format_significant(v, 6); }
-
-class Collector {
-public:
-    Collector(const LintPolicy& policy, std::vector<Finding>& out) : policy_(policy), out_(out) {}
-    bool enabled(std::string_view id) const { return policy_.is_enabled(id); }
-    // A collector with the same policy into `findings`, for a block of work on a thread.
-    Collector for_block(std::vector<Finding>& findings) const { return Collector(policy_, findings); }
-    // The blocks' findings, in order, after those collected so far: moved once into room
-    // made for all of them, rather than into a vector that grows by copying.
-    void take(std::vector<std::vector<Finding>>& blocks) {
-        size_t total = out_.size();
-        for (const std::vector<Finding>& b : blocks) total += b.size();
-        out_.reserve(total);
-        for (std::vector<Finding>& b : blocks) {
-            out_.insert(out_.end(), std::make_move_iterator(b.begin()), std::make_move_iterator(b.end()));
-            b = {};
-        }
-    }
-    void add(std::string_view id, std::string location, std::string pointer, std::string message, std::string fix = {}) {
-        int i = check_index(id);
-        if (i < 0 || !policy_.enabled[i]) return;
-        out_.push_back({std::string(id), policy_.severity[i], std::move(message), std::move(location), std::move(pointer),
-                        std::move(fix)});
-    }
-
-private:
-    const LintPolicy& policy_;
-    std::vector<Finding>& out_;
-};
 
 std::string largest_shear(const Shear& h) {
     const char* name = "xy";
@@ -91,7 +64,7 @@ struct NodeCheckContext {
 };
 
 // The checks of node i's own transform; `matrix` is left empty when it cannot be read.
-void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Collector& out, std::optional<mat4>& matrix,
+void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, LintCollector& out, std::optional<mat4>& matrix,
                  char& sheared) {
     if (!node.is_object) return;
     NodePlace at(static_cast<int>(i), node);
@@ -160,7 +133,7 @@ void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Co
 // on in node order, so that the report is the same whatever the threads.
 constexpr size_t kNodesPerBlock = 4096;
 
-void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& policy, unsigned threads, Collector& out) {
+void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& policy, unsigned threads, LintCollector& out) {
     NodeGraph graph = build_node_graph(table);
     for (const std::string& p : graph.problems) out.add("node-graph", "", "/nodes", p);
     const size_t n = table.nodes.size();
@@ -175,7 +148,7 @@ void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& polic
     run_in_order(
         blocks, threads,
         [&](size_t b) {
-            Collector here = out.for_block(found[b]);
+            LintCollector here = out.for_block(found[b]);
             for (auto [i, end] = block(b); i < end; ++i) check_local(i, table.nodes[i], k, here, matrices[i], local_sheared[i]);
         },
         [](size_t) {});
@@ -222,7 +195,7 @@ struct AttributeUse {
     bool target = false;
 };
 
-void lint_accessors(const Document& doc, Collector& out) {
+void lint_accessors(const Document& doc, LintCollector& out) {
     std::map<size_t, AttributeUse> uses;
     for (const json& mesh : doc.json.value("meshes", json::array())) {
         if (!mesh.is_object()) continue;
@@ -324,6 +297,7 @@ const std::vector<CheckInfo>& all_checks() {
         {"invalid-tangent-w", Severity::error, "TANGENT w not +1 or -1", ""},
         {"invalid-transform", Severity::error, "node transform member of the wrong type or size", ""},
         {"invalid-accessor", Severity::error, "vertex attribute data that cannot be read", ""},
+        {"invalid-animation", Severity::error, "animation channel, sampler or keys that cannot be read", ""},
         {"non-unit-normal", Severity::warning, "NORMAL length off 1 by more than 1e-3", ""},
         {"reflection", Severity::warning, "negative determinant: mirrored node, winding flips", ""},
         {"singular-transform", Severity::warning, "a zero scale", ""},
@@ -333,6 +307,11 @@ const std::vector<CheckInfo>& all_checks() {
         {"identity-matrix", Severity::info, "matrix present but identity", "NODE_MATRIX_DEFAULT"},
         {"non-uniform-scale", Severity::info, "scale differs by axis", ""},
         {"gimbal-lock", Severity::info, "rotation at gimbal lock in the chosen --order", ""},
+        {"animation-rotation-hemisphere", Severity::warning, "consecutive LINEAR rotation keys with a negative dot product",
+         ""},
+        {"animation-rotation-step", Severity::warning, "consecutive LINEAR rotation keys more than 90 deg apart", ""},
+        {"animation-gimbal", Severity::info, "a rotation channel passes within 1 deg of gimbal lock of --order", ""},
+        {"animation-scale-sign", Severity::warning, "a scale key that is zero or negative", ""},
         {"index-out-of-range", Severity::error, "OBJ face refers to a vertex that does not exist", ""},
         {"malformed-line", Severity::error, "OBJ statement that does not parse", ""},
     };
@@ -365,9 +344,10 @@ std::vector<Finding> lint_document(const Document& doc, const LintPolicy& policy
 std::vector<Finding> lint_document(const Document& doc, const NodeTable& nodes, const LintPolicy& policy,
                                    unsigned threads) {
     std::vector<Finding> findings;
-    Collector out(policy, findings);
+    LintCollector out(policy, findings);
     lint_nodes(nodes, doc.json, policy, threads, out);
     lint_accessors(doc, out);
+    lint_animations(doc, nodes, policy, out);
     return findings;
 }
 

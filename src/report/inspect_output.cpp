@@ -159,6 +159,15 @@ void write_point(JsonWriter& w, const vec3& p) {
 
 }  // namespace
 
+void write_file_members(JsonWriter& w, std::string_view file, std::string_view format, const Convention& convention,
+                        const std::vector<std::string>& errors) {
+    w.key("file").value(file);
+    w.key("format").value(format);
+    w.key("convention");
+    write_convention_json(w, convention);
+    write_errors(w, errors);
+}
+
 InspectReport::InspectReport(const InspectOutput& settings, OutputBuffer& out)
     : settings_(settings), out_(out), document_(out.text(), 2) {}
 
@@ -228,11 +237,7 @@ void InspectReport::begin_rows(const InspectedFile& file) {
         case InspectFormat::json: {
             JsonWriter& w = document_;
             w.begin_object();
-            w.key("file").value(file.file);
-            w.key("format").value(file.format);
-            w.key("convention");
-            write_convention_json(w, settings_.convention);
-            write_errors(w, file.result->errors);
+            write_file_members(w, file.file, file.format, settings_.convention, file.result->errors);
             w.key("nodes").begin_array(false);
             break;
         }

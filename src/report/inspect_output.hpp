@@ -25,6 +25,11 @@ struct InspectedFile {
 
 enum class InspectFormat { text, json, jsonl, csv };
 
+// The members a file's object in `--format json` begins with: file, format, convention,
+// and errors when there are any.
+void write_file_members(JsonWriter& w, std::string_view file, std::string_view format, const Convention& convention,
+                        const std::vector<std::string>& errors);
+
 struct InspectOutput {
     Convention convention;
     bool world = false;

@@ -6,8 +6,11 @@
 // node, sheared, singular and identity matrices, an animated TRS node, a skin, a camera,
 // extensions and extras on many objects (null, [], {} and a 64-bit integer among them),
 // an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB; small
-// files for single cases, an OBJ (groups.obj), and bake.gltf, the cases of shrt bake
+// files for single cases, an OBJ (groups.obj), animations.gltf (a channel for each animation
+// check of lint and for inspect --animations), and bake.gltf, the cases of shrt bake
 // (tools/bake_scene.hpp).
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -234,6 +237,105 @@ json build_scene(const Geometry& g) {
     return doc;
 }
 
+// For inspect --animations and lint's animation checks: a channel for each trap, and
+// one without any (Spinner: a whole turn about z in 45° keys, whose Euler curve must run
+// on to 360° rather than wrap). Self-contained, with a data URI.
+json build_animation_scene() {
+    Geometry g;
+    Bin& b = g.bin;
+    auto floats = [&](std::initializer_list<double> values, const char* type, int count, bool minmax) {
+        const size_t at = b.bytes.size();
+        for (double v : values) b.f32(static_cast<float>(v));
+        json a = {{"bufferView", g.view(at, b.bytes.size() - at, std::nullopt)}, {"componentType", 5126},
+                  {"count", count}, {"type", type}};
+        if (minmax) {  // glTF requires them for key times and positions
+            std::vector<double> all(values), lo, hi;
+            const size_t width = all.size() / static_cast<size_t>(count);
+            for (size_t k = 0; k < width; ++k) {
+                double l = all[k], h = all[k];
+                for (size_t i = k; i < all.size(); i += width) l = std::min(l, all[i]), h = std::max(h, all[i]);
+                lo.push_back(static_cast<float>(l)), hi.push_back(static_cast<float>(h));
+            }
+            a["min"] = lo, a["max"] = hi;
+        }
+        return g.accessor(a);
+    };
+    auto times = [&](int n) {
+        std::vector<double> t;
+        for (int i = 0; i < n; ++i) t.push_back(i);
+        const size_t at = b.bytes.size();
+        for (double v : t) b.f32(static_cast<float>(v));
+        return g.accessor({{"bufferView", g.view(at, 4 * t.size(), std::nullopt)}, {"componentType", 5126},
+                           {"count", n}, {"type", "SCALAR"}, {"min", {0.0}}, {"max", {n - 1.0}}});
+    };
+    // A rotation of `degrees` about one axis as (x, y, z, w).
+    auto turn = [](int axis, double degrees) {
+        const double h = degrees * 3.14159265358979323846 / 360.0;
+        std::vector<double> q = {0, 0, 0, std::cos(h)};
+        q[axis] = std::sin(h);
+        return q;
+    };
+    auto keys = [&](std::vector<std::vector<double>> values) {
+        std::vector<double> flat;
+        for (const auto& v : values) flat.insert(flat.end(), v.begin(), v.end());
+        const size_t at = b.bytes.size();
+        for (double v : flat) b.f32(static_cast<float>(v));
+        const char* type = values[0].size() == 4 ? "VEC4" : values[0].size() == 3 ? "VEC3" : "SCALAR";
+        return g.accessor({{"bufferView", g.view(at, 4 * flat.size(), std::nullopt)}, {"componentType", 5126},
+                           {"count", flat.size() / (type[0] == 'S' ? 1 : values[0].size())}, {"type", type}});
+    };
+    json samplers = json::array(), channels = json::array();
+    auto channel = [&](int node, const char* path, const char* interpolation, int input, int output) {
+        samplers.push_back({{"input", input}, {"output", output}, {"interpolation", interpolation}});
+        channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", path}}}});
+    };
+    std::vector<std::vector<double>> spin;
+    for (int k = 0; k <= 8; ++k) spin.push_back(turn(2, 45.0 * k));
+    channel(0, "rotation", "LINEAR", times(9), keys(spin));
+    std::vector<double> back = turn(2, 100);
+    for (double& v : back) v = -v;  // the same rotation, the other hemisphere
+    channel(1, "rotation", "LINEAR", times(3), keys({turn(2, 0), turn(2, 90), back}));
+    channel(2, "rotation", "LINEAR", times(2), keys({turn(0, 0), turn(0, 120)}));
+    std::vector<std::vector<double>> nod;
+    for (int k = 0; k <= 6; ++k) nod.push_back(turn(1, 30.0 * k));  // through 90°: gimbal lock of xyz
+    channel(3, "rotation", "LINEAR", times(7), keys(nod));
+    channel(4, "scale", "LINEAR", times(3), keys({{1, 1, 1}, {1, -1, 1}, {1, 1, 1}}));
+    // in-tangent, value, out-tangent a key
+    channel(5, "translation", "CUBICSPLINE", times(2),
+            keys({{0, 0, 0}, {0, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 1, 0}, {0, 0, 0}}));
+    {  // normalized shorts (glTF 2.0 §3.11): identity, then 90° about x
+        const size_t at = b.bytes.size();
+        for (int v : {0, 0, 0, 32767, 23170, 0, 0, 23170}) b.u16(static_cast<uint16_t>(static_cast<int16_t>(v)));
+        int q = g.accessor({{"bufferView", g.view(at, 16, std::nullopt)}, {"componentType", 5122}, {"normalized", true},
+                            {"count", 2}, {"type", "VEC4"}});
+        channel(6, "rotation", "LINEAR", times(2), q);
+    }
+    // Two morph targets: a weight each a key.
+    channel(7, "weights", "LINEAR", times(2), floats({0, 0, 1, 0.5}, "SCALAR", 4, false));
+    const int position = floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", 3, true);
+    const int up = floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3", 3, true);
+    const int out = floats({1, 0, 0, 1, 0, 0, 1, 0, 0}, "VEC3", 3, true);
+
+    json doc;
+    doc["asset"] = {{"version", "2.0"}, {"generator", "shrt make_test_scenes"}};
+    doc["scene"] = 0;
+    doc["scenes"] = {{{"nodes", {0, 1, 2, 3, 4, 5, 6, 7}}}};
+    json nodes = json::array();
+    for (const char* name : {"Spinner", "Flipper", "Jumper", "Nodder", "Squash", "Bouncer", "Quantized"})
+        nodes.push_back({{"name", name}});
+    nodes.push_back({{"name", "Morph"}, {"mesh", 0}});
+    doc["nodes"] = nodes;
+    doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", position}}},
+                                       {"targets", {{{"POSITION", up}}, {{"POSITION", out}}}}}}},
+                      {"weights", {0.0, 0.0}}}};
+    doc["animations"] = {{{"name", "Traps"}, {"channels", channels}, {"samplers", samplers}}};
+    doc["buffers"] = {{{"byteLength", b.bytes.size()},
+                       {"uri", "data:application/octet-stream;base64," + shrt::encode_base64(b.bytes)}}};
+    doc["bufferViews"] = g.buffer_views;
+    doc["accessors"] = g.accessors;
+    return doc;
+}
+
 bool write(const std::filesystem::path& path, const std::string& bytes) {
     std::ofstream out(path, std::ios::binary);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -297,6 +399,7 @@ int main(int argc, char** argv) {
                      shrt::dump_json(graph_doc({{{"name", "Plain"}, {"translation", {1.0, 2.0, 3.0}}}}, {0}), 2) + "\n");
     ok = ok && write(dir / "info-only.gltf",
                      shrt::dump_json(graph_doc({{{"name", "Stretched"}, {"scale", {1.0, 2.0, 1.0}}}}, {0}), 2) + "\n");
+    ok = ok && write(dir / "animations.gltf", shrt::dump_json(build_animation_scene(), 2) + "\n");
     // The bake cases (tools/bake_scene.hpp), self-contained with a data URI.
     shrt::test::BuiltScene bake = shrt::test::build_bake_scene();
     bake.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + shrt::encode_base64(bake.bin);

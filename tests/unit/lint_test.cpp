@@ -85,9 +85,15 @@ TEST(Lint, EachCheckFindsExactlyItsProblem) {
          asset({{{"matrix", matrix({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 1})}, {"translation", {1.0, 0.0, 0.0}}}})},
         {"animated-node-matrix", [] {
              json d = asset({{{"matrix", matrix({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 1})}}});
+             // One key: time 0, translation (1, 0, 0).
+             const std::string bin = floats({0, 1, 0, 0});
+             d["buffers"] = {{{"byteLength", 16}, {"uri", "data:application/octet-stream;base64," + encode_base64(bin)}}};
+             d["bufferViews"] = {{{"buffer", 0}, {"byteLength", 16}}};
+             d["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", 1}, {"type", "SCALAR"}},
+                               {{"bufferView", 0}, {"byteOffset", 4}, {"componentType", 5126}, {"count", 1}, {"type", "VEC3"}}};
              d["animations"] = {{{"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}},
-                                 {"samplers", json::array()}}};
-             return d;
+                                 {"samplers", {{{"input", 0}, {"output", 1}}}}}};
+             return json::parse(d.dump());  // integers unsigned, as a file's
          }()},
         {"non-unit-quaternion", asset({{{"rotation", {0.0, 0.0, 0.0, 0.9}}}})},
         {"non-finite", asset(one_node(), {{"POSITION", {"VEC3", floats({0, 0, 0, NAN, 0, 0, 0, 1, 0})}}})},
