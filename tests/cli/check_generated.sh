@@ -11,7 +11,7 @@ for f in "$out"/*; do
   name=$(basename "$f")
   cmp -s "$f" "$tests_data/$name" || { echo "tests/data/$name differs from make_test_scenes' output"; status=1; }
 done
-for name in scene.gltf scene.glb scene.bin "checker tex.png" bake.gltf; do
+for name in scene.gltf scene.glb scene.bin "checker tex.png" bake.gltf animations.gltf; do
   cmp -s "$out/$name" "$demo_data/$name" || { echo "data/$name differs from make_test_scenes' output"; status=1; }
 done
 [ $status -eq 0 ] && echo "generated scenes match the committed ones"

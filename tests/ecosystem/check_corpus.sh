@@ -5,6 +5,8 @@
 #   lint          `shrt lint --format json` finds no error the original test scene does not
 #                 get (the difference of the sets of error check ids is printed)
 #   inspect       `shrt inspect` exits 0
+#   animations    `shrt inspect --animations --keys --format jsonl` exits 0 (gltfpack
+#                 resamples and quantizes keys, so their values are not compared)
 #   rewrite-glb   `shrt rewrite FILE -o X.glb` exits 0 and X.glb validates with no error
 #   rewrite-gltf  the same with -o X.gltf
 #   bake          `shrt bake FILE -o X.glb` exits 0 and X.glb validates with no error
@@ -82,6 +84,8 @@ while IFS=$'\t' read -r file original label pbits nbits; do
   f=$out/$file w=$work/$file
   "$shrt" lint --format json "$f" >"$w.lint.json" 2>"$w.lint.err" || true
   "$shrt" inspect "$f" >"$w.inspect.txt" 2>"$w.inspect.err" || fail "$file" inspect "$(head -n 1 "$w.inspect.err")"
+  "$shrt" inspect --animations --keys --format jsonl "$f" >"$w.animations.jsonl" 2>"$w.animations.err" ||
+    fail "$file" animations "$(head -n 1 "$w.animations.err")"
   "$shrt" rewrite "$f" -o "$w.rewrite.glb" -q 2>"$w.rewrite-glb.err" ||
     fail "$file" rewrite-glb "$(head -n 1 "$w.rewrite-glb.err")"
   mkdir -p "$w.rewrite"
