@@ -109,6 +109,7 @@ add_library(shrt_report STATIC
   report/inspect_output.cpp
   report/inspect_writer.cpp
   report/lint_output.cpp
+  report/transform_cells.cpp
   report/transform_report.cpp
   ops/bake_accessors.cpp
   ops/bake_attributes.cpp

@@ -46,8 +46,7 @@ LintedFile lint_one(const std::string& path, const LintPolicy& policy, const Loa
     }
     std::optional<LintInput> input;
     if (source) {
-        std::filesystem::path dir = path == "-" ? "." : path_from_utf8(path).parent_path();
-        input = load_for_lint(source, path, dir.empty() ? "." : dir, load, threads, error);
+        input = load_for_lint(source, path, input_folder(path), load, threads, error);
     }
     if (!input) {
         out.unreadable = error;

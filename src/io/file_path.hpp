@@ -20,6 +20,13 @@ inline std::string utf8_of(const std::filesystem::path& path) {
     return std::string(text.begin(), text.end());
 }
 
+// The folder an input's relative URIs are resolved against: its own, "." for standard
+// input ("-") or a name without a folder.
+inline std::filesystem::path input_folder(std::string_view path) {
+    std::filesystem::path dir = path == "-" ? "." : path_from_utf8(path).parent_path();
+    return dir.empty() ? std::filesystem::path(".") : dir;
+}
+
 // A name as given, with Windows' `\` between folders written `/` (elsewhere `\` is a
 // character of a name and stays): one spelling for a file whether it came from the command
 // line or from a URI, which a depfile needs, since Make compares names as text.
