@@ -109,6 +109,7 @@ add_library(shrt_report STATIC
   report/inspect_output.cpp
   report/inspect_writer.cpp
   report/lint_output.cpp
+  report/skin_output.cpp
   report/transform_cells.cpp
   report/transform_report.cpp
   ops/bake_accessors.cpp
@@ -125,6 +126,7 @@ add_library(shrt_report STATIC
   ops/bake_transforms.cpp
   ops/apply_root.cpp
   ops/inspect_nodes.cpp
+  ops/inspect_skins.cpp
   ops/node_outline.cpp
   ops/inspect_obj.cpp
   ops/lint_checks.cpp

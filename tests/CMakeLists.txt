@@ -98,6 +98,7 @@ shrt_unit_test(test_gltf
   unit/held_buffer_test.cpp
   unit/inspect_gltf_test.cpp
   unit/inspect_obj_test.cpp
+  unit/inspect_skins_test.cpp
   unit/inspect_output_test.cpp
   unit/lint_input_test.cpp
   unit/lint_test.cpp

@@ -12,9 +12,11 @@
 #include "cli/number_checks.hpp"
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
+#include "io/file_path.hpp"
 #include "io/memory_reserve.hpp"
 #include "report/inspect_output.hpp"
 #include "report/inspect_writer.hpp"
+#include "report/skin_output.hpp"
 
 namespace shrt {
 namespace {
@@ -23,6 +25,7 @@ struct InspectArgs {
     std::vector<std::string> files;
     bool world = false;
     int scene = -1;
+    bool skins = false;
     std::string format = "text";
     int precision = 6;
     unsigned jobs = 0;
@@ -30,11 +33,37 @@ struct InspectArgs {
     InputArgs input;
 };
 
-// One file's report and the diagnostics to print before it.
+// One file's report (of its nodes, or with --skins its skins) and the diagnostics to
+// print before it.
 struct Inspected {
     InspectedFile file;
+    InspectedSkins skins;
     std::vector<std::string> errors, warnings;
 };
+
+// --skins: the file's skins; OBJ has none.
+void inspect_skins_of(const std::string& path, const InspectArgs& args, std::shared_ptr<ByteSource> source,
+                      std::string error, Inspected& out) {
+    InspectedSkins& file = out.skins;
+    file.file = path;
+    const std::string& forced = args.input.input_format;
+    if (source && (forced == "obj" || (forced.empty() && is_obj_input(path, *source)))) {
+        file.format = "obj";
+        source.reset();
+        error = "--skins: OBJ files have no skins";
+    }
+    std::optional<ContainerFormat> format;
+    if (source)
+        file.skins = inspect_skins(std::move(source), path, input_folder(path), resolve_input(args.input),
+                                   job_count(args.jobs), format, error);
+    if (format) file.format = std::string(container_name(*format));
+    if (!file.skins) {
+        file.error = error;
+        out.errors.push_back(error);
+        return;
+    }
+    for (const SkinError& e : file.skins->errors) out.errors.push_back(e.message);
+}
 
 // Reads and checks one file; touches nothing shared, so files can be read in parallel.
 // Standard input was read before (`stdin_source`, or `stdin_error`).
@@ -45,6 +74,10 @@ Inspected inspect_one(const std::string& path, const InspectArgs& args, const In
     file.file = path;
     std::string error = std::move(stdin_error);
     std::shared_ptr<ByteSource> source = path == "-" ? std::move(stdin_source) : open_file_source(path, error);
+    if (args.skins) {
+        inspect_skins_of(path, args, std::move(source), std::move(error), out);
+        return out;
+    }
     const std::string& forced = args.input.input_format;
     if (source && (forced == "obj" || (forced.empty() && is_obj_input(path, *source)))) {
         file.format = "obj";
@@ -91,7 +124,11 @@ int run_inspect(const InspectArgs& args) {
     int status = exit_ok;
     OutputBuffer out(&std::cout);
     InspectReport report(settings, out);
-    report.begin();
+    SkinReport skin_report(settings, out);
+    if (args.skins)
+        skin_report.begin();
+    else
+        report.begin();
     // Standard input (named once at most) is read here, not on a worker thread.
     std::vector<std::shared_ptr<ByteSource>> stdin_sources(args.files.size());
     std::string stdin_error;
@@ -108,6 +145,8 @@ int run_inspect(const InspectArgs& args) {
                 files[i] = Inspected{};
                 files[i].file.file = args.files[i];
                 files[i].file.error = kOutOfMemory;
+                files[i].skins.file = args.files[i];
+                files[i].skins.error = kOutOfMemory;
                 files[i].errors.push_back(kOutOfMemory);
                 keep_memory_reserve();  // given back when the allocation failed
             }
@@ -117,6 +156,11 @@ int run_inspect(const InspectArgs& args) {
             for (const std::string& e : done.errors) print_error(done.file.file, e);
             for (const std::string& w : done.warnings) print_warning(done.file.file, w);
             if (!done.errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
+            if (args.skins) {
+                skin_report.add(done.skins);
+                out.flush();
+                return;
+            }
             if (!report.fits(done.file)) {
                 print_error(done.file.file, std::string("--format csv: ") +
                                                 (done.file.obj ? "OBJ objects do not fit the table of glTF nodes"
@@ -134,7 +178,10 @@ int run_inspect(const InspectArgs& args) {
             }
         },
         2 * job_count(args.jobs));  // files read ahead of the one being written: memory stays bounded
-    report.finish();
+    if (args.skins)
+        skin_report.finish();
+    else
+        report.finish();
     return status;
 }
 
@@ -145,10 +192,15 @@ Command add_inspect_command(CLI::App& parent) {
     CLI::App* app = parent.add_subcommand("inspect", "Report every node's transform in glTF files (OBJ: objects and groups)");
     app->footer("FILE '-' reads standard input. A file that cannot be read is reported and the others still are.\n");
     app->add_option("files", args->files, "glTF or OBJ files (.gltf, .glb, .obj)")->required()->type_name("FILE");
-    app->add_flag("--world", args->world, "also report each node's world transform");
-    app->add_option("--scene", args->scene, "only the nodes of scene N (default: every node, orphans too)")
-        ->check(integer_check(0, std::numeric_limits<int>::max(), "a scene index, 0 or more"))
-        ->type_name("N");
+    CLI::Option* world = app->add_flag("--world", args->world, "also report each node's world transform");
+    CLI::Option* scene =
+        app->add_option("--scene", args->scene, "only the nodes of scene N (default: every node, orphans too)")
+            ->check(integer_check(0, std::numeric_limits<int>::max(), "a scene index, 0 or more"))
+            ->type_name("N");
+    app->add_flag("--skins", args->skins,
+                  "report each skin's joints instead: inverse bind matrices decomposed, and bind pose errors")
+        ->excludes(world)
+        ->excludes(scene);
     app->add_option("--format", args->format, "text, json, jsonl or csv")
         ->check(CLI::IsMember({"text", "json", "jsonl", "csv"}))
         ->capture_default_str();

@@ -70,11 +70,20 @@ void write_point(JsonWriter& w, const vec3& p) {
 InspectReport::InspectReport(const InspectOutput& settings, OutputBuffer& out)
     : settings_(settings), out_(out), document_(out.text(), 2) {}
 
+void begin_files_document(JsonWriter& w) {
+    w.begin_object();
+    w.key("shrt").value(SHRT_VERSION);
+    w.key("files").begin_array(false);
+}
+
+void end_files_document(JsonWriter& w) {
+    w.end_array();
+    w.end_object();
+    w.out() += '\n';
+}
+
 void InspectReport::begin() {
-    if (settings_.format != InspectFormat::json) return;
-    document_.begin_object();
-    document_.key("shrt").value(SHRT_VERSION);
-    document_.key("files").begin_array(false);
+    if (settings_.format == InspectFormat::json) begin_files_document(document_);
 }
 
 bool InspectReport::fits(const InspectedFile& file) {
@@ -201,10 +210,7 @@ void InspectReport::end_rows(const InspectedFile& file) {
 }
 
 void InspectReport::finish() {
-    if (settings_.format != InspectFormat::json) return;
-    document_.end_array();
-    document_.end_object();
-    out_.text() += '\n';
+    if (settings_.format == InspectFormat::json) end_files_document(document_);
 }
 
 void InspectReport::cells(const InspectedFile& file, size_t first, size_t last, Table* local, Table* world,

@@ -35,6 +35,11 @@ struct InspectOutput {
     size_t text_cells_held = size_t{64} << 20;
 };
 
+// The frame of inspect's JSON document, of nodes or of skins: {"shrt": VERSION,
+// "files": [ left open, and its closing (with the line break after it).
+void begin_files_document(JsonWriter& w);
+void end_files_document(JsonWriter& w);
+
 // begin(), add() for each file in order, finish().
 class InspectReport {
 public:

@@ -1,7 +1,7 @@
-// Fuzz target: the fuzzed asset through inspect, lint, rewrite and bake as the commands run
-// them, outputs rendered as the commands print them, and the rewritten and baked documents
-// saved (.glb and .gltf) into the scratch folder; rewrite on the text agrees with rewrite
-// on the tree, and so does bake. The asset's size picks the options, so that every option set is reached
+// Fuzz target: the fuzzed asset through inspect (its nodes and its skins), lint, rewrite
+// and bake as the commands run them, outputs rendered as the commands print them, and the
+// rewritten and baked documents saved (.glb and .gltf) into the scratch folder; rewrite on
+// the text agrees with rewrite on the tree, and so does bake. The asset's size picks the options, so that every option set is reached
 // without a header that would spoil the seeds.
 #include <algorithm>
 #include <cstddef>
@@ -20,6 +20,7 @@
 #include "report/bake_report.hpp"
 #include "report/inspect_output.hpp"
 #include "report/lint_output.hpp"
+#include "report/skin_output.hpp"
 #include "text/json_text.hpp"
 
 namespace {
@@ -162,6 +163,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         InspectReport report(settings, text);
         report.begin();
         if (report.fits(file)) report.add(file);
+        report.finish();
+    }
+
+    // inspect --skins, every output format
+    InspectedSkins skins{"fuzz", std::string(container_name(loaded->format)),
+                         read_skins(*loaded, node_table_from_json(loaded->json)), ""};
+    for (InspectFormat format : {InspectFormat::text, InspectFormat::json, InspectFormat::jsonl, InspectFormat::csv}) {
+        OutputBuffer text;
+        const InspectOutput settings{inspect.convention, false, 6, format};
+        SkinReport report(settings, text);
+        report.begin();
+        report.add(skins);
         report.finish();
     }
 

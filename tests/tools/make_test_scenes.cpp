@@ -6,8 +6,8 @@
 // node, sheared, singular and identity matrices, an animated TRS node, a skin, a camera,
 // extensions and extras on many objects (null, [], {} and a 64-bit integer among them),
 // an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB; small
-// files for single cases, an OBJ (groups.obj), and bake.gltf, the cases of shrt bake
-// (tools/bake_scene.hpp).
+// files for single cases (skin-traps.gltf for the skins), an OBJ (groups.obj), and
+// bake.gltf, the cases of shrt bake (tools/bake_scene.hpp).
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -252,6 +252,45 @@ json graph_doc(json nodes, json roots) {
     return {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", roots}}}}, {"nodes", nodes}};
 }
 
+// For the skin checks and inspect --skins: skin 0 "Traps" has joints whose inverse bind
+// matrices are, in turn, right (Root), sheared, mirrored, singular and not affine; skin 1
+// "Leg" (skeleton Hip) is a chain whose last joint's inverse bind matrix is off by 0.25 in
+// y; skin 2 has no inverse bind matrices (identities). Every number is exact in float.
+json build_skin_traps() {
+    Geometry g;
+    // Column-major, as glTF stores them.
+    auto matrix = [&](std::initializer_list<float> values) {
+        for (float v : values) g.bin.f32(v);
+    };
+    auto translation = [&](float x, float y, float z) { matrix({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1}); };
+    translation(0, -1, 0);                                             // Root: T(0,1,0)⁻¹
+    matrix({1, 0, 0, 0, 0.5f, 1, 0, 0, 0, 0, 1, 0, -1.5f, -1, 0, 1});  // shear xy 0.5 · T(-1,-1,0)
+    matrix({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, -2, -1, 0, 1});       // diag(1,1,-1) · T(-2,-1,0)
+    matrix({1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, -3, 0, 0, 1});         // diag(1,0,1) · T(-3,-1,0)
+    matrix({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0.25f, -4, -1, 0, 1});    // T(-4,-1,0), bottom row 0 0 0.25 1
+    g.accessor({{"bufferView", g.view(0, 5 * 64, std::nullopt)}, {"componentType", 5126}, {"count", 5}, {"type", "MAT4"}});
+    const size_t leg = g.bin.bytes.size();
+    translation(0, -3, 0), translation(0, -2, 0), translation(0, -1.25f, 0);  // Foot's should be -1
+    g.accessor({{"bufferView", g.view(leg, 3 * 64, std::nullopt)}, {"componentType", 5126}, {"count", 3}, {"type", "MAT4"}});
+    auto at = [](const char* name, double x, double y, double z) {
+        return json{{"name", name}, {"translation", {x, y, z}}};
+    };
+    json nodes = json::array({at("Root", 0, 1, 0), at("Sheared", 1, 0, 0), at("Mirrored", 2, 0, 0), at("Flat", 3, 0, 0),
+                              at("Projective", 4, 0, 0), at("Hip", 0, 2, 0), at("Knee", 0, -1, 0), at("Foot", 0, -1, 0)});
+    nodes[0]["children"] = {1, 2, 3, 4, 5};
+    nodes[5]["children"] = {6};
+    nodes[6]["children"] = {7};
+    json doc = graph_doc(nodes, {0});
+    doc["skins"] = {{{"name", "Traps"}, {"joints", {0, 1, 2, 3, 4}}, {"inverseBindMatrices", 0}},
+                    {{"name", "Leg"}, {"skeleton", 5}, {"joints", {5, 6, 7}}, {"inverseBindMatrices", 1}},
+                    {{"joints", {0}}}};
+    doc["buffers"] = {{{"uri", "data:application/octet-stream;base64," + shrt::encode_base64(g.bin.bytes)},
+                       {"byteLength", g.bin.bytes.size()}}};
+    doc["bufferViews"] = g.buffer_views;
+    doc["accessors"] = g.accessors;
+    return doc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -297,6 +336,7 @@ int main(int argc, char** argv) {
                      shrt::dump_json(graph_doc({{{"name", "Plain"}, {"translation", {1.0, 2.0, 3.0}}}}, {0}), 2) + "\n");
     ok = ok && write(dir / "info-only.gltf",
                      shrt::dump_json(graph_doc({{{"name", "Stretched"}, {"scale", {1.0, 2.0, 1.0}}}}, {0}), 2) + "\n");
+    ok = ok && write(dir / "skin-traps.gltf", shrt::dump_json(build_skin_traps(), 2) + "\n");
     // The bake cases (tools/bake_scene.hpp), self-contained with a data URI.
     shrt::test::BuiltScene bake = shrt::test::build_bake_scene();
     bake.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + shrt::encode_base64(bake.bin);

@@ -1,0 +1,175 @@
+// inspect --skins' reading of skins (ops/inspect_skins), on small documents built here
+// whose numbers are exact in float.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "gltf/uri.hpp"
+#include "ops/inspect_skins.hpp"
+
+namespace shrt {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+using Matrix = std::vector<float>;  // 16, column-major
+
+Matrix translation(float x, float y, float z) { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1}; }
+
+// Nodes "A" at (0,1,0) → "B" at (0,2,0) → "C" at (1,0,0) (world: (0,1,0), (0,3,0),
+// (1,3,0)), one skin of `joints` with `matrices` as its inverse bind matrices (none: no
+// accessor).
+json skinned(json joints, const std::vector<Matrix>& matrices) {
+    json doc = {{"asset", {{"version", "2.0"}}},
+                {"scenes", {{{"nodes", {0}}}}},
+                {"nodes",
+                 {{{"name", "A"}, {"translation", {0.0, 1.0, 0.0}}, {"children", {1}}},
+                  {{"name", "B"}, {"translation", {0.0, 2.0, 0.0}}, {"children", {2}}},
+                  {{"translation", {1.0, 0.0, 0.0}}}}},
+                {"skins", {{{"joints", std::move(joints)}}}}};
+    if (matrices.empty()) return doc;
+    std::string bin;
+    for (const Matrix& m : matrices)
+        for (float v : m) {
+            char b[4];
+            std::memcpy(b, &v, 4);
+            bin.append(b, 4);
+        }
+    doc["buffers"] = {{{"uri", "data:application/octet-stream;base64," + encode_base64(bin)}, {"byteLength", bin.size()}}};
+    doc["bufferViews"] = {{{"buffer", 0}, {"byteLength", bin.size()}}};
+    doc["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", matrices.size()}, {"type", "MAT4"}}};
+    doc["skins"][0]["inverseBindMatrices"] = 0;
+    return doc;
+}
+
+Document load(const json& j) {
+    std::string error;
+    std::optional<Document> doc = load_document_from(memory_source(j.dump()), "t.gltf", ".", LoadOptions{}, error);
+    EXPECT_TRUE(doc) << error;
+    return doc ? std::move(*doc) : Document{};
+}
+
+SkinRead skins_of(const json& j) {
+    const Document doc = load(j);
+    return read_skins(doc, node_table_from_json(doc.json));
+}
+
+std::vector<std::string> messages(const SkinRead& r) {
+    std::vector<std::string> out;
+    for (const SkinError& e : r.errors) out.push_back(e.message);
+    return out;
+}
+
+TEST(InspectSkins, ExactInversesHaveNoBindPoseError) {
+    SkinRead r = skins_of(skinned({0, 1, 2}, {translation(0, -1, 0), translation(0, -3, 0), translation(-1, -3, 0)}));
+    ASSERT_EQ(messages(r), std::vector<std::string>{});
+    ASSERT_EQ(r.skins.size(), 1u);
+    const Skin& s = r.skins[0];
+    EXPECT_EQ(s.inverse_binds, 0);
+    ASSERT_EQ(s.joints.size(), 3u);
+    for (const SkinJoint& j : s.joints) EXPECT_EQ(j.bind_pose_error, 0.0) << j.joint;
+    EXPECT_EQ(s.joints[2].node, 2);
+    EXPECT_EQ(s.joints[1].name, std::optional<std::string>("B"));
+    EXPECT_EQ(s.joints[2].name, std::nullopt);
+    EXPECT_EQ(s.joints[2].world, glm::translate(mat4(1.0), vec3(1, 3, 0)));
+    EXPECT_EQ(s.joints[2].inverse_bind, glm::translate(mat4(1.0), vec3(-1, -3, 0)));
+}
+
+TEST(InspectSkins, AMovedJointHasItsExactError) {
+    // Against the reference T(0,1,0)·T(0,-1,0) = I: C's inverse bind matrix is
+    // T(-1,-2.75,0), not T(-1,-3,0), so world · it is T(0,0.25,0); B's is scaled by 2 in x,
+    // T(0,3,0)·diag(2,1,1)·T(0,-3,0) = diag(2,1,1), entry (0,0) off by 1.
+    Matrix b = {2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -3, 0, 1};
+    SkinRead r = skins_of(skinned({0, 1, 2}, {translation(0, -1, 0), b, translation(-1, -2.75f, 0)}));
+    ASSERT_EQ(r.skins.size(), 1u);
+    EXPECT_EQ(r.skins[0].joints[0].bind_pose_error, 0.0);
+    EXPECT_EQ(r.skins[0].joints[1].bind_pose_error, 1.0);
+    EXPECT_EQ(r.skins[0].joints[2].bind_pose_error, 0.25);
+}
+
+TEST(InspectSkins, TheFirstJointIsTheReference) {
+    // Joint 0 is C (world T(1,3,0)), with the identity: every other joint is measured
+    // against T(1,3,0). B with T(0,-3,0): world · it is the identity, 3 off in y, 1 in x.
+    SkinRead r = skins_of(skinned({2, 1}, {translation(0, 0, 0), translation(0, -3, 0)}));
+    ASSERT_EQ(r.skins.size(), 1u);
+    EXPECT_EQ(r.skins[0].joints[0].node, 2);
+    EXPECT_EQ(r.skins[0].joints[1].bind_pose_error, 3.0);
+}
+
+TEST(InspectSkins, WithoutInverseBindMatricesEachIsTheIdentity) {
+    SkinRead r = skins_of(skinned({0, 1}, {}));
+    ASSERT_EQ(messages(r), std::vector<std::string>{});
+    ASSERT_EQ(r.skins.size(), 1u);
+    EXPECT_EQ(r.skins[0].inverse_binds, std::nullopt);
+    for (const SkinJoint& j : r.skins[0].joints) EXPECT_EQ(j.inverse_bind, mat4(1.0));
+    EXPECT_EQ(r.skins[0].joints[1].bind_pose_error, 2.0);  // worlds (0,1,0) and (0,3,0)
+}
+
+TEST(InspectSkins, NameAndSkeleton) {
+    json doc = skinned({0, 1}, {});
+    doc["skins"][0]["name"] = "Rig";
+    doc["skins"][0]["skeleton"] = 0;
+    SkinRead r = skins_of(doc);
+    ASSERT_EQ(r.skins.size(), 1u);
+    EXPECT_EQ(r.skins[0].name, std::optional<std::string>("Rig"));
+    EXPECT_EQ(r.skins[0].skeleton, std::optional<int>(0));
+    EXPECT_EQ(skins_of(skinned({0}, {})).skins[0].skeleton, std::nullopt);
+}
+
+TEST(InspectSkins, ErrorsNameTheSkinAndLeaveItOut) {
+    auto only_error = [](const json& doc) {
+        SkinRead r = skins_of(doc);
+        EXPECT_TRUE(r.skins.empty());
+        return r.errors.size() == 1 ? r.errors[0] : SkinError{-1, false, "not one error"};
+    };
+    SkinError e = only_error(skinned({0, 3}, {}));
+    EXPECT_EQ(e.message, "skins[0].joints[1]: 3 is not a node index (the file has 3 nodes)");
+    EXPECT_FALSE(e.accessor);
+    EXPECT_EQ(only_error(skinned({0, -1}, {})).message, "skins[0].joints[1]: -1 is not a node index (the file has 3 nodes)");
+    EXPECT_EQ(only_error(skinned(json::array(), {})).message,
+              "skins[0].joints: expected an array of node indices, at least one");
+
+    json cycle = skinned({1}, {});  // B → C → B, below no root
+    cycle["nodes"][0].erase("children");
+    cycle["nodes"][2]["children"] = {1};
+    EXPECT_EQ(only_error(cycle).message, "skins[0].joints[0]: nodes[1] \"B\" is in a cycle, or below one");
+
+    json bad_transform = skinned({2}, {});
+    bad_transform["nodes"][1]["scale"] = {1.0, 1.0};
+    EXPECT_EQ(only_error(bad_transform).message,
+              "skins[0].joints[0]: nodes[2] has no world transform (its transform or an ancestor's cannot be read)");
+
+    e = only_error(skinned({0, 1, 2}, {translation(0, 0, 0), translation(0, 0, 0)}));
+    EXPECT_EQ(e.message, "skins[0].inverseBindMatrices: accessors[0] has 2 matrices for 3 joints");
+    EXPECT_TRUE(e.accessor);
+
+    json vec4 = skinned({0}, {translation(0, 0, 0)});
+    vec4["accessors"][0]["type"] = "VEC4";
+    EXPECT_EQ(only_error(vec4).message, "skins[0].inverseBindMatrices: accessors[0] is not MAT4 of floats (glTF 2.0 §5.28)");
+
+    json missing = skinned({0}, {translation(0, 0, 0)});
+    missing["skins"][0]["inverseBindMatrices"] = 5;
+    e = only_error(missing);
+    EXPECT_EQ(e.message.rfind("skins[0].inverseBindMatrices: accessors[5]", 0), 0u) << e.message;
+    EXPECT_TRUE(e.accessor);
+
+    // The other skins are still read.
+    json two = skinned({0, 7}, {});
+    two["skins"].push_back({{"joints", {1}}});
+    SkinRead r = skins_of(two);
+    ASSERT_EQ(r.skins.size(), 1u);
+    EXPECT_EQ(r.skins[0].index, 1);
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].skin, 0);
+}
+
+TEST(InspectSkins, NoSkins) {
+    json doc = skinned({0}, {});
+    doc.erase("skins");
+    SkinRead r = skins_of(doc);
+    EXPECT_TRUE(r.skins.empty());
+    EXPECT_TRUE(r.errors.empty());
+}
+
+}  // namespace
+}  // namespace shrt
