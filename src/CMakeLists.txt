@@ -132,6 +132,7 @@ add_library(shrt_report STATIC
   ops/lint_checks.cpp
   ops/lint_input.cpp
   ops/lint_obj.cpp
+  ops/lint_skins.cpp
   ops/node_rewrite.cpp
   ops/node_text_edit.cpp
   ops/rewrite_document.cpp

@@ -31,6 +31,7 @@ bool set_severity(ResolvedLintPolicy& r, const std::string& id, const std::strin
         return false;
     }
     r.policy.severity[i] = *s;
+    r.policy.severity_set[i] = true;
     return true;
 }
 

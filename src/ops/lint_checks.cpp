@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <map>
 #include <set>
 
@@ -13,6 +12,8 @@
 #include "math/decompose.hpp"
 #include "math/euler.hpp"
 #include "math/normal_matrix.hpp"
+#include "ops/lint_collector.hpp"
+#include "ops/lint_skins.hpp"
 #include "parallel/run_in_order.hpp"
 #include "text/number_text.hpp"
 
@@ -24,43 +25,6 @@ using json = nlohmann::ordered_json;
 constexpr double kQuaternionTolerance = 5e-6;  // | |q| − 1 |, as glTF-Validator's ROTATION_NON_UNIT
 
 std::string num(double v) { return format_significant(v, 6); }
-
-class Collector {
-public:
-    Collector(const LintPolicy& policy, std::vector<Finding>& out) : policy_(policy), out_(out) {}
-    bool enabled(std::string_view id) const { return policy_.is_enabled(id); }
-    // A collector with the same policy into `findings`, for a block of work on a thread.
-    Collector for_block(std::vector<Finding>& findings) const { return Collector(policy_, findings); }
-    // The blocks' findings, in order, after those collected so far: moved once into room
-    // made for all of them, rather than into a vector that grows by copying.
-    void take(std::vector<std::vector<Finding>>& blocks) {
-        size_t total = out_.size();
-        for (const std::vector<Finding>& b : blocks) total += b.size();
-        out_.reserve(total);
-        for (std::vector<Finding>& b : blocks) {
-            out_.insert(out_.end(), std::make_move_iterator(b.begin()), std::make_move_iterator(b.end()));
-            b = {};
-        }
-    }
-    void add(std::string_view id, std::string location, std::string pointer, std::string message, std::string fix = {}) {
-        int i = check_index(id);
-        if (i < 0 || !policy_.enabled[i]) return;
-        out_.push_back({std::string(id), policy_.severity[i], std::move(message), std::move(location), std::move(pointer),
-                        std::move(fix)});
-    }
-
-private:
-    const LintPolicy& policy_;
-    std::vector<Finding>& out_;
-};
-
-std::string largest_shear(const Shear& h) {
-    const char* name = "xy";
-    double v = h.xy;
-    if (std::fabs(h.xz) > std::fabs(v)) name = "xz", v = h.xz;
-    if (std::fabs(h.yz) > std::fabs(v)) name = "yz", v = h.yz;
-    return std::string("shear ") + name + "=" + num(v);
-}
 
 // Where a node is, for its findings: made only when it has one, since most nodes of a
 // large file have none.
@@ -160,8 +124,16 @@ void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Co
 // on in node order, so that the report is the same whatever the threads.
 constexpr size_t kNodesPerBlock = 4096;
 
-void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& policy, unsigned threads, Collector& out) {
-    NodeGraph graph = build_node_graph(table);
+// The graph and the world matrices, which the skins' checks read too.
+struct NodeWorld {
+    NodeGraph graph;
+    std::vector<std::optional<mat4>> world;
+};
+
+NodeWorld lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& policy, unsigned threads, Collector& out) {
+    NodeWorld result;
+    NodeGraph& graph = result.graph;
+    graph = build_node_graph(table);
     for (const std::string& p : graph.problems) out.add("node-graph", "", "/nodes", p);
     const size_t n = table.nodes.size();
     NodeCheckContext k{policy, Convention{}, animated_nodes(doc)};
@@ -182,7 +154,8 @@ void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& polic
     out.take(found);
 
     // World transforms, walking the checked forest only.
-    std::vector<std::optional<mat4>> world = world_matrices(graph, matrices);
+    std::vector<std::optional<mat4>>& world = result.world;
+    world = world_matrices(graph, matrices);
     // world-shear is reported where shear first appears: a sheared world under an unsheared
     // parent world, the node itself unsheared. Each world matrix is decomposed once, in
     // blocks on the threads, then the findings are made parents before children.
@@ -213,6 +186,7 @@ void lint_nodes(const NodeTable& table, const json& doc, const LintPolicy& polic
             out.add("world-shear", at.label(), at.pointer(),
                     "world " + largest_shear(world_shear[i]) + " from a non-uniform scale above a rotated node");
     }
+    return result;
 }
 
 // Every accessor a mesh primitive uses as an attribute, with its semantic; morph targets
@@ -333,6 +307,10 @@ const std::vector<CheckInfo>& all_checks() {
         {"identity-matrix", Severity::info, "matrix present but identity", "NODE_MATRIX_DEFAULT"},
         {"non-uniform-scale", Severity::info, "scale differs by axis", ""},
         {"gimbal-lock", Severity::info, "rotation at gimbal lock in the chosen --order", ""},
+        {"skin-bind-matrix", Severity::error,
+         "inverse bind matrix not affine or singular (error); with shear or a mirror (warning)", ""},
+        {"skin-bind-pose", Severity::info,
+         "a skin's joints differ in jointWorld * inverseBind at the rest pose (by over 1e-5 x its largest entry)", ""},
         {"index-out-of-range", Severity::error, "OBJ face refers to a vertex that does not exist", ""},
         {"malformed-line", Severity::error, "OBJ statement that does not parse", ""},
     };
@@ -355,6 +333,7 @@ LintPolicy::LintPolicy() {
     for (const CheckInfo& c : all_checks()) {
         enabled.push_back(true);
         severity.push_back(c.severity);
+        severity_set.push_back(false);
     }
 }
 
@@ -366,8 +345,9 @@ std::vector<Finding> lint_document(const Document& doc, const NodeTable& nodes, 
                                    unsigned threads) {
     std::vector<Finding> findings;
     Collector out(policy, findings);
-    lint_nodes(nodes, doc.json, policy, threads, out);
+    const NodeWorld rest = lint_nodes(nodes, doc.json, policy, threads, out);
     lint_accessors(doc, out);
+    lint_skins(doc, nodes, rest.graph, rest.world, out);
     return findings;
 }
 

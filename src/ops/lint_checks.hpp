@@ -42,6 +42,7 @@ struct Finding {
 struct LintPolicy {
     std::vector<bool> enabled;        // by index of all_checks()
     std::vector<Severity> severity;   // by index of all_checks()
+    std::vector<bool> severity_set;   // by index: set by the user, not the check's default
     double shear_tolerance = 1e-6;
     Sequence order{{0, 1, 2}};
     LintPolicy();

@@ -1,11 +1,12 @@
-// inspect --skins' reading of skins (ops/inspect_skins), on small documents built here
-// whose numbers are exact in float.
+// inspect --skins' reading of skins (ops/inspect_skins) and lint's skin checks
+// (ops/lint_skins), on small documents built here whose numbers are exact in float.
 #include <gtest/gtest.h>
 
 #include <cstring>
 
 #include "gltf/uri.hpp"
 #include "ops/inspect_skins.hpp"
+#include "ops/lint_checks.hpp"
 
 namespace shrt {
 namespace {
@@ -169,6 +170,94 @@ TEST(InspectSkins, NoSkins) {
     SkinRead r = skins_of(doc);
     EXPECT_TRUE(r.skins.empty());
     EXPECT_TRUE(r.errors.empty());
+}
+
+std::vector<Finding> lint(const json& j, const LintPolicy& policy = LintPolicy()) { return lint_document(load(j), policy); }
+
+TEST(LintSkins, ConsistentSkinHasNoFinding) {
+    EXPECT_TRUE(lint(skinned({0, 1, 2}, {translation(0, -1, 0), translation(0, -3, 0), translation(-1, -3, 0)})).empty());
+}
+
+TEST(LintSkins, BindMatrixFindingsAndTheirSeverities) {
+    Matrix sheared = {1, 0, 0, 0, 0.5f, 1, 0, 0, 0, 0, 1, 0, 0, -3, 0, 1};
+    Matrix mirrored = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, -1, -3, 0, 1};
+    std::vector<Finding> f = lint(skinned({0, 1, 2}, {translation(0, -1, 0), sheared, mirrored}));
+    ASSERT_EQ(f.size(), 3u);
+    EXPECT_EQ(f[0].id, "skin-bind-matrix");
+    EXPECT_EQ(f[0].severity, Severity::warning);
+    EXPECT_EQ(f[0].location, "skins[0] joints[1] nodes[1] \"B\"");
+    EXPECT_EQ(f[0].pointer, "/skins/0/inverseBindMatrices");
+    EXPECT_EQ(f[0].message, "inverse bind matrix shear xy=0.5 exceeds 1e-06");
+    EXPECT_EQ(f[1].severity, Severity::warning);
+    EXPECT_EQ(f[1].location, "skins[0] joints[2] nodes[2]");
+    EXPECT_EQ(f[1].message, "inverse bind matrix determinant -1: mirrored");
+    // Against the reference I: B's world · sheared is H, (0,1) off by 0.5; C's world ·
+    // mirrored is diag(1,1,-1), (2,2) off by 2. The largest entry is 3: the tolerance 3e-5.
+    EXPECT_EQ(f[2].id, "skin-bind-pose");
+    EXPECT_EQ(f[2].severity, Severity::info);
+    EXPECT_EQ(f[2].location, "skins[0]");
+    EXPECT_EQ(f[2].pointer, "/skins/0");
+    EXPECT_EQ(f[2].message,
+              "2 of 3 joints differ from joints[0] in jointWorld · inverseBind by more than 3e-05 (worst 2 at joints[2] "
+              "nodes[2])");
+
+    Matrix singular = {1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1};
+    Matrix projective = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0.25f, 0, -3, 0, 1};
+    LintPolicy policy;
+    policy.enabled[check_index("skin-bind-pose")] = false;
+    f = lint(skinned({0, 1}, {singular, projective}), policy);
+    ASSERT_EQ(f.size(), 2u);
+    EXPECT_EQ(f[0].severity, Severity::error);
+    EXPECT_EQ(f[0].message, "inverse bind matrix is singular: determinant 0, scale 1 0 1 has a zero");
+    EXPECT_EQ(f[1].severity, Severity::error);
+    EXPECT_EQ(f[1].message, "inverse bind matrix bottom row 0 0 0.25 1 is not 0 0 0 1");
+
+    // --severity skin-bind-matrix=LEVEL holds for every finding of the check.
+    policy.severity[check_index("skin-bind-matrix")] = Severity::info;
+    policy.severity_set[check_index("skin-bind-matrix")] = true;
+    for (const Finding& x : lint(skinned({0, 1, 2}, {singular, sheared, mirrored}), policy))
+        EXPECT_EQ(x.severity, Severity::info) << x.message;
+    // And =error too, even though that is the check's default.
+    policy.severity[check_index("skin-bind-matrix")] = Severity::error;
+    for (const Finding& x : lint(skinned({0, 1, 2}, {singular, sheared, mirrored}), policy))
+        EXPECT_EQ(x.severity, Severity::error) << x.message;
+}
+
+TEST(LintSkins, BindPoseToleranceFollowsTheScaleOfTheMatrices) {
+    // A rig 1000 units from the origin, whose largest entry is 1000: 1/128 off is within
+    // 1e-5 × 1000, 1/64 is not.
+    json doc = skinned({0, 1}, {translation(-1000, -1, 0), translation(-1000, -3.0078125f, 0)});
+    doc["nodes"][0]["translation"] = {1000.0, 1.0, 0.0};
+    EXPECT_TRUE(lint(doc).empty());
+    doc = skinned({0, 1}, {translation(-1000, -1, 0), translation(-1000, -3.015625f, 0)});
+    doc["nodes"][0]["translation"] = {1000.0, 1.0, 0.0};
+    std::vector<Finding> f = lint(doc);
+    ASSERT_EQ(f.size(), 1u);
+    EXPECT_EQ(f[0].message,
+              "1 of 2 joints differ from joints[0] in jointWorld · inverseBind by more than 0.01 (worst 0.015625 at "
+              "joints[1] nodes[1] \"B\")");
+}
+
+TEST(LintSkins, UnreadableInverseBindMatricesAreAnInvalidAccessor) {
+    std::vector<Finding> f = lint(skinned({0, 1}, {translation(0, -1, 0)}));
+    ASSERT_EQ(f.size(), 1u);
+    EXPECT_EQ(f[0].id, "invalid-accessor");
+    EXPECT_EQ(f[0].location, "skins[0]");
+    EXPECT_EQ(f[0].pointer, "/skins/0/inverseBindMatrices");
+    EXPECT_EQ(f[0].message, "skins[0].inverseBindMatrices: accessors[0] has 1 matrix for 2 joints");
+}
+
+TEST(LintSkins, TheProjectScenesSkinIsClean) {
+    std::string error;
+    std::optional<Document> doc = load_document(SHRT_TEST_DATA_DIR "/scene.gltf", LoadOptions{}, error);
+    ASSERT_TRUE(doc) << error;
+    for (const Finding& f : lint_document(*doc, LintPolicy())) {
+        EXPECT_NE(f.id, "skin-bind-matrix") << f.message;
+        EXPECT_NE(f.id, "skin-bind-pose") << f.message;
+    }
+    SkinRead r = read_skins(*doc, node_table_from_json(doc->json));
+    ASSERT_EQ(r.skins.size(), 1u);
+    for (const SkinJoint& j : r.skins[0].joints) EXPECT_EQ(j.bind_pose_error, 0.0);
 }
 
 }  // namespace
