@@ -81,9 +81,13 @@ void lint_skins(const Document& doc, const NodeTable& nodes, const NodeGraph& gr
     if (!doc.json.contains("skins")) return;
     const SkinRead read = read_skins(doc, nodes, graph, world);
     for (const SkinError& e : read.errors)
-        if (e.accessor)
-            out.add("invalid-accessor", "skins[" + std::to_string(e.skin) + "]",
-                    "/skins/" + std::to_string(e.skin) + "/inverseBindMatrices", e.message);
+        if (e.accessor) {
+            // The location names the skin: the message goes on from its member.
+            std::string at = "skins[" + std::to_string(e.skin) + "]";
+            std::string message = e.message.rfind(at + ".", 0) == 0 ? e.message.substr(at.size() + 1) : e.message;
+            out.add("invalid-accessor", std::move(at), "/skins/" + std::to_string(e.skin) + "/inverseBindMatrices",
+                    std::move(message));
+        }
     for (const Skin& skin : read.skins) {
         check_bind_matrices(skin, out.shear_tolerance(), out);
         check_bind_pose(skin, out);

@@ -244,7 +244,7 @@ TEST(LintSkins, UnreadableInverseBindMatricesAreAnInvalidAccessor) {
     EXPECT_EQ(f[0].id, "invalid-accessor");
     EXPECT_EQ(f[0].location, "skins[0]");
     EXPECT_EQ(f[0].pointer, "/skins/0/inverseBindMatrices");
-    EXPECT_EQ(f[0].message, "skins[0].inverseBindMatrices: accessors[0] has 1 matrix for 2 joints");
+    EXPECT_EQ(f[0].message, "inverseBindMatrices: accessors[0] has 1 matrix for 2 joints");
 }
 
 TEST(LintSkins, TheProjectScenesSkinIsClean) {
