@@ -6,6 +6,7 @@
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
 #include "ops/lint_input.hpp"
+#include "text/json_text.hpp"
 
 namespace shrt {
 namespace {
@@ -48,7 +49,7 @@ std::optional<Skin> read_skin(const Document& doc, BufferCache& buffers, const N
         const json& v = (*joints)[j];
         const std::string jat = at + ".joints[" + std::to_string(j) + "]: ";
         if (!v.is_number_unsigned() || v.get<uint64_t>() >= count)
-            return fail(jat + v.dump() + " is not a node index (the file has " + std::to_string(count) + " node" +
+            return fail(jat + dump_json(v, -1, JsonZero::keep_sign) + " is not a node index (the file has " + std::to_string(count) + " node" +
                         (count == 1 ? "" : "s") + ")");
         const int node = static_cast<int>(v.get<uint64_t>());
         if (!world[node])
@@ -64,7 +65,7 @@ std::optional<Skin> read_skin(const Document& doc, BufferCache& buffers, const N
     }
     if (auto ibm = entry.find("inverseBindMatrices"); ibm != entry.end()) {
         const std::string iat = at + ".inverseBindMatrices: ";
-        if (!ibm->is_number_unsigned()) return fail(iat + ibm->dump() + " is not an accessor index", true);
+        if (!ibm->is_number_unsigned()) return fail(iat + dump_json(*ibm, -1, JsonZero::keep_sign) + " is not an accessor index", true);
         const size_t accessor = ibm->get<uint64_t>();
         skin.inverse_binds = static_cast<int>(accessor);
         std::string why;

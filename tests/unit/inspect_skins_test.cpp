@@ -127,6 +127,8 @@ TEST(InspectSkins, ErrorsNameTheSkinAndLeaveItOut) {
     EXPECT_EQ(e.message, "skins[0].joints[1]: 3 is not a node index (the file has 3 nodes)");
     EXPECT_FALSE(e.accessor);
     EXPECT_EQ(only_error(skinned({0, -1}, {})).message, "skins[0].joints[1]: -1 is not a node index (the file has 3 nodes)");
+    EXPECT_EQ(only_error(skinned({0, -0.0}, {})).message, "skins[0].joints[1]: -0.0 is not a node index (the file has 3 nodes)");
+    EXPECT_EQ(only_error(skinned({1.5}, {})).message, "skins[0].joints[0]: 1.5 is not a node index (the file has 3 nodes)");
     EXPECT_EQ(only_error(skinned(json::array(), {})).message,
               "skins[0].joints: expected an array of node indices, at least one");
 
@@ -147,6 +149,10 @@ TEST(InspectSkins, ErrorsNameTheSkinAndLeaveItOut) {
     json vec4 = skinned({0}, {translation(0, 0, 0)});
     vec4["accessors"][0]["type"] = "VEC4";
     EXPECT_EQ(only_error(vec4).message, "skins[0].inverseBindMatrices: accessors[0] is not MAT4 of floats (glTF 2.0 §5.28)");
+
+    json named = skinned({0}, {translation(0, 0, 0)});
+    named["skins"][0]["inverseBindMatrices"] = "seven";
+    EXPECT_EQ(only_error(named).message, "skins[0].inverseBindMatrices: \"seven\" is not an accessor index");
 
     json missing = skinned({0}, {translation(0, 0, 0)});
     missing["skins"][0]["inverseBindMatrices"] = 5;
