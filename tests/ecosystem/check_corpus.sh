@@ -5,6 +5,8 @@
 #   lint          `shrt lint --format json` finds no error the original test scene does not
 #                 get (the difference of the sets of error check ids is printed)
 #   inspect       `shrt inspect` exits 0
+#   inspect-skins `shrt inspect --skins` exits 0, and every bind pose error in its JSON is
+#                 below 1e-4 (the test scenes' skins are bound exactly; the tools round)
 #   rewrite-glb   `shrt rewrite FILE -o X.glb` exits 0 and X.glb validates with no error
 #   rewrite-gltf  the same with -o X.gltf
 #   bake          `shrt bake FILE -o X.glb` exits 0 and X.glb validates with no error
@@ -82,6 +84,14 @@ while IFS=$'\t' read -r file original label pbits nbits; do
   f=$out/$file w=$work/$file
   "$shrt" lint --format json "$f" >"$w.lint.json" 2>"$w.lint.err" || true
   "$shrt" inspect "$f" >"$w.inspect.txt" 2>"$w.inspect.err" || fail "$file" inspect "$(head -n 1 "$w.inspect.err")"
+  if "$shrt" inspect --skins --format jsonl "$f" >"$w.skins.jsonl" 2>"$w.skins.err"; then
+    worst=$(node -e 'let w = 0; for (const l of require("fs").readFileSync(process.argv[1], "utf8").split("\n"))
+      if (l) w = Math.max(w, JSON.parse(l).bind_pose_error); console.log(w);' "$w.skins.jsonl")
+    node -e 'process.exit(Number(process.argv[1]) < 1e-4 ? 0 : 1)' "$worst" ||
+      fail "$file" inspect-skins "a bind pose error of $worst"
+  else
+    fail "$file" inspect-skins "$(head -n 1 "$w.skins.err")"
+  fi
   "$shrt" rewrite "$f" -o "$w.rewrite.glb" -q 2>"$w.rewrite-glb.err" ||
     fail "$file" rewrite-glb "$(head -n 1 "$w.rewrite-glb.err")"
   mkdir -p "$w.rewrite"
