@@ -30,9 +30,10 @@ std::optional<Skin> read_skin(const Document& doc, BufferCache& buffers, const N
                               SkinError& error) {
     const std::string at = "skins[" + std::to_string(index) + "]";
     error.skin = index;
-    auto fail = [&](std::string message, bool accessor = false) {
+    using Kind = SkinError::Kind;
+    auto fail = [&](std::string message, Kind kind = Kind::skin) {
         error.message = std::move(message);
-        error.accessor = accessor;
+        error.kind = kind;
         return std::nullopt;
     };
     if (!entry.is_object()) return fail(at + ": not an object");
@@ -65,23 +66,30 @@ std::optional<Skin> read_skin(const Document& doc, BufferCache& buffers, const N
     }
     if (auto ibm = entry.find("inverseBindMatrices"); ibm != entry.end()) {
         const std::string iat = at + ".inverseBindMatrices: ";
-        if (!ibm->is_number_unsigned()) return fail(iat + dump_json(*ibm, -1, JsonZero::keep_sign) + " is not an accessor index", true);
+        if (!ibm->is_number_unsigned()) return fail(iat + dump_json(*ibm, -1, JsonZero::keep_sign) + " is not an accessor index", Kind::accessor);
         const size_t accessor = ibm->get<uint64_t>();
         skin.inverse_binds = static_cast<int>(accessor);
         std::string why;
         std::optional<AccessorData> data = read_accessor(doc, buffers, accessor, why);
-        if (!data) return fail(iat + why, true);
+        if (!data) return fail(iat + why, Kind::accessor);
         const std::string name = "accessors[" + std::to_string(accessor) + "]";
         if (data->components != 16 || data->component_type != 5126)
-            return fail(iat + name + " is not MAT4 of floats (glTF 2.0 §5.28)", true);
+            return fail(iat + name + " is not MAT4 of floats (glTF 2.0 §5.28)", Kind::accessor);
         if (data->count < skin.joints.size())
             return fail(iat + name + " has " + std::to_string(data->count) + " matri" + (data->count == 1 ? "x" : "ces") +
                             " for " + std::to_string(skin.joints.size()) + " joints",
-                        true);
+                        Kind::accessor);
+        size_t bad = 0, first = 0;
         for (size_t j = 0; j < skin.joints.size(); ++j) {
             mat4& m = skin.joints[j].inverse_bind;
-            for (int k = 0; k < 16; ++k) m[k / 4][k % 4] = data->values[j * 16 + k];
+            bool finite = true;
+            for (int k = 0; k < 16; ++k) finite = std::isfinite(m[k / 4][k % 4] = data->values[j * 16 + k]) && finite;
+            if (!finite && bad++ == 0) first = j;
         }
+        if (bad)
+            return fail(iat + name + ": " + std::to_string(bad) + " of " + std::to_string(skin.joints.size()) +
+                            " matrices hold NaN or infinity (first: matrix " + std::to_string(first) + ")",
+                        Kind::non_finite);
     }
     const mat4 reference = skin.joints[0].world * skin.joints[0].inverse_bind;
     for (SkinJoint& joint : skin.joints)

@@ -34,11 +34,13 @@ struct Skin {
     std::vector<SkinJoint> joints;
 };
 
-// Why a skin is left out: "skins[0].inverseBindMatrices: ..." in `message`; `accessor`
-// says it is its inverse bind matrices' accessor that cannot be used.
+// Why a skin is left out: "skins[0].inverseBindMatrices: ..." in `message`, and whether
+// it is a joint or the skin itself, the accessor of its inverse bind matrices that cannot
+// be used, or a matrix of it that holds NaN or infinity.
 struct SkinError {
+    enum class Kind { skin, accessor, non_finite };
     int skin = 0;
-    bool accessor = false;
+    Kind kind = Kind::skin;
     std::string message;
 };
 

@@ -77,15 +77,17 @@ void check_bind_pose(const Skin& skin, Collector& out) {
 
 void lint_skins(const Document& doc, const NodeTable& nodes, const NodeGraph& graph,
                 const std::vector<std::optional<mat4>>& world, Collector& out) {
-    if (!out.enabled("skin-bind-matrix") && !out.enabled("skin-bind-pose") && !out.enabled("invalid-accessor")) return;
+    if (!out.enabled("skin-bind-matrix") && !out.enabled("skin-bind-pose") && !out.enabled("invalid-accessor") &&
+        !out.enabled("non-finite"))
+        return;
     if (!doc.json.contains("skins")) return;
     const SkinRead read = read_skins(doc, nodes, graph, world);
     for (const SkinError& e : read.errors)
-        if (e.accessor) {
+        if (e.kind != SkinError::Kind::skin) {
             // The location names the skin: the message goes on from its member.
             std::string at = "skins[" + std::to_string(e.skin) + "]";
             std::string message = e.message.rfind(at + ".", 0) == 0 ? e.message.substr(at.size() + 1) : e.message;
-            out.add("invalid-accessor", std::move(at), "/skins/" + std::to_string(e.skin) + "/inverseBindMatrices",
+            out.add(e.kind == SkinError::Kind::accessor ? "invalid-accessor" : "non-finite", std::move(at), "/skins/" + std::to_string(e.skin) + "/inverseBindMatrices",
                     std::move(message));
         }
     for (const Skin& skin : read.skins) {

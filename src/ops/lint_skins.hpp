@@ -1,7 +1,8 @@
 // shrt lint's checks of skins (CLI.md): skin-bind-matrix, each joint's inverse bind
 // matrix (not affine or singular: error; sheared or mirrored: warning), and
 // skin-bind-pose, one skin's joints against its first at the rest pose. Inverse bind
-// matrices that cannot be read are invalid-accessor findings.
+// matrices that cannot be read are invalid-accessor findings, and those that hold NaN or
+// infinity non-finite ones.
 #pragma once
 
 #include <optional>

@@ -2,6 +2,7 @@
 // (ops/lint_skins), on small documents built here whose numbers are exact in float.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "gltf/uri.hpp"
@@ -121,11 +122,11 @@ TEST(InspectSkins, ErrorsNameTheSkinAndLeaveItOut) {
     auto only_error = [](const json& doc) {
         SkinRead r = skins_of(doc);
         EXPECT_TRUE(r.skins.empty());
-        return r.errors.size() == 1 ? r.errors[0] : SkinError{-1, false, "not one error"};
+        return r.errors.size() == 1 ? r.errors[0] : SkinError{-1, SkinError::Kind::skin, "not one error"};
     };
     SkinError e = only_error(skinned({0, 3}, {}));
     EXPECT_EQ(e.message, "skins[0].joints[1]: 3 is not a node index (the file has 3 nodes)");
-    EXPECT_FALSE(e.accessor);
+    EXPECT_EQ(e.kind, SkinError::Kind::skin);
     EXPECT_EQ(only_error(skinned({0, -1}, {})).message, "skins[0].joints[1]: -1 is not a node index (the file has 3 nodes)");
     EXPECT_EQ(only_error(skinned({0, -0.0}, {})).message, "skins[0].joints[1]: -0.0 is not a node index (the file has 3 nodes)");
     EXPECT_EQ(only_error(skinned({1.5}, {})).message, "skins[0].joints[0]: 1.5 is not a node index (the file has 3 nodes)");
@@ -144,7 +145,7 @@ TEST(InspectSkins, ErrorsNameTheSkinAndLeaveItOut) {
 
     e = only_error(skinned({0, 1, 2}, {translation(0, 0, 0), translation(0, 0, 0)}));
     EXPECT_EQ(e.message, "skins[0].inverseBindMatrices: accessors[0] has 2 matrices for 3 joints");
-    EXPECT_TRUE(e.accessor);
+    EXPECT_EQ(e.kind, SkinError::Kind::accessor);
 
     json vec4 = skinned({0}, {translation(0, 0, 0)});
     vec4["accessors"][0]["type"] = "VEC4";
@@ -158,7 +159,16 @@ TEST(InspectSkins, ErrorsNameTheSkinAndLeaveItOut) {
     missing["skins"][0]["inverseBindMatrices"] = 5;
     e = only_error(missing);
     EXPECT_EQ(e.message.rfind("skins[0].inverseBindMatrices: accessors[5]", 0), 0u) << e.message;
-    EXPECT_TRUE(e.accessor);
+    EXPECT_EQ(e.kind, SkinError::Kind::accessor);
+
+    // Only the matrices of the joints are looked at: the third is not one.
+    Matrix nan = translation(0, 0, 0), inf = translation(0, 0, 0);
+    nan[0] = NAN, inf[12] = INFINITY;
+    e = only_error(skinned({0, 1}, {translation(0, 0, 0), nan, inf}));
+    EXPECT_EQ(e.message, "skins[0].inverseBindMatrices: accessors[0]: 1 of 2 matrices hold NaN or infinity (first: matrix 1)");
+    EXPECT_EQ(e.kind, SkinError::Kind::non_finite);
+    e = only_error(skinned({0, 1, 2}, {inf, translation(0, 0, 0), nan}));
+    EXPECT_EQ(e.message, "skins[0].inverseBindMatrices: accessors[0]: 2 of 3 matrices hold NaN or infinity (first: matrix 0)");
 
     // The other skins are still read.
     json two = skinned({0, 7}, {});
@@ -251,6 +261,16 @@ TEST(LintSkins, UnreadableInverseBindMatricesAreAnInvalidAccessor) {
     EXPECT_EQ(f[0].location, "skins[0]");
     EXPECT_EQ(f[0].pointer, "/skins/0/inverseBindMatrices");
     EXPECT_EQ(f[0].message, "inverseBindMatrices: accessors[0] has 1 matrix for 2 joints");
+}
+
+TEST(LintSkins, InverseBindMatricesWithNaNAreNonFinite) {
+    Matrix nan = translation(0, 0, 0);
+    nan[5] = NAN;
+    std::vector<Finding> f = lint(skinned({0, 1}, {translation(0, -1, 0), nan}));
+    ASSERT_EQ(f.size(), 1u);
+    EXPECT_EQ(f[0].id, "non-finite");
+    EXPECT_EQ(f[0].location, "skins[0]");
+    EXPECT_EQ(f[0].message, "inverseBindMatrices: accessors[0]: 1 of 2 matrices hold NaN or infinity (first: matrix 1)");
 }
 
 TEST(LintSkins, TheProjectScenesSkinIsClean) {
