@@ -56,6 +56,7 @@ void check_bind_pose(const Skin& skin, Collector& out) {
     double scale = 1.0;
     for (const SkinJoint& j : skin.joints) scale = std::max({scale, largest_entry(j.world), largest_entry(j.inverse_bind)});
     const double tolerance = kBindPoseTolerance * scale;
+    if (!std::isfinite(tolerance)) return;  // world matrices beyond double's range: nothing to judge by
     size_t differ = 0;
     const SkinJoint* worst = nullptr;
     for (const SkinJoint& j : skin.joints) {

@@ -254,6 +254,13 @@ TEST(LintSkins, BindPoseToleranceFollowsTheScaleOfTheMatrices) {
               "joints[1] nodes[1] \"B\")");
 }
 
+TEST(LintSkins, WorldMatricesBeyondTheRangeOfDoublesAreNotJudged) {
+    json doc = skinned({0, 1}, {translation(0, -1, 0), translation(0, -3, 0)});
+    doc["nodes"][0]["scale"] = {1e308, 1.0, 1.0};
+    doc["nodes"][1]["scale"] = {10.0, 1.0, 1.0};  // its world scales x by inf: its product holds inf × 0
+    for (const Finding& f : lint(doc)) EXPECT_NE(f.id.rfind("skin-", 0), 0u) << f.message;  // the nodes' only
+}
+
 TEST(LintSkins, UnreadableInverseBindMatricesAreAnInvalidAccessor) {
     std::vector<Finding> f = lint(skinned({0, 1}, {translation(0, -1, 0)}));
     ASSERT_EQ(f.size(), 1u);
