@@ -112,6 +112,8 @@ add_library(shrt_report STATIC
   report/inspect_output.cpp
   report/inspect_writer.cpp
   report/lint_output.cpp
+  report/skin_output.cpp
+  report/transform_cells.cpp
   report/transform_report.cpp
   ops/bake_accessors.cpp
   ops/bake_attributes.cpp
@@ -128,12 +130,14 @@ add_library(shrt_report STATIC
   ops/apply_root.cpp
   ops/inspect_animations.cpp
   ops/inspect_nodes.cpp
+  ops/inspect_skins.cpp
   ops/node_outline.cpp
   ops/inspect_obj.cpp
   ops/lint_animations.cpp
   ops/lint_checks.cpp
   ops/lint_input.cpp
   ops/lint_obj.cpp
+  ops/lint_skins.cpp
   ops/node_rewrite.cpp
   ops/node_text_edit.cpp
   ops/rewrite_document.cpp

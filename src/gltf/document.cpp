@@ -187,11 +187,6 @@ std::shared_ptr<ByteSource> open_input(const std::string& path, std::filesystem:
 
 }  // namespace
 
-std::filesystem::path input_folder(const std::string& path) {
-    std::filesystem::path dir = path == "-" ? std::filesystem::path(".") : path_from_utf8(path).parent_path();
-    return dir.empty() ? std::filesystem::path(".") : dir;
-}
-
 std::optional<UnparsedDocument> load_unparsed_from(std::shared_ptr<ByteSource> source, std::string name,
                                                    std::filesystem::path base_dir, const LoadOptions& options,
                                                    std::string& error) {

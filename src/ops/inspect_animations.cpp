@@ -1,5 +1,6 @@
 #include "ops/inspect_animations.hpp"
 
+#include "io/file_path.hpp"
 #include "math/euler_curve.hpp"
 #include "math/quaternion.hpp"
 
