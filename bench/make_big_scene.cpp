@@ -1,7 +1,8 @@
 // Writes a large, valid glTF 2.0 scene for whole-run benchmarks (bench/inspect_scale):
 //
 //   make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf]
-//                  [--meshes K --vertices V [--morph] [--quantized]] OUT
+//                  [--meshes K --vertices V [--morph] [--quantized]]
+//                  [--anim-channels C [--anim-keys K]] OUT
 //
 // N nodes in a hierarchy at most D levels deep, a mix of TRS nodes and matrix nodes (plain,
 // sheared and mirrored), about half of them drawing a mesh, and a filler bufferView (read
@@ -13,6 +14,17 @@
 // normals and tangents as normalized int8 (KHR_mesh_quantization); --nan-normal puts a
 // NaN in the last mesh's normals (in the middle), data a bake must refuse.
 // With --format gltf, OUT is the JSON and the binary data goes beside it as OUT's stem + .bin.
+// --anim-channels C [--anim-keys K] adds one animation of C channels of K keys (10,000 by
+// default) on nodes of their own after the N nodes ("Anim_J", each drawing the first mesh,
+// a 4-ary tree below the scene's last root): in every ten channels seven rotations of seven
+// nodes, two translations and a scale of three of them. A rotation is mostly a smooth path along the arcs between
+// random control rotations a few dozen keys apart (normalised linear interpolation, the
+// arcs of slerp); one in seven spins by 90 degrees a segment about the x or z axis, so that
+// its Euler angle goes round through 180 degrees, and one in seven holds the middle angle
+// of xyz near 90 degrees (gimbal lock), its first and third angles wandering. Translation
+// and scale go linearly between random controls. Every eighth channel is STEP, every 32nd
+// CUBICSPLINE (tangents from finite differences), the rest LINEAR; the keys share one
+// input accessor of float times 1/30 s apart, and the outputs are floats.
 //
 // The bytes depend only on the arguments: the pseudo-random values come from SplitMix64
 // and are turned into numbers with +, -, *, / and sqrt alone (IEEE-exact everywhere, no
@@ -228,13 +240,16 @@ struct Options {
     bool morph = false;
     bool quantized = false;
     bool nan_normal = false;
+    long long anim_channels = 0;  // 0: no animation
+    long long anim_keys = 10000;
     std::string out;
 };
 
 [[noreturn]] void usage(const std::string& message) {
     if (!message.empty()) std::cerr << "make_big_scene: " << message << "\n";
     std::cerr << "usage: make_big_scene --nodes N --bin-mb M [--depth D] [--seed S] [--format glb|gltf]\n"
-                 "                      [--meshes K --vertices V [--morph] [--quantized] [--nan-normal]] OUT\n";
+                 "                      [--meshes K --vertices V [--morph] [--quantized] [--nan-normal]]\n"
+                 "                      [--anim-channels C [--anim-keys K]] OUT\n";
     std::exit(2);
 }
 
@@ -257,6 +272,8 @@ Options parse(int argc, char** argv) {
             else if (a == "--morph") o.morph = true;
             else if (a == "--quantized") o.quantized = true;
             else if (a == "--nan-normal") o.nan_normal = true;
+            else if (a == "--anim-channels") o.anim_channels = std::stoll(value());
+            else if (a == "--anim-keys") o.anim_keys = std::stoll(value());
             else if (a == "-h" || a == "--help") usage("");
             else if (!a.empty() && a[0] == '-') usage("unknown option " + a);
             else if (o.out.empty()) o.out = a;
@@ -275,6 +292,8 @@ Options parse(int argc, char** argv) {
     if ((o.morph || o.quantized || o.nan_normal || o.meshes > 1) && o.vertices == 0)
         usage("--meshes, --morph, --quantized, --nan-normal need --vertices");
     if (o.nan_normal && o.quantized) usage("--nan-normal needs float normals (not --quantized)");
+    if (o.anim_channels < 0 || o.anim_channels > 1'000'000) usage("--anim-channels must be 0..1000000");
+    if (o.anim_keys < 2 || o.anim_keys > 1'000'000) usage("--anim-keys must be 2..1000000");
     return o;
 }
 
@@ -390,6 +409,147 @@ json make_grid_mesh(size_t index, size_t v, const Options& o, Random& rng, Blob&
     return mesh;
 }
 
+
+// ---- --anim-channels: one large animation ------------------------------------------------
+
+struct Quat {
+    double x = 0, y = 0, z = 0, w = 1;
+};
+
+Quat mul(const Quat& a, const Quat& b) {  // a · b: b first, then a
+    return {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+            a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
+}
+double dot(const Quat& a, const Quat& b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+Quat normalized(const Quat& q) {
+    const double n = std::sqrt(dot(q, q));
+    return {q.x / n, q.y / n, q.z / n, q.w / n};
+}
+// The rotation by 2·atan(t) about the unit axis (ax, ay, az), from the tangent of its half
+// angle with no libm trigonometry: normalize(t·axis, 1).
+Quat half_tan(double ax, double ay, double az, double t) { return normalized({ax * t, ay * t, az * t, 1}); }
+// A random rotation near the identity: each half-angle tangent component within ±r.
+Quat small_rotation(Random& rng, double r) {
+    return normalized({rng.uniform(-r, r), rng.uniform(-r, r), rng.uniform(-r, r), 1});
+}
+// The spin by h · 45° of half angle (h · 90° of rotation) about axis 0 (x) or 2 (z).
+Quat spin(int axis, long long h) {
+    const double r = std::sqrt(0.5);
+    const double c[8] = {1, r, 0, -r, -1, -r, 0, r}, s[8] = {0, r, 1, r, 0, -r, -1, -r};
+    const int i = static_cast<int>(((h % 8) + 8) % 8);
+    Quat q{0, 0, 0, c[i]};
+    (axis == 0 ? q.x : q.z) = s[i];
+    return q;
+}
+
+enum class Motion { wander, spin, gimbal, translation, scale };
+
+struct AnimationStats {
+    size_t rotations = 0, translations = 0, scales = 0, linear = 0, step = 0, cubic = 0;
+};
+
+// The keys of one channel, `width` doubles a key, made segment by segment between controls.
+std::vector<double> channel_values(Motion motion, size_t keys, Random& rng) {
+    const int width = motion == Motion::translation || motion == Motion::scale ? 3 : 4;
+    std::vector<double> v(keys * width);
+    const int axis = rng.chance(0.5) ? 0 : 2, turn = rng.chance(0.5) ? 1 : -1;
+    const Quat tilt = small_rotation(rng, 0.2);
+    double gz = rng.uniform(-0.5, 0.5), gx = rng.uniform(-0.5, 0.5);  // the gimbal's wandering tangents
+    long long segment = 0;
+    auto control = [&](const Quat& previous) -> Quat {
+        switch (motion) {
+            case Motion::wander: return normalized(mul(previous, small_rotation(rng, 0.35)));
+            case Motion::spin: return axis == 2 ? mul(spin(2, turn * segment), tilt) : mul(tilt, spin(0, turn * segment));
+            case Motion::gimbal: {
+                gz = std::clamp(gz + rng.uniform(-0.3, 0.3), -1.0, 1.0);
+                gx = std::clamp(gx + rng.uniform(-0.3, 0.3), -1.0, 1.0);
+                Quat q = mul(half_tan(0, 0, 1, gz), mul(half_tan(0, 1, 0, rng.uniform(0.93, 1.07)), half_tan(1, 0, 0, gx)));
+                if (dot(q, previous) < 0) q = {-q.x, -q.y, -q.z, -q.w};
+                return q;
+            }
+            default: {
+                const double lo = motion == Motion::scale ? 0.5 : -10, hi = motion == Motion::scale ? 2.0 : 10;
+                return {tidy(rng.uniform(lo, hi)), tidy(rng.uniform(lo, hi)), tidy(rng.uniform(lo, hi)), 0};
+            }
+        }
+    };
+    Quat a = motion == Motion::wander ? small_rotation(rng, 1.0) : control(Quat{});
+    for (size_t k0 = 0; k0 < keys;) {
+        const size_t length = 20 + rng.index(100);
+        ++segment;
+        const Quat b = control(a);
+        for (size_t k = k0; k < std::min(keys, k0 + length); ++k) {
+            const double t = static_cast<double>(k - k0) / static_cast<double>(length);
+            Quat q{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t, a.w + (b.w - a.w) * t};
+            if (width == 4) q = normalized(q);
+            double* out = &v[k * width];
+            out[0] = q.x, out[1] = q.y, out[2] = q.z;
+            if (width == 4) out[3] = q.w;
+        }
+        a = b, k0 += length;
+    }
+    return v;
+}
+
+// The animation, with its keys added to `blob` and its nodes to `nodes`, the nodes to be
+// numbered from `first`.
+json make_animation(const Options& o, Blob& blob, size_t first, json& nodes, AnimationStats& stats) {
+    Random rng(o.seed ^ 0xA1313A7Eull);  // its own stream: the scene does not depend on it
+    const size_t channels = static_cast<size_t>(o.anim_channels), keys = static_cast<size_t>(o.anim_keys);
+    std::string times;
+    for (size_t k = 0; k < keys; ++k) put_f32(times, static_cast<float>(static_cast<double>(k) / 30.0));
+    const double last = static_cast<float>(static_cast<double>(keys - 1) / 30.0);
+    const size_t input = blob.add(times, {{"componentType", 5126}, {"count", keys}, {"type", "SCALAR"},
+                                          {"min", {0.0}}, {"max", {last}}}, std::nullopt);
+    const size_t anim_nodes = 7 * (channels / 10) + std::min<size_t>(channels % 10, 7);
+    std::vector<std::vector<size_t>> children(anim_nodes);
+    for (size_t j = 1; j < anim_nodes; ++j) children[(j - 1) / 4].push_back(first + j);
+    for (size_t j = 0; j < anim_nodes; ++j) {
+        json node = {{"name", "Anim_" + std::to_string(j)}, {"mesh", 0}};
+        if (!children[j].empty()) node["children"] = children[j];
+        nodes.push_back(std::move(node));
+    }
+    json samplers = json::array(), list = json::array();
+    std::string bytes;
+    for (size_t c = 0; c < channels; ++c) {
+        const size_t in_block = c % 10;
+        const size_t node = first + 7 * (c / 10) + (in_block < 7 ? in_block : in_block - 7);
+        const Motion motion = in_block == 3 ? Motion::spin
+                              : in_block == 5 ? Motion::gimbal
+                              : in_block < 7  ? Motion::wander
+                              : in_block < 9  ? Motion::translation
+                                              : Motion::scale;
+        const char* path = motion == Motion::translation ? "translation" : motion == Motion::scale ? "scale" : "rotation";
+        ++(motion == Motion::translation ? stats.translations : motion == Motion::scale ? stats.scales : stats.rotations);
+        const bool cubic = c % 32 == 13, step = !cubic && c % 8 == 5;
+        ++(cubic ? stats.cubic : step ? stats.step : stats.linear);
+        const int width = motion == Motion::translation || motion == Motion::scale ? 3 : 4;
+        const std::vector<double> v = channel_values(motion, keys, rng);
+        bytes.clear();
+        for (size_t k = 0; k < keys; ++k) {
+            const double* value = &v[k * width];
+            if (!cubic) {
+                for (int i = 0; i < width; ++i) put_f32(bytes, static_cast<float>(value[i]));
+                continue;
+            }
+            // In- and out-tangents (per second) from the neighbours, one-sided at the ends.
+            const size_t lo = k ? k - 1 : k, hi = k + 1 < keys ? k + 1 : k;
+            const double dt = static_cast<double>(hi - lo) / 30.0;
+            float tangent[4];
+            for (int i = 0; i < width; ++i) tangent[i] = static_cast<float>((v[hi * width + i] - v[lo * width + i]) / dt);
+            for (int i = 0; i < width; ++i) put_f32(bytes, tangent[i]);
+            for (int i = 0; i < width; ++i) put_f32(bytes, static_cast<float>(value[i]));
+            for (int i = 0; i < width; ++i) put_f32(bytes, tangent[i]);
+        }
+        const size_t output = blob.add(bytes, {{"componentType", 5126}, {"count", cubic ? 3 * keys : keys},
+                                               {"type", width == 4 ? "VEC4" : "VEC3"}}, std::nullopt);
+        samplers.push_back({{"input", input}, {"output", output},
+                            {"interpolation", cubic ? "CUBICSPLINE" : step ? "STEP" : "LINEAR"}});
+        list.push_back({{"sampler", c}, {"target", {{"node", node}, {"path", path}}}});
+    }
+    return {{"name", "Big"}, {"channels", std::move(list)}, {"samplers", std::move(samplers)}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -415,6 +575,9 @@ int main(int argc, char** argv) {
         for (long long k = 0; k < o.meshes; ++k)
             meshes.push_back(make_grid_mesh(static_cast<size_t>(k), static_cast<size_t>(o.vertices), o, mesh_rng, blob));
     }
+    json animation, anim_nodes = json::array();
+    AnimationStats anim;
+    if (o.anim_channels > 0) animation = make_animation(o, blob, n, anim_nodes, anim);
     while (bin.size() % 4) bin.push_back('\0');  // align the filler to 4
     const size_t filler_at = bin.size();
     const auto wanted = static_cast<size_t>(std::llround(o.bin_mb * 1e6));
@@ -461,8 +624,13 @@ int main(int argc, char** argv) {
         add_transform(node, kind, rng);
         nodes.push_back(std::move(node));
     }
+    if (!anim_nodes.empty()) {  // below the last root
+        nodes[roots - 1]["children"].push_back(n);
+        for (json& node : anim_nodes) nodes.push_back(std::move(node));
+    }
     doc["nodes"] = std::move(nodes);
     doc["meshes"] = std::move(meshes);
+    if (!animation.is_null()) doc["animations"] = json::array({std::move(animation)});
     if (o.quantized) doc["extensionsUsed"] = doc["extensionsRequired"] = {"KHR_mesh_quantization"};
     if (filler > 0) {
         views.push_back({{"buffer", 0}, {"byteOffset", filler_at}, {"byteLength", filler}, {"name", "filler"}});
@@ -489,6 +657,12 @@ int main(int argc, char** argv) {
     int max_level = 0;
     for (int l : level) max_level = std::max(max_level, l);
     std::cerr << "), " << max_level + 1 << " levels, JSON " << text.size() << " bytes, BIN " << bin.size()
-              << " bytes\n";
+              << " bytes";
+    if (o.anim_channels > 0)
+        std::cerr << "; animation of " << o.anim_channels << " channels of " << o.anim_keys << " keys ("
+                  << anim.rotations << " rotation, " << anim.translations << " translation, " << anim.scales
+                  << " scale; " << anim.linear << " LINEAR, " << anim.step << " STEP, " << anim.cubic
+                  << " CUBICSPLINE) on " << anim_nodes.size() << " nodes more";
+    std::cerr << "\n";
     return 0;
 }
