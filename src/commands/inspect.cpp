@@ -149,18 +149,45 @@ int run_inspect_animations(const InspectArgs& args) {
         for (const std::string& e : inspection->errors) print_error(path, e);
         if (!inspection->errors.empty()) status = std::max(status, static_cast<int>(exit_bad_input));
         report.begin_file(path, format, *inspection);
+        // Each channel's keys are read and, unless they are rows of one table, rendered on
+        // the workers, and handed on in channel order; a few channels ahead at most, so
+        // that memory stays that of a few channels' text.
         BufferCache buffers(inspection->input.doc);
-        for (size_t k = 0; k < inspection->channels.size(); ++k) {
-            std::optional<ChannelKeys> keys =
-                channel_keys(*inspection, buffers, k, settings.convention, args.keys, error);
-            if (!keys) {
-                out.flush();
-                print_error(path, error);
-                status = std::max(status, static_cast<int>(exit_bad_input));
-                continue;
-            }
-            report.add(*inspection, k, *keys);
-        }
+        const size_t n = inspection->channels.size();
+        const unsigned threads = job_count(args.jobs);
+        const size_t ahead = 2 * static_cast<size_t>(threads);
+        struct Made {
+            bool read = false;
+            std::optional<ChannelKeys> keys;  // when the report makes the channel's text itself
+            std::string text, error;
+        };
+        std::vector<Made> made(ahead);  // by channel modulo `ahead`, their buffers reused
+        run_in_order(
+            n, threads,
+            [&](size_t k) {
+                Made& m = made[k % ahead];
+                m.text.clear();
+                m.keys = channel_keys(*inspection, buffers, k, settings.convention, args.keys, m.error);
+                m.read = m.keys.has_value();
+                if (m.read && report.made_apart()) {
+                    report.channel_text(*inspection, k, *m.keys, m.text);
+                    m.keys.reset();
+                }
+            },
+            [&](size_t k) {
+                Made& m = made[k % ahead];
+                if (!m.read) {
+                    out.flush();
+                    print_error(path, m.error);
+                    status = std::max(status, static_cast<int>(exit_bad_input));
+                } else if (m.keys) {
+                    report.add(*inspection, k, *m.keys);
+                } else {
+                    report.add_text(m.text);
+                }
+                m.keys.reset();
+            },
+            ahead);
         report.end_file();
         out.flush();
     }

@@ -6,7 +6,6 @@
 #include <new>
 
 #include "cli/command.hpp"
-#include "io/file_path.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/free_later.hpp"
@@ -15,6 +14,7 @@
 #include "cli/number_checks.hpp"
 #include "cli/parallel_files.hpp"
 #include "gltf/input_kind.hpp"
+#include "io/file_path.hpp"
 #include "io/find_assets.hpp"
 #include "io/memory_reserve.hpp"
 #include "io/platform.hpp"

@@ -61,7 +61,7 @@ void AnimationReport::begin() {
 
 void AnimationReport::begin_file(const std::string& file, std::string_view format,
                                  const AnimationInspection& inspection) {
-    file_ = file, format_ = format;
+    written_ = 0;
     switch (settings_.format) {
         case InspectFormat::text: {
             std::string& t = out_.text();
@@ -82,12 +82,18 @@ void AnimationReport::begin_file(const std::string& file, std::string_view forma
             w.begin_object();
             write_file_members(w, file, format, settings_.convention, inspection.errors);
             w.key("channels").begin_array(false);
+            channels_depth_ = w.depth();
             break;
         }
-        case InspectFormat::jsonl: {  // the same convention on every line: rendered once
+        case InspectFormat::jsonl: {  // the members every line begins with: rendered once
             line_prefix_.clear();
             JsonWriter w(line_prefix_);
+            w.begin_object();
+            w.key("file").value(file);
+            w.key("format").value(format);
+            w.key("convention");
             write_convention_json(w, settings_.convention);
+            line_prefix_.erase(0, 1);  // the members without the object's brace
             break;
         }
         case InspectFormat::csv:
@@ -98,75 +104,103 @@ void AnimationReport::begin_file(const std::string& file, std::string_view forma
 }
 
 void AnimationReport::add(const AnimationInspection& inspection, size_t channel, const ChannelKeys& keys) {
+    if (!settings_.keys && settings_.format == InspectFormat::text) {
+        table_row(inspection, inspection.channels[channel], keys);
+        return;
+    }
+    std::string text;
+    channel_text(inspection, channel, keys, text);
+    add_text(text);
+}
+
+void AnimationReport::channel_text(const AnimationInspection& inspection, size_t channel, const ChannelKeys& keys,
+                                   std::string& text) const {
     const AnimationChannel& c = inspection.channels[channel];
     switch (settings_.format) {
-        case InspectFormat::text: text_channel(inspection, c, keys); break;
-        case InspectFormat::json: json_channel(document_, inspection, c, keys); break;
-        case InspectFormat::jsonl:
+        case InspectFormat::text: keys_text(inspection, c, keys, text); break;
+        case InspectFormat::json: {
+            // As the channels array's first item: add_text puts the comma before the others.
+            JsonWriter w(text, 2, channels_depth_, 0);
+            json_channel(w, true, inspection, c, keys);
+            break;
+        }
+        case InspectFormat::jsonl: {
+            JsonWriter w(text);  // one writer for every line, each a top-level object
             if (!settings_.keys) {
-                JsonWriter w = line_start();
-                json_channel(w, inspection, c, keys);
+                w.begin_object();
+                w.members(line_prefix_, 3);
+                json_channel(w, false, inspection, c, keys);
                 w.end_object();
-                out_.text() += '\n';
+                text += '\n';
                 break;
             }
+            // What every key's line of this channel begins with, rendered once.
+            std::string members = line_prefix_;
+            JsonWriter m(members);
+            m.begin_object();
+            m.key("animation").value(c.animation);
+            m.key("channel").value(c.channel);
+            if (c.node >= 0)
+                m.key("node").value(c.node);
+            else
+                m.key("node").null();
+            m.key("path").value(c.path);
+            m.key("interpolation").value(c.interpolation);
+            members[line_prefix_.size()] = ',';  // for the brace begin_object wrote
             for (size_t k = 0; k < keys.keys.times.size(); ++k) {
-                JsonWriter w = line_start();
-                w.key("animation").value(c.animation);
-                w.key("channel").value(c.channel);
-                if (c.node >= 0)
-                    w.key("node").value(c.node);
-                else
-                    w.key("node").null();
-                w.key("path").value(c.path);
-                w.key("interpolation").value(c.interpolation);
+                w.begin_object();
+                w.members(members, 8);
                 w.key("key").value(k);
                 write_key(w, c, keys, k);
                 w.end_object();
-                out_.text() += '\n';
-                out_.flush_if_full();
+                text += '\n';
             }
             break;
-        case InspectFormat::csv: csv_channel(inspection, c, keys); break;
+        }
+        case InspectFormat::csv: csv_channel(inspection, c, keys, text); break;
     }
+}
+
+void AnimationReport::add_text(std::string_view text) {
+    if (settings_.format == InspectFormat::json) {
+        if (written_) out_.text() += ',';
+        document_.add_items(1);
+    }
+    ++written_;
+    out_.append(text);
     out_.flush_if_full();
 }
 
-JsonWriter AnimationReport::line_start() {
-    JsonWriter w(out_.text());
-    w.begin_object();
-    w.key("file").value(file_);
-    w.key("format").value(format_);
-    w.key("convention").raw(line_prefix_);
-    return w;
-}
-
-void AnimationReport::text_channel(const AnimationInspection& inspection, const AnimationChannel& c,
-                                   const ChannelKeys& keys) {
+void AnimationReport::table_row(const AnimationInspection& inspection, const AnimationChannel& c,
+                                const ChannelKeys& keys) {
     const int digits = settings_.digits;
     const std::vector<double>& times = keys.keys.times;
     const std::optional<std::string>& node_name = inspection.node_name(c.node);
-    if (!settings_.keys) {
-        Table& t = channels_;
-        append_integer(t.cell_text(), static_cast<int64_t>(c.animation)), t.end_cell();
-        t.cell(c.animation_name ? printable(*c.animation_name) : "-");
-        append_integer(t.cell_text(), static_cast<int64_t>(c.channel)), t.end_cell();
-        if (c.node >= 0)
-            append_integer(t.cell_text(), c.node), t.end_cell();
-        else
-            t.cell("-");
-        t.cell(node_name ? printable(*node_name) : "-");
-        t.cell(printable(c.path));
-        t.cell(printable(c.interpolation));
-        append_integer(t.cell_text(), static_cast<int64_t>(times.size())), t.end_cell();
-        append_significant(t.cell_text(), times.front(), digits), t.end_cell();
-        append_significant(t.cell_text(), times.back(), digits), t.end_cell();
-        t.end_row();
-        return;
-    }
+
+    Table& t = channels_;
+    append_integer(t.cell_text(), static_cast<int64_t>(c.animation)), t.end_cell();
+    t.cell(c.animation_name ? printable(*c.animation_name) : "-");
+    append_integer(t.cell_text(), static_cast<int64_t>(c.channel)), t.end_cell();
+    if (c.node >= 0)
+        append_integer(t.cell_text(), c.node), t.end_cell();
+    else
+        t.cell("-");
+    t.cell(node_name ? printable(*node_name) : "-");
+    t.cell(printable(c.path));
+    t.cell(printable(c.interpolation));
+    append_integer(t.cell_text(), static_cast<int64_t>(times.size())), t.end_cell();
+    append_significant(t.cell_text(), times.front(), digits), t.end_cell();
+    append_significant(t.cell_text(), times.back(), digits), t.end_cell();
+    t.end_row();
+}
+
+void AnimationReport::keys_text(const AnimationInspection& inspection, const AnimationChannel& c,
+                                const ChannelKeys& keys, std::string& out) const {
+    const int digits = settings_.digits;
+    const std::vector<double>& times = keys.keys.times;
+    const std::optional<std::string>& node_name = inspection.node_name(c.node);
     // A heading and a table of keys a channel: the widths of one channel's columns, and
     // nothing held from one channel to the next.
-    std::string& out = out_.text();
     out += "  animations[" + std::to_string(c.animation) + "]";
     if (c.animation_name) out += " \"" + printable(*c.animation_name) + "\"";
     out += " channels[" + std::to_string(c.channel) + "]: ";
@@ -202,7 +236,7 @@ void AnimationReport::text_channel(const AnimationInspection& inspection, const 
     t.format(out, "    ");
 }
 
-void AnimationReport::write_key(JsonWriter& w, const AnimationChannel& c, const ChannelKeys& keys, size_t k) {
+void AnimationReport::write_key(JsonWriter& w, const AnimationChannel& c, const ChannelKeys& keys, size_t k) const {
     const int width = keys.keys.width;
     const double* value = keys.keys.value(k, c.cubic());
     w.key("time").value(keys.keys.times[k]);
@@ -234,10 +268,9 @@ void AnimationReport::write_key(JsonWriter& w, const AnimationChannel& c, const 
     }
 }
 
-void AnimationReport::json_channel(JsonWriter& w, const AnimationInspection& inspection, const AnimationChannel& c,
-                                   const ChannelKeys& keys) {
+void AnimationReport::json_channel(JsonWriter& w, bool whole, const AnimationInspection& inspection,
+                                   const AnimationChannel& c, const ChannelKeys& keys) const {
     const std::vector<double>& times = keys.keys.times;
-    const bool whole = &w == &document_;  // else the members go into a jsonl line already open
     if (whole) w.begin_object();
     w.key("animation").value(c.animation);
     if (c.animation_name) w.key("animation_name").value(*c.animation_name);
@@ -259,7 +292,6 @@ void AnimationReport::json_channel(JsonWriter& w, const AnimationInspection& ins
             w.begin_object();
             write_key(w, c, keys, k);
             w.end_object();
-            if (k % 256 == 255) out_.flush_if_full();
         }
         w.end_array();
     }
@@ -267,7 +299,7 @@ void AnimationReport::json_channel(JsonWriter& w, const AnimationInspection& ins
 }
 
 void AnimationReport::csv_channel(const AnimationInspection& inspection, const AnimationChannel& c,
-                                  const ChannelKeys& keys) {
+                                  const ChannelKeys& keys, std::string& line) const {
     const std::vector<double>& times = keys.keys.times;
     auto num = [](std::string& line, double v) {
         line += ',';
@@ -278,7 +310,6 @@ void AnimationReport::csv_channel(const AnimationInspection& inspection, const A
     head += ',';
     append_integer(head, static_cast<int64_t>(c.animation));
     if (!settings_.keys) {
-        std::string& line = out_.text();
         line += head;
         line += ',';
         if (c.animation_name) append_csv_field(line, *c.animation_name);
@@ -315,8 +346,7 @@ void AnimationReport::csv_channel(const AnimationInspection& inspection, const A
         // A vector a row (x, y, z, w); a path of any other width (weights), a row a component.
         const int rows = vector ? 1 : width;
         for (int r = 0; r < rows; ++r) {
-            std::string& line = out_.text();
-            line += head;
+                line += head;
             line += ',';
             append_integer(line, static_cast<int64_t>(k));
             num(line, times[k]);
@@ -345,7 +375,6 @@ void AnimationReport::csv_channel(const AnimationInspection& inspection, const A
             }
             line += '\n';
         }
-        out_.flush_if_full();
     }
 }
 

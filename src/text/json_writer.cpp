@@ -122,6 +122,14 @@ void JsonWriter::raw(std::string_view json_text) {
     out_ += json_text;
 }
 
+void JsonWriter::members(std::string_view json_text, size_t count) {
+    if (count == 0) return;
+    Level& top = stack_.back();
+    separator(top.count > 0, stack_.size());
+    top.count += count;
+    out_ += json_text;
+}
+
 void JsonWriter::begin_object() {
     before_value();
     out_ += '{';

@@ -36,6 +36,9 @@ public:
     // A value already written as JSON text in this writer's layout (a one-line writer's,
     // or a scalar), copied as it is.
     void raw(std::string_view json_text);
+    // Inside an object: `count` members already written as JSON text in this writer's
+    // layout ("\"a\":1,\"b\":2" for a one-line writer), copied as they are.
+    void members(std::string_view json_text, size_t count);
 
     void begin_object();
     void end_object();

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `shrt inspect -j N` writes the same bytes, diagnostics and exit status as -j 1, in every
 # format, with an unreadable file among many (its error on stderr, exit 3, the others
-# still reported), and for one file large enough that its rows are made on several threads.
+# still reported), for one file large enough that its rows are made on several threads,
+# and with --animations --keys, whose channels are made on several.
 # usage: inspect_jobs.sh SHRT TESTS_DATA_DIR
 set -euo pipefail
 shrt=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") data=$2
@@ -43,5 +44,21 @@ for format in text json jsonl csv; do
   done
 done
 [ "$(wc -l <"$out/big.1")" = 5001 ] || { echo "big.gltf --format csv: not a header and 5000 rows"; failed=1; }
+# --animations: each channel's text made on the workers, handed on in channel order.
+for format in text json jsonl csv; do
+  for jobs in 1 2 3; do
+    status=0
+    "$shrt" inspect -j $jobs --animations --keys --format $format animations.gltf scene.gltf missing.gltf bake.gltf \
+      >"$out/anim.$jobs" 2>"$out/anim.$jobs.err" || status=$?
+    [ $status = 3 ] || { echo "--animations --format $format -j $jobs: exit status $status, expected 3"; failed=1; }
+  done
+  for jobs in 2 3; do
+    cmp -s "$out/anim.1" "$out/anim.$jobs" && cmp -s "$out/anim.1.err" "$out/anim.$jobs.err" ||
+      { echo "--animations --keys --format $format: -j $jobs differs from -j 1"; failed=1; }
+  done
+  # the last of Spinner's keys (its Euler angle at 360) and the last file
+  grep -q "360" "$out/anim.1" && grep -q "bake.gltf" "$out/anim.1" ||
+    { echo "--animations --format $format: a channel or file missing"; failed=1; }
+done
 [ $failed = 0 ] && echo "inspect -j 2 and more give the bytes of -j 1 in every format, also for a large file"
 exit $failed

@@ -118,6 +118,24 @@ TEST(JsonWriter, RawValuesAreCopied) {
     EXPECT_EQ(text, "{\"a\":{\"b\":[1,2]},\"c\":1}");
 }
 
+TEST(JsonWriter, MembersWrittenBeforeAreCopiedAndCounted) {
+    std::string text;
+    JsonWriter w(text);
+    for (int line = 0; line < 2; ++line) {  // one writer, a top-level object a line
+        w.begin_object();
+        w.members("\"a\":1,\"b\":[2]", 2);
+        w.key("c").value(line);
+        w.end_object();
+        text += '\n';
+    }
+    w.begin_object();
+    w.key("z").value(0);
+    w.members("\"a\":1", 1);
+    w.members("", 0);
+    w.end_object();
+    EXPECT_EQ(text, "{\"a\":1,\"b\":[2],\"c\":0}\n{\"a\":1,\"b\":[2],\"c\":1}\n{\"z\":0,\"a\":1}");
+}
+
 TEST(Table, PadsColumnsByCodePointsAndTrimsLineEnds) {
     Table t({"n", "name", "x"}, {true, false});
     t.cell("1"), t.cell("\xC3\xA9t\xC3\xA9"), t.cell(""), t.end_row();
