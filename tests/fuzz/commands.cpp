@@ -1,4 +1,4 @@
-// Fuzz target: the fuzzed asset through inspect (its nodes and its skins), lint, rewrite
+// Fuzz target: the fuzzed asset through inspect (its nodes, animations and skins), lint, rewrite
 // and bake as the commands run them, outputs rendered as the commands print them, and the
 // rewritten and baked documents saved (.glb and .gltf) into the scratch folder; rewrite on
 // the text agrees with rewrite on the tree, and so does bake. The asset's size picks the options, so that every option set is reached
@@ -20,6 +20,7 @@
 #include "report/bake_report.hpp"
 #include "report/inspect_output.hpp"
 #include "report/lint_output.hpp"
+#include "report/animation_output.hpp"
 #include "report/skin_output.hpp"
 #include "text/json_text.hpp"
 
@@ -176,6 +177,32 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         report.begin();
         report.add(skins);
         report.finish();
+    }
+
+    // inspect --animations --keys, every output format
+    {
+        AnimationInspection animations{LintInput{*loaded, node_table_from_json(loaded->json)}, {}, {}};
+        animations.channels =
+            animation_channels(animations.input.doc.json, animations.input.nodes.nodes.size(), animations.errors);
+        BufferCache buffers(animations.input.doc);
+        for (InspectFormat format : {InspectFormat::text, InspectFormat::json, InspectFormat::jsonl, InspectFormat::csv}) {
+            OutputBuffer text;
+            AnimationOutput settings;
+            settings.keys = true;
+            settings.format = format;
+            AnimationReport report(settings, text);
+            report.begin();
+            report.begin_file("fuzz", "glb", animations);
+            for (size_t k = 0; k < animations.channels.size(); ++k) {
+                std::string why;
+                if (std::optional<ChannelKeys> keys = channel_keys(animations, buffers, k, settings.convention, true, why))
+                    report.add(animations, k, *keys);
+                else if (why.empty())
+                    fuzz::invariant_failed("unreadable animation keys without an error");
+            }
+            report.end_file();
+            report.finish();
+        }
     }
 
     // lint, every check on
