@@ -201,6 +201,9 @@ add_test(NAME cli.unicode-names
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/unicode_names.sh ${shrt_run} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.locale-independent
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/locale.sh ${shrt_run} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.assimp-models
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/assimp_models.sh ${shrt_run}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/assimp_models)
 add_test(NAME cli.inspect-jobs-same-bytes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_jobs.sh ${shrt_run} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.lint-jobs-same-bytes
@@ -219,7 +222,7 @@ add_test(NAME cli.bake-later-same-as-j1
 set_tests_properties(data.generated-scenes-current cli.glb-self-contained cli.dataless-buffers
                      cli.depfile-ninja cli.unicode-names cli.locale-independent cli.man-matches-help
                      cli.inspect-jobs-same-bytes cli.lint-jobs-same-bytes cli.inspect-changed-file
-                     cli.malformed-inputs cli.bake-later-same-as-j1
+                     cli.malformed-inputs cli.bake-later-same-as-j1 cli.assimp-models
                      PROPERTIES LABELS cli)
 
 # The package users install: the .deb, or in a Windows build the zip, its program run
