@@ -136,7 +136,13 @@ int run_inspect_animations(const InspectArgs& args) {
             source.reset();
         }
         std::optional<AnimationInspection> inspection;
-        if (source) inspection = inspect_animations(std::move(source), path, load, job_count(args.jobs), error);
+        try {
+            if (source) inspection = inspect_animations(std::move(source), path, load, job_count(args.jobs), error);
+        } catch (const std::bad_alloc&) {  // this file is too large here; the others are still read
+            inspection.reset();
+            error = kOutOfMemory;
+            keep_memory_reserve();
+        }
         const std::string format =
             inspection ? std::string(container_name(inspection->input.doc.format)) : obj ? "obj" : "";
         if (!inspection) {
@@ -167,11 +173,17 @@ int run_inspect_animations(const InspectArgs& args) {
             [&](size_t k) {
                 Made& m = made[k % ahead];
                 m.text.clear();
-                m.keys = channel_keys(*inspection, buffers, k, settings.convention, args.keys, m.error);
-                m.read = m.keys.has_value();
-                if (m.read && report.made_apart()) {
-                    report.channel_text(*inspection, k, *m.keys, m.text);
-                    m.keys.reset();
+                try {
+                    m.keys = channel_keys(*inspection, buffers, k, settings.convention, args.keys, m.error);
+                    m.read = m.keys.has_value();
+                    if (m.read && report.made_apart()) {
+                        report.channel_text(*inspection, k, *m.keys, m.text);
+                        m.keys.reset();
+                    }
+                } catch (const std::bad_alloc&) {  // this channel is too large here; the others are still read
+                    m = Made{};
+                    m.error = inspection->channels[k].place() + ": " + kOutOfMemory;
+                    keep_memory_reserve();
                 }
             },
             [&](size_t k) {

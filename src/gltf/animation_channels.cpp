@@ -32,6 +32,8 @@ size_t array_size(const json& doc, const char* key) {
 
 }  // namespace
 
+std::string AnimationChannel::place() const { return channel_name(animation, channel); }
+
 std::vector<AnimationChannel> animation_channels(const json& doc, size_t nodes, std::vector<std::string>& errors) {
     std::vector<AnimationChannel> out;
     auto anims = doc.find("animations");
@@ -115,28 +117,39 @@ std::vector<AnimationChannel> animation_channels(const json& doc, size_t nodes, 
 
 std::optional<AnimationKeys> read_animation_keys(const Document& doc, BufferCache& buffers, const AnimationChannel& channel,
                                                  std::string& error) {
-    const std::string where = channel_name(channel.animation, channel.channel);
-    std::optional<AccessorData> input = read_accessor(doc, buffers, channel.input, error);
-    if (!input) return std::nullopt;
-    if (input->components != 1) {
+    const std::string where = channel.place();
+    // The types first, from the JSON: no data is read for a channel that cannot hold keys.
+    const json& accessors = doc.json.at("accessors");  // animation_channels checked the indices
+    auto type_of = [&](size_t i) {
+        const json& a = accessors.at(i);
+        auto t = a.is_object() ? a.find("type") : a.end();
+        return a.is_object() && t != a.end() && t->is_string() ? t->get<std::string>() : std::string();
+    };
+    if (type_of(channel.input) != "SCALAR") {
         error = where + ": input accessors[" + std::to_string(channel.input) + "] is not SCALAR";
         return std::nullopt;
     }
-    std::optional<AccessorData> output = read_accessor(doc, buffers, channel.output, error);
-    if (!output) return std::nullopt;
-    AnimationKeys keys;
-    keys.times = std::move(input->values);
-    const size_t n = keys.times.size();
-    const size_t per_key = channel.cubic() ? 3 : 1;
     int expected = 0;
     if (channel.path == "translation" || channel.path == "scale") expected = 3;
     if (channel.path == "rotation") expected = 4;
     if (channel.path == "weights") expected = 1;
-    if (expected && output->components != expected) {
-        error = where + ": output accessors[" + std::to_string(channel.output) + "] has " +
-                std::to_string(output->components) + " components, " + channel.path + " needs " + std::to_string(expected);
+    const int components = component_count(type_of(channel.output));
+    if (expected && components != expected) {
+        error = where + ": output accessors[" + std::to_string(channel.output) + "] has " + std::to_string(components) +
+                " components, " + channel.path + " needs " + std::to_string(expected);
         return std::nullopt;
     }
+    std::optional<AccessorData> input = read_accessor(doc, buffers, channel.input, error);
+    std::optional<AccessorData> output;
+    if (input) output = read_accessor(doc, buffers, channel.output, error);
+    if (!output) {
+        error = where + ": " + error;  // two channels may share the accessor
+        return std::nullopt;
+    }
+    AnimationKeys keys;
+    keys.times = std::move(input->values);
+    const size_t n = keys.times.size();
+    const size_t per_key = channel.cubic() ? 3 : 1;
     size_t width = static_cast<size_t>(output->components);
     if (channel.path == "weights") {
         // One value a morph target a key: the output holds as many for each key.

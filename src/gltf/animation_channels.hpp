@@ -20,6 +20,7 @@ struct AnimationChannel {
     size_t input = 0, output = 0;  // the sampler's accessors
     size_t key_count = 0;          // the input accessor's count
     bool cubic() const { return interpolation == "CUBICSPLINE"; }
+    std::string place() const;  // "animations[0].channels[2]", for messages
 };
 
 // Every channel, in file order; `nodes` is the document's node count. A channel whose members cannot be read is left out with

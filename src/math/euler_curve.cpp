@@ -58,7 +58,12 @@ EulerCurve::EulerCurve(Sequence seq, Frame frame, double gimbal_tolerance)
 EulerAngles EulerCurve::next(const mat3& rotation) {
     EulerAngles out = previous_ ? nearest_euler(rotation, seq_, frame_, *previous_, gimbal_tolerance_)
                                 : matrix_to_euler(rotation, seq_, frame_, gimbal_tolerance_);
-    previous_ = out.radians;
+    // A key that is no rotation (a zero or non-finite quaternion: NaN angles) is not the
+    // previous key of the next: that one starts the curve again, canonical.
+    if (std::isfinite(out.radians.x) && std::isfinite(out.radians.y) && std::isfinite(out.radians.z))
+        previous_ = out.radians;
+    else
+        previous_.reset();
     return out;
 }
 

@@ -26,7 +26,7 @@ struct Place {
 
 Place place_of(const AnimationChannel& c, const NodeTable& nodes) {
     Place p;
-    p.location = "animations[" + std::to_string(c.animation) + "].channels[" + std::to_string(c.channel) + "]";
+    p.location = c.place();
     if (c.node >= 0) {
         const std::optional<std::string>& name = nodes.nodes[c.node].name;
         p.location += " (" + node_label(c.node, name) + " " + c.path + ")";
@@ -65,14 +65,17 @@ void check_rotation(const AnimationChannel& c, const AnimationKeys& keys, const 
     double nearest_lock = INFINITY;
     size_t nearest_at = 0;
     const bool gimbal = out.enabled("animation-gimbal");
+    // Each key's distance to lock, the next key's made as the loop reaches it.
+    double lock_here = gimbal && n ? distance_to_lock(key_quaternion(keys, 0, c.cubic()), policy.order) : 0.0;
     for (size_t k = 0; k < n; ++k) {
         const quat q = key_quaternion(keys, k, c.cubic());
-        if (gimbal) {
-            const double d = distance_to_lock(q, policy.order);
-            if (d < nearest_lock) nearest_lock = d, nearest_at = k;
-        }
-        if (!linear || k + 1 == n) continue;
+        if (gimbal && lock_here < nearest_lock) nearest_lock = lock_here, nearest_at = k;
+        if (k + 1 == n) break;
         const quat next = key_quaternion(keys, k + 1, c.cubic());
+        const double lock_next = gimbal ? distance_to_lock(next, policy.order) : 0.0;
+        const double lock_before = lock_here;
+        lock_here = lock_next;
+        if (!linear) continue;
         const double lengths = glm::length(q) * glm::length(next);
         if (!(lengths > 0)) continue;  // a zero quaternion: no rotation to compare
         const double dot = glm::dot(q, next) / lengths;
@@ -80,8 +83,10 @@ void check_rotation(const AnimationChannel& c, const AnimationKeys& keys, const 
         // The angle between the two rotations, the shorter way round.
         const double angle = 2 * std::acos(std::fmin(1.0, std::fabs(dot)));
         if (angle > pi / 2 + kStepSlack) steps.add(k, angle, angle > steps.worst);
-        if (gimbal) {
-            // Between keys the rotation follows the slerp (the shortest path): sampled.
+        // Between keys the rotation follows the slerp (the shortest path), sampled; not
+        // where the path cannot come near lock: the middle angle moves no faster than the
+        // rotation, so no point of it is nearer lock than the nearer key less half the angle.
+        if (gimbal && std::fmin(lock_before, lock_next) - angle / 2 <= degrees_to_radians(kGimbalDegrees)) {
             const int samples = std::min(kMostSamplesPerSegment,
                                          static_cast<int>(std::ceil(radians_to_degrees(angle) / kSampleDegrees)));
             const quat a = glm::normalize(q), b = glm::normalize(dot < 0 ? -next : next);
@@ -114,7 +119,7 @@ void check_scale(const AnimationKeys& keys, bool cubic, const Place& at, LintCol
     size_t bad = 0, first = 0;
     for (size_t k = 0; k < keys.times.size(); ++k) {
         const double* v = keys.value(k, cubic);
-        if (v[0] <= 0 || v[1] <= 0 || v[2] <= 0)
+        if (!(v[0] > 0 && v[1] > 0 && v[2] > 0))  // NaN is not a scale either
             if (bad++ == 0) first = k;
     }
     if (!bad) return;

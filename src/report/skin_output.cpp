@@ -71,7 +71,7 @@ void SkinReport::add_text(const InspectedSkins& file) {
             ++joints;
             if (r.decomposition.affine && has_shear(r.decomposition.shear, c.tolerances.shear)) ++sheared;
             if (r.decomposition.reflection) ++mirrored;
-            if (!(j.bind_pose_error <= largest)) largest = j.bind_pose_error;
+            if (!(j.bind_pose_error <= largest) && !std::isnan(largest)) largest = j.bind_pose_error;  // NaN stays
             append_integer(t.cell_text(), skin.index), t.end_cell();
             append_integer(t.cell_text(), j.joint), t.end_cell();
             append_integer(t.cell_text(), j.node), t.end_cell();

@@ -110,6 +110,15 @@ TEST(AnimationChannels, ErrorsNameTheChannelAndWhatDoesNotFit) {
               "animations[0].channels[0]: output accessors[1] has 5 elements for 2 keys");
     EXPECT_EQ(keys_error(one_channel("translation", "VEC3", 2, 1)),
               "animations[0].channels[0].target.node: 1 is not a node");
+    // An accessor that cannot be read: the error names the channel before the accessor,
+    // as two channels may share it.
+    json no_view = one_channel("scale", "VEC3", 2);
+    no_view["bufferViews"] = json::array();
+    EXPECT_EQ(keys_error(no_view).rfind("animations[0].channels[0]: accessors[0]", 0), 0u) << keys_error(no_view);
+    // The types are judged from the JSON, before any data is read.
+    json matrix_times = one_channel("scale", "VEC3", 2);
+    matrix_times["accessors"][0]["type"] = "MAT4";
+    EXPECT_EQ(keys_error(matrix_times), "animations[0].channels[0]: input accessors[0] is not SCALAR");
     json bad_sampler = one_channel("scale", "VEC3", 2);
     bad_sampler["animations"][0]["channels"][0]["sampler"] = 3u;
     EXPECT_EQ(keys_error(bad_sampler), "animations[0].channels[0].sampler: 3 is not a sampler of animations[0]");
@@ -133,6 +142,21 @@ TEST(AnimationLint, EachTrapIsFoundOnceAndTheCleanChannelsGiveNothing) {
     EXPECT_EQ(animation_findings(load("scene.gltf")), std::vector<std::string>{});
 }
 
+TEST(AnimationLint, ANaNScaleKeyIsNoScale) {
+    Document doc;
+    doc.json = one_channel("scale", "VEC3", 2);
+    std::string bin(4 * 64, '\0');
+    const float values[] = {0, 1, 1, 1, 1, 1, NAN, 1};  // times 0 1, then (1 1 1) (1 NaN 1)
+    std::memcpy(bin.data(), values, sizeof values);
+    doc.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(bin);
+    doc.json["accessors"][1]["byteOffset"] = 8u;
+    std::vector<std::string> found;
+    for (const Finding& f : lint_document(doc, LintPolicy()))
+        if (f.id == "animation-scale-sign") found.push_back(f.message);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found[0].rfind("1 of 2 keys have a zero or negative scale (first: key 1, scale 1 nan 1)", 0), 0u) << found[0];
+}
+
 TEST(AnimationLint, GimbalIsFoundBetweenKeysOnTheSlerpPath) {
     // Two keys 20° either side of lock of xyz (about y: 70° and 110°): neither key is
     // within 1°, the path between them passes through it.
@@ -153,6 +177,9 @@ TEST(AnimationLint, GimbalIsFoundBetweenKeysOnTheSlerpPath) {
     EXPECT_EQ(animation_findings(doc), std::vector<std::string>{"animation-gimbal animations[0].channels[0] (nodes[0] rotation)"});
     LintPolicy zyx;
     zyx.order = Sequence{{2, 1, 0}};  // lock of zyx is about y too
+    size_t gimbal_zyx = 0;
+    for (const Finding& f : lint_document(doc, zyx)) gimbal_zyx += f.id == "animation-gimbal";
+    EXPECT_EQ(gimbal_zyx, 1u);
     LintPolicy xzy;
     xzy.order = Sequence{{0, 2, 1}};  // a y rotation is far from lock of xzy
     size_t gimbal = 0;

@@ -28,6 +28,21 @@ double lock_distance(const mat3& r, Sequence seq, Frame frame) {
     return seq.proper() ? std::fmin(beta, pi - beta) : pi / 2 - std::fabs(beta);
 }
 
+TEST(EulerCurveExact, AKeyThatIsNoRotationDoesNotSpoilTheKeysAfterIt) {
+    // A zero quaternion (or NaN in the file) gives NaN angles for that key; the next key
+    // starts the curve again, canonical, instead of being made nearest to NaN.
+    const Sequence xyz{{0, 1, 2}};
+    EulerCurve curve(xyz, Frame::extrinsic);
+    curve.next(matrix_from_quaternion(quat(std::cos(0.3), 0, 0, std::sin(0.3))));
+    const EulerAngles none = curve.next(matrix_from_quaternion(quat(0, 0, 0, 0)));
+    EXPECT_TRUE(std::isnan(none.radians.x) || std::isnan(none.radians.y) || std::isnan(none.radians.z));
+    const double angle = 3.0;  // about z: canonically (0, 0, 3)
+    const EulerAngles after = curve.next(matrix_from_quaternion(quat(std::cos(angle / 2), 0, 0, std::sin(angle / 2))));
+    EXPECT_NEAR(after.radians.z, angle, 1e-12);
+    EXPECT_NEAR(after.radians.x, 0.0, 1e-12);
+    EXPECT_NEAR(after.radians.y, 0.0, 1e-12);
+}
+
 TEST(EulerCurveExact, TurnsAboutZPastHalfTurnWithoutWrapping) {
     Sequence xyz{{0, 1, 2}};
     EulerCurve curve(xyz, Frame::extrinsic);
