@@ -97,6 +97,7 @@ add_library(shrt_gltf STATIC
   gltf/node_graph.cpp
   gltf/load_node_table.cpp
   gltf/node_queries.cpp
+  gltf/node_selector.cpp
   gltf/node_table.cpp
   gltf/node_transform.cpp
   gltf/repack_buffers.cpp
@@ -152,6 +153,7 @@ add_library(shrt_cli STATIC
   cli/free_later.cpp
   cli/input_options.cpp
   cli/lint_policy.cpp
+  cli/node_selection.cpp
   cli/number_checks.cpp
   cli/output_options.cpp
   cli/parallel_files.cpp

@@ -106,6 +106,7 @@ shrt_unit_test(test_gltf
   unit/lint_test.cpp
   unit/made_later_test.cpp
   unit/node_graph_test.cpp
+  unit/node_selector_test.cpp
   unit/rewrite_nodes_in_text_test.cpp
   unit/rewrite_nodes_test.cpp
   unit/scan_node_table_test.cpp

@@ -7,6 +7,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/free_later.hpp"
 #include "cli/input_options.hpp"
+#include "cli/node_selection.hpp"
 #include "cli/output_options.hpp"
 #include "ops/rewrite_document.hpp"
 
@@ -19,6 +20,7 @@ struct RewriteArgs {
     std::string to = "trs";
     std::string shear = "keep";
     bool extras = false;
+    std::string nodes;
     bool quiet = false;
     ConventionArgs convention;
     InputArgs input;
@@ -43,6 +45,7 @@ int rewrite_one(const std::string& input, const RewriteArgs& args, const Rewrite
         return exit_bad_input;
     }
     print_outcome(input, {}, r->result.warnings, r->result.errors, args.quiet);
+    if (r->result.nothing_selected) return exit_usage;
     if (!r->result.ok) return exit_bad_input;
     int status = outputs.write(loaded->doc, input, inputs_of(loaded->doc, input),
                                JsonAsText{r->text ? &r->text->pieces() : nullptr, {}});
@@ -58,6 +61,10 @@ int run_rewrite(const RewriteArgs& args) {
     options.shear = shear_policy(args.shear);
     options.extras = args.extras;
     options.convention = resolve_convention(args.convention);
+    if (!args.nodes.empty()) {
+        std::string error;
+        options.nodes = parse_node_selector(args.nodes, error);  // checked as the option was read
+    }
 
     OutputWriter outputs(args.output);
     return outputs.for_each(args.files, [&](const std::string& file) { return rewrite_one(file, args, options, outputs); });
@@ -82,6 +89,7 @@ Command add_rewrite_command(CLI::App& parent) {
         ->check(CLI::IsMember({"keep", "split", "drop", "error"}))
         ->capture_default_str();
     app->add_flag("--extras", args->extras, "record each node's decomposition in node.extras.shrt");
+    add_nodes_option(*app, args->nodes);
     app->add_flag("-q,--quiet", args->quiet, "no warnings on standard error");
     add_convention_options(*app, args->convention);
     add_input_options(*app, args->input, true);

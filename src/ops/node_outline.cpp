@@ -10,6 +10,7 @@ void NodeOutline::visit(const NodeRecord& record, TextSpan text) {
     spans.push_back(text);
     Transform& t = transform.emplace_back(Transform::none);
     std::optional<mat4>* matrix = world_ ? &local.emplace_back() : nullptr;
+    if (selector_) matched.push_back(selector_->matches(i, record.name));
     if (!record.is_object) return;
     std::string why;
     std::optional<NodeTransform> read = read_node_transform(record, why);
@@ -23,9 +24,9 @@ void NodeOutline::visit(const NodeRecord& record, TextSpan text) {
     if (matrix) *matrix = read->matrix;
 }
 
-void NodeOutline::restart() { *this = NodeOutline(world_); }
+void NodeOutline::restart() { *this = NodeOutline(world_, selector_); }
 
-std::unique_ptr<NodeVisitor> NodeOutline::part() const { return std::make_unique<NodeOutline>(world_); }
+std::unique_ptr<NodeVisitor> NodeOutline::part() const { return std::make_unique<NodeOutline>(world_, selector_); }
 
 void NodeOutline::append(NodeVisitor& visitor, uint32_t items) {
     auto& part = static_cast<NodeOutline&>(visitor);
@@ -41,6 +42,7 @@ void NodeOutline::append(NodeVisitor& visitor, uint32_t items) {
     transform.insert(transform.end(), part.transform.begin(), part.transform.end());
     for (auto& [node, why] : part.errors) errors.emplace_back(first + node, std::move(why));
     local.insert(local.end(), part.local.begin(), part.local.end());
+    matched.insert(matched.end(), part.matched.begin(), part.matched.end());
     part.restart();
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gltf/node_graph.hpp"
+#include "gltf/node_selector.hpp"
 #include "gltf/scan_node_table.hpp"
 #include "math/types.hpp"
 
@@ -22,7 +23,8 @@ public:
     // none: not an object; neither: an object without matrix or TRS members.
     enum class Transform : uint8_t { none, unreadable, neither, matrix, trs, matrix_and_trs };
 
-    explicit NodeOutline(bool world) : world_(world) {}
+    // `selector`: --nodes, whose matches `matched` records (its names are not kept).
+    explicit NodeOutline(bool world, const NodeSelector* selector = nullptr) : world_(world), selector_(selector) {}
 
     void visit(const NodeRecord& record, TextSpan text) override;
     void restart() override;
@@ -36,9 +38,11 @@ public:
     std::vector<Transform> transform;
     std::vector<std::pair<size_t, std::string>> errors;  // node, what read_node_transform said
     std::vector<std::optional<mat4>> local;              // with --world, for readable nodes
+    std::vector<bool> matched;                           // with a selector: the nodes it names
 
 private:
     bool world_;
+    const NodeSelector* selector_;
 };
 
 }  // namespace shrt

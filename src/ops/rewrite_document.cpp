@@ -11,7 +11,8 @@ std::optional<DocumentRewrite> rewrite_document(UnparsedDocument& loaded, Contai
     Document& doc = loaded.doc;
     const std::string_view text = without_bom(loaded.text);
     NodeSpans spans;
-    NodeOutline outline(false);  // the nodes are read again from their spans as they are rewritten
+    // The nodes are read again from their spans as they are rewritten.
+    NodeOutline outline(false, options.nodes ? &*options.nodes : nullptr);
     ScanOptions scan{2};
     scan.visitor = &outline;
     if (std::optional<ScannedNodes> scanned = scan_node_table(text, spans, scan); scanned && spans.plain) {

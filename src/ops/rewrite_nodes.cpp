@@ -1,5 +1,7 @@
 #include "ops/rewrite_nodes.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <set>
 
@@ -26,17 +28,43 @@ void record_extras(json& node, const TransformReport& r, const Convention& c, st
 
 }  // namespace
 
+std::vector<bool> rewrite_selection(const RewriteOptions& options, const NodeGraph& graph,
+                                    const std::vector<bool>& matched, RewriteResult& result) {
+    if (!options.nodes) return {};
+    if (std::find(matched.begin(), matched.end(), true) == matched.end()) {
+        result.errors.push_back("--nodes: '" + options.nodes->text + "' matches no node");
+        result.ok = false;
+        result.nothing_selected = true;
+        return {};
+    }
+    return selected_subtrees(graph, matched);
+}
+
 RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
     RewriteResult result;
     const size_t n = node_count(doc);
-    if (n == 0) return result;
-    if (!graph_is_sound(build_node_graph(doc), result)) return result;
+    if (n == 0) {
+        rewrite_selection(opt, NodeGraph{}, {}, result);  // --nodes names no node of none
+        return result;
+    }
+    const NodeGraph graph = build_node_graph(doc);
+    if (!graph_is_sound(graph, result)) return result;
     const std::set<int> animated = animated_nodes(doc);
     const std::set<int> joints = joint_nodes(doc);
     const Convention& c = opt.convention;
     json& nodes = doc["nodes"];
+    std::vector<bool> matched;
+    if (opt.nodes)
+        for (size_t i = 0; i < n; ++i) {
+            const json& name = nodes[i].is_object() ? nodes[i].value("name", json()) : json();
+            matched.push_back(opt.nodes->matches(i, name.is_string() ? std::optional<std::string>(name.get<std::string>())
+                                                                      : std::nullopt));
+        }
+    const std::vector<bool> selected = rewrite_selection(opt, graph, matched, result);
+    if (result.nothing_selected) return result;
 
     for (size_t i = 0; i < n; ++i) {
+        if (!selected.empty() && !selected[i]) continue;
         json& node = nodes[i];
         const int index = static_cast<int>(i);
         const std::string label = node_label(index, node);

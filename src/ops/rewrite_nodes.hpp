@@ -8,6 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf/node_graph.hpp"
+#include "gltf/node_selector.hpp"
+
 #include "report/transform_report.hpp"
 
 namespace shrt {
@@ -20,6 +23,7 @@ struct RewriteOptions {
     ShearPolicy shear = ShearPolicy::keep;
     bool extras = false;
     Convention convention;
+    std::optional<NodeSelector> nodes;  // --nodes: only these nodes' subtrees; else every node
 };
 
 struct RewriteResult {
@@ -28,7 +32,14 @@ struct RewriteResult {
     std::vector<std::string> warnings;  // kept shear, dropped shear with its error, animated nodes, ...
     size_t changed = 0;                 // nodes rewritten
     size_t added = 0;                   // nodes appended by --shear split
+    bool nothing_selected = false;      // --nodes matched no node (a usage error)
 };
+
+// --nodes: which nodes rewrite may change (node i when selected[i]; every node for an
+// empty vector), from `matched` (each node that the selector names). A selector that names
+// no node is an error in `result`.
+std::vector<bool> rewrite_selection(const RewriteOptions& options, const NodeGraph& graph,
+                                    const std::vector<bool>& matched, RewriteResult& result);
 
 RewriteResult rewrite_nodes(nlohmann::ordered_json& doc, const RewriteOptions& options);
 

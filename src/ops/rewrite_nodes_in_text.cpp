@@ -61,10 +61,14 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
                                                  const NodeOutline& outline, const NodeSpans& spans,
                                                  const json& members, const RewriteOptions& options, int indent) {
     if (!spans.plain || outline.size() != spans.nodes.size()) return std::nullopt;
+    if (options.nodes && outline.matched.size() != outline.size()) return std::nullopt;  // not outlined with it
     TextRewrite out;
     RewriteResult& result = out.result;
     const size_t n = outline.size();
-    if (n > 0 && !graph_is_sound(build_node_graph(outline.links, table), result)) return out;
+    const NodeGraph graph = n > 0 ? build_node_graph(outline.links, table) : NodeGraph{};
+    if (n > 0 && !graph_is_sound(graph, result)) return out;
+    const std::vector<bool> selected = rewrite_selection(options, graph, outline.matched, result);
+    if (result.nothing_selected) return out;
     const std::set<int> animated = animated_nodes(members);
     const std::set<int> joints = joint_nodes(members);
     const Convention& c = options.convention;
@@ -77,6 +81,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
     NodeRecord node;
     std::vector<MemberSpan> node_members;
     for (size_t i = 0; i < n; ++i) {
+        if (!selected.empty() && !selected[i]) continue;
         if (!options.extras && !may_change(outline.transform[i], options.to)) continue;
         // Read again from its text, as the scan read it (but for its children, which the
         // graph has), with where its members are.

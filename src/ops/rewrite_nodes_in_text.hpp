@@ -25,11 +25,12 @@ struct TextRewrite {
 };
 
 // `table`, `outline` and `spans` are scan_node_table's of `text`, scanned with `outline`
-// as its visitor: each node that may change is read again from its span as it is
+// as its visitor (made with options.nodes, so that it records which nodes the selector
+// names; nullopt if it was not): each node that may change is read again from its span as it is
 // rewritten, and no node's record is held. `members` holds the document's
 // "animations" and "skins" (parse_top_level_members), which say which nodes must not
 // change. New members follow their node's layout (a node that was {}: dump_json's with
-// `indent`, -1 for one line). nullopt: a text that is not plain (NodeSpans::plain).
+// `indent`, -1 for one line). nullopt also for a text that is not plain (NodeSpans::plain).
 std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const NodeTable& table,
                                                  const NodeOutline& outline, const NodeSpans& spans,
                                                  const nlohmann::ordered_json& members, const RewriteOptions& options,

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "fuzz_support.hpp"
+#include "gltf/node_selector.hpp"
 #include "gltf/node_table.hpp"
 #include "gltf/node_transform.hpp"
 #include "gltf/save_document.hpp"
@@ -55,7 +56,7 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
     // Scanned as rewrite scans, into an outline of the nodes: the same spans, and each
     // node's links and transform state those of its record.
     NodeSpans spans_outlined;
-    NodeOutline outline(false);
+    NodeOutline outline(false, options.nodes ? &*options.nodes : nullptr);
     ScanOptions outlined{2, 0};
     outlined.visitor = &outline;
     std::optional<ScannedNodes> visited = scan_node_table(body, spans_outlined, outlined);
@@ -219,6 +220,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         options.to = pick & 2 ? RewriteTarget::matrix : RewriteTarget::trs;
         options.shear = static_cast<ShearPolicy>((pick >> 2) & 3);
         options.extras = pick & 16;
+        std::string unused;
+        if (pick & 32) options.nodes = parse_node_selector("1,*a*", unused);  // --nodes: a subtree or two
         RewriteResult r = rewrite_nodes(doc.json, options);
         if (r.ok) save_both(doc, "rewritten");
         agree_in_text(data, size, options, r, doc.json);

@@ -34,6 +34,14 @@ std::vector<RewriteOptions> every_option_set() {
             out.push_back(options(shear, RewriteTarget::trs, extras));
         out.push_back(options(ShearPolicy::keep, RewriteTarget::matrix, extras));
     }
+    // --nodes: a glob and an index (the random documents name some nodes n0, n1, ...),
+    // and a selector that matches nothing.
+    for (const char* selector : {"n1*,2", "a", "9999"}) {
+        std::string error;
+        RewriteOptions o = options(ShearPolicy::split, RewriteTarget::trs, false);
+        o.nodes = parse_node_selector(selector, error);
+        out.push_back(o);
+    }
     return out;
 }
 
@@ -41,7 +49,7 @@ std::vector<RewriteOptions> every_option_set() {
 // is long enough.
 std::optional<TextRewrite> in_text(const std::string& text, const RewriteOptions& o, int indent = -1) {
     NodeSpans spans;
-    NodeOutline outline(false);
+    NodeOutline outline(false, o.nodes ? &*o.nodes : nullptr);
     ScanOptions scan{2};
     scan.visitor = &outline;
     std::optional<ScannedNodes> scanned = scan_node_table(text, spans, scan);
@@ -114,6 +122,7 @@ json expect_same(const std::string& text, const RewriteOptions& o, int indent = 
     EXPECT_EQ(got->result.ok, expected.ok) << text;
     EXPECT_EQ(got->result.warnings, expected.warnings) << text;
     EXPECT_EQ(got->result.errors, expected.errors) << text;
+    EXPECT_EQ(got->result.nothing_selected, expected.nothing_selected) << text;
     EXPECT_EQ(got->result.changed, expected.changed) << text;
     if (expected.ok) {
         EXPECT_EQ(json::parse(got->text.joined()), tree) << text << "\nbecame\n" << got->text.joined();
