@@ -268,11 +268,27 @@ json build_animation_scene() {
         return g.accessor({{"bufferView", g.view(at, 4 * t.size(), std::nullopt)}, {"componentType", 5126},
                            {"count", n}, {"type", "SCALAR"}, {"min", {0.0}}, {"max", {n - 1.0}}});
     };
-    // A rotation of `degrees` about one axis as (x, y, z, w).
+    // A rotation of `degrees` (a multiple of 15 or 45, up to 360) about one axis as
+    // (x, y, z, w), from square roots, which every platform rounds alike (std::sin and
+    // std::cos need not): the file is the same bytes wherever it is made.
     auto turn = [](int axis, double degrees) {
-        const double h = degrees * 3.14159265358979323846 / 360.0;
-        std::vector<double> q = {0, 0, 0, std::cos(h)};
-        q[axis] = std::sin(h);
+        auto first_quadrant = [](double h) {  // (cos h, sin h) for h in [0, 90]
+            const double r2 = std::sqrt(2.0), r3 = std::sqrt(3.0), r6 = std::sqrt(6.0);
+            if (h == 0) return std::pair{1.0, 0.0};
+            if (h == 15) return std::pair{(r6 + r2) / 4, (r6 - r2) / 4};
+            if (h == 22.5) return std::pair{std::sqrt(2 + r2) / 2, std::sqrt(2 - r2) / 2};
+            if (h == 30) return std::pair{r3 / 2, 0.5};
+            if (h == 45) return std::pair{std::sqrt(0.5), std::sqrt(0.5)};
+            if (h == 60) return std::pair{0.5, r3 / 2};
+            if (h == 67.5) return std::pair{std::sqrt(2 - r2) / 2, std::sqrt(2 + r2) / 2};
+            if (h == 75) return std::pair{(r6 - r2) / 4, (r6 + r2) / 4};
+            return std::pair{0.0, 1.0};  // 90
+        };
+        const double h = degrees / 2;
+        auto [c, s] = h <= 90 ? first_quadrant(h) : first_quadrant(180 - h);
+        if (h > 90) c = -c;
+        std::vector<double> q = {0, 0, 0, c};
+        q[axis] = s;
         return q;
     };
     auto keys = [&](std::vector<std::vector<double>> values) {
@@ -292,7 +308,7 @@ json build_animation_scene() {
     std::vector<std::vector<double>> spin;
     for (int k = 0; k <= 8; ++k) spin.push_back(turn(2, 45.0 * k));
     channel(0, "rotation", "LINEAR", times(9), keys(spin));
-    std::vector<double> back = turn(2, 100);
+    std::vector<double> back = turn(2, 135);
     for (double& v : back) v = -v;  // the same rotation, the other hemisphere
     channel(1, "rotation", "LINEAR", times(3), keys({turn(2, 0), turn(2, 90), back}));
     channel(2, "rotation", "LINEAR", times(2), keys({turn(0, 0), turn(0, 120)}));
