@@ -392,11 +392,7 @@ void AnimationReport::unreadable(const std::string& file, std::string_view forma
     if (settings_.format == InspectFormat::json) {
         JsonWriter& w = document_;
         w.begin_object();
-        w.key("file").value(file);
-        if (format.empty())
-            w.key("format").null();
-        else
-            w.key("format").value(format);
+        write_file_and_format(w, file, format);
         w.key("error").value(error);
         w.end_object();
     }

@@ -67,6 +67,14 @@ void write_point(JsonWriter& w, const vec3& p) {
 
 }  // namespace
 
+void write_file_and_format(JsonWriter& w, std::string_view file, std::string_view format) {
+    w.key("file").value(file);
+    if (format.empty())
+        w.key("format").null();
+    else
+        w.key("format").value(format);
+}
+
 void write_file_members(JsonWriter& w, std::string_view file, std::string_view format, const Convention& convention,
                         const std::vector<std::string>& errors) {
     w.key("file").value(file);
@@ -330,11 +338,7 @@ void InspectReport::add_text(const InspectedFile& file) {
 void InspectReport::add_json(const InspectedFile& file) {
     JsonWriter& w = document_;
     w.begin_object();
-    w.key("file").value(file.file);
-    if (file.format.empty())
-        w.key("format").null();
-    else
-        w.key("format").value(file.format);
+    write_file_and_format(w, file.file, file.format);
     if (file.obj) {
         write_errors(w, file.obj->errors);
         w.key("objects").begin_array(false);

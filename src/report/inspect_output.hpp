@@ -25,6 +25,8 @@ struct InspectedFile {
 
 enum class InspectFormat { text, json, jsonl, csv };
 
+// "file", and "format" (null when not known), as a file's object begins.
+void write_file_and_format(JsonWriter& w, std::string_view file, std::string_view format);
 // The members a file's object in `--format json` begins with: file, format, convention,
 // and errors when there are any.
 void write_file_members(JsonWriter& w, std::string_view file, std::string_view format, const Convention& convention,

@@ -99,11 +99,7 @@ void SkinReport::add_text(const InspectedSkins& file) {
 void SkinReport::add_json(const InspectedSkins& file) {
     JsonWriter& w = document_;
     w.begin_object();
-    w.key("file").value(file.file);
-    if (file.format.empty())
-        w.key("format").null();
-    else
-        w.key("format").value(file.format);
+    write_file_and_format(w, file.file, file.format);
     if (!file.skins) {
         w.key("error").value(file.error);
         w.end_object();
