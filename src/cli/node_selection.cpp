@@ -1,7 +1,5 @@
 #include "cli/node_selection.hpp"
 
-#include "gltf/node_selector.hpp"
-
 namespace shrt {
 
 void add_nodes_option(CLI::App& app, std::string& nodes) {
@@ -14,6 +12,12 @@ void add_nodes_option(CLI::App& app, std::string& nodes) {
             },
             "SELECTOR"))
         ->type_name("SELECTOR");
+}
+
+std::optional<NodeSelector> node_selector_of(const std::string& nodes) {
+    if (nodes.empty()) return std::nullopt;
+    std::string error;
+    return parse_node_selector(nodes, error);
 }
 
 }  // namespace shrt

@@ -9,6 +9,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/free_later.hpp"
 #include "cli/input_options.hpp"
+#include "cli/node_selection.hpp"
 #include "cli/output_options.hpp"
 #include "cli/parallel_files.hpp"
 #include "gltf/save_document.hpp"
@@ -29,6 +30,7 @@ struct BakeArgs {
     std::vector<std::string> files;
     OutputArgs output;
     std::string scene;  // N, "all", or empty for the default scene
+    std::string nodes;  // --nodes SELECTOR, empty for every node
     std::string report;
     bool quiet = false;
     unsigned jobs = 0;
@@ -83,7 +85,7 @@ int bake_one(const std::string& input, const BakeArgs& args, const BakeOptions& 
         finish_later(r);  // a failure of the data made meanwhile is the bake's (the output is not there)
     }
     if (later) tell();
-    int status = r.ok ? outputs.saved(saved, input, std::move(inputs)) : exit_bad_input;
+    int status = r.ok ? outputs.saved(saved, input, std::move(inputs)) : r.nothing_selected ? exit_usage : exit_bad_input;
     free_later_value(std::make_pair(std::move(*loaded), std::move(baked)));
     return status;
 }
@@ -104,6 +106,7 @@ int run_bake(const BakeArgs& args) {
     } else if (!args.scene.empty()) {
         options.scene = std::stoi(args.scene);  // checked by the option's validator
     }
+    options.nodes = node_selector_of(args.nodes);
     OutputWriter outputs(args.output, job_count(args.jobs));
     json report = json::array();
     const int status =
@@ -125,10 +128,11 @@ Command add_bake_command(CLI::App& parent) {
     app->footer(
         "Transforms are pushed down the hierarchy (parent x child). Animated nodes, skins and joints,\n"
         "cameras, lights and instanced nodes keep their transforms, and notes on standard error say so;\n"
-        "their subtrees are baked relative to them. The output format follows -o's extension.\n");
+        "their subtrees are baked relative to them. With --nodes, only the selected subtrees are baked:\n"
+        "the transforms above each stay on their nodes. The output format follows -o's extension.\n");
     app->add_option("files", args->files, "glTF file(s) ('-' is standard input)")->required()->type_name("FILE");
     add_output_options(*app, args->output);
-    app->add_option("--scene", args->scene, "N or all (default: the default scene, else all)")
+    app->add_option("--scene", args->scene, "N or all (default: the default scene, else all; with --nodes, all)")
         ->check(CLI::Validator(
             [](std::string& value) {
                 if (value == "all" || (!value.empty() && value.size() < 10 &&
@@ -138,6 +142,7 @@ Command add_bake_command(CLI::App& parent) {
             },
             ""))
         ->type_name("N|all");
+    add_nodes_option(*app, args->nodes);
     app->add_option("--report", args->report, "json: a report of what was baked and kept, on standard output")
         ->check(CLI::IsMember({"json"}))
         ->type_name("FORMAT");

@@ -61,10 +61,7 @@ int run_rewrite(const RewriteArgs& args) {
     options.shear = shear_policy(args.shear);
     options.extras = args.extras;
     options.convention = resolve_convention(args.convention);
-    if (!args.nodes.empty()) {
-        std::string error;
-        options.nodes = parse_node_selector(args.nodes, error);  // checked as the option was read
-    }
+    options.nodes = node_selector_of(args.nodes);
 
     OutputWriter outputs(args.output);
     return outputs.for_each(args.files, [&](const std::string& file) { return rewrite_one(file, args, options, outputs); });

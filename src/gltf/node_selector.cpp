@@ -72,6 +72,10 @@ bool glob_match(std::string_view p, std::string_view s) {
     return pi == p.size();
 }
 
+std::string no_match_message(const NodeSelector& selector) {
+    return "--nodes: '" + selector.text + "' matches no node";
+}
+
 std::vector<bool> selected_subtrees(const NodeGraph& graph, const std::vector<bool>& matched) {
     std::vector<bool> out(graph.parent.size(), false);
     for (int i : graph.order) {

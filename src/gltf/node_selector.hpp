@@ -22,6 +22,10 @@ struct NodeSelector {
 // "empty item in 'Arm,,3'".
 std::optional<NodeSelector> parse_node_selector(std::string_view text, std::string& error);
 
+// What a command says of a selector that matches no node (a usage error, exit 2):
+// "--nodes: 'Arm*' matches no node".
+std::string no_match_message(const NodeSelector& selector);
+
 // `*` any run of characters, `?` one character (a UTF-8 code point); the rest as it is.
 bool glob_match(std::string_view pattern, std::string_view name);
 

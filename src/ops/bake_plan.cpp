@@ -34,7 +34,7 @@ std::vector<std::string> own_reasons(const NodeRecord& node, bool joint) {
 
 }  // namespace
 
-BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& graph, const std::vector<int>& scenes) {
+BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& graph, const BakeScope& scope) {
     BakePlan plan;
     const std::vector<NodeRecord>& nodes = table.nodes;
     const size_t count = nodes.size();
@@ -47,7 +47,7 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
 
     std::vector<bool> scene_root(count, false);
     const json* scene_list = doc.contains("scenes") && doc["scenes"].is_array() ? &doc["scenes"] : nullptr;
-    for (int s : scenes) {
+    for (int s : scope.scenes) {
         if (!scene_list || s < 0 || static_cast<size_t>(s) >= scene_list->size() || !(*scene_list)[s].is_object()) {
             plan.errors.push_back("scenes[" + std::to_string(s) + "]: does not exist");
             continue;
@@ -99,13 +99,23 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
     for (int a : animated)
         if (a >= 0 && static_cast<size_t>(a) < count && graph.parent[a] >= 0) animated_child[graph.parent[a]] = a;
 
+    // Where the bake starts: the roots of the baked scenes, or with a selection the top of
+    // each selected subtree in them (a selected node under one that is not).
+    std::vector<bool> in_scenes(count, false), bake_root(count, false);
+    const bool all = scope.selected.empty();
     for (int i : graph.order) {
         const int p = graph.parent[i];
-        const bool in_scene = scene_root[i] || (p >= 0 && plan.nodes[p].role != BakeRole::outside);
-        if (!in_scene) continue;
+        in_scenes[i] = scene_root[i] || (p >= 0 && in_scenes[p]);
+        bake_root[i] = in_scenes[i] && (all ? scene_root[i] : scope.selected[i] && (p < 0 || !scope.selected[p]));
+    }
+
+    for (int i : graph.order) {
+        const int p = graph.parent[i];
+        const bool in_bake = bake_root[i] || (p >= 0 && plan.nodes[p].role != BakeRole::outside);
+        if (!in_bake) continue;
         NodeBake& b = plan.nodes[i];
         // What the parent hands down: its accumulated transform if it was cleared.
-        const bool pushed = !scene_root[i] && p >= 0 && plan.nodes[p].role == BakeRole::cleared;
+        const bool pushed = !bake_root[i] && p >= 0 && plan.nodes[p].role == BakeRole::cleared;
         const mat4 e = pushed ? local[p] * local[i] : local[i];
 
         if (animated.count(i)) {

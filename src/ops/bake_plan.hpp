@@ -9,6 +9,9 @@
 //   matrices and ignores the mesh node's), cameras, lights, GPU instancing (instances are
 //   placed in the node's frame), other node extensions, non-affine transforms.
 // Their subtrees are still baked relative to them.
+// With a node selection, only the selected subtrees are baked: the top of each is treated
+// as a scene root (the transforms above it stay on their nodes), nodes outside it are left
+// alone.
 #pragma once
 
 #include <cstdint>
@@ -47,10 +50,16 @@ struct BakePlan {
     const mat4* mesh_of(const NodeBake& b) const { return b.mesh < 0 ? nullptr : &matrices[static_cast<size_t>(b.mesh)]; }
 };
 
+// What is baked: the nodes of these scenes (indices), of them only those `selected` (by
+// node index; empty: all of them).
+struct BakeScope {
+    std::vector<int> scenes;
+    std::vector<bool> selected;
+};
+
 // `doc` gives the scenes, animations and skins (its nodes, if any, are not read), `table`
-// and `graph` the nodes (node_table_from_json or scan_node_table); `scenes`: indices of
-// the scenes to bake.
+// and `graph` the nodes (node_table_from_json or scan_node_table).
 BakePlan plan_bake(const nlohmann::ordered_json& doc, const NodeTable& table, const NodeGraph& graph,
-                   const std::vector<int>& scenes);
+                   const BakeScope& scope);
 
 }  // namespace shrt

@@ -3,6 +3,7 @@
 // buffers repacked.
 #include "ops/bake_transforms.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 #include "gltf/data_references.hpp"
@@ -34,7 +35,8 @@ std::vector<int> scenes_to_bake(const json& doc, const BakeOptions& options, std
         }
         return {*options.scene};
     }
-    if (!options.all_scenes && doc.contains("scene") && doc["scene"].is_number_unsigned() &&
+    // A selection names the nodes to bake, in whichever scene they are.
+    if (!options.all_scenes && !options.nodes && doc.contains("scene") && doc["scene"].is_number_unsigned() &&
         doc["scene"].get<uint64_t>() < count)
         return {doc["scene"].get<int>()};
     return all;
@@ -54,7 +56,19 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         return r;
     }
     const NodeGraph graph = build_node_graph(table);
-    BakePlan plan = plan_bake(j, table, graph, r.scenes);
+    BakeScope scope{r.scenes, {}};
+    if (options.nodes) {
+        std::vector<bool> matched(table.nodes.size());
+        for (size_t i = 0; i < matched.size(); ++i) matched[i] = options.nodes->matches(i, table.nodes[i].name);
+        if (std::find(matched.begin(), matched.end(), true) == matched.end()) {
+            r.ok = false;
+            r.nothing_selected = true;
+            r.errors.push_back(no_match_message(*options.nodes));
+            return r;
+        }
+        scope.selected = selected_subtrees(graph, matched);
+    }
+    BakePlan plan = plan_bake(j, table, graph, scope);
     if (!plan.errors.empty()) {
         r.ok = false;
         r.errors = std::move(plan.errors);

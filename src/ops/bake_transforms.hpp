@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gltf/document.hpp"
+#include "gltf/node_selector.hpp"
 #include "gltf/node_table.hpp"
 #include "math/types.hpp"
 
@@ -34,8 +35,9 @@ struct NodeChanges {
 };
 
 struct BakeOptions {
-    std::optional<int> scene;  // one scene; else `all_scenes`, else the default scene (or all)
+    std::optional<int> scene;  // one scene; else `all_scenes` or `nodes`, else the default scene (or all)
     bool all_scenes = false;
+    std::optional<NodeSelector> nodes;  // only these subtrees of the baked scenes (--nodes)
     unsigned jobs = 0;  // threads making the new accessors (0: one per core); the output
                         // is the same for every count
     bool whole_accessors = false;  // read every accessor whole rather than float ones a
@@ -61,6 +63,7 @@ struct KeptTransform {
 
 struct BakeResult {
     bool ok = true;
+    bool nothing_selected = false;      // --nodes matched no node (a usage error)
     std::vector<std::string> errors;    // with JSON paths; nothing is to be written then
     std::vector<std::string> warnings;  // promoted accessors, zero-length normals, kept data
     std::vector<std::string> notes;     // compressed primitives decoded (after the kept transforms')

@@ -32,7 +32,7 @@ std::vector<bool> rewrite_selection(const RewriteOptions& options, const NodeGra
                                     const std::vector<bool>& matched, RewriteResult& result) {
     if (!options.nodes) return {};
     if (std::find(matched.begin(), matched.end(), true) == matched.end()) {
-        result.errors.push_back("--nodes: '" + options.nodes->text + "' matches no node");
+        result.errors.push_back(no_match_message(*options.nodes));
         result.ok = false;
         result.nothing_selected = true;
         return {};

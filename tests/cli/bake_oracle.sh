@@ -32,5 +32,29 @@ for input in bake.gltf scene.gltf embedded.gltf scene.glb; do
     done
   done
 done
+
+# What the bake promises of the nodes, by mode: a selection (--nodes) bakes its subtrees
+# (those nodes left with no transform) and leaves every node above and beside them as it
+# was, in the scenes baked or not. Nodes that keep a transform for a reason (Mirror's extension) are promised nothing.
+# usage: promise NAME INPUT 'SHRT OPTIONS' ORACLE_OPTIONS...
+promise() {
+  local name=$1 input=$2 options=$3
+  shift 3
+  for ext in gltf glb; do
+    # shellcheck disable=SC2086
+    "$shrt" bake "$data/$input" -o "$out/$name.$ext" $options -q ||
+      { echo "$name.$ext: shrt bake exit $?"; failed=1; continue; }
+    "$oracle" "$data/$input" "$out/$name.$ext" "$@" >"$out/said" || { cat "$out/said"; failed=1; continue; }
+    cat "$out/said"
+    checked=$((checked + 1))
+  done
+}
+promise nodes-mid bake.gltf "--nodes Mid,MirrorX" --identity 1,2,3 --unchanged 0,4,5,6,7,8,9,10,11,12,13,14
+promise nodes-body scene.gltf "--nodes Body" --identity 1,2,3,5,6 --unchanged 0,7,8,9,10
+# Without --scene, the selected nodes are baked in whichever scene they are (Elsewhere is in
+# the second); with it, only in that scene.
+promise nodes-two-scenes bake.gltf "--nodes 2,Elsewhere" --identity 2,14 --unchanged 0,1,3,4,5,6,7,8,9,10,11,12,13
+promise nodes-scene-0 bake.gltf "--nodes 2,Elsewhere --scene 0" --identity 2 --unchanged 0,1,3,4,5,6,7,8,9,10,11,12,13,14
+
 echo "$checked baked files draw what their input draws"
 exit $failed

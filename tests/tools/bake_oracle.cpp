@@ -18,6 +18,13 @@
 // (where neither is degenerate). Prints a summary, or the first mismatch of each kind
 // (position, normal, tangent, handedness, face, ...), a line each; exit 0 when the
 // files agree, 1 when not, 2 usage, 3 a file tinygltf cannot read.
+// What a bake promises of the nodes themselves is judged on the nodes listed (comma-
+// separated indices) after the two files:
+//   --identity LIST     no transform left: the local matrix is exactly identity;
+//   --translation LIST  a translation only: the 3×3 part exactly identity;
+//   --rigid LIST        a rotation and a translation: the 3×3 part orthonormal with
+//                       determinant +1 (to 1e-12), unit scale and no shear;
+//   --unchanged LIST    the same transform members as in INPUT, bit for bit.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -275,7 +282,7 @@ real direction_tolerance(int type) {
 }
 
 struct Counts {
-    size_t corners = 0, triangles = 0, faces_judged = 0, normals_not_judged = 0;
+    size_t corners = 0, triangles = 0, faces_judged = 0, normals_not_judged = 0, nodes_judged = 0;
 };
 
 class Judge {
@@ -353,22 +360,77 @@ public:
     }
 };
 
+std::optional<std::vector<size_t>> index_list(const std::string& text) {
+    std::vector<size_t> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (item.empty() || item.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+        out.push_back(std::stoul(item));
+    }
+    return out;
+}
+
+// The promise `kind` for each listed node of `baked` (`input` for --unchanged).
+void judge_nodes(Judge& judge, const std::string& kind, const std::vector<size_t>& list, const tinygltf::Model& input,
+                 const tinygltf::Model& baked, const std::string& file) {
+    for (size_t i : list) {
+        const std::string at = file + ": nodes[" + std::to_string(i) + "]";
+        if (i >= baked.nodes.size() || (kind == "--unchanged" && i >= input.nodes.size())) {
+            judge.fail("node", at + ": no such node");
+            continue;
+        }
+        const tinygltf::Node& n = baked.nodes[i];
+        const M4 m = local_matrix(n);
+        const M3 a(m);
+        bool kept = true;
+        if (kind == "--identity") {
+            kept = m == M4(1.0L);
+        } else if (kind == "--translation") {
+            kept = a == M3(1.0L);
+        } else if (kind == "--rigid") {
+            const M3 off = glm::transpose(a) * a - M3(1.0L);
+            for (int c = 0; c < 3; ++c)
+                for (int r = 0; r < 3; ++r) kept = kept && std::abs(off[c][r]) <= 1e-12L;
+            kept = kept && glm::determinant(a) > 0;
+        } else {
+            const tinygltf::Node& was = input.nodes[i];
+            kept = n.matrix == was.matrix && n.translation == was.translation && n.rotation == was.rotation &&
+                   n.scale == was.scale;
+        }
+        ++judge.counts.nodes_judged;
+        if (!kept) judge.fail("node", at + ": its transform is not as " + kind.substr(2) + " promises");
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::cerr << "usage: bake_oracle INPUT BAKED\n";
+    std::vector<std::pair<std::string, std::vector<size_t>>> promises;
+    bool usage = argc < 3 || (argc - 3) % 2 != 0;
+    for (int k = 3; !usage && k + 1 < argc; k += 2) {
+        const std::string kind = argv[k];
+        const std::optional<std::vector<size_t>> list = index_list(argv[k + 1]);
+        usage = !list || (kind != "--identity" && kind != "--translation" && kind != "--rigid" && kind != "--unchanged");
+        if (!usage) promises.emplace_back(kind, *list);
+    }
+    if (usage) {
+        std::cerr << "usage: bake_oracle INPUT BAKED [--identity|--translation|--rigid|--unchanged LIST]...\n";
         return 2;
     }
     std::map<size_t, std::vector<Primitive>> want, got;
+    tinygltf::Model input, baked;
     try {
-        want = draw(load(argv[1]));
-        got = draw(load(argv[2]));
+        input = load(argv[1]);
+        baked = load(argv[2]);
+        want = draw(input);
+        got = draw(baked);
     } catch (const Failure& f) {
         std::cerr << "bake_oracle: " << f.what << "\n";
         return 3;
     }
     Judge judge;
+    for (const auto& [kind, list] : promises) judge_nodes(judge, kind, list, input, baked, argv[2]);
     for (const auto& [node, prims] : want) {
         const std::string at = std::string(argv[2]) + ": nodes[" + std::to_string(node) + "]";
         auto it = got.find(node);
@@ -403,6 +465,8 @@ int main(int argc, char** argv) {
     std::cout << argv[2] << ": " << want.size() << " nodes draw " << judge.counts.triangles << " triangles and "
               << judge.counts.corners << " corners as the input does; " << judge.counts.faces_judged
               << " normals judged against their face, " << judge.counts.normals_not_judged
-              << " directions not judged (a singular transform)\n";
+              << " directions not judged (a singular transform)";
+    if (judge.counts.nodes_judged) std::cout << "; " << judge.counts.nodes_judged << " nodes as promised";
+    std::cout << "\n";
     return 0;
 }

@@ -81,13 +81,15 @@ std::string bake_scene_text(const json& nodes = json()) {
 }
 
 // Default, all scenes, one scene; one thread, and two (the nodes then edited while the
-// vertex data is made, whatever the machine's cores).
+// vertex data is made, whatever the machine's cores); some subtrees (--nodes).
 std::vector<BakeOptions> option_sets() {
-    std::vector<BakeOptions> out(5);
+    std::vector<BakeOptions> out(6);
     out[1].all_scenes = true;
     out[2].scene = 1;
     out[3].jobs = 1;
     out[4].jobs = 2;
+    std::string unused;
+    out[5].nodes = parse_node_selector("1,*i*", unused);
     return out;
 }
 
