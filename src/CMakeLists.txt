@@ -121,6 +121,7 @@ add_library(shrt_report STATIC
   ops/bake_document.cpp
   ops/bake_float_data.cpp
   ops/bake_indices.cpp
+  ops/bake_keep.cpp
   ops/bake_later.cpp
   ops/bake_mesh_copies.cpp
   ops/bake_node_changes.cpp

@@ -31,6 +31,7 @@ struct BakeArgs {
     OutputArgs output;
     std::string scene;  // N, "all", or empty for the default scene
     std::string nodes;  // --nodes SELECTOR, empty for every node
+    std::string keep = "none";
     std::string report;
     bool quiet = false;
     unsigned jobs = 0;
@@ -107,6 +108,7 @@ int run_bake(const BakeArgs& args) {
         options.scene = std::stoi(args.scene);  // checked by the option's validator
     }
     options.nodes = node_selector_of(args.nodes);
+    options.keep = *parse_bake_keep(args.keep);  // checked by the option's validator
     OutputWriter outputs(args.output, job_count(args.jobs));
     json report = json::array();
     const int status =
@@ -129,7 +131,9 @@ Command add_bake_command(CLI::App& parent) {
         "Transforms are pushed down the hierarchy (parent x child). Animated nodes, skins and joints,\n"
         "cameras, lights and instanced nodes keep their transforms, and notes on standard error say so;\n"
         "their subtrees are baked relative to them. With --nodes, only the selected subtrees are baked:\n"
-        "the transforms above each stay on their nodes. The output format follows -o's extension.\n");
+        "the transforms above each stay on their nodes. With --keep, the nodes keep their translation\n"
+        "(and rotation) and hand the rest to their meshes and children. The output format follows\n"
+        "-o's extension.\n");
     app->add_option("files", args->files, "glTF file(s) ('-' is standard input)")->required()->type_name("FILE");
     add_output_options(*app, args->output);
     app->add_option("--scene", args->scene, "N or all (default: the default scene, else all; with --nodes, all)")
@@ -143,6 +147,16 @@ Command add_bake_command(CLI::App& parent) {
             ""))
         ->type_name("N|all");
     add_nodes_option(*app, args->nodes);
+    app->add_option("--keep", args->keep,
+                    "what the nodes keep: none, translation, or translation,rotation (the rest goes into the data)")
+        ->check(CLI::Validator(
+            [](std::string& value) {
+                return parse_bake_keep(value) ? std::string()
+                                              : "'" + value + "' is not none, translation or translation,rotation";
+            },
+            ""))
+        ->type_name("PARTS")
+        ->default_str("none");
     app->add_option("--report", args->report, "json: a report of what was baked and kept, on standard output")
         ->check(CLI::IsMember({"json"}))
         ->type_name("FORMAT");

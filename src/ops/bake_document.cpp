@@ -6,6 +6,7 @@
 
 #include "gltf/node_transform.hpp"
 #include "io/memory_reserve.hpp"
+#include "ops/bake_node_changes.hpp"
 #include "ops/node_text_edit.hpp"
 #include "parallel/run_in_order.hpp"
 
@@ -37,8 +38,10 @@ std::optional<std::string> edited_nodes(std::string_view text, const NodeSpans& 
         edit.transform.clear();
         if (c.mesh) edit.values.push_back({"mesh", std::to_string(*c.mesh)});
         edit.transform_changed = c.transform != NodeChange::Transform::same;
-        if (c.transform == NodeChange::Transform::matrix)
-            edit.transform.push_back({"matrix", matrix_json(changes.matrices[c.matrix]), {}});
+        if (c.transform == NodeChange::Transform::matrix || c.transform == NodeChange::Transform::trs) {
+            const nlohmann::ordered_json members = bake::new_transform(changes, c);
+            for (const auto& [key, value] : members.items()) edit.transform.push_back({key, value, {}});
+        }
         out += slice(text, at, spans.nodes[c.node].begin);
         // Where its members are, read again: the scan does not keep them.
         if (!scan_node(text, spans.nodes[c.node], unused, members)) return std::nullopt;

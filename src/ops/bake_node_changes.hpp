@@ -17,6 +17,9 @@ namespace shrt::bake {
 void node_changes_known(const BakePlan& plan, const std::vector<std::optional<size_t>>& new_mesh,
                         const BakeOptions& options, NodeChanges& changes);
 
+// The transform members a matrix or trs change writes (as with_transform takes them).
+nlohmann::ordered_json new_transform(const NodeChanges& changes, const NodeChange& change);
+
 // `changes` written into `nodes` (doc.json's "nodes").
 void apply_node_changes(nlohmann::ordered_json& nodes, const NodeChanges& changes);
 

@@ -20,7 +20,8 @@ std::string decompressed_note(const std::set<std::pair<size_t, size_t>>& primiti
 void note_kept_transforms(const BakePlan& plan, const NodeTable& table, BakeResult& r) {
     for (size_t i = 0; i < plan.nodes.size(); ++i) {
         const NodeBake& b = plan.nodes[i];
-        r.nodes_cleared += b.role == BakeRole::cleared && b.rewrite_local;
+        r.nodes_cleared += b.role == BakeRole::cleared && b.rewrite_local && b.trs < 0;
+        r.nodes_reduced += b.role == BakeRole::cleared && b.trs >= 0;
         if ((b.role == BakeRole::kept || b.role == BakeRole::absorbed) && b.local >= 0)
             r.kept.push_back({static_cast<int>(i), node_label(static_cast<int>(i), table.nodes[i].name),
                               b.reasons});

@@ -15,7 +15,7 @@ namespace shrt::bake {
 // "meshes[0].primitives[1], meshes[2].primitives[0]: ...", the first few named.
 std::string decompressed_note(const std::set<std::pair<size_t, size_t>>& primitives);
 
-// r.nodes_cleared and r.kept, from the plan.
+// r.nodes_cleared, r.nodes_reduced and r.kept, from the plan.
 void note_kept_transforms(const BakePlan& plan, const NodeTable& table, BakeResult& r);
 
 }  // namespace shrt::bake

@@ -73,6 +73,9 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
     // What the walk below asks of each node, read here in node order: the walk goes in
     // tree order, where each record (352 bytes) is a cache miss.
     std::vector<bool> has_mesh(count, false);
+    // Whether the node's own members are already what --keep leaves: TRS with no scale
+    // (and no rotation); such a node that is handed nothing stays as it is, bytes and all.
+    std::vector<bool> kept_as_is(count, false);
     std::vector<std::vector<std::string>> reasons(count);  // own_reasons, empty for most
     for (size_t i = 0; i < count; ++i) {
         const NodeRecord& node = nodes[i];
@@ -85,10 +88,12 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
         has_transform[i] = t->has_matrix || t->has_trs;
         local[i] = t->matrix;
         has_mesh[i] = node.mesh.shape != IndexMember::Shape::absent;
+        kept_as_is[i] = !t->has_matrix && t->scale == vec3(1.0) &&
+                        (scope.keep == BakeKeep::translation_rotation || t->rotation == quat(1, 0, 0, 0));
         reasons[i] = own_reasons(node, joints.count(static_cast<int>(i)) > 0);
     }
     if (!plan.errors.empty()) return plan;
-    auto keep = [&plan](const mat4& m) {
+    auto stored = [&plan](const mat4& m) {
         if (m == mat4(1.0)) return -1;
         plan.matrices.push_back(m);
         return static_cast<int32_t>(plan.matrices.size() - 1);
@@ -121,7 +126,7 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
         if (animated.count(i)) {
             b.role = BakeRole::kept;
             b.reasons.push_back("animated");
-            b.local = keep(local[i]);
+            b.local = stored(local[i]);
         } else {
             b.reasons = std::move(reasons[i]);
             if (animated_child[i] >= 0)
@@ -137,13 +142,21 @@ BakePlan plan_bake(const json& doc, const NodeTable& table, const NodeGraph& gra
             if (!is_affine(e)) b.reasons.push_back("non-affine transform");
             if (!b.reasons.empty()) {
                 b.role = BakeRole::absorbed;
-                b.local = keep(e);
+                b.local = stored(e);
                 b.rewrite_local = e != local[i];
+            } else if (scope.keep != BakeKeep::none && e == local[i] && kept_as_is[i]) {
+                b.role = BakeRole::cleared;  // keeps its members, hands on nothing
+                local[i] = mat4(1.0);
             } else {
                 b.role = BakeRole::cleared;
-                b.rewrite_local = has_transform[i];
-                if (has_mesh[i]) b.mesh = keep(e);
-                local[i] = e;
+                const KeepSplit split = split_for_keep(e, scope.keep);
+                b.rewrite_local = has_transform[i] || split.keeps;
+                if (split.keeps) {
+                    b.trs = static_cast<int32_t>(plan.trs.size());
+                    plan.trs.push_back(split.kept);
+                }
+                if (has_mesh[i]) b.mesh = stored(split.baked);
+                local[i] = split.baked;
             }
         }
     }

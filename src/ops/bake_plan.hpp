@@ -9,6 +9,8 @@
 //   matrices and ignores the mesh node's), cameras, lights, GPU instancing (instances are
 //   placed in the node's frame), other node extensions, non-affine transforms.
 // Their subtrees are still baked relative to them.
+// Under --keep, a cleared node keeps its translation (and rotation) as TRS members and hands
+// on the rest, B of E = K·B (ops/bake_keep.hpp), to its mesh and children.
 // With a node selection, only the selected subtrees are baked: the top of each is treated
 // as a scene root (the transforms above it stay on their nodes), nodes outside it are left
 // alone.
@@ -24,6 +26,7 @@
 #include "gltf/node_graph.hpp"
 #include "gltf/node_table.hpp"
 #include "math/types.hpp"
+#include "ops/bake_keep.hpp"
 
 namespace shrt {
 
@@ -38,12 +41,14 @@ struct NodeBake {
     // identity, and its pages are the better part of planning's time.
     int32_t local = -1;
     int32_t mesh = -1;
+    int32_t trs = -1;  // a cleared node's kept translation and rotation (BakePlan::trs), -1 for none
     std::vector<std::string> reasons;    // why the transform stays (kept, absorbed)
 };
 
 struct BakePlan {
     std::vector<NodeBake> nodes;
     std::vector<mat4> matrices;
+    std::vector<KeptTrs> trs;
     std::vector<std::string> errors;  // with JSON paths; bake refuses the file then
 
     mat4 local_of(const NodeBake& b) const { return b.local < 0 ? mat4(1.0) : matrices[static_cast<size_t>(b.local)]; }
@@ -51,10 +56,11 @@ struct BakePlan {
 };
 
 // What is baked: the nodes of these scenes (indices), of them only those `selected` (by
-// node index; empty: all of them).
+// node index; empty: all of them), and what the nodes keep.
 struct BakeScope {
     std::vector<int> scenes;
     std::vector<bool> selected;
+    BakeKeep keep = BakeKeep::none;
 };
 
 // `doc` gives the scenes, animations and skins (its nodes, if any, are not read), `table`

@@ -56,7 +56,7 @@ BakeResult bake_transforms(Document& doc, const NodeTable& table, const BakeOpti
         return r;
     }
     const NodeGraph graph = build_node_graph(table);
-    BakeScope scope{r.scenes, {}};
+    BakeScope scope{r.scenes, {}, options.keep};
     if (options.nodes) {
         std::vector<bool> matched(table.nodes.size());
         for (size_t i = 0; i < matched.size(); ++i) matched[i] = options.nodes->matches(i, table.nodes[i].name);

@@ -18,26 +18,29 @@
 #include "gltf/node_selector.hpp"
 #include "gltf/node_table.hpp"
 #include "math/types.hpp"
+#include "ops/bake_keep.hpp"
 
 namespace shrt {
 
 // What the bake changes in a node: its mesh (a copy of the one it drew) and its transform
-// members (removed, or replaced by a matrix).
+// members (removed, replaced by a matrix, or by a translation and rotation under --keep).
 struct NodeChange {
     size_t node = 0;
     std::optional<size_t> mesh;
-    enum class Transform : uint8_t { same, cleared, matrix } transform = Transform::same;
-    size_t matrix = 0;  // for Transform::matrix: its index in NodeChanges::matrices
+    enum class Transform : uint8_t { same, cleared, matrix, trs } transform = Transform::same;
+    size_t value = 0;  // the new transform's index in NodeChanges::matrices or ::trs
 };
 struct NodeChanges {
     std::vector<NodeChange> nodes;  // in node order
     std::vector<mat4> matrices;
+    std::vector<KeptTrs> trs;
 };
 
 struct BakeOptions {
     std::optional<int> scene;  // one scene; else `all_scenes` or `nodes`, else the default scene (or all)
     bool all_scenes = false;
     std::optional<NodeSelector> nodes;  // only these subtrees of the baked scenes (--nodes)
+    BakeKeep keep = BakeKeep::none;     // what the cleared nodes keep (--keep)
     unsigned jobs = 0;  // threads making the new accessors (0: one per core); the output
                         // is the same for every count
     bool whole_accessors = false;  // read every accessor whole rather than float ones a
@@ -70,6 +73,7 @@ struct BakeResult {
     std::vector<KeptTransform> kept;
     std::vector<int> scenes;            // baked
     size_t nodes_cleared = 0;           // nodes that had a transform and now have none
+    size_t nodes_reduced = 0;           // --keep: nodes now left with their translation (and rotation)
     size_t meshes_baked = 0;            // meshes (originals and copies) whose data changed
     size_t meshes_added = 0;            // copies for meshes drawn under different transforms
     size_t primitives_reversed = 0;     // winding reversed (negative determinant)

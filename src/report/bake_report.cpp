@@ -11,6 +11,7 @@ json bake_file_json(const std::string& file, const std::string& output, const Ba
     out["ok"] = r.ok;
     out["scenes"] = r.scenes;
     out["nodes_cleared"] = r.nodes_cleared;
+    out["nodes_reduced"] = r.nodes_reduced;
     out["meshes_baked"] = r.meshes_baked;
     out["meshes_added"] = r.meshes_added;
     out["primitives_reversed"] = r.primitives_reversed;

@@ -55,6 +55,14 @@ promise nodes-body scene.gltf "--nodes Body" --identity 1,2,3,5,6 --unchanged 0,
 # the second); with it, only in that scene.
 promise nodes-two-scenes bake.gltf "--nodes 2,Elsewhere" --identity 2,14 --unchanged 0,1,3,4,5,6,7,8,9,10,11,12,13
 promise nodes-scene-0 bake.gltf "--nodes 2,Elsewhere --scene 0" --identity 2 --unchanged 0,1,3,4,5,6,7,8,9,10,11,12,13,14
+# --keep: every node baked keeps its translation (and rotation) only, whatever was above
+# it; Spin (animated) keeps its own, and the nodes that were already what the mode keeps,
+# and were handed nothing, keep their bytes (QuantTurn's rotation, Sparse's translation).
+cleared=0,1,2,3,4,5,6,7,8,9,10,11,13
+promise keep-translation bake.gltf "--keep translation" --translation $cleared --unchanged 11,12,14
+promise keep-rigid bake.gltf "--keep translation,rotation" --rigid $cleared --unchanged 7,11,12,14
+promise keep-rigid-scene scene.gltf "--keep translation,rotation" --rigid 1,2,3,5,6 --unchanged 0,7,8,9,10
+promise keep-rigid-nodes bake.gltf "--keep translation,rotation --nodes Mid" --rigid 1,2 --unchanged 0,3,4,5,6,7,8,9,10,11,12,13,14
 
 echo "$checked baked files draw what their input draws"
 exit $failed

@@ -234,6 +234,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         options.all_scenes = pick & 32;
         std::string unused;
         if (pick & 64) options.nodes = parse_node_selector("1,*a*", unused);  // --nodes
+        options.keep = static_cast<BakeKeep>((pick >> 7) % 3);
         BakeResult r = bake_transforms(doc, options);
         (void)dump_json(bake_file_json("fuzz", "baked.glb", r), 2);
         if (r.ok) save_both(doc, "baked");

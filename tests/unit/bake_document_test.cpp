@@ -81,15 +81,18 @@ std::string bake_scene_text(const json& nodes = json()) {
 }
 
 // Default, all scenes, one scene; one thread, and two (the nodes then edited while the
-// vertex data is made, whatever the machine's cores); some subtrees (--nodes).
+// vertex data is made, whatever the machine's cores); some subtrees (--nodes); --keep.
 std::vector<BakeOptions> option_sets() {
-    std::vector<BakeOptions> out(6);
+    std::vector<BakeOptions> out(8);
     out[1].all_scenes = true;
     out[2].scene = 1;
     out[3].jobs = 1;
     out[4].jobs = 2;
     std::string unused;
     out[5].nodes = parse_node_selector("1,*i*", unused);
+    out[6].keep = BakeKeep::translation_rotation;
+    out[7].keep = BakeKeep::translation;
+    out[7].nodes = out[5].nodes;
     return out;
 }
 

@@ -14,7 +14,10 @@
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
 #include "gltf/uri.hpp"
+#include "math/compose.hpp"
 #include "math/decompose.hpp"
+#include "math/quaternion.hpp"
+#include "ops/bake_keep.hpp"
 #include "ops/bake_transforms.hpp"
 #include "tools/bake_scene.hpp"
 
@@ -192,6 +195,88 @@ TEST(Bake, SkinsCamerasAndExtensionsKeepTheirPlace) {
     std::vector<int> kept;
     for (const KeptTransform& k : r.kept) kept.push_back(k.node);
     EXPECT_EQ(kept, (std::vector<int>{0, 4, 7, 8}));
+}
+
+// --keep translation: each cleared node keeps E's translation exactly, and hands on its
+// linear part; a node whose members are already a translation alone stays as it is.
+TEST(BakeKeep, TranslationLeavesEachNodeItsTranslationOnly) {
+    Document input = bake_scene_document(), baked = bake_scene_document();
+    BakeOptions options;
+    options.keep = BakeKeep::translation;
+    const BakeResult r = bake_transforms(baked, options);
+    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
+    const json& in = input.json["nodes"];
+    const json& out = baked.json["nodes"];
+    std::string e;
+    const mat4 root = read_node_transform(in[0], e)->matrix, mid = read_node_transform(in[1], e)->matrix;
+    EXPECT_EQ(out[0]["translation"], in[0]["translation"]);
+    EXPECT_EQ(out[1]["translation"], json::array({(root * mid)[3].x - root[3].x, (root * mid)[3].y - root[3].y,
+                                                  (root * mid)[3].z - root[3].z}));
+    EXPECT_EQ(out[8], (json{{"name", "Morph"}, {"mesh", 4}, {"translation", {5, 0, 0}}}));  // its scale baked
+    EXPECT_EQ(out[11], in[11]);  // Sparse: a translation only, handed nothing
+    for (int i : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13})
+        EXPECT_FALSE(out[i].contains("matrix") || out[i].contains("rotation") || out[i].contains("scale")) << i;
+    EXPECT_EQ(out[12], in[12]);  // Spin: animated
+    EXPECT_EQ(r.nodes_reduced, 3u);  // Root, Mid, Morph (Sparse and Spin stay as they were)
+    EXPECT_EQ(r.nodes_cleared, 9u);  // Leaf, the mirrors, QuantTurn, Zero, Lines, UnderSpin
+}
+
+// --keep translation,rotation: T·R of each node's decomposition stays; a mesh drawn by
+// rigid nodes (matrices of a rotation and a translation, whose decomposition leaves a
+// scale within an ulp or two of 1) is neither rewritten nor copied for them.
+TEST(BakeKeep, RigidNodesKeepTheirRotationAndTheirMesh) {
+    Document input = bake_scene_document(), baked = bake_scene_document();
+    const quat turns[] = {glm::normalize(quat(0.9, 0.1, -0.3, 0.2)), glm::normalize(quat(0.2, 0.7, 0.4, -0.5))};
+    const int rigid[] = {3, 9};  // MirrorX and Zero draw Quad, as Leaf, UnderSpin and Elsewhere do
+    for (int k : {0, 1}) {
+        const mat4 m = compose(vec3(k + 1.0, -2.0, 0.5), glm::mat3_cast(turns[k]), Shear{}, vec3(1.0));
+        for (Document* d : {&input, &baked}) d->json["nodes"][rigid[k]] = json{{"mesh", 0u}, {"matrix", matrix_json(m)}};
+    }
+    BakeOptions options;
+    options.keep = BakeKeep::translation_rotation;
+    const BakeResult r = bake_transforms(baked, options);
+    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
+    const json& out = baked.json["nodes"];
+    for (int k : {0, 1}) {
+        const json& n = out[rigid[k]];
+        EXPECT_EQ(n["mesh"], 0) << k;  // the original Quad, as Elsewhere (outside the scene) keeps it
+        EXPECT_FALSE(n.contains("matrix") || n.contains("scale")) << n.dump();
+        EXPECT_EQ(n["translation"], json::array({k + 1.0, -2.0, 0.5}));
+        const quat q(n["rotation"][3].get<double>(), n["rotation"][0].get<double>(), n["rotation"][1].get<double>(),
+                     n["rotation"][2].get<double>());
+        EXPECT_LT(std::abs(std::abs(glm::dot(q, turns[k])) - 1.0), 1e-15) << k;
+    }
+    // Leaf and UnderSpin still draw copies: Root's and their own scale went into them.
+    EXPECT_EQ(r.meshes_added, 3u);
+    EXPECT_NE(out[2]["mesh"], 0);
+    EXPECT_NE(out[13]["mesh"], 0);
+}
+
+TEST(BakeKeep, SplitsETranslationRotationAndTheRest) {
+    const quat q = glm::normalize(quat(0.6, -0.2, 0.5, 0.3));
+    const Shear h{0.25, -0.5, 0.125};
+    const vec3 s(2.0, -0.5, 3.0), t(4.0, 5.0, -6.0);
+    const mat4 e = compose(t, glm::mat3_cast(q), h, s);
+    const KeepSplit none = split_for_keep(e, BakeKeep::none);
+    EXPECT_FALSE(none.keeps);
+    EXPECT_EQ(none.baked, e);
+    const KeepSplit moved = split_for_keep(e, BakeKeep::translation);
+    EXPECT_TRUE(moved.keeps);
+    EXPECT_EQ(moved.kept.translation, t);
+    EXPECT_EQ(moved.kept.rotation, quat(1, 0, 0, 0));
+    EXPECT_EQ(mat3(moved.baked), mat3(e));
+    EXPECT_EQ(moved.baked[3], vec4(0, 0, 0, 1));
+    const KeepSplit rigid = split_for_keep(e, BakeKeep::translation_rotation);
+    const Decomposition d = decompose(e);
+    EXPECT_EQ(rigid.kept.translation, t);
+    EXPECT_EQ(rigid.kept.rotation, d.quaternion);
+    EXPECT_EQ(rigid.baked, compose(vec3(0.0), mat3(1.0), d.shear, d.scale));
+    // K·B is E, to rounding.
+    const mat4 back = compose(t, glm::mat3_cast(rigid.kept.rotation), Shear{}, vec3(1.0)) * rigid.baked;
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(back[c][k], e[c][k], 1e-14) << c << k;
+    EXPECT_EQ(parse_bake_keep("translation,rotation"), BakeKeep::translation_rotation);
+    EXPECT_EQ(parse_bake_keep("rotation"), std::nullopt);
 }
 
 // The new accessors are made on several threads and written in plan order: the document,
