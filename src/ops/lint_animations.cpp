@@ -18,7 +18,6 @@ constexpr int kMostSamplesPerSegment = 360;    // a segment of 180° at 0.5°
 // more than 90° apart (a float quaternion's angle is off by about 1e-7).
 constexpr double kStepSlack = 1e-6;
 
-std::string num(double v) { return format_significant(v, 6); }
 
 struct Place {
     std::string location, pointer;
@@ -100,17 +99,17 @@ void check_rotation(const AnimationChannel& c, const AnimationKeys& keys, const 
     if (negative.count)
         out.add("animation-rotation-hemisphere", at.location, at.pointer,
                 std::to_string(negative.count) + " of " + pairs +
-                    " consecutive LINEAR keys have a negative dot product (worst " + num(negative.worst) + " at keys " +
+                    " consecutive LINEAR keys have a negative dot product (worst " + finding_number(negative.worst) + " at keys " +
                     std::to_string(negative.worst_at) + "-" + std::to_string(negative.worst_at + 1) +
                     "): shortest-path and componentwise players disagree");
     if (steps.count)
         out.add("animation-rotation-step", at.location, at.pointer,
                 std::to_string(steps.count) + " of " + pairs + " consecutive LINEAR keys are more than 90 deg apart (worst " +
-                    num(radians_to_degrees(steps.worst)) + " deg at keys " + std::to_string(steps.worst_at) + "-" +
+                    finding_number(radians_to_degrees(steps.worst)) + " deg at keys " + std::to_string(steps.worst_at) + "-" +
                     std::to_string(steps.worst_at + 1) + ")");
     if (gimbal && n && nearest_lock <= degrees_to_radians(kGimbalDegrees))
         out.add("animation-gimbal", at.location, at.pointer,
-                "passes " + num(radians_to_degrees(nearest_lock)) + " deg from gimbal lock of " +
+                "passes " + finding_number(radians_to_degrees(nearest_lock)) + " deg from gimbal lock of " +
                     sequence_name(policy.order) + " (near key " + std::to_string(nearest_at) +
                     "): its Euler curves are unstable there");
 }

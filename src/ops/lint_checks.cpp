@@ -25,8 +25,6 @@ using json = nlohmann::ordered_json;
 
 constexpr double kQuaternionTolerance = 5e-6;  // | |q| − 1 |, as glTF-Validator's ROTATION_NON_UNIT
 
-std::string num(double v) { return format_significant(v, 6); }
-
 // Where a node is, for its findings: made only when it has one, since most nodes of a
 // large file have none.
 class NodePlace {
@@ -79,13 +77,13 @@ void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Li
     if (t.has_matrix) {
         if (!d.affine) {
             out.add("non-affine-matrix", at.label(), at.pointer("/matrix"),
-                    "bottom row " + num(d.bottom_row.x) + " " + num(d.bottom_row.y) + " " + num(d.bottom_row.z) + " " +
-                        num(d.bottom_row.w) + " is not 0 0 0 1");
+                    "bottom row " + finding_number(d.bottom_row.x) + " " + finding_number(d.bottom_row.y) + " " + finding_number(d.bottom_row.z) + " " +
+                        finding_number(d.bottom_row.w) + " is not 0 0 0 1");
             return;
         }
         if (has_shear(d.shear, k.policy.shear_tolerance))
             out.add("matrix-not-trs", at.label(), at.pointer("/matrix"),
-                    largest_shear(d.shear) + " exceeds " + num(k.policy.shear_tolerance), "shrt rewrite --shear split");
+                    largest_shear(d.shear) + " exceeds " + finding_number(k.policy.shear_tolerance), "shrt rewrite --shear split");
         if (t.matrix == mat4(1.0))
             out.add("identity-matrix", at.label(), at.pointer("/matrix"), "matrix is the identity", "shrt rewrite --to trs");
         if (k.animated.count(static_cast<int>(i)))
@@ -100,14 +98,14 @@ void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Li
     }
     if (d.affine) {
         if (d.determinant < 0.0)
-            out.add("reflection", at.label(), at.pointer(), "determinant " + num(d.determinant) + ": mirrored, winding flips");
+            out.add("reflection", at.label(), at.pointer(), "determinant " + finding_number(d.determinant) + ": mirrored, winding flips");
         if (d.singular) {
             // A small scale under a column that is not negligible is kept as computed
             // (CONVENTIONS §3.5): it is not zero, and the message says what it is.
             const bool zero = d.scale.x == 0.0 || d.scale.y == 0.0 || d.scale.z == 0.0;
             out.add("singular-transform", at.label(), at.pointer(),
-                    "scale " + num(d.scale.x) + " " + num(d.scale.y) + " " + num(d.scale.z) +
-                        (zero ? " has a zero" : " has one below " + num(kZeroScaleRatio) + " × the largest"));
+                    "scale " + finding_number(d.scale.x) + " " + finding_number(d.scale.y) + " " + finding_number(d.scale.z) +
+                        (zero ? " has a zero" : " has one below " + finding_number(kZeroScaleRatio) + " × the largest"));
         }
         else if (!is_uniform_scale(d.scale, k.convention.tolerances.uniform_scale))
             out.add("non-uniform-scale", at.label(), at.pointer(),
@@ -117,7 +115,7 @@ void check_local(size_t i, const NodeRecord& node, const NodeCheckContext& k, Li
         if (euler.gimbal_lock && t.source != TransformSource::none)
             out.add("gimbal-lock", at.label(), at.pointer(),
                     "rotation at gimbal lock in " + sequence_name(k.policy.order) + " (middle angle " +
-                        num(radians_to_degrees(euler.radians.y)) + " deg)");
+                        finding_number(radians_to_degrees(euler.radians.y)) + " deg)");
     }
 }
 
@@ -250,7 +248,7 @@ void lint_accessors(const Document& doc, LintCollector& out) {
             if (off)
                 out.add("non-unit-normal", label, pointer,
                         std::to_string(off) + " of " + std::to_string(a->count) + " normals are off unit length by more than " +
-                            num(kNormalTolerance) + " (worst " + num(worst) + " at element " + std::to_string(worst_at) + ")");
+                            finding_number(kNormalTolerance) + " (worst " + finding_number(worst) + " at element " + std::to_string(worst_at) + ")");
         }
         if (use.semantic == "TANGENT" && !use.target && a->components == 4) {
             size_t badw = 0, at = 0;
@@ -264,7 +262,7 @@ void lint_accessors(const Document& doc, LintCollector& out) {
             if (badw)
                 out.add("invalid-tangent-w", label, pointer,
                         std::to_string(badw) + " of " + std::to_string(a->count) + " tangents have w other than 1 or -1 (w=" +
-                            num(example) + " at element " + std::to_string(at) + ")");
+                            finding_number(example) + " at element " + std::to_string(at) + ")");
         }
     }
 }

@@ -1,5 +1,6 @@
 // What the files of lint's checks share: the LintCollector, where each finding is kept when
-// its check is enabled, with the severity the policy gives it, and the wording of a shear.
+// its check is enabled, with the severity the policy gives it, and the wording of numbers
+// and shears.
 #pragma once
 
 #include <cmath>
@@ -58,13 +59,17 @@ private:
     std::vector<Finding>& out_;
 };
 
+// A number in a finding's message: six significant digits, enough to tell values apart
+// without the noise of the last bits.
+inline std::string finding_number(double v) { return format_significant(v, 6); }
+
 // "shear xz=0.5": the largest of the three, for a message.
 inline std::string largest_shear(const Shear& h) {
     const char* name = "xy";
     double v = h.xy;
     if (std::fabs(h.xz) > std::fabs(v)) name = "xz", v = h.xz;
     if (std::fabs(h.yz) > std::fabs(v)) name = "yz", v = h.yz;
-    return std::string("shear ") + name + "=" + format_significant(v, 6);
+    return std::string("shear ") + name + "=" + finding_number(v);
 }
 
 }  // namespace shrt

@@ -10,7 +10,6 @@
 namespace shrt {
 namespace {
 
-std::string num(double v) { return format_significant(v, 6); }
 
 std::string joint_label(const Skin& skin, const SkinJoint& j) {
     return "skins[" + std::to_string(skin.index) + "] joints[" + std::to_string(j.joint) + "] " + node_label(j.node, j.name);
@@ -23,24 +22,24 @@ void check_bind_matrices(const Skin& skin, double shear_tolerance, LintCollector
         const Decomposition d = decompose(j.inverse_bind);
         if (!d.affine) {
             out.add("skin-bind-matrix", Severity::error, joint_label(skin, j), pointer,
-                    "inverse bind matrix bottom row " + num(d.bottom_row.x) + " " + num(d.bottom_row.y) + " " +
-                        num(d.bottom_row.z) + " " + num(d.bottom_row.w) + " is not 0 0 0 1");
+                    "inverse bind matrix bottom row " + finding_number(d.bottom_row.x) + " " + finding_number(d.bottom_row.y) + " " +
+                        finding_number(d.bottom_row.z) + " " + finding_number(d.bottom_row.w) + " is not 0 0 0 1");
             continue;
         }
         if (d.singular) {
             const bool zero = d.scale.x == 0.0 || d.scale.y == 0.0 || d.scale.z == 0.0;
             out.add("skin-bind-matrix", Severity::error, joint_label(skin, j), pointer,
-                    "inverse bind matrix is singular: determinant " + num(d.determinant) + ", scale " + num(d.scale.x) +
-                        " " + num(d.scale.y) + " " + num(d.scale.z) +
-                        (zero ? " has a zero" : " has one below " + num(kZeroScaleRatio) + " × the largest"));
+                    "inverse bind matrix is singular: determinant " + finding_number(d.determinant) + ", scale " + finding_number(d.scale.x) +
+                        " " + finding_number(d.scale.y) + " " + finding_number(d.scale.z) +
+                        (zero ? " has a zero" : " has one below " + finding_number(kZeroScaleRatio) + " × the largest"));
             continue;
         }
         if (has_shear(d.shear, shear_tolerance))
             out.add("skin-bind-matrix", Severity::warning, joint_label(skin, j), pointer,
-                    "inverse bind matrix " + largest_shear(d.shear) + " exceeds " + num(shear_tolerance));
+                    "inverse bind matrix " + largest_shear(d.shear) + " exceeds " + finding_number(shear_tolerance));
         if (d.determinant < 0.0)
             out.add("skin-bind-matrix", Severity::warning, joint_label(skin, j), pointer,
-                    "inverse bind matrix determinant " + num(d.determinant) + ": mirrored");
+                    "inverse bind matrix determinant " + finding_number(d.determinant) + ": mirrored");
     }
 }
 
@@ -69,8 +68,8 @@ void check_bind_pose(const Skin& skin, LintCollector& out) {
     const std::string at = "skins[" + std::to_string(skin.index) + "]";
     out.add("skin-bind-pose", at, "/skins/" + std::to_string(skin.index),
             std::to_string(differ) + " of " + std::to_string(skin.joints.size()) +
-                " joints differ from joints[0] in jointWorld · inverseBind by more than " + num(tolerance) + " (worst " +
-                num(worst->bind_pose_error) + " at joints[" + std::to_string(worst->joint) + "] " +
+                " joints differ from joints[0] in jointWorld · inverseBind by more than " + finding_number(tolerance) + " (worst " +
+                finding_number(worst->bind_pose_error) + " at joints[" + std::to_string(worst->joint) + "] " +
                 node_label(worst->node, worst->name) + ")");
 }
 

@@ -118,22 +118,22 @@ Builder big_mesh(std::mt19937& rng, size_t vertices) {
     return b;
 }
 
-struct Baked {
+struct RangedBake {
     std::string document;
     BakeResult result;
 };
 
-Baked bake(Builder b, bool whole) {
+RangedBake bake(Builder b, bool whole) {
     Document doc = b.document();
     BakeOptions options;
     options.whole_accessors = whole;
     options.jobs = 2;
-    Baked out{"", bake_transforms(doc, options)};
+    RangedBake out{"", bake_transforms(doc, options)};
     out.document = doc.json.dump();
     return out;
 }
 
-void expect_same(const Baked& ranged, const Baked& whole, uint32_t seed) {
+void expect_same(const RangedBake& ranged, const RangedBake& whole, uint32_t seed) {
     EXPECT_EQ(ranged.result.ok, whole.result.ok) << "seed " << seed;
     EXPECT_EQ(ranged.result.errors, whole.result.errors) << "seed " << seed;
     EXPECT_EQ(ranged.result.warnings, whole.result.warnings) << "seed " << seed;
@@ -145,7 +145,7 @@ TEST(BakeRangedRead, GivesTheDocumentAndMessagesOfWholeReads) {
     for (uint32_t seed = kSeed; seed < kSeed + 3; ++seed) {
         std::mt19937 rng(seed);
         const Builder b = big_mesh(rng, 4096 * 2 + 1000 + seed % 2);
-        const Baked ranged = bake(b, false), whole = bake(b, true);
+        const RangedBake ranged = bake(b, false), whole = bake(b, true);
         ASSERT_TRUE(whole.result.ok) << "seed " << seed << ": " << whole.result.errors[0];
         expect_same(ranged, whole, seed);
         // The three zero normals (one accessor for both meshes), and the deltas on them,
@@ -170,7 +170,7 @@ TEST(BakeRangedRead, NamesTheFirstNonFiniteElementOfAnyRange) {
     // POSITION (accessor 0) element 4097 and 8000: the first is reported.
     std::memcpy(b.bin.data() + 4097 * 12 + 4, &nan, 4);
     std::memcpy(b.bin.data() + 8000 * 12, &inf, 4);
-    const Baked ranged = bake(b, false), whole = bake(b, true);
+    const RangedBake ranged = bake(b, false), whole = bake(b, true);
     ASSERT_FALSE(whole.result.ok);
     ASSERT_EQ(ranged.result.errors.size(), 1u);
     EXPECT_NE(ranged.result.errors[0].find("accessors[0] element 4097 holds NaN or infinity"), std::string::npos)

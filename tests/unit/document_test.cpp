@@ -14,6 +14,7 @@
 #include "io/byte_source.hpp"
 #include "text/json_text.hpp"
 #include "unit/document_files.hpp"
+#include "test_support.hpp"
 
 namespace shrt {
 namespace {
@@ -21,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-const fs::path kData = SHRT_TEST_DATA_DIR;
+using test::kData;
 using test::load;
 using test::read_bytes;
 using Output = test::DocumentFiles;

@@ -12,6 +12,7 @@
 #include "gltf/save_document.hpp"
 #include "gltf/uri.hpp"
 #include "unit/document_files.hpp"
+#include "test_support.hpp"
 
 namespace shrt {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-const fs::path kData = SHRT_TEST_DATA_DIR;
+using test::kData;
 using test::read_bytes;
 
 size_t entries(const fs::path& dir) {

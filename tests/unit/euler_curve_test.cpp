@@ -14,7 +14,6 @@ namespace {
 
 constexpr double deg = pi / 180.0;
 
-std::string name(Sequence s, Frame f) { return sequence_name(s) + " " + std::string(frame_name(f)); }
 
 double rebuild_error(Sequence seq, Frame frame, const vec3& radians, const mat3& r) {
     return static_cast<double>(test::max_abs_diff<3>(euler_to_matrix(seq, frame, radians, AngleUnit::radians), r));
@@ -87,10 +86,10 @@ TEST(EulerCurveExact, AtGimbalLockTheThirdAngleKeepsThePreviousValue) {
             mat3 r = euler_to_matrix(seq, frame, vec3(-120, lock, 70), AngleUnit::degrees);
             vec3 before(2.0, (lock + 3) * deg, -2.5);
             EulerAngles got = nearest_euler(r, seq, frame, before);
-            ASSERT_TRUE(got.gimbal_lock) << name(seq, frame);
-            EXPECT_EQ(got.radians.z, before.z) << name(seq, frame);
-            EXPECT_LE(std::fabs(got.radians.x - before.x), pi) << name(seq, frame);
-            EXPECT_LE(rebuild_error(seq, frame, got.radians, r), 1e-12) << name(seq, frame);
+            ASSERT_TRUE(got.gimbal_lock) << test::order_name(seq, frame);
+            EXPECT_EQ(got.radians.z, before.z) << test::order_name(seq, frame);
+            EXPECT_LE(std::fabs(got.radians.x - before.x), pi) << test::order_name(seq, frame);
+            EXPECT_LE(rebuild_error(seq, frame, got.radians, r), 1e-12) << test::order_name(seq, frame);
         }
 }
 
@@ -103,10 +102,10 @@ TEST(EulerCurveExact, InsideTheLockBandTheMiddleAngleStaysOnThePreviousKeysSide)
             mat3 r = euler_to_matrix(seq, frame, vec3(0.4, lock - 5e-8, -1.1), AngleUnit::radians);
             vec3 before(0.3, lock + 3 * deg, -1.0);
             EulerAngles got = nearest_euler(r, seq, frame, before);
-            ASSERT_TRUE(got.gimbal_lock) << name(seq, frame);
-            EXPECT_GT(got.radians.y, lock) << name(seq, frame);
-            EXPECT_EQ(got.radians.z, before.z) << name(seq, frame);
-            EXPECT_LE(rebuild_error(seq, frame, got.radians, r), 2.2 * 5e-8) << name(seq, frame);
+            ASSERT_TRUE(got.gimbal_lock) << test::order_name(seq, frame);
+            EXPECT_GT(got.radians.y, lock) << test::order_name(seq, frame);
+            EXPECT_EQ(got.radians.z, before.z) << test::order_name(seq, frame);
+            EXPECT_LE(rebuild_error(seq, frame, got.radians, r), 2.2 * 5e-8) << test::order_name(seq, frame);
         }
 }
 
@@ -200,7 +199,7 @@ TEST(EulerCurveProperty, SmoothPathsInEveryConvention) {
                     EulerAngles e = curve.next(r);
                     ++keys;
                     auto where = [&] {
-                        return name(seq, frame) + " path " + std::to_string(n) + " key " + std::to_string(k);
+                        return test::order_name(seq, frame) + " path " + std::to_string(n) + " key " + std::to_string(k);
                     };
                     // (a) the triple is the key's rotation.
                     double err = rebuild_error(seq, frame, e.radians, r);

@@ -9,7 +9,6 @@
 namespace shrt {
 namespace {
 
-std::string name(Sequence s, Frame f) { return sequence_name(s) + " " + std::string(frame_name(f)); }
 
 TEST(EulerNames, ParseAndPrint) {
     EXPECT_EQ(all_sequences().size(), 12u);
@@ -54,7 +53,7 @@ TEST(EulerExact, RightAngleRotationsRoundTripExactly) {
                     EulerAngles e = matrix_to_euler(r, seq, frame);
                     vec3 out(radians_to_degrees(e.radians.x), radians_to_degrees(e.radians.y),
                              radians_to_degrees(e.radians.z));
-                    std::string where = name(seq, frame) + " slot " + std::to_string(slot) + " " + std::to_string(deg);
+                    std::string where = test::order_name(seq, frame) + " slot " + std::to_string(slot) + " " + std::to_string(deg);
                     for (int i = 0; i < 3; ++i) {
                         EXPECT_EQ(std::fmod(out[i], 90.0), 0.0) << where << " angle " << i << " = " << out[i];
                         EXPECT_GT(out[i], -180.0) << where;

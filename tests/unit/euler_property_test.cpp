@@ -28,7 +28,6 @@ test::LMat3 rebuild(Sequence seq, Frame frame, vec3 radians) {
     return frame == Frame::extrinsic ? test::mul(r[2], test::mul(r[1], r[0])) : test::mul(r[0], test::mul(r[1], r[2]));
 }
 
-std::string name(Sequence s, Frame f) { return sequence_name(s) + " " + std::string(frame_name(f)); }
 
 bool in_range(Sequence seq, vec3 a) {
     bool outer = a.x > -pi && a.x <= pi && a.z > -pi && a.z <= pi;
@@ -48,9 +47,9 @@ TEST(EulerProperty, RandomRotationsRoundTripInEveryConvention) {
                 EulerAngles e = matrix_to_euler(r, seq, frame);
                 ld err = test::max_abs_diff<3>(rebuild(seq, frame, e.radians), r);
                 worst = std::max(worst, err);
-                ASSERT_TRUE(in_range(seq, e.radians)) << name(seq, frame) << " rotation " << i;
+                ASSERT_TRUE(in_range(seq, e.radians)) << test::order_name(seq, frame) << " rotation " << i;
                 if (!e.gimbal_lock) {
-                    ASSERT_LE(err, 1e-15L) << name(seq, frame) << " rotation " << i;
+                    ASSERT_LE(err, 1e-15L) << test::order_name(seq, frame) << " rotation " << i;
                 }
             }
     }
@@ -77,17 +76,17 @@ TEST(EulerProperty, CloseToGimbalLock) {
                 mat3 r = euler_to_matrix(seq, frame, in, AngleUnit::radians);
                 EulerAngles e = matrix_to_euler(r, seq, frame, tolerance);
                 ld err = test::max_abs_diff<3>(rebuild(seq, frame, e.radians), r);
-                ASSERT_TRUE(in_range(seq, e.radians)) << name(seq, frame);
+                ASSERT_TRUE(in_range(seq, e.radians)) << test::order_name(seq, frame);
                 if (distance > 1.01 * tolerance) {
                     ++outside;
-                    ASSERT_FALSE(e.gimbal_lock) << name(seq, frame) << " distance " << distance;
-                    ASSERT_LE(err, 1e-15L) << name(seq, frame) << " distance " << distance << " iteration " << i;
+                    ASSERT_FALSE(e.gimbal_lock) << test::order_name(seq, frame) << " distance " << distance;
+                    ASSERT_LE(err, 1e-15L) << test::order_name(seq, frame) << " distance " << distance << " iteration " << i;
                     worst_outside = std::max(worst_outside, err);
                 } else if (distance < 0.99 * tolerance) {
                     ++inside;
-                    ASSERT_TRUE(e.gimbal_lock) << name(seq, frame) << " distance " << distance;
+                    ASSERT_TRUE(e.gimbal_lock) << test::order_name(seq, frame) << " distance " << distance;
                     ASSERT_EQ(e.radians.z, 0.0) << "the third written angle is 0 at lock";
-                    ASSERT_LE(err, 2.2 * distance + 1e-15) << name(seq, frame) << " distance " << distance;
+                    ASSERT_LE(err, 2.2 * distance + 1e-15) << test::order_name(seq, frame) << " distance " << distance;
                     worst_inside_ratio = std::max(worst_inside_ratio, err / distance);
                 }
             }

@@ -12,9 +12,14 @@
 #include <utility>
 #include <vector>
 
+#include "math/euler.hpp"
 #include "math/types.hpp"
 
 namespace shrt::test {
+
+#ifdef SHRT_TEST_DATA_DIR
+inline const std::filesystem::path kData = SHRT_TEST_DATA_DIR;  // tests/data
+#endif
 
 // The files of `dir` whose extension is `ext` (".gltf"), path and bytes, in name order.
 inline std::vector<std::pair<std::filesystem::path, std::string>> files_in(const std::filesystem::path& dir,
@@ -30,6 +35,9 @@ inline std::vector<std::pair<std::filesystem::path, std::string>> files_in(const
     std::sort(out.begin(), out.end());
     return out;
 }
+
+// "xyz extrinsic": an Euler order as a test names it in its messages.
+inline std::string order_name(Sequence s, Frame f) { return sequence_name(s) + " " + std::string(frame_name(f)); }
 
 // Every random test names its seed, so a failure can be replayed.
 inline std::string seed_note(uint64_t seed) { return "random seed " + std::to_string(seed); }
