@@ -107,6 +107,9 @@ expect() {
   shift 2
   local status=0 err
   err=$("$shrt" "$@" 2>&1 >/dev/null) || status=$?
+  # Under Wine on a loaded machine, Wine itself may add a line of its own as the program
+  # exits ("wine client error:528: sendmsg: Bad file descriptor"); it is not shrt's.
+  err=$(printf '%s\n' "$err" | sed '/^wine client error:/d')
   if [ "$status" = "$want_status" ] && [ "$err" = "$want_err" ]; then
     passed=$((passed + 1))
   else
