@@ -110,6 +110,7 @@ target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text shrt_codec)
 add_library(shrt_report STATIC
   report/animation_output.cpp
   report/bake_report.cpp
+  report/flatten_report.cpp
   report/inspect_output.cpp
   report/inspect_writer.cpp
   report/lint_output.cpp
@@ -130,6 +131,7 @@ add_library(shrt_report STATIC
   ops/bake_primitive_plan.cpp
   ops/bake_transforms.cpp
   ops/apply_root.cpp
+  ops/flatten_nodes.cpp
   ops/inspect_animations.cpp
   ops/inspect_nodes.cpp
   ops/inspect_skins.cpp
@@ -142,6 +144,7 @@ add_library(shrt_report STATIC
   ops/lint_skins.cpp
   ops/node_rewrite.cpp
   ops/node_text_edit.cpp
+  ops/prune_nodes.cpp
   ops/rewrite_document.cpp
   ops/rewrite_nodes.cpp
   ops/rewrite_nodes_in_text.cpp
@@ -163,6 +166,7 @@ add_library(shrt_cli STATIC
   commands/apply.cpp
   commands/compose.cpp
   commands/decompose.cpp
+  commands/flatten.cpp
   commands/inspect.cpp
   commands/lint.cpp
   commands/rewrite.cpp)

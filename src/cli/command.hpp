@@ -18,6 +18,7 @@ Command add_inspect_command(CLI::App& parent);
 Command add_rewrite_command(CLI::App& parent);
 Command add_lint_command(CLI::App& parent);
 Command add_bake_command(CLI::App& parent);
+Command add_flatten_command(CLI::App& parent);
 Command add_apply_command(CLI::App& parent);
 
 }  // namespace shrt

@@ -57,8 +57,7 @@ void add_angle_options(CLI::App& app, ConventionArgs& args) {
     app.add_flag("--radians", args.radians, "angles in and out in radians (default: degrees)");
 }
 
-void add_convention_options(CLI::App& app, ConventionArgs& args) {
-    add_angle_options(app, args);
+void add_decomposition_options(CLI::App& app, ConventionArgs& args) {
     app.add_option("--reflection", args.reflection, "scale axis that carries a mirror: auto, x, y, z or all")
         ->check(CLI::IsMember({"auto", "x", "y", "z", "all"}))
         ->capture_default_str();
@@ -66,6 +65,11 @@ void add_convention_options(CLI::App& app, ConventionArgs& args) {
         ->check(non_negative_number)
         ->type_name("EPS")
         ->capture_default_str();
+}
+
+void add_convention_options(CLI::App& app, ConventionArgs& args) {
+    add_angle_options(app, args);
+    add_decomposition_options(app, args);
     app.add_option("--gimbal-tolerance", args.gimbal_tolerance,
                    "distance to gimbal lock (radians) within which the third angle is 0")
         ->check(non_negative_number)

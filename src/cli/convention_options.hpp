@@ -22,7 +22,9 @@ struct ConventionArgs {
 
 // Options for the rotation convention of angles read or written.
 void add_angle_options(CLI::App& app, ConventionArgs& args);
-// add_angle_options plus --reflection, --shear-tolerance, --gimbal-tolerance.
+// --reflection and --shear-tolerance, for commands that decompose without reporting angles.
+void add_decomposition_options(CLI::App& app, ConventionArgs& args);
+// add_angle_options plus add_decomposition_options and --gimbal-tolerance.
 void add_convention_options(CLI::App& app, ConventionArgs& args);
 
 // Valid after CLI11 has checked the values.

@@ -64,6 +64,7 @@ int parse_and_run(int argc, char** argv) {
         shrt::add_lint_command(app),
         shrt::add_rewrite_command(app),
         shrt::add_bake_command(app),
+        shrt::add_flatten_command(app),
         shrt::add_apply_command(app),
         shrt::add_decompose_command(app),
         shrt::add_compose_command(app),

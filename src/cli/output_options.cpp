@@ -1,6 +1,7 @@
 #include "cli/output_options.hpp"
 
 #include <algorithm>
+#include <iostream>
 
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
@@ -9,8 +10,29 @@
 #include "io/asset_kind.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_path.hpp"
+#include "text/json_text.hpp"
 
 namespace shrt {
+
+void add_report_option(CLI::App& app, std::string& report, const std::string& what) {
+    app.add_option("--report", report, "json: a report of " + what + ", on standard output")
+        ->check(CLI::IsMember({"json"}))
+        ->type_name("FORMAT");
+}
+
+int check_report_output(const std::string& report, const OutputArgs& output) {
+    if (report.empty() || output.output != "-") return exit_ok;
+    print_error("", "--report json and -o - would both write to standard output");
+    return exit_usage;
+}
+
+void print_file_report(const std::string& report, nlohmann::ordered_json files) {
+    if (report.empty()) return;
+    nlohmann::ordered_json doc;
+    doc["shrt"] = SHRT_VERSION;
+    doc["files"] = std::move(files);
+    std::cout << dump_json(doc, 2) << '\n';
+}
 
 void add_output_options(CLI::App& app, OutputArgs& args, OutputFormats formats) {
     app.add_option("-o,--output", args.output, "output file ('-' is standard output)")->type_name("OUT");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "gltf/document.hpp"
 #include "gltf/save_document.hpp"
@@ -31,6 +32,15 @@ Durability output_durability(const OutputArgs& args);
 // What --output-format offers: gltf and glb, or (apply) obj too.
 enum class OutputFormats { gltf, gltf_or_obj };
 void add_output_options(CLI::App& app, OutputArgs& args, OutputFormats formats = OutputFormats::gltf);
+
+// --report json, for the commands that write files (bake, flatten): an entry a file,
+// printed on standard output once every file is done. `what` ends "a report of ...".
+void add_report_option(CLI::App& app, std::string& report, const std::string& what);
+// --report json with -o - would mix the report into the output: a usage error (printed;
+// exit_usage returned), else exit_ok.
+int check_report_output(const std::string& report, const OutputArgs& output);
+// {"shrt": VERSION, "files": FILES} on standard output, when --report was given.
+void print_file_report(const std::string& report, nlohmann::ordered_json files);
 
 // Exactly one of -o and --in-place, -o with one input only, not naming the input itself;
 // --depfile needs a named output; a command writing glTF only is not given -o X.obj (unless

@@ -1,6 +1,5 @@
 // shrt bake: node transforms written into vertex data, nodes left with identity.
 
-#include <iostream>
 #include <memory>
 #include <utility>
 
@@ -19,7 +18,6 @@
 #include "ops/bake_document.hpp"
 #include "parallel/run_in_order.hpp"
 #include "report/bake_report.hpp"
-#include "text/json_text.hpp"
 
 namespace shrt {
 namespace {
@@ -96,10 +94,7 @@ int run_bake(const BakeArgs& args) {
     // A bake allocates and frees accessor-sized arrays one after another: freed memory is
     // kept for the next instead of being returned and faulted in again.
     platform::keep_freed_heap_memory();
-    if (!args.report.empty() && args.output.output == "-") {
-        print_error("", "--report json and -o - would both write to standard output");
-        return exit_usage;
-    }
+    if (int usage = check_report_output(args.report, args.output)) return usage;
     BakeOptions options;
     options.jobs = args.jobs;
     if (args.scene == "all") {
@@ -113,12 +108,7 @@ int run_bake(const BakeArgs& args) {
     json report = json::array();
     const int status =
         outputs.for_each(args.files, [&](const std::string& file) { return bake_one(file, args, options, report, outputs); });
-    if (!args.report.empty()) {
-        json doc;
-        doc["shrt"] = SHRT_VERSION;
-        doc["files"] = std::move(report);
-        std::cout << dump_json(doc, 2) << '\n';
-    }
+    print_file_report(args.report, std::move(report));
     return status;
 }
 
@@ -157,9 +147,7 @@ Command add_bake_command(CLI::App& parent) {
             ""))
         ->type_name("PARTS")
         ->default_str("none");
-    app->add_option("--report", args->report, "json: a report of what was baked and kept, on standard output")
-        ->check(CLI::IsMember({"json"}))
-        ->type_name("FORMAT");
+    add_report_option(*app, args->report, "what was baked and kept");
     app->add_flag("-q,--quiet", args->quiet, "no notes or warnings on standard error");
     add_jobs_option(*app, args->jobs, "a file's new vertex data made");
     add_input_options(*app, args->input, true);

@@ -4,16 +4,13 @@
 
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
+#include "math/compose.hpp"
 #include "math/transform_flags.hpp"
 
 namespace shrt {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-bool is_affine(const mat4& m) {
-    return m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0;
-}
 
 // Reasons a node's world transform must stay, from the node itself.
 std::vector<std::string> own_reasons(const NodeRecord& node, bool joint) {

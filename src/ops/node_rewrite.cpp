@@ -116,4 +116,19 @@ void move_payload(nlohmann::ordered_json& from, nlohmann::ordered_json& to) {
     }
 }
 
+size_t split_sheared_node(nlohmann::ordered_json& nodes, size_t index, const mat4& m) {
+    using json = nlohmann::ordered_json;
+    const ShearSplit parts = split_shear(m);
+    json child = json::object();
+    json& node = nodes[index];
+    if (node.contains("name") && node["name"].is_string()) child["name"] = node["name"].get<std::string>() + ".shear";
+    for (auto it = parts.inner.begin(); it != parts.inner.end(); ++it) child[it.key()] = it.value();
+    move_payload(node, child);
+    node = with_transform(node, parts.outer);
+    const size_t at = nodes.size();
+    node["children"] = json::array({static_cast<uint64_t>(at)});
+    nodes.push_back(std::move(child));
+    return at;
+}
+
 }  // namespace shrt

@@ -78,6 +78,12 @@ std::optional<nlohmann::ordered_json> extras_with_decomposition(const nlohmann::
 // EXT_mesh_gpu_instancing extensions), moved from `from` to `to`.
 void move_payload(nlohmann::ordered_json& from, nlohmann::ordered_json& to);
 
+// --shear split on the tree: T·A = T·R(U)·S(Σ) · R(Vᵀ) (split_shear): nodes[index] is given
+// T·R(U)·S(Σ) in place of its transform, and a new child appended to `nodes` (named
+// "NAME.shear") is given R(Vᵀ) and everything the node carried (move_payload), so that every
+// world matrix is unchanged. Returns the child's index.
+size_t split_sheared_node(nlohmann::ordered_json& nodes, size_t index, const mat4& m);
+
 // "shear xy=0.5 xz=0 yz=0", as the messages about a kept or dropped shear say it.
 std::string shear_text(const Shear& h);
 

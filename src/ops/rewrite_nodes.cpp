@@ -96,18 +96,8 @@ RewriteResult rewrite_nodes(json& doc, const RewriteOptions& opt) {
                                           (joints.count(index) ? "a skin joint" : "animated") +
                                           " cannot be split without moving it");
             } else if (trs.outcome == TrsOutcome::split) {
-                // T·A = T·R(U)·S(Σ) · R(Vᵀ): the node keeps T·R(U)·S(Σ), a new child gets R(Vᵀ)
-                // and everything the node carried, so every world matrix is unchanged.
-                ShearSplit parts = split_shear(t->matrix);
-                json child = json::object();
-                if (node.contains("name") && node["name"].is_string())
-                    child["name"] = node["name"].get<std::string>() + ".shear";
-                for (auto it = parts.inner.begin(); it != parts.inner.end(); ++it) child[it.key()] = it.value();
-                move_payload(node, child);
-                node = with_transform(node, parts.outer);
-                node["children"] = json::array({static_cast<int64_t>(nodes.size())});
-                if (opt.extras) record_extras(node, full_report(), c, result.warnings, label);
-                nodes.push_back(std::move(child));  // invalidates `node`
+                split_sheared_node(nodes, i, t->matrix);  // invalidates `node`
+                if (opt.extras) record_extras(nodes[i], full_report(), c, result.warnings, label);
                 ++result.changed;
                 ++result.added;
                 continue;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every file `shrt bake` writes from the test scenes passes the Khronos glTF-Validator with
+# Every file `shrt bake` (and `shrt flatten`) writes from the test scenes passes the Khronos glTF-Validator with
 # no errors (the inputs have none) and is read by tinygltf as by shrt, two runs give the
 # same bytes, a bake leaves its input and the input's external files untouched, and a
 # baked file bakes to itself.
@@ -10,11 +10,14 @@ shrt=$1 data=$2 validator=$3 tinygltf_check=$4
 source "$(dirname "${BASH_SOURCE[0]}")/output_checks.sh"
 mkdir -p "$out/in"
 cp "$data/bake.gltf" "$data/scene.gltf" "$data/scene.bin" "$data/checker tex.png" "$data/embedded.gltf" \
-  "$data/scene.glb" "$out/in/"
+  "$data/scene.glb" "$data/flatten-traps.gltf" "$out/in/"
 sums=$(cd "$out/in" && sha256sum -- *)
 data=$out/in variant_inputs=(bake.gltf scene.gltf embedded.gltf scene.glb)
-validate_variants bake "" "--scene all"
-[ "$sums" = "$(cd "$out/in" && sha256sum -- *)" ] || { echo "a bake changed its input files"; failed=1; }
+validate_variants bake "" "--scene all" "--keep translation,rotation --nodes Root,Mid,Elsewhere"
+# flatten as well: its matrices, split nodes, baked meshes and pruned indices.
+data=$out/in variant_inputs=(flatten-traps.gltf scene.gltf)
+validate_variants flatten "" "--prune" "--shear bake"
+[ "$sums" = "$(cd "$out/in" && sha256sum -- *)" ] || { echo "a bake or flatten changed its input files"; failed=1; }
 
 # Baking a baked file changes no vertex data: only the kept (animated) node has a
 # transform left, and it draws nothing itself.

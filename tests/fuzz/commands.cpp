@@ -1,4 +1,4 @@
-// Fuzz target: the fuzzed asset through inspect (its nodes, animations and skins), lint, rewrite
+// Fuzz target: the fuzzed asset through inspect (its nodes, animations and skins), lint, rewrite, flatten
 // and bake as the commands run them, outputs rendered as the commands print them, and the
 // rewritten and baked documents saved (.glb and .gltf) into the scratch folder; rewrite on
 // the text agrees with rewrite on the tree, and so does bake. The asset's size picks the options, so that every option set is reached
@@ -15,10 +15,12 @@
 #include "gltf/scan_node_table.hpp"
 #include "ops/bake_document.hpp"
 #include "ops/bake_transforms.hpp"
+#include "ops/flatten_nodes.hpp"
 #include "ops/lint_checks.hpp"
 #include "ops/rewrite_nodes.hpp"
 #include "ops/rewrite_nodes_in_text.hpp"
 #include "report/bake_report.hpp"
+#include "report/flatten_report.hpp"
 #include "report/inspect_output.hpp"
 #include "report/lint_output.hpp"
 #include "report/animation_output.hpp"
@@ -239,6 +241,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         (void)dump_json(bake_file_json("fuzz", "baked.glb", r), 2);
         if (r.ok) save_both(doc, "baked");
         bake_agrees_in_text(data, size, options, r, doc);
+    }
+
+    // flatten
+    {
+        Document doc = *loaded;
+        FlattenOptions options;
+        options.shear = static_cast<FlattenShear>((pick >> 9) & 3);
+        options.prune = pick & 2048;
+        std::string unused;
+        if (pick & 4096) options.nodes = parse_node_selector("1,*a*", unused);
+        FlattenResult r = flatten_nodes(doc, options);
+        (void)dump_json(flatten_file_json("fuzz", "flat.glb", r), 2);
+        (void)flatten_notes(r);
+        if (r.ok) save_both(doc, "flattened");
     }
     return 0;
 }

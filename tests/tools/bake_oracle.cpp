@@ -24,7 +24,10 @@
 //   --translation LIST  a translation only: the 3×3 part exactly identity;
 //   --rigid LIST        a rotation and a translation: the 3×3 part orthonormal with
 //                       determinant +1 (to 1e-12), unit scale and no shear;
-//   --unchanged LIST    the same transform members as in INPUT, bit for bit.
+//   --unchanged LIST    the same transform members as in INPUT, bit for bit;
+//   --root LIST         a root of a scene: no parent, listed in some scene's nodes.
+// And `--map I:J,...` pairs input node I with BAKED's node J wherever a node that draws
+// moved to another index (flatten's splits and --prune); others pair by index.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -388,6 +391,14 @@ void judge_nodes(Judge& judge, const std::string& kind, const std::vector<size_t
             kept = m == M4(1.0L);
         } else if (kind == "--translation") {
             kept = a == M3(1.0L);
+        } else if (kind == "--root") {
+            bool in_scene = false;
+            for (const tinygltf::Scene& scene : baked.scenes)
+                in_scene = in_scene || std::find(scene.nodes.begin(), scene.nodes.end(), static_cast<int>(i)) != scene.nodes.end();
+            bool has_parent = false;
+            for (const tinygltf::Node& other : baked.nodes)
+                has_parent = has_parent || std::find(other.children.begin(), other.children.end(), static_cast<int>(i)) != other.children.end();
+            kept = in_scene && !has_parent;
         } else if (kind == "--rigid") {
             const M3 off = glm::transpose(a) * a - M3(1.0L);
             for (int c = 0; c < 3; ++c)
@@ -407,15 +418,31 @@ void judge_nodes(Judge& judge, const std::string& kind, const std::vector<size_t
 
 int main(int argc, char** argv) {
     std::vector<std::pair<std::string, std::vector<size_t>>> promises;
+    std::map<size_t, size_t> paired;  // --map
     bool usage = argc < 3 || (argc - 3) % 2 != 0;
     for (int k = 3; !usage && k + 1 < argc; k += 2) {
         const std::string kind = argv[k];
+        if (kind == "--map") {
+            std::stringstream in(argv[k + 1]);
+            std::string item;
+            while (!usage && std::getline(in, item, ',')) {
+                const size_t colon = item.find(':');
+                const std::optional<std::vector<size_t>> from = index_list(item.substr(0, colon));
+                const std::optional<std::vector<size_t>> to =
+                    colon == std::string::npos ? std::nullopt : index_list(item.substr(colon + 1));
+                usage = !from || !to || from->size() != 1 || to->size() != 1;
+                if (!usage) paired[from->front()] = to->front();
+            }
+            continue;
+        }
         const std::optional<std::vector<size_t>> list = index_list(argv[k + 1]);
-        usage = !list || (kind != "--identity" && kind != "--translation" && kind != "--rigid" && kind != "--unchanged");
+        usage = !list || (kind != "--identity" && kind != "--translation" && kind != "--rigid" &&
+                          kind != "--unchanged" && kind != "--root");
         if (!usage) promises.emplace_back(kind, *list);
     }
     if (usage) {
-        std::cerr << "usage: bake_oracle INPUT BAKED [--identity|--translation|--rigid|--unchanged LIST]...\n";
+        std::cerr << "usage: bake_oracle INPUT BAKED [--identity|--translation|--rigid|--unchanged|--root LIST]... "
+                     "[--map I:J,...]\n";
         return 2;
     }
     std::map<size_t, std::vector<Primitive>> want, got;
@@ -432,8 +459,9 @@ int main(int argc, char** argv) {
     Judge judge;
     for (const auto& [kind, list] : promises) judge_nodes(judge, kind, list, input, baked, argv[2]);
     for (const auto& [node, prims] : want) {
-        const std::string at = std::string(argv[2]) + ": nodes[" + std::to_string(node) + "]";
-        auto it = got.find(node);
+        const size_t to = paired.count(node) ? paired[node] : node;
+        const std::string at = std::string(argv[2]) + ": nodes[" + std::to_string(to) + "]";
+        auto it = got.find(to);
         if (it == got.end() || it->second.size() != prims.size()) {
  judge.fail("primitives", at + ": draws " + std::to_string(it == got.end() ? 0 : it->second.size()) + " primitives, the input " +
                        std::to_string(prims.size()));

@@ -6,7 +6,7 @@
 // node, sheared, singular and identity matrices, an animated TRS node, a skin, a camera,
 // extensions and extras on many objects (null, [], {} and a 64-bit integer among them),
 // an external buffer and image (scene.gltf), data URIs (embedded.gltf), and a GLB; small
-// files for single cases (skin-traps.gltf for the skins), an OBJ (groups.obj),
+// files for single cases (skin-traps.gltf for the skins, flatten-traps.gltf for flatten), an OBJ (groups.obj),
 // animations.gltf (a channel for each animation check of lint and for inspect
 // --animations), and bake.gltf, the cases of shrt bake (tools/bake_scene.hpp).
 #include <algorithm>
@@ -409,6 +409,55 @@ json build_skin_traps() {
     return doc;
 }
 
+// The cases of shrt flatten (indices as the tests name them). Scene roots 0, 3, 9:
+//   0 Stretch (30° about z, scale 2,1,1) → 1 Turned (translated, 45° about z; draws
+//     Triangle) → 2 Tip (translated; draws Triangle) → 12 Hollow (empty): a non-uniformly
+//     scaled, rotated parent over a rotated child, whose world transforms are sheared (the
+//     case where a flatten by TRS changes the shape, glTF-Transform #1680).
+//   3 Empty: carries nothing (--prune removes it, and every index after it moves).
+//   4 Group (translated) → 5 Mirror (scale -1,1,1; draws Triangle), 6 Cam (a camera),
+//     7 Spinner (animated rotation) → 8 Rider (draws Triangle: below an animated node).
+//   9 Rig (scale 2, a joint) → 10 Bone (a joint), 11 Body (draws SkinnedTriangle, skin 0).
+// Rotations come from square roots (half angles), the same bytes on every platform.
+json build_flatten_traps() {
+    Geometry g = build_geometry();
+    g.accessors[0].erase("extensions");
+    const double c30 = std::sqrt(3.0) / 2, r05 = std::sqrt(0.5);
+    const json turn30 = {0.0, 0.0, std::sqrt((1 - c30) / 2), std::sqrt((1 + c30) / 2)};
+    const json turn45 = {0.0, 0.0, std::sqrt((1 - r05) / 2), std::sqrt((1 + r05) / 2)};
+    json nodes = json::array({
+        {{"name", "Stretch"}, {"children", {1, 4}}, {"rotation", turn30}, {"scale", {2.0, 1.0, 1.0}}},
+        {{"name", "Turned"}, {"children", {2}}, {"mesh", 0}, {"translation", {1.0, 0.0, 0.0}}, {"rotation", turn45}},
+        {{"name", "Tip"}, {"children", {12}}, {"mesh", 0}, {"translation", {0.0, 1.0, 0.0}}},
+        {{"name", "Empty"}, {"translation", {5.0, 0.0, 0.0}}},
+        {{"name", "Group"}, {"children", {5, 6, 7}}, {"translation", {0.0, 0.0, 1.0}}},
+        {{"name", "Mirror"}, {"mesh", 0}, {"scale", {-1.0, 1.0, 1.0}}},
+        {{"name", "Cam"}, {"camera", 0}, {"translation", {0.0, 0.0, 3.0}}},
+        {{"name", "Spinner"}, {"children", {8}}, {"translation", {0.0, 2.0, 0.0}}},
+        {{"name", "Rider"}, {"mesh", 0}, {"translation", {1.0, 0.0, 0.0}}},
+        {{"name", "Rig"}, {"children", {10, 11}}, {"scale", {2.0, 2.0, 2.0}}},
+        {{"name", "Bone"}, {"translation", {0.0, 1.0, 0.0}}},
+        {{"name", "Body"}, {"mesh", 1}, {"skin", 0}},
+        {{"name", "Hollow"}},
+    });
+    json doc = graph_doc(nodes, {0, 3, 9});
+    doc["asset"]["generator"] = "shrt make_test_scenes";
+    json attributes = {{"POSITION", 0}, {"NORMAL", 1}, {"TANGENT", 2}};
+    doc["meshes"] = {{{"name", "Triangle"}, {"primitives", {{{"attributes", attributes}, {"indices", 4}}}}},
+                     {{"name", "SkinnedTriangle"},
+                      {"primitives", {{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 5}, {"WEIGHTS_0", 6}}}, {"indices", 4}}}}}};
+    doc["skins"] = {{{"joints", {9, 10}}, {"inverseBindMatrices", 7}}};
+    doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
+    doc["animations"] = {{{"name", "Spin"},
+                          {"samplers", {{{"input", 8}, {"output", 9}, {"interpolation", "LINEAR"}}}},
+                          {"channels", {{{"sampler", 0}, {"target", {{"node", 7}, {"path", "rotation"}}}}}}}};
+    doc["buffers"] = {{{"uri", "data:application/octet-stream;base64," + shrt::encode_base64(g.bin.bytes)},
+                       {"byteLength", g.bin.bytes.size()}}};
+    doc["bufferViews"] = g.buffer_views;
+    doc["accessors"] = g.accessors;
+    return doc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -456,6 +505,7 @@ int main(int argc, char** argv) {
                      shrt::dump_json(graph_doc({{{"name", "Stretched"}, {"scale", {1.0, 2.0, 1.0}}}}, {0}), 2) + "\n");
     ok = ok && write(dir / "animations.gltf", shrt::dump_json(build_animation_scene(), 2) + "\n");
     ok = ok && write(dir / "skin-traps.gltf", shrt::dump_json(build_skin_traps(), 2) + "\n");
+    ok = ok && write(dir / "flatten-traps.gltf", shrt::dump_json(build_flatten_traps(), 2) + "\n");
     // The bake cases (tools/bake_scene.hpp), self-contained with a data URI.
     shrt::test::BuiltScene bake = shrt::test::build_bake_scene();
     bake.json["buffers"][0]["uri"] = "data:application/octet-stream;base64," + shrt::encode_base64(bake.bin);
