@@ -31,7 +31,7 @@ struct FlattenArgs {
     InputArgs input;
 };
 
-FlattenShear shear_policy(const std::string& name) {
+FlattenShear flatten_shear(const std::string& name) {
     if (name == "bake") return FlattenShear::bake;
     if (name == "error") return FlattenShear::error;
     if (name == "keep") return FlattenShear::keep;
@@ -65,7 +65,7 @@ int run_flatten(const FlattenArgs& args) {
     if (int usage = check_output_args(args.output, args.files, "flatten")) return usage;
     if (int usage = check_report_output(args.report, args.output)) return usage;
     FlattenOptions options;
-    options.shear = shear_policy(args.shear);
+    options.shear = flatten_shear(args.shear);
     options.prune = args.prune;
     options.nodes = node_selector_of(args.nodes);
     options.convention = resolve_convention(args.convention);

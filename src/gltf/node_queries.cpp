@@ -1,5 +1,7 @@
 #include "gltf/node_queries.hpp"
 
+#include <cstdint>
+
 #include "text/printable.hpp"
 
 namespace shrt {
@@ -17,6 +19,37 @@ std::set<int> animated_nodes(const json& doc) {
             const json& t = c["target"];
             if (t.contains("node") && t["node"].is_number_integer() && !(t.contains("path") && t["path"] == "weights"))
                 out.insert(static_cast<int>(t["node"].get<int64_t>()));
+        }
+    }
+    return out;
+}
+
+std::set<int> animation_target_nodes(const json& doc) {
+    std::set<int> out;
+    auto anims = doc.find("animations");
+    if (anims == doc.end() || !anims->is_array()) return out;
+    for (const json& a : *anims) {
+        auto channels = a.is_object() ? a.find("channels") : a.end();
+        if (channels == a.end() || !channels->is_array()) continue;
+        for (const json& c : *channels) {
+            auto target = c.is_object() ? c.find("target") : c.end();
+            if (target == c.end() || !target->is_object()) continue;
+            auto node = target->find("node");
+            if (node != target->end() && node->is_number_integer() && node->get<int64_t>() >= 0 &&
+                node->get<int64_t>() <= INT32_MAX)
+                out.insert(static_cast<int>(node->get<int64_t>()));
+            auto extensions = target->find("extensions");
+            if (extensions == target->end() || !extensions->is_object()) continue;
+            auto by_pointer = extensions->find("KHR_animation_pointer");
+            if (by_pointer == extensions->end() || !by_pointer->is_object()) continue;
+            auto pointer = by_pointer->find("pointer");
+            if (pointer == by_pointer->end() || !pointer->is_string()) continue;
+            const std::string& text = pointer->get_ref<const std::string&>();
+            static const std::string prefix = "/nodes/";
+            if (text.compare(0, prefix.size(), prefix) != 0) continue;
+            size_t at = prefix.size(), end = at;
+            while (end < text.size() && end - at < 9 && text[end] >= '0' && text[end] <= '9') ++end;
+            if (end > at && (end == text.size() || text[end] == '/')) out.insert(std::stoi(text.substr(at, end - at)));
         }
     }
     return out;

@@ -17,6 +17,10 @@ namespace shrt {
 // Nodes an animation moves in translation, rotation or scale (glTF requires TRS there).
 std::set<int> animated_nodes(const nlohmann::ordered_json& doc);
 
+// Nodes an animation targets by any path (morph weights too), by target.node or by a
+// KHR_animation_pointer pointer "/nodes/N/...".
+std::set<int> animation_target_nodes(const nlohmann::ordered_json& doc);
+
 // Nodes a skin uses as joints or skeleton root.
 std::set<int> joint_nodes(const nlohmann::ordered_json& doc);
 

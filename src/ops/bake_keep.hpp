@@ -14,9 +14,9 @@ enum class BakeKeep : uint8_t { none, translation, translation_rotation };
 
 std::optional<BakeKeep> parse_bake_keep(std::string_view text);  // none, translation, translation,rotation
 
-// E = K·B: K what the node keeps, T (E's translation) or T·R (of E's decomposition,
-// CONVENTIONS §3, so that B = H·S is the shear and scale), B what its mesh and children
-// take. A B within rounding of the identity (a rigid E, whose decomposition leaves a scale
+// E = K·B: K what the node keeps, T (E's translation) or T·R (R of E's decomposition,
+// CONVENTIONS §3, so that B = Rᵀ·A is the shear and scale H·S to rounding), B what its mesh
+// and children take. A B within rounding of the identity (a rigid E, whose decomposition leaves a scale
 // of 1 ± a few ulps) is the identity, so that a mesh under rigid nodes is not copied per
 // node for noise.
 struct KeptTrs {

@@ -44,14 +44,16 @@ std::vector<std::vector<size_t>> scenes_of_roots(const json& doc, size_t count) 
     return out;
 }
 
-void detach_from_parent(json& parent, size_t child) {
-    json& children = parent["children"];
-    for (auto it = children.begin(); it != children.end(); ++it)
-        if (it->is_number_unsigned() && it->get<uint64_t>() == child) {
-            children.erase(it);
-            break;
-        }
-    if (children.empty()) parent.erase("children");
+// The parent's children without those that move, rebuilt once however many move.
+void detach_moving(json& parent, const std::vector<bool>& moves) {
+    json kept = json::array();
+    for (json& child : parent["children"])
+        if (!(child.is_number_unsigned() && child.get<uint64_t>() < moves.size() && moves[child.get<size_t>()]))
+            kept.push_back(std::move(child));
+    if (kept.empty())
+        parent.erase("children");
+    else
+        parent["children"] = std::move(kept);
 }
 
 // The node's new transform, its world matrix `w`: TRS, or by the shear policy. Returns
@@ -102,7 +104,7 @@ void bake_sheared(Document& doc, const std::vector<size_t>& sheared, const Flatt
     BakeResult b = bake_transforms(doc, bake);
     r.warnings.insert(r.warnings.end(), b.warnings.begin(), b.warnings.end());
     for (const KeptTransform& k : b.kept) {
-        std::string note = k.label + " keeps its sheared transform as a matrix: ";
+        std::string note = k.label + " keeps its transform under --shear bake: ";
         for (size_t i = 0; i < k.reasons.size(); ++i) note += (i ? ", " : "") + k.reasons[i];
         r.notes.push_back(note);
     }
@@ -152,7 +154,8 @@ FlattenResult flatten_nodes(Document& doc, const FlattenOptions& o) {
     if (!r.ok) return r;
     const std::vector<std::optional<mat4>> world = world_matrices(graph, local);
     const std::vector<std::vector<size_t>> root_scenes = scenes_of_roots(j, count);
-    const std::set<int> animated = animated_nodes(j);
+    // Any path: a node whose morph weights are animated cannot give its mesh to a split child.
+    const std::set<int> animated = animation_target_nodes(j);
     const std::set<int> joints = joint_nodes(j);
 
     // Walked parents first: each node's root, and the animated node it is below, if any.
@@ -182,14 +185,16 @@ FlattenResult flatten_nodes(Document& doc, const FlattenOptions& o) {
 
     // Every world matrix stays: a moved node takes its world as its local transform, and a
     // node that stays keeps its parent, whose world is as it was.
-    json& scenes = j["scenes"];
+    if (moving.empty() && !o.prune) return r;
     std::vector<size_t> sheared;
     // Every moved node leaves its parent before any is split: a split node's new child takes
     // the children that stay only.
-    for (size_t i : moving) {
-        detach_from_parent(nodes[graph.parent[i]], i);
-        for (size_t s : root_scenes[top[i]]) scenes[s]["nodes"].push_back(i);
-    }
+    std::vector<bool> moves(count, false);
+    std::set<int> parents;
+    for (size_t i : moving) moves[i] = true, parents.insert(graph.parent[i]);
+    for (int p : parents) detach_moving(nodes[p], moves);
+    for (size_t i : moving)
+        for (size_t s : root_scenes[top[i]]) j["scenes"][s]["nodes"].push_back(i);
     for (size_t i : moving) {
         if (!write_world(nodes, i, *world[i], o, r)) sheared.push_back(i);
         ++r.nodes_moved;

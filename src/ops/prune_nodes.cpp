@@ -116,9 +116,14 @@ size_t prune_empty_nodes(json& doc, const std::vector<bool>& candidates, std::st
             renumber_list(node["children"], new_index);
             if (node["children"].empty()) node.erase("children");
         }
+    // glTF wants at least one item in a scene's nodes and in the document's: an emptied
+    // list goes.
     for_each_in(doc, "scenes", [&](json& scene) {
-        if (scene.contains("nodes")) renumber_list(scene["nodes"], new_index);
+        if (!scene.contains("nodes")) return;
+        renumber_list(scene["nodes"], new_index);
+        if (scene["nodes"].empty()) scene.erase("nodes");
     });
+    if (nodes.empty()) doc.erase("nodes");
     for_each_in(doc, "skins", [&](json& skin) {
         if (skin.contains("joints")) renumber_list(skin["joints"], new_index);
         if (skin.contains("skeleton")) renumber(skin["skeleton"], new_index);

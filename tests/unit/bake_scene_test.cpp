@@ -270,11 +270,21 @@ TEST(BakeKeep, SplitsETranslationRotationAndTheRest) {
     const Decomposition d = decompose(e);
     EXPECT_EQ(rigid.kept.translation, t);
     EXPECT_EQ(rigid.kept.rotation, d.quaternion);
-    EXPECT_EQ(rigid.baked, compose(vec3(0.0), mat3(1.0), d.shear, d.scale));
+    const mat4 hs = compose(vec3(0.0), mat3(1.0), d.shear, d.scale);  // B is H·S, to rounding
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(rigid.baked[c][k], hs[c][k], 1e-14) << c << k;
     // K·B is E, to rounding.
     const mat4 back = compose(t, glm::mat3_cast(rigid.kept.rotation), Shear{}, vec3(1.0)) * rigid.baked;
     for (int c = 0; c < 4; ++c)
         for (int k = 0; k < 4; ++k) EXPECT_NEAR(back[c][k], e[c][k], 1e-14) << c << k;
+    // A matrix with no exact T·R·H·S (a zero scale under a column that is not negligible:
+    // columns (1,0,0) and (1,0,0)): K·B is still E, and no vertex moves.
+    mat4 folded(1.0);
+    folded[1] = vec4(1, 0, 0, 0);
+    const KeepSplit f = split_for_keep(folded, BakeKeep::translation_rotation);
+    const mat4 f_back = compose(f.kept.translation, glm::mat3_cast(f.kept.rotation), Shear{}, vec3(1.0)) * f.baked;
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(f_back[c][k], folded[c][k], 1e-15) << "folded " << c << k;
     EXPECT_EQ(parse_bake_keep("translation,rotation"), BakeKeep::translation_rotation);
     EXPECT_EQ(parse_bake_keep("rotation"), std::nullopt);
 }

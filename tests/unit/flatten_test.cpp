@@ -8,6 +8,7 @@
 #include "gltf/node_graph.hpp"
 #include "gltf/node_queries.hpp"
 #include "gltf/node_transform.hpp"
+#include "io/byte_source.hpp"
 #include "ops/flatten_nodes.hpp"
 #include "ops/prune_nodes.hpp"
 
@@ -115,6 +116,44 @@ TEST(Flatten, ASelectionMovesOnlyItsSubtree) {
     EXPECT_TRUE(flatten_nodes(none, o).nothing_selected);
 }
 
+Document from_json(const char* text) {
+    Document d;
+    d.name = "test.gltf";
+    d.base_dir = ".";
+    d.json = json::parse(text);
+    d.source = memory_source("");
+    return d;
+}
+
+// A node whose morph weights are animated keeps its place (a split would hand its mesh to
+// a child the channel does not name), and so does what is below a node that
+// KHR_animation_pointer animates; a document without scenes gains none.
+TEST(Flatten, NodesAnAnimationNamesInAnyWayStay) {
+    Document doc = from_json(R"({
+      "asset": {"version": "2.0"}, "scenes": [{"nodes": [0, 2]}],
+      "nodes": [{"children": [1], "rotation": [0, 0, 0.25881904510252074, 0.9659258262890683], "scale": [2, 1, 1]},
+                {"mesh": 0, "rotation": [0, 0, 0.3826834323650898, 0.9238795325112867], "weights": [0]},
+                {"children": [3]}, {"mesh": 0}],
+      "animations": [{"channels": [{"sampler": 0, "target": {"node": 1, "path": "weights"}},
+                                   {"sampler": 0, "target": {"path": "pointer",
+                                    "extensions": {"KHR_animation_pointer": {"pointer": "/nodes/2/rotation"}}}}],
+                      "samplers": [{"input": 0, "output": 1}]}]
+    })");
+    const json before = doc.json;
+    const FlattenResult r = flatten_nodes(doc, FlattenOptions{});
+    ASSERT_TRUE(r.ok);
+    EXPECT_EQ(r.nodes_moved, 0u);
+    ASSERT_EQ(r.staying.size(), 2u);
+    EXPECT_EQ(r.staying[0].reasons, std::vector<std::string>{"animated"});
+    EXPECT_EQ(r.staying[1].reasons, std::vector<std::string>{"below animated nodes[2]"});
+    EXPECT_EQ(doc.json, before);
+
+    Document sceneless = from_json(R"({"asset": {"version": "2.0"}, "nodes": [{"children": [1]}, {"mesh": 0}]})");
+    const json as_read = sceneless.json;
+    EXPECT_TRUE(flatten_nodes(sceneless, FlattenOptions{}).ok);
+    EXPECT_EQ(sceneless.json, as_read);
+}
+
 TEST(Prune, RemovesWhatCarriesNothingAndRenumbersEveryReference) {
     json doc = json::parse(R"({
       "asset": {"version": "2.0"},
@@ -143,6 +182,11 @@ TEST(Prune, LeavesADocumentWithAnUnknownExtensionAsItIs) {
     EXPECT_EQ(prune_empty_nodes(doc, {true}, why_not), 0u);
     EXPECT_EQ(why_not, "extension EXT_names_nodes may name nodes");
     EXPECT_EQ(doc, before);
+    // A scene left with no node loses its nodes member, and the document its nodes, which
+    // glTF wants non-empty.
+    json alone = json::parse(R"({"scenes": [{"nodes": [0]}], "nodes": [{"name": "Empty"}]})");
+    EXPECT_EQ(prune_empty_nodes(alone, {true}, why_not), 1u);
+    EXPECT_EQ(alone, json::parse(R"({"scenes": [{}]})"));
     // Only candidates go.
     json two = json::parse(R"({"scenes": [{"nodes": [0, 1]}], "nodes": [{}, {}]})");
     EXPECT_EQ(prune_empty_nodes(two, {false, true}, why_not), 1u);

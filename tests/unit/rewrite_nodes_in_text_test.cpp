@@ -17,7 +17,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-RewriteOptions options(ShearPolicy shear = ShearPolicy::keep, RewriteTarget to = RewriteTarget::trs,
+RewriteOptions text_options(ShearPolicy shear = ShearPolicy::keep, RewriteTarget to = RewriteTarget::trs,
                        bool extras = false) {
     RewriteOptions o;
     o.shear = shear;
@@ -31,14 +31,14 @@ std::vector<RewriteOptions> every_option_set() {
     std::vector<RewriteOptions> out;
     for (bool extras : {false, true}) {
         for (ShearPolicy shear : {ShearPolicy::keep, ShearPolicy::drop, ShearPolicy::error, ShearPolicy::split})
-            out.push_back(options(shear, RewriteTarget::trs, extras));
-        out.push_back(options(ShearPolicy::keep, RewriteTarget::matrix, extras));
+            out.push_back(text_options(shear, RewriteTarget::trs, extras));
+        out.push_back(text_options(ShearPolicy::keep, RewriteTarget::matrix, extras));
     }
     // --nodes: a glob and an index (the random documents name some nodes n0, n1, ...),
     // and a selector that matches nothing.
     for (const char* selector : {"n1*,2", "a", "9999"}) {
         std::string error;
-        RewriteOptions o = options(ShearPolicy::split, RewriteTarget::trs, false);
+        RewriteOptions o = text_options(ShearPolicy::split, RewriteTarget::trs, false);
         o.nodes = parse_node_selector(selector, error);
         out.push_back(o);
     }
@@ -83,7 +83,7 @@ TEST(RewriteNodesInText, TheOutlineTellsWhichTransformMembersANodeHas) {
     ASSERT_TRUE(scanned);
     told.transform[1] = T::trs;
     const std::optional<TextRewrite> got = rewrite_nodes_in_text(
-        sound, scanned->table, told, spans, json::object(), options(ShearPolicy::keep, RewriteTarget::trs, false), -1);
+        sound, scanned->table, told, spans, json::object(), text_options(ShearPolicy::keep, RewriteTarget::trs, false), -1);
     ASSERT_TRUE(got && got->result.ok);
     EXPECT_EQ(got->result.changed, 1u);
     const std::string out = got->text.joined();
@@ -99,7 +99,7 @@ TEST(RewriteNodesInText, HoldsOnlyWhatItRewrites) {
         text += (i ? ", " : "") + std::string(i == 1000 ? R"({"matrix": [2,0,0,0, 0,2,0,0, 0,0,2,0, 1,2,3,1]})"
                                                         : R"({"name": "n", "translation": [1, 2, 3]})");
     text += "]}";
-    std::optional<TextRewrite> got = in_text(text, options(ShearPolicy::keep, RewriteTarget::trs, false));
+    std::optional<TextRewrite> got = in_text(text, text_options(ShearPolicy::keep, RewriteTarget::trs, false));
     ASSERT_TRUE(got && got->result.ok);
     size_t made = 0;
     for (std::string_view p : got->text.pieces())
@@ -132,7 +132,7 @@ json expect_same(const std::string& text, const RewriteOptions& o, int indent = 
     return tree;
 }
 
-const std::string kAsset = R"("asset": {"version": "2.0"})";
+using test::kAsset;
 
 TEST(RewriteNodesInText, AgreesWithTheTreeOnHandWrittenNodes) {
     const std::vector<std::string> texts = {
@@ -262,7 +262,7 @@ TEST(RewriteNodesInText, KeepsEveryByteItDoesNotRewrite) {
   ]
 }
 )";
-    std::optional<TextRewrite> got = in_text(head, options(), 2);
+    std::optional<TextRewrite> got = in_text(head, text_options(), 2);
     ASSERT_TRUE(got);
     ASSERT_TRUE(got->result.ok);
     EXPECT_EQ(got->result.changed, 1u);
@@ -285,7 +285,7 @@ TEST(RewriteNodesInText, LeavesToTheTreeWhatItCannotEditInPlace) {
                                     "{" + kAsset + R"(, "nodes": [{"m\u0061trix": )" + m + "}]}",
                                     "{" + kAsset + R"(, "nodes": [{"mesh": 0, "mesh": 1}]})",
                                     "{" + kAsset + ", " + kAsset + R"(, "nodes": []})"})
-        EXPECT_FALSE(in_text(text, options())) << text;
+        EXPECT_FALSE(in_text(text, text_options())) << text;
     const std::string plain = "{" + kAsset + R"(, "nodes": [{"matrix": )" + m + "}]}";
     for (const RewriteOptions& o : every_option_set()) EXPECT_TRUE(in_text(plain, o));
 }
@@ -304,7 +304,7 @@ TEST(RewriteNodesInText, SplitAppendsTheNewNodesInTheFilesLayout) {
   ]
 }
 )";
-    const RewriteOptions split = options(ShearPolicy::split);
+    const RewriteOptions split = text_options(ShearPolicy::split);
     json tree = expect_same(text, split, 2);
     std::optional<TextRewrite> got = in_text(text, split, 2);
     ASSERT_TRUE(got);
@@ -354,7 +354,7 @@ TEST(RewriteNodesInText, ExtrasAndMatricesInAnIndentedFile) {
   ]
 }
 )";
-    RewriteOptions o = options(ShearPolicy::keep, RewriteTarget::matrix, true);
+    RewriteOptions o = text_options(ShearPolicy::keep, RewriteTarget::matrix, true);
     o.convention.orders = {Sequence{{2, 1, 0}}};
     expect_same(text, o, 2);
     std::optional<TextRewrite> got = in_text(text, o, 2);
@@ -397,7 +397,7 @@ TEST(RewriteNodesInText, AgreesWithTheTreeOnEveryTestScene) {
     const auto scenes = test::files_in(SHRT_TEST_DATA_DIR, ".gltf");
     for (const auto& [path, text] : scenes) {
         SCOPED_TRACE(path.string());
-        expect_same(text, options(), 2);
+        expect_same(text, text_options(), 2);
     }
     EXPECT_GE(scenes.size(), 8u);
 }

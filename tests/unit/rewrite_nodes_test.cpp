@@ -23,7 +23,7 @@ json matrix_json(const mat4& m) {
 
 std::vector<mat4> world_matrices(const json& doc) { return test::walk_world_matrices(doc); }
 
-RewriteOptions options(ShearPolicy shear, RewriteTarget to = RewriteTarget::trs) {
+RewriteOptions tree_options(ShearPolicy shear, RewriteTarget to = RewriteTarget::trs) {
     RewriteOptions o;
     o.shear = shear;
     o.to = to;
@@ -52,7 +52,7 @@ TEST(RewriteNodes, MatrixBecomesTrsWithDefaultsLeftOutExactly) {
         {"name": "a", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0.000005,0,0,1], "mesh": 0},
         {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]},
         {"matrix": [0,2,0,0, -2,0,0,0, 0,0,2,0, 1,2,3,1]}]})");
-    RewriteResult r = rewrite_nodes(doc, options(ShearPolicy::keep));
+    RewriteResult r = rewrite_nodes(doc, tree_options(ShearPolicy::keep));
     ASSERT_TRUE(r.ok);
     EXPECT_EQ(r.changed, 3u);
     // Member order kept: the transform takes the matrix's place.
@@ -67,19 +67,19 @@ TEST(RewriteNodes, MatrixBecomesTrsWithDefaultsLeftOutExactly) {
 TEST(RewriteNodes, ShearPolicies) {
     const char* text = R"({"nodes": [{"matrix": [1,0,0,0, 0.5,1,0,0, 0,0,1,0, 0,0,0,1], "mesh": 0}]})";
     json keep = json::parse(text);
-    RewriteResult k = rewrite_nodes(keep, options(ShearPolicy::keep));
+    RewriteResult k = rewrite_nodes(keep, tree_options(ShearPolicy::keep));
     EXPECT_TRUE(k.ok);
     EXPECT_EQ(keep, json::parse(text));
     ASSERT_EQ(k.warnings.size(), 1u);
     EXPECT_EQ(k.warnings[0], "nodes[0]: shear xy=0.5 xz=0 yz=0 kept as matrix (--shear split makes it exact TRS)");
 
     json refuse = json::parse(text);
-    RewriteResult e = rewrite_nodes(refuse, options(ShearPolicy::error));
+    RewriteResult e = rewrite_nodes(refuse, tree_options(ShearPolicy::error));
     EXPECT_FALSE(e.ok);
     EXPECT_EQ(e.errors.at(0), "nodes[0]: shear xy=0.5 xz=0 yz=0 cannot be TRS (--shear error)");
 
     json drop = json::parse(text);
-    RewriteResult d = rewrite_nodes(drop, options(ShearPolicy::drop));
+    RewriteResult d = rewrite_nodes(drop, tree_options(ShearPolicy::drop));
     EXPECT_TRUE(d.ok);
     EXPECT_EQ(drop["nodes"][0].dump(), R"({"mesh":0})");
     EXPECT_EQ(d.warnings.at(0), "nodes[0]: shear xy=0.5 xz=0 yz=0 dropped, error 0.5");
@@ -105,7 +105,7 @@ TEST(RewriteNodes, SplitKeepsEveryWorldMatrix) {
             doc["nodes"].push_back(node);
         }
         std::vector<mat4> before = world_matrices(doc);
-        RewriteResult r = rewrite_nodes(doc, options(ShearPolicy::split));
+        RewriteResult r = rewrite_nodes(doc, tree_options(ShearPolicy::split));
         ASSERT_TRUE(r.ok);
         ASSERT_EQ(r.added, static_cast<size_t>(n));
         std::vector<mat4> after = world_matrices(doc);
@@ -127,7 +127,7 @@ TEST(RewriteNodes, SplitKeepsEveryWorldMatrix) {
 TEST(RewriteNodes, SplitLeavesJointsAndAnimatedNodes) {
     json doc = json::parse(R"({"nodes": [{"matrix": [1,0,0,0, 0.5,1,0,0, 0,0,1,0, 0,0,0,1]}],
                                "skins": [{"joints": [0]}]})");
-    RewriteResult r = rewrite_nodes(doc, options(ShearPolicy::split));
+    RewriteResult r = rewrite_nodes(doc, tree_options(ShearPolicy::split));
     EXPECT_TRUE(doc["nodes"][0].contains("matrix"));
     EXPECT_EQ(r.added, 0u);
     EXPECT_NE(r.warnings.at(0).find("a skin joint"), std::string::npos);
@@ -137,7 +137,7 @@ TEST(RewriteNodes, ToMatrixKeepsAnimatedSingularAndNonFiniteTrs) {
     json doc = json::parse(R"({"nodes": [{"translation": [1,2,3]}, {"rotation": [0,0,0,1]}, {"scale": [1,0,1]}, {},
         {"rotation": [0, 0, 0.7e308, 0.7]}],
         "animations": [{"channels": [{"target": {"node": 1, "path": "rotation"}, "sampler": 0}], "samplers": []}]})");
-    RewriteResult r = rewrite_nodes(doc, options(ShearPolicy::keep, RewriteTarget::matrix));
+    RewriteResult r = rewrite_nodes(doc, tree_options(ShearPolicy::keep, RewriteTarget::matrix));
     EXPECT_EQ(doc["nodes"][0].dump(), R"({"matrix":[1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0,0.0,1.0,2.0,3.0,1.0]})");
     EXPECT_TRUE(doc["nodes"][1].contains("rotation"));
     EXPECT_TRUE(doc["nodes"][2].contains("scale"));
@@ -150,7 +150,7 @@ TEST(RewriteNodes, ToMatrixKeepsAnimatedSingularAndNonFiniteTrs) {
 
 TEST(RewriteNodes, ToMatrixRemovesTrsBesideAMatrix) {
     json doc = json::parse(R"({"nodes": [{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 4,0,0,1], "scale": [2,2,2]}]})");
-    RewriteResult r = rewrite_nodes(doc, options(ShearPolicy::keep, RewriteTarget::matrix));
+    RewriteResult r = rewrite_nodes(doc, tree_options(ShearPolicy::keep, RewriteTarget::matrix));
     EXPECT_EQ(doc["nodes"][0].dump(), R"({"matrix":[1,0,0,0,0,1,0,0,0,0,1,0,4,0,0,1]})");
     EXPECT_EQ(r.warnings.at(0), "nodes[0]: had both matrix and TRS; the TRS members were removed");
 }
@@ -158,7 +158,7 @@ TEST(RewriteNodes, ToMatrixRemovesTrsBesideAMatrix) {
 TEST(RewriteNodes, ExtrasRecordTheDecompositionAndKeepOtherExtras) {
     json doc = json::parse(R"({"nodes": [{"matrix": [1,0,0,0, 0,0,1,0, 0,-1,0,0, 0,0,0,1], "extras": {"mine": [null, {}]}},
                                          {"extras": "text"}]})");
-    RewriteOptions o = options(ShearPolicy::keep);
+    RewriteOptions o = tree_options(ShearPolicy::keep);
     o.extras = true;
     RewriteResult r = rewrite_nodes(doc, o);
     const json& extras = doc["nodes"][0]["extras"];
@@ -172,13 +172,13 @@ TEST(RewriteNodes, ExtrasRecordTheDecompositionAndKeepOtherExtras) {
 
 TEST(RewriteNodes, RefusesBadGraphsAndMembers) {
     json cycle = json::parse(R"({"nodes": [{"children": [1]}, {"children": [0]}]})");
-    EXPECT_FALSE(rewrite_nodes(cycle, options(ShearPolicy::keep)).ok);
+    EXPECT_FALSE(rewrite_nodes(cycle, tree_options(ShearPolicy::keep)).ok);
     json bad = json::parse(R"({"nodes": [{"matrix": [1,2,3]}]})");
-    RewriteResult r = rewrite_nodes(bad, options(ShearPolicy::keep));
+    RewriteResult r = rewrite_nodes(bad, tree_options(ShearPolicy::keep));
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.errors.at(0), "nodes[0].matrix: expected an array of 16 numbers");
     json projective = json::parse(R"({"nodes": [{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,1, 0,0,0,1]}]})");
-    EXPECT_FALSE(rewrite_nodes(projective, options(ShearPolicy::keep)).ok);
+    EXPECT_FALSE(rewrite_nodes(projective, tree_options(ShearPolicy::keep)).ok);
 }
 
 }  // namespace

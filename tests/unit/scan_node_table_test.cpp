@@ -9,6 +9,7 @@
 #include "gltf/load_node_table.hpp"
 #include "gltf/scan_node_table.hpp"
 #include "io/byte_source.hpp"
+#include "test_support.hpp"
 
 namespace shrt {
 namespace {
@@ -56,7 +57,7 @@ std::string through_document(const std::string& text) {
     return d ? "table: " + resolved(node_table_from_json(d->json)).dump() : "error: " + error;
 }
 
-const std::string kAsset = R"("asset": {"version": "2.0"})";
+using test::kAsset;
 
 // Valid glTF the scanner reads itself.
 const std::vector<std::string> kScanned = {

@@ -17,6 +17,9 @@
 
 namespace shrt::test {
 
+// The asset member every hand-written glTF text of the tests starts with.
+inline const std::string kAsset = R"("asset": {"version": "2.0"})";
+
 #ifdef SHRT_TEST_DATA_DIR
 inline const std::filesystem::path kData = SHRT_TEST_DATA_DIR;  // tests/data
 #endif
