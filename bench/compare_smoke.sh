@@ -6,10 +6,10 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
-SCALE=smoke NO_PEERS=1 RUNS=${RUNS:-3} SCENARIOS="1 2 3a 3b 4 5 6 7a 7b 8" SHRT_BUILD_DIR=$1 "$here/compare" >"$out"
+SCALE=smoke NO_PEERS=1 RUNS=${RUNS:-3} SCENARIOS="1 2 3a 3b 4 5 6 7a 7b 8 9a 9b" SHRT_BUILD_DIR=$1 "$here/compare" >"$out"
 cat "$out"
 status=0
-for id in 1 2 3a 3b 4 5 6 7a 7b 8; do
+for id in 1 2 3a 3b 4 5 6 7a 7b 8 9a 9b; do
   grep -Eq "^\| $id\. [^|]+ \| \`shrt [^|]+ \| [0-9.]+ \| [0-9.]+ \| 1\.00 \|$" "$out" ||
     { echo "compare_smoke: no shrt row for scenario $id" >&2; status=1; }
   grep -Eq "^- $id\. [^:]+: .*target" "$out" ||
