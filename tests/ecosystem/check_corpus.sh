@@ -14,6 +14,15 @@
 #   bake          `shrt bake FILE -o X.glb` exits 0 and X.glb validates with no error
 #   draw          X.glb draws what the bake of the original draws (draw_list --compare),
 #                 within the tolerance of the tool's quantization (see tolerances below)
+#   bake-keep     `shrt bake FILE --keep translation,rotation -o X.glb` exits 0, X.glb
+#                 validates with no error and draws what the same bake of the original
+#                 draws (the tolerance of draw; not what the full bake draws: that one
+#                 rounds rotated normals back onto a quantized grid, where --keep leaves the
+#                 rotation on the node)
+#   flatten       `shrt flatten FILE -o X.glb` exits 0, X.glb validates with no error and
+#                 draws what FILE draws (1e-6: flatten moves no vertex, it only composes
+#                 matrices; the extensions of compressed data pass through untouched)
+#   flatten-prune the same with --prune (nodes left with nothing removed and renumbered)
 #   CHECK-tinygltf  an output that validates and uses no compression is read by tinygltf
 #                 too, and its accessors hold what shrt's reader gives (tests/tools/
 #                 tinygltf_check). tinygltf 2.7 reads neither extension: it takes a meshopt
@@ -67,13 +76,15 @@ failures=()  # "FILE CHECK reason"
 fail() { failures+=("$1 $2 $3"); }
 
 # The originals: their lint findings and their bakes, once each.
-declare -A original_bake=()
+declare -A original_bake=() original_keep=()
 while IFS=$'\t' read -r file original rest; do
   [ -n "${original_bake[$original]:-}" ] && continue
   key=$(basename "$original")
   "$shrt" lint --format json "$original" >"$work/original.$key.lint.json" || true
   "$shrt" bake "$original" -o "$work/original.$key.bake.glb" -q
+  "$shrt" bake "$original" --keep translation,rotation -o "$work/original.$key.bake-keep.glb" -q
   original_bake[$original]=$work/original.$key.bake.glb
+  original_keep[$original]=$work/original.$key.bake-keep.glb
 done <"$out/corpus.tsv"
 
 checked=0 skipped=()
@@ -102,11 +113,17 @@ while IFS=$'\t' read -r file original label pbits nbits; do
   "$shrt" rewrite "$f" -o "$w.rewrite/out.gltf" -q 2>"$w.rewrite-gltf.err" ||
     fail "$file" rewrite-gltf "$(head -n 1 "$w.rewrite-gltf.err")"
   "$shrt" bake "$f" -o "$w.bake.glb" -q 2>"$w.bake.err" || fail "$file" bake "$(head -n 1 "$w.bake.err")"
+  "$shrt" bake "$f" --keep translation,rotation -o "$w.bake-keep.glb" -q 2>"$w.bake-keep.err" ||
+    fail "$file" bake-keep "$(head -n 1 "$w.bake-keep.err")"
+  "$shrt" flatten "$f" -o "$w.flatten.glb" -q 2>"$w.flatten.err" || fail "$file" flatten "$(head -n 1 "$w.flatten.err")"
+  "$shrt" flatten "$f" --prune -o "$w.flatten-prune.glb" -q 2>"$w.flatten-prune.err" ||
+    fail "$file" flatten-prune "$(head -n 1 "$w.flatten-prune.err")"
 done <"$out/corpus.tsv"
 
 # The outputs, validated in one go.
 outputs=()
-for f in "$work"/*.rewrite.glb "$work"/*.rewrite/out.gltf "$work"/*.bake.glb; do
+for f in "$work"/*.rewrite.glb "$work"/*.rewrite/out.gltf "$work"/*.bake.glb "$work"/*.bake-keep.glb \
+  "$work"/*.flatten.glb "$work"/*.flatten-prune.glb; do
   [ -f "$f" ] && [[ $f != */original.* ]] && outputs+=("$f")
 done
 validate_each "${outputs[@]}" >"$work/validate-outputs.txt"
@@ -120,6 +137,11 @@ output_check() {  # FILE CHECK OUTPUT: an output that exists must validate, and 
     ! "$tinygltf_check" "$3" >/dev/null 2>"$3.tinygltf.err"; then
     fail "$1" "$2-tinygltf" "$(head -n 1 "$3.tinygltf.err")"
   fi
+}
+
+draws_alike() {  # FILE CHECK A B TOLERANCE DIRECTION_TOLERANCE: B draws what A draws
+  "$draw_list" --compare "$3" "$4" --tolerance "$5" --direction-tolerance "$6" >"$4.draw.txt" 2>&1 ||
+    fail "$1" "$2" "draws otherwise: $(tr '\n' ' ' <"$4.draw.txt")"
 }
 
 # The lint findings with severity error, by file: the ids, sorted.
@@ -142,14 +164,18 @@ while IFS=$'\t' read -r file original label pbits nbits; do
   output_check "$file" rewrite-glb "$w.rewrite.glb"
   output_check "$file" rewrite-gltf "$w.rewrite/out.gltf"
   output_check "$file" bake "$w.bake.glb"
+  output_check "$file" bake-keep "$w.bake-keep.glb"
+  output_check "$file" flatten "$w.flatten.glb"
+  output_check "$file" flatten-prune "$w.flatten-prune.glb"
   if [ -f "$w.bake.glb" ]; then
-    if ! "$draw_list" --compare "${original_bake[$original]}" "$w.bake.glb" --tolerance "$(tolerance "$pbits" 1)" \
-      --direction-tolerance "$(tolerance "$nbits" 4)" >"$w.draw.txt" 2>&1; then
-      fail "$file" draw "$(tr '\n' ' ' <"$w.draw.txt")"
-    fi
+    draws_alike "$file" draw "${original_bake[$original]}" "$w.bake.glb" "$(tolerance "$pbits" 1)" "$(tolerance "$nbits" 4)"
   else
     fail "$file" draw "no bake to draw"
   fi
+  [ ! -f "$w.bake-keep.glb" ] || draws_alike "$file" bake-keep "${original_keep[$original]}" "$w.bake-keep.glb" \
+    "$(tolerance "$pbits" 1)" "$(tolerance "$nbits" 4)"
+  [ ! -f "$w.flatten.glb" ] || draws_alike "$file" flatten "$out/$file" "$w.flatten.glb" 1e-6 1e-6
+  [ ! -f "$w.flatten-prune.glb" ] || draws_alike "$file" flatten-prune "$out/$file" "$w.flatten-prune.glb" 1e-6 1e-6
 done <"$out/corpus.tsv"
 
 # Against the list of known failures.
