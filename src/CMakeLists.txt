@@ -95,6 +95,7 @@ add_library(shrt_gltf STATIC
   gltf/held_buffer.cpp
   gltf/input_kind.cpp
   gltf/node_graph.cpp
+  gltf/nodes_as_text.cpp
   gltf/load_node_table.cpp
   gltf/node_queries.cpp
   gltf/node_selector.cpp
@@ -131,7 +132,9 @@ add_library(shrt_report STATIC
   ops/bake_primitive_plan.cpp
   ops/bake_transforms.cpp
   ops/apply_root.cpp
+  ops/flatten_document.cpp
   ops/flatten_nodes.cpp
+  ops/flatten_plan.cpp
   ops/inspect_animations.cpp
   ops/inspect_nodes.cpp
   ops/inspect_skins.cpp

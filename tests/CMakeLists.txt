@@ -96,6 +96,7 @@ shrt_unit_test(test_gltf
   unit/dataless_buffers_test.cpp
   unit/document_test.cpp
   unit/embed_images_test.cpp
+  unit/flatten_document_test.cpp
   unit/flatten_test.cpp
   unit/glb_test.cpp
   unit/held_buffer_test.cpp

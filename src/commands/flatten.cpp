@@ -11,6 +11,7 @@
 #include "cli/node_selection.hpp"
 #include "cli/output_options.hpp"
 #include "cli/parallel_files.hpp"
+#include "ops/flatten_document.hpp"
 #include "report/flatten_report.hpp"
 
 namespace shrt {
@@ -42,9 +43,11 @@ int flatten_one(const std::string& input, const FlattenArgs& args, const Flatten
                 OutputWriter& outputs) {
     const std::string& output = output_for(args.output, input);
     std::string error = obj_input_refusal(input, args.input, "flatten");
-    std::optional<Document> doc;
-    if (error.empty()) doc = load_document(input, resolve_input(args.input), error);
-    if (!doc) {
+    std::optional<UnparsedDocument> loaded;
+    if (error.empty()) loaded = load_unparsed_document(input, resolve_input(args.input), error);
+    std::optional<FlattenInput> read;
+    if (loaded) read = read_for_flatten(*loaded, options, error);
+    if (!read) {
         print_error(input, error);
         FlattenResult failed;
         failed.ok = false;
@@ -52,12 +55,22 @@ int flatten_one(const std::string& input, const FlattenArgs& args, const Flatten
         report.push_back(flatten_file_json(input, output, failed));
         return exit_bad_input;
     }
-    std::vector<std::string> inputs = inputs_of(*doc, input);
-    const FlattenResult r = flatten_nodes(*doc, options);
+    std::vector<std::string> inputs = inputs_of(loaded->doc, input);
+    const DocumentFlatten flattened = flatten_document(*loaded, std::move(*read), options);
+    const FlattenResult& r = flattened.result;
     report.push_back(flatten_file_json(input, output, r));
     print_outcome(input, flatten_notes(r), r.warnings, r.errors, args.quiet);
-    int status = r.nothing_selected ? exit_usage : !r.ok ? exit_bad_input : outputs.write(*doc, input, std::move(inputs));
-    free_later_value(std::move(*doc));
+    int status = exit_ok;
+    if (r.nothing_selected) {
+        status = exit_usage;
+    } else if (!r.ok) {
+        status = exit_bad_input;
+    } else {
+        JsonAsText given;
+        if (flattened.nodes_text) given.members.push_back({"nodes", *flattened.nodes_text});
+        status = outputs.write(loaded->doc, input, std::move(inputs), given);
+    }
+    free_later_value(std::move(*loaded));
     return status;
 }
 

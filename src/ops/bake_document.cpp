@@ -58,24 +58,8 @@ std::optional<std::string> edited_nodes(std::string_view text, const NodeSpans& 
 
 std::optional<BakeInput> read_for_bake(UnparsedDocument& loaded, std::string& error, bool text_path,
                                        const ScanOptions& scan) {
-    BakeInput input;
-    const std::string_view text = without_bom(loaded.text);
-    if (text_path) {
-        std::optional<ScannedNodes> scanned = scan_node_table(text, input.spans, scan);
-        if (scanned && input.spans.plain) {
-            if (!check_asset_version(scanned->asset, error)) return std::nullopt;
-            if (!has_node_data_references(scanned->table) &&
-                parse_top_level_members_but(text, input.spans, "nodes", loaded.doc.json)) {
-                input.in_text = true;
-                input.table = std::move(scanned->table);
-                return input;
-            }
-        }
-        input.spans = NodeSpans{};
-    }
-    if (!parse_gltf_json(loaded.text, loaded.doc.json, error)) return std::nullopt;
-    loaded.text = std::string();
-    return input;
+    return read_nodes_as_text(loaded, error, text_path, scan,
+                              [](const NodeTable& table) { return !has_node_data_references(table); });
 }
 
 DocumentBake bake_document(UnparsedDocument& loaded, BakeInput input, const BakeOptions& options) {

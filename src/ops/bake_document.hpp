@@ -10,20 +10,14 @@
 #include <string>
 
 #include "gltf/document.hpp"
-#include "gltf/node_table.hpp"
-#include "gltf/scan_node_table.hpp"
+#include "gltf/nodes_as_text.hpp"
 #include "ops/bake_transforms.hpp"
 
 namespace shrt {
 
-// A document read for a bake: loaded.doc.json holds every member (the tree path), or
-// every member but "nodes", which is null there (the text path: `table` and `spans` are
-// the scanner's, of loaded.text).
-struct BakeInput {
-    bool in_text = false;
-    NodeTable table;
-    NodeSpans spans;
-};
+// A document read for a bake (gltf/nodes_as_text): as text, but for GPU instancing's
+// accessors, which the bake's renumbering of accessors would have to follow in the nodes.
+using BakeInput = NodesAsText;
 
 // nullopt: the text is not a glTF document (error says why, as load_document words it).
 // `text_path` false keeps to the tree; `scan`, how the text path reads the nodes.

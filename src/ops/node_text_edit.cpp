@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ops/node_rewrite.hpp"
+#include "text/json_parse.hpp"
 #include "text/json_text.hpp"
 
 namespace shrt {
@@ -32,6 +34,14 @@ bool has_white_space(std::string_view text) {
 }  // namespace
 
 std::string_view slice(std::string_view text, size_t begin, size_t end) { return text.substr(begin, end - begin); }
+
+std::optional<json> parsed_value(std::string_view value) {
+    if (std::optional<json> quick = parse_json_quickly(value)) return quick;
+    json slow = json::parse(value, nullptr, false);
+    if (slow.is_discarded()) return std::nullopt;
+    return slow;
+}
+
 
 // The white space that starts the line `at` is on. Only the 4 KiB before `at` are looked
 // at: a one-line document (a GLB's, megabytes long) has no line start to find, and
@@ -159,6 +169,51 @@ std::string_view member_value(std::string_view text, const NodeText& node, std::
     for (const MemberSpan& m : node.members)
         if (m.key == key) return slice(text, m.value.begin, m.value.end);
     return {};
+}
+
+std::optional<json> split_node_in_text(std::string_view text, const NodeText& node, const std::optional<std::string>& name,
+                                       const mat4& m, size_t child_index, NodeEdit& edit, const json* children) {
+    const ShearSplit parts = split_shear(m);
+    json child = json::object();
+    if (name) child["name"] = *name + ".shear";
+    for (auto it = parts.inner.begin(); it != parts.inner.end(); ++it) child[it.key()] = it.value();
+    json payload = json::object();  // the members move_payload reads, parsed
+    for (const char* key : {"mesh", "camera", "skin", "weights", "children", "extensions"}) {
+        if (children && key == std::string_view("children")) {
+            if (!children->empty()) payload[key] = *children;
+        } else if (std::string_view value = member_value(text, node, key); !value.empty()) {
+            std::optional<json> v = parsed_value(value);
+            if (!v) return std::nullopt;
+            payload[key] = std::move(*v);
+        }
+    }
+    move_payload(payload, child);
+    for (const char* key : {"mesh", "camera", "skin", "weights", "children"})
+        if (child.contains(key)) edit.moved.emplace_back(key);
+    if (child.contains("extensions")) edit.extensions = payload.contains("extensions") ? payload["extensions"] : json(nullptr);
+    edit.transform_changed = true;
+    for (auto it = parts.outer.begin(); it != parts.outer.end(); ++it) edit.transform.push_back({it.key(), it.value(), {}});
+    edit.child = child_index;
+    return child;
+}
+
+std::string appended_nodes(std::string_view text, const NodeSpans& spans, const std::vector<json>& nodes) {
+    const size_t n = spans.nodes.size();
+    const TextSpan last = spans.nodes[n - 1];
+    std::string separator = ",";
+    if (n >= 2) {
+        separator = slice(text, spans.nodes[n - 2].end, last.begin);
+    } else {
+        separator += slice(text, spans.top_level_member("nodes")->value.begin + 1, last.begin);
+    }
+    const int indent = slice(text, last.begin, last.end).find('\n') != std::string_view::npos ? 2 : -1;
+    const std::string_view base = indent < 0 ? std::string_view() : line_indent(text, last.begin);
+    std::string out;
+    for (const json& node : nodes) {
+        out += separator;
+        out += value_text(node, indent, base);
+    }
+    return out;
 }
 
 }  // namespace shrt

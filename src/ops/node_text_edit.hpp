@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf/scan_node_table.hpp"
+#include "math/types.hpp"
 
 namespace shrt {
 
@@ -61,5 +62,24 @@ std::string value_text(const nlohmann::ordered_json& value, int indent, std::str
 std::string_view member_value(std::string_view text, const NodeText& node, std::string_view key);
 
 std::string_view slice(std::string_view text, size_t begin, size_t end);
+
+// A member's value as written, parsed (nullopt: not JSON).
+std::optional<nlohmann::ordered_json> parsed_value(std::string_view value);
+
+// --shear split of the node at `node` (its name `name`, its matrix `m`), as
+// split_sheared_node splits a tree's (ops/node_rewrite): `edit` is given the outer
+// transform, the members that move and the new child's index `child`; returns the child,
+// which takes the members move_payload moves, read from the text. `children`, when not
+// null, stands for the node's children instead of those its text lists (an empty array:
+// none). nullopt when a member's value does not parse, which scanned text cannot give.
+std::optional<nlohmann::ordered_json> split_node_in_text(std::string_view text, const NodeText& node,
+                                                          const std::optional<std::string>& name, const mat4& m,
+                                                          size_t child, NodeEdit& edit,
+                                                          const nlohmann::ordered_json* children = nullptr);
+
+// The text that appends `nodes` after the last node of `spans` (to go at its end): each
+// after the separator the nodes have (",\n    " in an indented file) and laid out as the
+// last node is. `spans` must have a node.
+std::string appended_nodes(std::string_view text, const NodeSpans& spans, const std::vector<nlohmann::ordered_json>& nodes);
 
 }  // namespace shrt

@@ -8,43 +8,12 @@
 #include "gltf/node_transform.hpp"
 #include "ops/node_rewrite.hpp"
 #include "ops/node_text_edit.hpp"
-#include "text/json_parse.hpp"
 #include "text/json_text.hpp"
 
 namespace shrt {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-std::optional<json> parsed(std::string_view value) {
-    if (std::optional<json> quick = parse_json_quickly(value)) return quick;
-    json slow = json::parse(value, nullptr, false);
-    if (slow.is_discarded()) return std::nullopt;
-    return slow;
-}
-
-// --shear split's new nodes after the last node (the text up to it kept from `at` on),
-// each after the separator the nodes have (",\n    " in an indented file) and laid out as
-// the last node is.
-void append_children(PieceText& out, size_t& at, std::string_view text, const NodeSpans& spans,
-                     const std::vector<json>& children) {
-    const size_t n = spans.nodes.size();
-    const TextSpan last = spans.nodes[n - 1];
-    std::string separator = ",";
-    if (n >= 2) {
-        separator = slice(text, spans.nodes[n - 2].end, last.begin);
-    } else {
-        separator += slice(text, spans.top_level_member("nodes")->value.begin + 1, last.begin);
-    }
-    const int indent = slice(text, last.begin, last.end).find('\n') != std::string_view::npos ? 2 : -1;
-    const std::string_view base = indent < 0 ? std::string_view() : line_indent(text, last.begin);
-    out.view(slice(text, at, last.end));
-    at = last.end;
-    for (const json& child : children) {
-        out.append(separator);
-        out.append(value_text(child, indent, base));
-    }
-}
 
 // False when the node's transform members are already of the target's form, or absent:
 // without --extras nothing of it would be written. An unreadable node is read again, for
@@ -115,28 +84,9 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
             } else if (trs.outcome == TrsOutcome::split) {
                 // As rewrite_nodes splits it: the node keeps T·R(U)·S(Σ), a new child gets R(Vᵀ)
                 // and everything the node carried.
-                ShearSplit parts = split_shear(t->matrix);
-                json child = json::object();
-                if (node.name) child["name"] = *node.name + ".shear";
-                for (auto m = parts.inner.begin(); m != parts.inner.end(); ++m) child[m.key()] = m.value();
-                json payload = json::object();  // the members move_payload reads, parsed
-                for (const char* key : {"mesh", "camera", "skin", "weights", "children", "extensions"}) {
-                    if (std::string_view value = member_value(text, where, key); !value.empty()) {
-                        std::optional<json> v = parsed(value);
-                        if (!v) return std::nullopt;  // cannot happen for scanned text
-                        payload[key] = std::move(*v);
-                    }
-                }
-                move_payload(payload, child);
-                for (const char* key : {"mesh", "camera", "skin", "weights", "children"})
-                    if (child.contains(key)) edit.moved.emplace_back(key);
-                if (child.contains("extensions"))
-                    edit.extensions = payload.contains("extensions") ? payload["extensions"] : json(nullptr);
-                edit.transform_changed = true;
-                for (auto m = parts.outer.begin(); m != parts.outer.end(); ++m)
-                    edit.transform.push_back({m.key(), m.value(), {}});
-                edit.child = n + children.size();
-                children.push_back(std::move(child));
+                std::optional<json> child = split_node_in_text(text, where, node.name, t->matrix, n + children.size(), edit);
+                if (!child) return std::nullopt;  // cannot happen for scanned text
+                children.push_back(std::move(*child));
                 ++result.changed;
                 ++result.added;
             }
@@ -144,7 +94,7 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         if (options.extras) {
             std::optional<json> extras;
             if (std::string_view value = member_value(text, where, "extras"); !value.empty()) {
-                extras = parsed(value);
+                extras = parsed_value(value);
                 if (!extras) return std::nullopt;  // cannot happen for scanned text: the tree path decides
             }
             edit.extras = extras_with_decomposition(extras ? &*extras : nullptr, report_transform(t->matrix, c), c,
@@ -161,7 +111,12 @@ std::optional<TextRewrite> rewrite_nodes_in_text(std::string_view text, const No
         out.text.clear();
         return out;
     }
-    if (!children.empty()) append_children(out.text, at, text, spans, children);
+    if (!children.empty()) {
+        const size_t last = spans.nodes.back().end;
+        out.text.view(slice(text, at, last));
+        out.text.append(appended_nodes(text, spans, children));
+        at = last;
+    }
     out.text.view(text.substr(at));
     return out;
 }

@@ -1,7 +1,7 @@
 // Fuzz target: the fuzzed asset through inspect (its nodes, animations and skins), lint, rewrite, flatten
 // and bake as the commands run them, outputs rendered as the commands print them, and the
 // rewritten and baked documents saved (.glb and .gltf) into the scratch folder; rewrite on
-// the text agrees with rewrite on the tree, and so does bake. The asset's size picks the options, so that every option set is reached
+// the text agrees with rewrite on the tree, and so do bake and flatten. The asset's size picks the options, so that every option set is reached
 // without a header that would spoil the seeds.
 #include <algorithm>
 #include <cstddef>
@@ -15,6 +15,7 @@
 #include "gltf/scan_node_table.hpp"
 #include "ops/bake_document.hpp"
 #include "ops/bake_transforms.hpp"
+#include "ops/flatten_document.hpp"
 #include "ops/flatten_nodes.hpp"
 #include "ops/lint_checks.hpp"
 #include "ops/rewrite_nodes.hpp"
@@ -146,6 +147,34 @@ void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& op
     save_both(loaded->doc, "baked-in-text", given);
 }
 
+// flatten's text path (ops/flatten_document) says and makes what the tree path did.
+void flatten_agrees_in_text(const uint8_t* data, size_t size, const FlattenOptions& options, const FlattenResult& tree,
+                            const Document& flattened) {
+    std::string error;
+    std::optional<UnparsedDocument> loaded =
+        load_unparsed_from(memory_source(fuzz::bytes_of(data, size)), "fuzz", fuzz::kNoSuchDir, LoadOptions{}, error);
+    if (!loaded) fuzz::invariant_failed("a loaded document cannot be loaded unparsed");
+    std::optional<FlattenInput> input = read_for_flatten(*loaded, options, error);
+    if (!input) fuzz::invariant_failed("flatten's text path refuses a document the tree path reads");
+    if (!input->in_text) return;
+    const DocumentFlatten text = flatten_document(*loaded, std::move(*input), options);
+    const FlattenResult& r = text.result;
+    bool same_staying = r.staying.size() == tree.staying.size();
+    for (size_t i = 0; same_staying && i < r.staying.size(); ++i)
+        same_staying = r.staying[i].node == tree.staying[i].node && r.staying[i].label == tree.staying[i].label &&
+                       r.staying[i].reasons == tree.staying[i].reasons;
+    if (r.ok != tree.ok || r.nothing_selected != tree.nothing_selected || r.errors != tree.errors ||
+        r.warnings != tree.warnings || r.notes != tree.notes || !same_staying || r.nodes_moved != tree.nodes_moved ||
+        r.nodes_split != tree.nodes_split)
+        fuzz::invariant_failed("the text flatten says something else than the tree flatten");
+    if (!tree.ok) return;
+    JsonReplacements nodes;
+    if (text.nodes_text) nodes.push_back({"nodes", nullptr, *text.nodes_text});
+    if (nlohmann::ordered_json::parse(dump_json(loaded->doc.json, nodes, -1, JsonZero::keep_sign), nullptr, false) !=
+        nlohmann::ordered_json::parse(dump_json(flattened.json, -1, JsonZero::keep_sign), nullptr, false))
+        fuzz::invariant_failed("the text flatten makes another document than the tree flatten");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -255,6 +284,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         (void)dump_json(flatten_file_json("fuzz", "flat.glb", r), 2);
         (void)flatten_notes(r);
         if (r.ok) save_both(doc, "flattened");
+        flatten_agrees_in_text(data, size, options, r, doc);
     }
     return 0;
 }
