@@ -82,20 +82,26 @@ public:
     // Text [at] is one element of "nodes", read into `out` but for its children; with
     // `members`, its members' spans into it (offsets in the whole text), their keys checked
     // to be plain (spans_ then says).
-    void node_at(TextSpan at, NodeRecord& out, std::vector<MemberSpan>* members) {
+    // `out` null: the members' values are only checked (their spans are what is wanted).
+    void node_at(TextSpan at, NodeRecord* out, std::vector<MemberSpan>* members) {
         if (at.begin > at.end || at.end > static_cast<size_t>(end_ - begin_)) throw Defer{};
         p_ = begin_ + at.begin;
         end_ = begin_ + at.end;
         read_children_ = false;
         NodeTable unused;
-        out = NodeRecord{};
+        if (out) *out = NodeRecord{};
         if (members) members->clear();
         space();
         if (peek() != '{') {
             skip(2);
         } else {
-            out.is_object = true;
-            object(members, [&](std::string_view key) { node_member(out, key, unused); });
+            if (out) out->is_object = true;
+            object(members, [&](std::string_view key) {
+                if (out)
+                    node_member(*out, key, unused);
+                else
+                    skip(3);
+            });
             if (members) check_plain(*members, 0);
         }
         space();
@@ -721,7 +727,7 @@ std::optional<ScannedNodes> scan_node_table(std::string_view text, const ScanOpt
 
 bool scan_node(std::string_view element, NodeRecord& out) {
     try {
-        Scanner(element, nullptr).node_at({0, element.size()}, out, nullptr);
+        Scanner(element, nullptr).node_at({0, element.size()}, &out, nullptr);
         return true;
     } catch (const Defer&) {
         return false;
@@ -731,7 +737,17 @@ bool scan_node(std::string_view element, NodeRecord& out) {
 bool scan_node(std::string_view text, TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members) {
     NodeSpans plain;  // its `plain` only: whether a key repeats or has escapes
     try {
-        Scanner(text, &plain).node_at(at, out, &members);
+        Scanner(text, &plain).node_at(at, &out, &members);
+    } catch (const Defer&) {
+        return false;
+    }
+    return plain.plain;
+}
+
+bool scan_node_members(std::string_view text, TextSpan at, std::vector<MemberSpan>& members) {
+    NodeSpans plain;
+    try {
+        Scanner(text, &plain).node_at(at, nullptr, &members);
     } catch (const Defer&) {
         return false;
     }

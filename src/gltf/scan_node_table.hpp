@@ -101,6 +101,10 @@ bool scan_node(std::string_view element, NodeRecord& out);
 // an escape (it is not plain).
 bool scan_node(std::string_view text, TextSpan at, NodeRecord& out, std::vector<MemberSpan>& members);
 
+// The same spans without the record: the members' values are checked, not read (what an
+// edit of the node's text needs).
+bool scan_node_members(std::string_view text, TextSpan at, std::vector<MemberSpan>& members);
+
 // The document's members named in `keys`, parsed from the text scanned into `out` (an
 // object), for what needs a few of them as a tree (saving needs buffers, bufferViews and
 // images). False if one cannot be parsed.

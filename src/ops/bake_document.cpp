@@ -31,7 +31,6 @@ std::optional<std::string> edited_nodes(std::string_view text, const NodeSpans& 
     out.reserve(value.end - value.begin);
     size_t at = value.begin;
     NodeEdit edit;  // one for all, which keeps its vectors' room
-    NodeRecord unused;
     std::vector<MemberSpan> members;
     for (const NodeChange& c : changes.nodes) {
         edit.values.clear();
@@ -44,7 +43,7 @@ std::optional<std::string> edited_nodes(std::string_view text, const NodeSpans& 
         }
         out += slice(text, at, spans.nodes[c.node].begin);
         // Where its members are, read again: the scan does not keep them.
-        if (!scan_node(text, spans.nodes[c.node], unused, members)) return std::nullopt;
+        if (!scan_node_members(text, spans.nodes[c.node], members)) return std::nullopt;
         // -1: a node that was {} (a joint under a cleared parent, given a matrix) is
         // written on one line, whatever the file's layout.
         append_node(out, text, NodeText{spans.nodes[c.node], members}, edit, -1);

@@ -102,11 +102,10 @@ std::optional<std::string> flattened_nodes(std::string_view text, const NodeTabl
             Block& block = made[b];
             const size_t last = std::min(n, (b + 1) * kBlock);
             size_t at = spans.nodes[b * kBlock].begin, k = first_moved[b];
-            NodeRecord unused;
             std::vector<MemberSpan> members;
             for (size_t i = b * kBlock; i < last; ++i) {
                 if (!plan.moves[i] && !loses_children[i]) continue;
-                if (!scan_node(text, spans.nodes[i], unused, members)) {
+                if (!scan_node_members(text, spans.nodes[i], members)) {
                     block.read = false;
                     return;
                 }

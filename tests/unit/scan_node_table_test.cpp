@@ -191,6 +191,9 @@ TEST(ScanNodeTable, RecordsWhereMembersAreAndNoKeyItDecoded) {
     EXPECT_EQ(at(members[0].member), R"("name": "a")");
     EXPECT_EQ(at(members[1].value), "[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]");
     EXPECT_EQ(node.name, "a");
+    std::vector<MemberSpan> only;  // the spans alone
+    ASSERT_TRUE(scan_node_members(text, spans.nodes[0], only));
+    EXPECT_EQ(only, members);
     for (size_t i : {1, 2}) {
         EXPECT_TRUE(scan_node(text, spans.nodes[i], node, members));
         EXPECT_TRUE(members.empty());
@@ -203,6 +206,7 @@ TEST(ScanNodeTable, RecordsWhereMembersAreAndNoKeyItDecoded) {
     EXPECT_FALSE(spans.plain);
     EXPECT_EQ(spans.top_level.size(), 3u);
     EXPECT_FALSE(scan_node(escaped, spans.nodes[0], node, members));
+    EXPECT_FALSE(scan_node_members(escaped, spans.nodes[0], members));
     // Read alone, a node with a repeated key is not plain either: among few members, and
     // among the many that are sorted to be compared.
     for (const std::string& repeated : {std::string(R"({"a": 1, "b": 2, "a": 3})"), [] {
@@ -213,6 +217,7 @@ TEST(ScanNodeTable, RecordsWhereMembersAreAndNoKeyItDecoded) {
         const std::string doc = "{" + kAsset + R"(, "nodes": [)" + repeated + "]}";
         const size_t begin = doc.find(repeated);
         EXPECT_FALSE(scan_node(doc, TextSpan{begin, begin + repeated.size()}, node, members)) << repeated;
+        EXPECT_FALSE(scan_node_members(doc, TextSpan{begin, begin + repeated.size()}, members)) << repeated;
         const std::string fine = doc.substr(0, begin) + "{}" + doc.substr(begin + repeated.size());
         EXPECT_TRUE(scan_node(fine, TextSpan{begin, begin + 2}, node, members));
     }
@@ -283,6 +288,11 @@ std::string scan_said(const std::string& text, const ScanOptions& options, size_
         std::vector<MemberSpan> ms;
         const bool plain = scan_node(text, t, unused, ms);  // read again, with its members
         node_members.push_back({plain, members(ms)});
+        std::vector<MemberSpan> only;  // the same spans, the values not read
+        EXPECT_EQ(scan_node_members(text, t, only), plain);
+        if (plain) {
+            EXPECT_EQ(members(only), members(ms));
+        }
     }
     return json{resolved(s->table), s->asset.is_object, s->asset.version ? *s->asset.version : "-",
                 members(spans.top_level), nodes, node_members, spans.plain}
