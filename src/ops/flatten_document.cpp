@@ -71,7 +71,7 @@ std::optional<std::string> flattened_nodes(std::string_view text, const NodeTabl
     const TextSpan value = spans.top_level_member("nodes")->value;
     const size_t n = table.nodes.size();
     if (n == 0) return std::string(slice(text, value.begin, value.end));
-    const std::vector<WorldTransform> worlds = world_transforms(plan, table, o, r);
+    std::vector<WorldTransform> worlds = world_transforms(plan, table, o, r);  // members moved out as written
     std::vector<bool> loses_children(n, false);
     for (size_t i : plan.moving) loses_children[plan.graph.parent[i]] = true;
     // Each block's first moved node (an index of plan.moving) and first new child.
@@ -93,7 +93,9 @@ std::optional<std::string> flattened_nodes(std::string_view text, const NodeTabl
     };
     std::vector<Block> made(blocks);
     std::string out, appended;
-    out.reserve(value.end - value.begin + value.end / 8);
+    // Room for TRS in place of matrices and half as many nodes again (the splits), so that
+    // the text is not moved as it grows: only what is written takes memory.
+    out.reserve((value.end - value.begin) * 2);
     out += slice(text, value.begin, spans.nodes[0].begin);
     bool read = true;
     run_in_order(
@@ -102,6 +104,7 @@ std::optional<std::string> flattened_nodes(std::string_view text, const NodeTabl
             Block& block = made[b];
             const size_t last = std::min(n, (b + 1) * kBlock);
             size_t at = spans.nodes[b * kBlock].begin, k = first_moved[b];
+            block.text.reserve((spans.nodes[last - 1].end - at) * 2);
             std::vector<MemberSpan> members;
             for (size_t i = b * kBlock; i < last; ++i) {
                 if (!plan.moves[i] && !loses_children[i]) continue;
@@ -114,7 +117,7 @@ std::optional<std::string> flattened_nodes(std::string_view text, const NodeTabl
                 const json kept = loses_children[i] ? staying_children(table, i, plan.moves) : json();
                 bool split = false;
                 if (plan.moves[i]) {
-                    const WorldTransform& t = worlds[k++];
+                    WorldTransform& t = worlds[k++];
                     if (t.form == WorldForm::split) {
                         std::optional<json> child =
                             split_node_in_text(text, where, table.nodes[i].name, *plan.world[i],
@@ -128,7 +131,8 @@ std::optional<std::string> flattened_nodes(std::string_view text, const NodeTabl
                         split = true;
                     } else if (t.form != WorldForm::none) {
                         edit.transform_changed = true;
-                        for (const auto& [key, member] : t.members.items()) edit.transform.push_back({key, member, {}});
+                        for (auto m = t.members.begin(); m != t.members.end(); ++m)
+                            edit.transform.push_back({m.key(), std::move(m.value()), {}});
                     }
                 }
                 // A split node's staying children went to its new child (split_node_in_text).

@@ -173,10 +173,10 @@ std::string_view member_value(std::string_view text, const NodeText& node, std::
 
 std::optional<json> split_node_in_text(std::string_view text, const NodeText& node, const std::optional<std::string>& name,
                                        const mat4& m, size_t child_index, NodeEdit& edit, const json* children) {
-    const ShearSplit parts = split_shear(m);
+    ShearSplit parts = split_shear(m);
     json child = json::object();
     if (name) child["name"] = *name + ".shear";
-    for (auto it = parts.inner.begin(); it != parts.inner.end(); ++it) child[it.key()] = it.value();
+    for (auto it = parts.inner.begin(); it != parts.inner.end(); ++it) child[it.key()] = std::move(it.value());
     json payload = json::object();  // the members move_payload reads, parsed
     for (const char* key : {"mesh", "camera", "skin", "weights", "children", "extensions"}) {
         if (children && key == std::string_view("children")) {
@@ -192,7 +192,8 @@ std::optional<json> split_node_in_text(std::string_view text, const NodeText& no
         if (child.contains(key)) edit.moved.emplace_back(key);
     if (child.contains("extensions")) edit.extensions = payload.contains("extensions") ? payload["extensions"] : json(nullptr);
     edit.transform_changed = true;
-    for (auto it = parts.outer.begin(); it != parts.outer.end(); ++it) edit.transform.push_back({it.key(), it.value(), {}});
+    for (auto it = parts.outer.begin(); it != parts.outer.end(); ++it)
+        edit.transform.push_back({it.key(), std::move(it.value()), {}});
     edit.child = child_index;
     return child;
 }
