@@ -20,6 +20,7 @@ add_library(shrt_math STATIC
   math/normal_matrix.cpp
   math/quaternion.cpp
   math/svd3.cpp
+  math/transform_record.cpp
   math/transform_flags.cpp
   math/triangle_winding.cpp
   math/vertex_transform.cpp)
@@ -43,7 +44,8 @@ add_library(shrt_text STATIC
   text/obj_statement.cpp
   text/piece_text.cpp
   text/printable.cpp
-  text/table.cpp)
+  text/table.cpp
+  text/transform_json.cpp)
 target_link_libraries(shrt_text PUBLIC shrt_math shrt_parallel nlohmann_json::nlohmann_json)
 
 add_library(shrt_io STATIC
@@ -108,16 +110,8 @@ add_library(shrt_gltf STATIC
   gltf/uri.cpp)
 target_link_libraries(shrt_gltf PUBLIC shrt_math shrt_io shrt_text shrt_codec)
 
-add_library(shrt_report STATIC
-  report/animation_output.cpp
-  report/bake_report.cpp
-  report/flatten_report.cpp
-  report/inspect_output.cpp
-  report/inspect_writer.cpp
-  report/lint_output.cpp
-  report/skin_output.cpp
-  report/transform_cells.cpp
-  report/transform_report.cpp
+add_library(shrt_ops STATIC
+  ops/apply_root.cpp
   ops/bake_accessors.cpp
   ops/bake_attributes.cpp
   ops/bake_document.cpp
@@ -131,28 +125,38 @@ add_library(shrt_report STATIC
   ops/bake_plan.cpp
   ops/bake_primitive_plan.cpp
   ops/bake_transforms.cpp
-  ops/apply_root.cpp
   ops/flatten_document.cpp
   ops/flatten_nodes.cpp
   ops/flatten_plan.cpp
   ops/inspect_animations.cpp
   ops/inspect_nodes.cpp
-  ops/inspect_skins.cpp
-  ops/node_outline.cpp
   ops/inspect_obj.cpp
+  ops/inspect_skins.cpp
   ops/lint_animations.cpp
   ops/lint_checks.cpp
   ops/lint_input.cpp
   ops/lint_obj.cpp
   ops/lint_skins.cpp
+  ops/made_later.cpp
+  ops/node_outline.cpp
   ops/node_rewrite.cpp
   ops/node_text_edit.cpp
   ops/prune_nodes.cpp
   ops/rewrite_document.cpp
   ops/rewrite_nodes.cpp
-  ops/rewrite_nodes_in_text.cpp
-  ops/made_later.cpp)
-target_link_libraries(shrt_report PUBLIC shrt_text shrt_gltf)
+  ops/rewrite_nodes_in_text.cpp)
+target_link_libraries(shrt_ops PUBLIC shrt_text shrt_gltf shrt_parallel)
+
+add_library(shrt_report STATIC
+  report/animation_output.cpp
+  report/bake_report.cpp
+  report/flatten_report.cpp
+  report/inspect_output.cpp
+  report/inspect_writer.cpp
+  report/lint_output.cpp
+  report/skin_output.cpp
+  report/transform_cells.cpp)
+target_link_libraries(shrt_report PUBLIC shrt_ops)
 
 add_library(shrt_cli STATIC
   cli/convention_options.cpp

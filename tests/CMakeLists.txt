@@ -187,6 +187,8 @@ target_link_libraries(draw_list PRIVATE shrt_gltf)
 # build the program they test runs through the emulator (shrt_script_program, above).
 add_test(NAME layers.system-headers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/system_headers.sh ${CMAKE_SOURCE_DIR}/src)
+add_test(NAME layers.includes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers.sh ${CMAKE_SOURCE_DIR}/src)
 shrt_script_program(make_test_scenes_run make_test_scenes)
 shrt_script_program(make_big_scene_run make_big_scene)
 add_test(NAME data.generated-scenes-current

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "report/transform_report.hpp"
+#include "text/transform_json.hpp"
 
 namespace shrt {
 

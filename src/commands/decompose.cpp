@@ -7,7 +7,7 @@
 #include "cli/convention_options.hpp"
 #include "cli/diagnostics.hpp"
 #include "cli/exit_code.hpp"
-#include "report/transform_report.hpp"
+#include "text/transform_json.hpp"
 #include "text/json_text.hpp"
 #include "text/matrix_text.hpp"
 

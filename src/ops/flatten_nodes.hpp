@@ -17,7 +17,7 @@
 
 #include "gltf/document.hpp"
 #include "gltf/node_selector.hpp"
-#include "report/transform_report.hpp"
+#include "math/transform_record.hpp"
 
 namespace shrt {
 

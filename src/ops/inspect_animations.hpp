@@ -9,7 +9,7 @@
 
 #include "gltf/animation_channels.hpp"
 #include "ops/lint_input.hpp"
-#include "report/transform_report.hpp"
+#include "math/transform_record.hpp"
 
 namespace shrt {
 

@@ -10,7 +10,7 @@
 #include "gltf/node_table.hpp"
 #include "gltf/node_transform.hpp"
 #include "ops/node_outline.hpp"
-#include "report/transform_report.hpp"
+#include "math/transform_record.hpp"
 
 namespace shrt {
 

@@ -10,7 +10,7 @@
 
 #include "gltf/document.hpp"
 #include "gltf/node_table.hpp"
-#include "report/transform_report.hpp"
+#include "math/transform_record.hpp"
 
 namespace shrt {
 

@@ -3,6 +3,7 @@
 #include "math/decompose.hpp"
 #include "math/transform_flags.hpp"
 #include "text/number_text.hpp"
+#include "text/transform_json.hpp"
 
 namespace shrt {
 

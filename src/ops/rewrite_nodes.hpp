@@ -11,7 +11,7 @@
 #include "gltf/node_graph.hpp"
 #include "gltf/node_selector.hpp"
 
-#include "report/transform_report.hpp"
+#include "math/transform_record.hpp"
 
 namespace shrt {
 

@@ -3,6 +3,7 @@
 #include "gltf/node_queries.hpp"
 #include "text/number_text.hpp"
 #include "text/printable.hpp"
+#include "text/transform_json.hpp"
 
 namespace shrt {
 namespace {

@@ -4,6 +4,7 @@
 #include "text/number_text.hpp"
 #include "text/printable.hpp"
 #include "text/table.hpp"
+#include "text/transform_json.hpp"
 
 namespace shrt {
 namespace {

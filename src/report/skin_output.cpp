@@ -5,6 +5,7 @@
 #include "report/transform_cells.hpp"
 #include "text/number_text.hpp"
 #include "text/printable.hpp"
+#include "text/transform_json.hpp"
 
 namespace shrt {
 namespace {

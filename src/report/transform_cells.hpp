@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "report/transform_report.hpp"
+#include "text/transform_json.hpp"
 #include "text/table.hpp"
 
 namespace shrt {

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "report/transform_report.hpp"
+#include "text/transform_json.hpp"
 #include "text/json_text.hpp"
 #include "text/matrix_text.hpp"
 

@@ -19,7 +19,7 @@
 #include "math/compose.hpp"
 #include "obj/transform_lines.hpp"
 #include "report/inspect_output.hpp"
-#include "report/transform_report.hpp"
+#include "text/transform_json.hpp"
 #include "text/json_parse.hpp"
 #include "text/json_text.hpp"
 #include "text/matrix_text.hpp"
