@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The man page and `shrt COMMAND --help` list the same options for every command: each
 # option --help shows has a tagged paragraph in the command's section of the page, and
-# each option the section describes is one --help shows.
+# each option the section describes is one --help shows; and every lint check that
+# `shrt lint --help` lists is named in the page.
 # usage: man_matches_help.sh SHRT MAN_PAGE
 set -euo pipefail
 shrt=$1 page=$2
@@ -20,5 +21,10 @@ for cmd in $commands; do
   [ -z "$only_help" ] || { echo "$cmd: in --help, not in the man page: $(echo $only_help)"; failed=1; }
   [ -z "$only_man" ] || { echo "$cmd: in the man page, not in --help: $(echo $only_man)"; failed=1; }
 done
-if [ $failed -eq 0 ]; then echo "man page and --help agree for: $(echo $commands)"; fi
+checks=$("$shrt" lint --help | awk '/^Checks/{on=1; next} on && /^  [a-z]/{print $1}')
+[ -n "$checks" ] || { echo "no checks in 'shrt lint --help'"; failed=1; }
+for id in $checks; do
+  grep -qwF -- "$id" <<<"$text" || { echo "lint: check $id is in --help, not in the man page"; failed=1; }
+done
+if [ $failed -eq 0 ]; then echo "man page and --help agree for: $(echo $commands), and the $(echo "$checks" | wc -l) lint checks"; fi
 exit $failed
