@@ -113,7 +113,7 @@ Command add_flatten_command(CLI::App& parent) {
     add_nodes_option(*app, args->nodes);
     add_report_option(*app, args->report, "what moved and what stayed");
     app->add_flag("-q,--quiet", args->quiet, "no notes or warnings on standard error");
-    add_jobs_option(*app, args->jobs, "--shear bake's new vertex data made");
+    add_jobs_option(*app, args->jobs, "the nodes read, their new text made, and --shear bake's vertex data made");
     add_decomposition_options(*app, args->convention);
     add_input_options(*app, args->input, true);
     return {app, [args] { return run_flatten(*args); }};

@@ -190,7 +190,10 @@ std::optional<json> split_node_in_text(std::string_view text, const NodeText& no
     move_payload(payload, child);
     for (const char* key : {"mesh", "camera", "skin", "weights", "children"})
         if (child.contains(key)) edit.moved.emplace_back(key);
-    if (child.contains("extensions")) edit.extensions = payload.contains("extensions") ? payload["extensions"] : json(nullptr);
+    // As move_payload leaves it: what did not move, or no member (also for one that was {}).
+    const bool had_extensions = !member_value(text, node, "extensions").empty();
+    if (child.contains("extensions") || (had_extensions && !payload.contains("extensions")))
+        edit.extensions = payload.contains("extensions") ? payload["extensions"] : json(nullptr);
     edit.transform_changed = true;
     for (auto it = parts.outer.begin(); it != parts.outer.end(); ++it)
         edit.transform.push_back({it.key(), std::move(it.value()), {}});
@@ -207,7 +210,8 @@ std::string appended_nodes(std::string_view text, const NodeSpans& spans, const 
     } else {
         separator += slice(text, spans.top_level_member("nodes")->value.begin + 1, last.begin);
     }
-    const int indent = slice(text, last.begin, last.end).find('\n') != std::string_view::npos ? 2 : -1;
+    // Laid out across lines where the nodes are one a line (the last may be a one-line {}).
+    const int indent = separator.find('\n') != std::string::npos ? 2 : -1;
     const std::string_view base = indent < 0 ? std::string_view() : line_indent(text, last.begin);
     std::string out;
     for (const json& node : nodes) {

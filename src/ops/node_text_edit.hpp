@@ -78,8 +78,8 @@ std::optional<nlohmann::ordered_json> split_node_in_text(std::string_view text, 
                                                           const nlohmann::ordered_json* children = nullptr);
 
 // The text that appends `nodes` after the last node of `spans` (to go at its end): each
-// after the separator the nodes have (",\n    " in an indented file) and laid out as the
-// last node is. `spans` must have a node.
+// after the separator the nodes have (",\n    " in an indented file), across lines where
+// the nodes are one a line. `spans` must have a node.
 std::string appended_nodes(std::string_view text, const NodeSpans& spans, const std::vector<nlohmann::ordered_json>& nodes);
 
 }  // namespace shrt

@@ -130,6 +130,39 @@ TEST(FlattenDocument, AgreesWithTheTreeOnRandomDocumentsInEveryLayout) {
     EXPECT_GT(split, 20u) << split;
 }
 
+// More nodes than one block of the text path's work (4,096), moved and split in every
+// block, some keeping a child that stays: the same on one thread and on three.
+TEST(FlattenDocument, AgreesWithTheTreeAcrossBlocksOnAnyThreads) {
+    json nodes = json::array();
+    const int count = 9000;
+    json roots = json::array();
+    for (int i = 0; i < count; i += 3) {
+        roots.push_back(i);
+        // A sheared parent, a child with a mesh (moves, its world sheared: split), and
+        // under that an empty node (stays with its parent's split child).
+        nodes.push_back({{"name", "p" + std::to_string(i)},
+                         {"children", {i + 1}},
+                         {"matrix", {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, i, 0, 0, 1}}});
+        nodes.push_back({{"mesh", 0}, {"children", {i + 2}}, {"translation", {0, 1, 0}}});
+        nodes.push_back({{"name", "e"}, {"scale", {2, 2, 2}}});
+    }
+    const json doc = {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", roots}}}}, {"nodes", nodes},
+                      {"meshes", {{{"primitives", json::array()}}}}};
+    for (unsigned jobs : {1u, 3u}) {
+        FlattenOptions o = options(FlattenShear::split);
+        o.jobs = jobs;
+        const std::string text = dump_json(doc, 2, JsonZero::keep_sign);
+        EXPECT_TRUE(expect_same(text, o));
+        const Flattened got = flatten(text, o, true);
+        EXPECT_EQ(got.flatten.result.nodes_moved, 3000u);
+        EXPECT_EQ(got.flatten.result.nodes_split, 3000u);
+        // The last split child is the last node, and takes the empty node below it.
+        ASSERT_EQ(got.document["nodes"].size(), 12000u);
+        EXPECT_EQ(got.document["nodes"][11999]["children"], json::array({8999}));
+        EXPECT_EQ(got.document["nodes"][8998]["children"], json::array({11999}));
+    }
+}
+
 TEST(FlattenDocument, EditsOnlyTheNodesThatMoveOrLoseChildren) {
     const std::string text = "{" + test::kAsset + R"(,"scenes":[{"nodes":[0]}],"nodes":[
   { "name" : "Root", "children" : [1, 2],  "translation" : [1, 0, 0] },

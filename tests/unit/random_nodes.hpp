@@ -27,6 +27,7 @@ inline json random_node(Random& rng, int index, int count) {
         members.push_back({"extensions", json{{"EXT_mesh_gpu_instancing", {{"attributes", json::object()}}},
                                               {"OTHER_vendor", {{"k", 1}}}}});
     if (ext == 2) members.push_back({"extensions", 5});
+    if (ext == 3) members.push_back({"extensions", json::object()});
     if (index + 1 < count && rng.coin()) members.push_back({"children", json::array({index + 1})});
     const int kind = rng.integer(0, 9);
     if (kind < 7) {
