@@ -29,42 +29,50 @@ MadeLater::MadeLater(std::vector<uint64_t> sizes, Make make)
 
 std::shared_ptr<MadeLater> MadeLater::start(std::vector<uint64_t> sizes, unsigned threads, Make make) {
     std::shared_ptr<MadeLater> later(new MadeLater(std::move(sizes), std::move(make)));
-    const size_t n = std::min<size_t>(job_count(threads), later->size());
-    for (size_t t = 0; t < n; ++t) later->threads_.emplace_back([p = later.get()] { p->work(); });
+    MadeLater* p = later.get();
+    p->runner_ = std::thread([p, threads] {
+        try {
+            run_in_order(
+                p->size(), threads, [p](size_t i) { p->make(i); },
+                [p](size_t i) {  // in order: piece i and every one before it are made
+                    std::lock_guard<std::mutex> lock(p->mutex_);
+                    if (p->stopped_) return;
+                    p->states_[i] = State::made;
+                    p->changed_.notify_all();
+                });
+        } catch (const Failed&) {  // recorded by make(); nothing past it was begun
+        }
+    });
     return later;
 }
 
 MadeLater::~MadeLater() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
+        stopped_ = true;
         stop_at_ = 0;
     }
-    for (std::thread& t : threads_) t.join();
+    if (runner_.joinable()) runner_.join();
 }
 
-void MadeLater::work() {
-    for (;;) {
-        size_t i;
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (next_ >= stop_at_) return;
-            i = next_++;
-        }
-        Piece& p = pieces_[i];
-        try {
-            make_(i, p);
-        } catch (const std::bad_alloc&) {  // a failed piece, reported by the writer; not an abort
-            p.bytes.reset();
-            p.error = kOutOfMemory;
-            keep_memory_reserve();
-        }
-        const bool ok = p.error.empty() && (p.bytes || sizes_[i] == 0);
-        if (!ok && p.error.empty()) p.error = "internal: a piece made later was not made";
-        std::lock_guard<std::mutex> lock(mutex_);
-        states_[i] = ok ? State::made : State::failed;
-        if (!ok) stop_at_ = std::min(stop_at_, i + 1);
-        changed_.notify_all();
+void MadeLater::make(size_t i) {
+    if (stopped_) return;
+    Piece& p = pieces_[i];
+    try {
+        make_(i, p);
+    } catch (const std::bad_alloc&) {  // a failed piece, reported by the writer; not an abort
+        p.bytes.reset();
+        p.error = kOutOfMemory;
+        keep_memory_reserve();
     }
+    const bool ok = p.error.empty() && (p.bytes || sizes_[i] == 0);
+    if (ok) return;
+    if (p.error.empty()) p.error = "internal: a piece made later was not made";
+    std::lock_guard<std::mutex> lock(mutex_);
+    states_[i] = State::failed;
+    stop_at_ = std::min(stop_at_, i + 1);
+    changed_.notify_all();
+    throw Failed{};
 }
 
 std::optional<std::string_view> MadeLater::wait(size_t i, std::string& error) {

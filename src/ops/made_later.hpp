@@ -4,6 +4,7 @@
 // the next (io/late_bytes.hpp).
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -28,12 +29,12 @@ public:
     };
     using Make = std::function<void(size_t, Piece&)>;
 
-    // make(i) for every i in [0, sizes.size()), in order of i on up to `threads` threads,
-    // started at once. make(i) must touch only what belongs to i. Once a piece has failed,
-    // no piece after it is begun (those begun meanwhile are finished): the first failure
-    // is what the operation reports.
+    // make(i) for every i in [0, sizes.size()), in order of i on up to `threads` threads
+    // (run_in_order, on a thread of its own), started at once. make(i) must touch only what
+    // belongs to i. Once a piece has failed, no piece after it is begun (those begun
+    // meanwhile are finished, not given): the first failure is what the operation reports.
     static std::shared_ptr<MadeLater> start(std::vector<uint64_t> sizes, unsigned threads, Make make);
-    ~MadeLater();  // stops the threads (pieces not begun are not made) and joins them
+    ~MadeLater();  // stops the work (pieces not begun are not made) and joins its threads
 
     MadeLater(const MadeLater&) = delete;
     MadeLater& operator=(const MadeLater&) = delete;
@@ -51,19 +52,20 @@ private:
     MadeLater(std::vector<uint64_t> sizes, Make make);
     class Late;
     enum class State : uint8_t { waiting, made, failed, released };
-    void work();
+    void make(size_t i);  // run_in_order's work(i): throws Failed when piece i failed
+    struct Failed {};
     std::optional<std::string_view> wait(size_t i, std::string& error);
     void release(size_t i);
 
     const std::vector<uint64_t> sizes_;
     const Make make_;
     std::vector<Piece> pieces_;
-    std::vector<State> states_;  // guarded by mutex_, as are the two below
-    size_t next_ = 0;            // the next piece to begin
-    size_t stop_at_;             // no piece at or past it is begun (the first failure + 1, or all)
+    std::vector<State> states_;  // guarded by mutex_, as is the one below
+    size_t stop_at_;             // no piece at or past it is given (the first failure + 1, or all)
+    std::atomic<bool> stopped_{false};  // the destructor's: no piece is begun any more
     mutable std::mutex mutex_;
     std::condition_variable changed_;
-    std::vector<std::thread> threads_;
+    std::thread runner_;
 };
 
 }  // namespace shrt
