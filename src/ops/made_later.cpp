@@ -40,7 +40,7 @@ std::shared_ptr<MadeLater> MadeLater::start(std::vector<uint64_t> sizes, unsigne
                     p->states_[i] = State::made;
                     p->changed_.notify_all();
                 });
-        } catch (const Failed&) {  // recorded by make(); nothing past it was begun
+        } catch (const Failed&) {  // recorded by make(), or stopped; nothing past it was begun
         }
     });
     return later;
@@ -56,7 +56,7 @@ MadeLater::~MadeLater() {
 }
 
 void MadeLater::make(size_t i) {
-    if (stopped_) return;
+    if (stopped_) throw Failed{};  // run_in_order then begins nothing more
     Piece& p = pieces_[i];
     try {
         make_(i, p);

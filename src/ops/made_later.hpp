@@ -27,6 +27,8 @@ public:
         std::string error;
         std::vector<std::string> warnings;
     };
+    // It must hold no owner of the MadeLater: the last owner's destructor joins the thread
+    // that make() runs on.
     using Make = std::function<void(size_t, Piece&)>;
 
     // make(i) for every i in [0, sizes.size()), in order of i on up to `threads` threads

@@ -38,13 +38,14 @@ void run_in_order(size_t n, unsigned jobs, const std::function<void(size_t)>& wo
                 if (ahead > 0) done_one.wait(lock, [&] { return abandoned || i < emitted + ahead; });
                 skip = abandoned || i > first_failed;
             }
+            // Nothing from here on is waited for: the calling thread stops at the first
+            // failure, or has stopped.
+            if (skip) return;
             std::exception_ptr error;
-            if (!skip) {
-                try {
-                    work(i);
-                } catch (...) {
-                    error = std::current_exception();
-                }
+            try {
+                work(i);
+            } catch (...) {
+                error = std::current_exception();
             }
             std::lock_guard<std::mutex> lock(mutex);
             finished[i] = 1;
