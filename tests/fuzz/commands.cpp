@@ -109,17 +109,33 @@ void agree_in_text(const uint8_t* data, size_t size, const RewriteOptions& optio
         fuzz::invariant_failed("the text rewrite makes another document than the tree rewrite");
 }
 
-// The text path of bake (ops/bake_document) says and makes what the tree path did.
-void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& options, const BakeResult& tree,
-                         const Document& baked) {
+// The fuzzed asset loaded again as the text paths take it (the tree path read it).
+UnparsedDocument unparsed_again(const uint8_t* data, size_t size) {
     std::string error;
     std::optional<UnparsedDocument> loaded =
         load_unparsed_from(memory_source(fuzz::bytes_of(data, size)), "fuzz", fuzz::kNoSuchDir, LoadOptions{}, error);
     if (!loaded) fuzz::invariant_failed("a loaded document cannot be loaded unparsed");
-    std::optional<BakeInput> input = read_for_bake(*loaded, error);
+    return std::move(*loaded);
+}
+
+// A text path's document (its tree, with `nodes_text` in place of the nodes) is the tree
+// path's, as parsed JSON.
+bool same_document(const UnparsedDocument& text, const std::optional<std::string>& nodes_text, const Document& tree) {
+    JsonReplacements nodes;
+    if (nodes_text) nodes.push_back({"nodes", nullptr, *nodes_text});
+    return nlohmann::ordered_json::parse(dump_json(text.doc.json, nodes, -1, JsonZero::keep_sign), nullptr, false) ==
+           nlohmann::ordered_json::parse(dump_json(tree.json, -1, JsonZero::keep_sign), nullptr, false);
+}
+
+// The text path of bake (ops/bake_document) says and makes what the tree path did.
+void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& options, const BakeResult& tree,
+                         const Document& baked) {
+    std::string error;
+    UnparsedDocument loaded = unparsed_again(data, size);
+    std::optional<BakeInput> input = read_for_bake(loaded, error);
     if (!input) fuzz::invariant_failed("bake's text path refuses a document the tree path reads");
     if (!input->in_text) return;
-    DocumentBake text = bake_document(*loaded, std::move(*input), options);
+    DocumentBake text = bake_document(loaded, std::move(*input), options);
     const BakeResult& r = text.result;
     bool same_kept = r.kept.size() == tree.kept.size();
     for (size_t i = 0; same_kept && i < r.kept.size(); ++i)
@@ -131,12 +147,9 @@ void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& op
         r.accessors_promoted != tree.accessors_promoted)
         fuzz::invariant_failed("the text bake says something else than the tree bake");
     if (!tree.ok) return;
-    JsonReplacements nodes;
-    if (text.nodes_text) nodes.push_back({"nodes", nullptr, *text.nodes_text});
-    if (nlohmann::ordered_json::parse(dump_json(loaded->doc.json, nodes, -1, JsonZero::keep_sign), nullptr, false) !=
-        nlohmann::ordered_json::parse(dump_json(baked.json, -1, JsonZero::keep_sign), nullptr, false))
+    if (!same_document(loaded, text.nodes_text, baked))
         fuzz::invariant_failed("the text bake makes another document than the tree bake");
-    const auto& held = loaded->doc.held_buffers;
+    const auto& held = loaded.doc.held_buffers;
     if (held.size() != baked.held_buffers.size() ||
         !std::equal(held.begin(), held.end(), baked.held_buffers.begin(),
                     [](const auto& a, const auto& b) { return a.first == b.first && a.second.bytes() == b.second.bytes(); }))
@@ -144,20 +157,18 @@ void bake_agrees_in_text(const uint8_t* data, size_t size, const BakeOptions& op
     // Written as the command writes it: the nodes' text in place of the placeholder.
     JsonAsText given;
     if (text.nodes_text) given.members.push_back({"nodes", *text.nodes_text});
-    save_both(loaded->doc, "baked-in-text", given);
+    save_both(loaded.doc, "baked-in-text", given);
 }
 
 // flatten's text path (ops/flatten_document) says and makes what the tree path did.
 void flatten_agrees_in_text(const uint8_t* data, size_t size, const FlattenOptions& options, const FlattenResult& tree,
                             const Document& flattened) {
     std::string error;
-    std::optional<UnparsedDocument> loaded =
-        load_unparsed_from(memory_source(fuzz::bytes_of(data, size)), "fuzz", fuzz::kNoSuchDir, LoadOptions{}, error);
-    if (!loaded) fuzz::invariant_failed("a loaded document cannot be loaded unparsed");
-    std::optional<FlattenInput> input = read_for_flatten(*loaded, options, error);
+    UnparsedDocument loaded = unparsed_again(data, size);
+    std::optional<FlattenInput> input = read_for_flatten(loaded, options, error);
     if (!input) fuzz::invariant_failed("flatten's text path refuses a document the tree path reads");
     if (!input->in_text) return;
-    const DocumentFlatten text = flatten_document(*loaded, std::move(*input), options);
+    const DocumentFlatten text = flatten_document(loaded, std::move(*input), options);
     const FlattenResult& r = text.result;
     bool same_staying = r.staying.size() == tree.staying.size();
     for (size_t i = 0; same_staying && i < r.staying.size(); ++i)
@@ -168,10 +179,7 @@ void flatten_agrees_in_text(const uint8_t* data, size_t size, const FlattenOptio
         r.nodes_split != tree.nodes_split)
         fuzz::invariant_failed("the text flatten says something else than the tree flatten");
     if (!tree.ok) return;
-    JsonReplacements nodes;
-    if (text.nodes_text) nodes.push_back({"nodes", nullptr, *text.nodes_text});
-    if (nlohmann::ordered_json::parse(dump_json(loaded->doc.json, nodes, -1, JsonZero::keep_sign), nullptr, false) !=
-        nlohmann::ordered_json::parse(dump_json(flattened.json, -1, JsonZero::keep_sign), nullptr, false))
+    if (!same_document(loaded, text.nodes_text, flattened))
         fuzz::invariant_failed("the text flatten makes another document than the tree flatten");
 }
 
