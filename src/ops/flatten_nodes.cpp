@@ -9,6 +9,7 @@
 #include "ops/flatten_plan.hpp"
 #include "ops/node_rewrite.hpp"
 #include "ops/prune_nodes.hpp"
+#include "text/join.hpp"
 
 namespace shrt {
 namespace {
@@ -41,7 +42,7 @@ void bake_sheared(Document& doc, const std::vector<size_t>& sheared, const Flatt
     r.warnings.insert(r.warnings.end(), b.warnings.begin(), b.warnings.end());
     for (const KeptTransform& k : b.kept) {
         std::string note = k.label + " keeps its transform under --shear bake: ";
-        for (size_t i = 0; i < k.reasons.size(); ++i) note += (i ? ", " : "") + k.reasons[i];
+        note += join(k.reasons);
         r.notes.push_back(note);
     }
     r.notes.insert(r.notes.end(), b.notes.begin(), b.notes.end());

@@ -1,5 +1,7 @@
 #include "report/bake_report.hpp"
 
+#include "text/join.hpp"
+
 namespace shrt {
 
 using json = nlohmann::ordered_json;
@@ -27,7 +29,7 @@ json bake_file_json(const std::string& file, const std::string& output, const Ba
 
 std::string kept_transform_text(const KeptTransform& kept) {
     std::string text = kept.label + " keeps its transform: ";
-    for (size_t i = 0; i < kept.reasons.size(); ++i) text += (i ? ", " : "") + kept.reasons[i];
+    text += join(kept.reasons);
     return text;
 }
 

@@ -1,5 +1,7 @@
 #include "report/flatten_report.hpp"
 
+#include "text/join.hpp"
+
 namespace shrt {
 
 using json = nlohmann::ordered_json;
@@ -25,7 +27,7 @@ std::vector<std::string> flatten_notes(const FlattenResult& r) {
     std::vector<std::string> notes;
     for (const StayingNode& s : r.staying) {
         std::string text = s.label + " stays where it is: ";
-        for (size_t i = 0; i < s.reasons.size(); ++i) text += (i ? ", " : "") + s.reasons[i];
+        text += join(s.reasons);
         notes.push_back(std::move(text));
     }
     notes.insert(notes.end(), r.notes.begin(), r.notes.end());
